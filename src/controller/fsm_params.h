@@ -1,0 +1,178 @@
+#pragma once
+/// @file
+/// Parameters of the hopping FSM controller of Hyon, Emura and Mita,
+/// "Dynamics-based control of a one-legged hopping robot", section 4
+/// (eqs. (15)–(22), Table 2), plus the settings our implementation adds:
+/// current limits, rate estimator and fall detection.
+///
+/// Every field is SI (docs/conventions.md), in memory and in the file. The
+/// in-class defaults are a first hand-chosen guess (ours, not the paper's:
+/// its Table 3 did not survive in our copy) meant to be tuned in simulation.
+///
+/// File format: one flat YAML map, one key per field, key = field name,
+/// value = a plain (unquoted) number in the SI unit of the field. No key
+/// carries a unit suffix, so nothing is converted on load; this keeps
+/// read(write(p)) == p bit for bit, which lets a study reproduce a candidate
+/// exactly from its file. Loading refuses unknown, missing and duplicate
+/// keys, values that are not plain numbers, and values outside the range
+/// below; the message names the file, the key, the value and the range.
+///
+/// kFsmParamFields is the single source of truth for the key, unit and valid
+/// range of each field; the doc lines below quote it.
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace hoptune::controller {
+
+struct FsmParams {
+  // Stance, eqs. (15)–(16) and Table 2.
+  /// Pitch gain K_p of eq. (15) [A/rad], range [0, 1].
+  double k_p = 0.05;
+  /// Desired body pitch φ_d of eq. (15) and the td/phi_neg events [rad],
+  /// range [−0.5, 0.5].
+  double phi_d = -0.1;
+  /// Desired vertical hip speed ż_d of eq. (16); `ext_max` fires when
+  /// ż − ż_d > 0 [m/s], range [−1, 2].
+  double zdot_d = 0.3;
+  /// Constant knee current i_c during EXTEND, eq. (16) [A], range [0, 0.01].
+  double i_c = 0.006;
+  /// Maximal virtual leg length r_max; `ext_max` fires when the measured
+  /// r ≥ r_max [m], range [0.1, 1] and within [l, 3 l].
+  double r_max = 0.50;
+
+  // Flight, eqs. (17)–(22).
+  /// Forward-speed gain K_f of eq. (17) [rad/(m/s)], range [0, 1].
+  double k_f = 0.05;
+  /// Touchdown-angle bias θ_b of eq. (17) [rad], range [−0.5, 0.5].
+  double theta_b = 0.0;
+  /// Nominal leg length r_0 of eqs. (18) and (20) [m], range [0.1, 1] and
+  /// within [l, 3 l].
+  double r_0 = 0.45;
+  /// Retracted leg length r_ret of eq. (20) [m], range [0.1, 1] and within
+  /// [l, 3 l].
+  double r_ret = 0.38;
+  /// Swing frequency f_s of eq. (19); θ̄ reaches θ_f at 1/(2 f_s) [Hz],
+  /// range [0.5, 50].
+  double f_s = 3.0;
+  /// Retraction frequency f_r of eq. (20); r̄ reaches r_0 at 1/f_r [Hz],
+  /// range [0.5, 50].
+  double f_r = 4.0;
+  /// Hip position gain K_1 of eq. (21) [A/rad], range [0, 1].
+  double k_1 = 0.05;
+  /// Knee position gain K_2 of eq. (22) [A/rad], range [0, 1].
+  double k_2 = 0.05;
+  /// Desired forward speed ẋ_d of eq. (17) [m/s], range [−3, 3].
+  double xdot_d = 1.0;
+  /// Stance time T_s used by eq. (18) before the first stance has been
+  /// measured [s], range [0.01, 1].
+  double stance_time_initial = 0.15;
+
+  // Actuators and geometry.
+  /// Hip current limit, |i1| ≤ i1_max (servovalve rated current 10 mA) [A],
+  /// range [0, 0.01].
+  double i1_max = 0.010;
+  /// Knee current limit, |i2| ≤ i2_max (servovalve rated current 10 mA) [A],
+  /// range [0, 0.01].
+  double i2_max = 0.010;
+  /// Length l of thigh, shank and foot (Table 1: 0.18 m) [m],
+  /// range [0.05, 0.5].
+  double link_length = 0.18;
+
+  // Rate estimator (rate_estimator.h).
+  /// Controller sample period T (the paper's 0.5 ms timer task) [s],
+  /// range [1e-5, 0.01].
+  double sample_period = 0.0005;
+  /// Cut-off f_c of the rate low-pass filter [Hz], range [0.1, 1000] and
+  /// below the Nyquist frequency 1/(2 T).
+  double rate_cutoff_frequency = 50.0;
+
+  // Event and fall detection (our additions; the paper only says that a
+  // situation that does not obey the transition rules implies falling).
+  /// Minimum time after touchdown before `bottom` may fire, so that the
+  /// estimated q̇3 no longer carries the flight motion (the default is about
+  /// three filter time constants) [s], range [0, 0.1].
+  double bottom_min_time = 0.01;
+  /// Hip height below which the robot has fallen [m], range [0, 1].
+  double fall_z_min = 0.20;
+  /// Largest admissible |φ|; beyond it the robot has fallen [rad],
+  /// range [0, 1.5].
+  double fall_phi_max = 0.6;
+  /// Longest admissible stance (touchdown to lift-off) [s], range [0.05, 5].
+  double fall_stance_max = 0.5;
+  /// Longest admissible flight (lift-off to touchdown, or start to the first
+  /// touchdown) [s], range [0.05, 10].
+  double fall_flight_max = 1.0;
+};
+
+/// Key, SI unit and valid (closed) range of one FsmParams field.
+struct FsmParamField {
+  const char* key;
+  const char* unit;
+  double min;
+  double max;
+  double FsmParams::*member;
+};
+
+/// One entry per field of FsmParams, in file order. The optimizer may use
+/// [min, max] as box bounds.
+inline constexpr std::array<FsmParamField, 25> kFsmParamFields{{
+    {"k_p", "A/rad", 0.0, 1.0, &FsmParams::k_p},
+    {"phi_d", "rad", -0.5, 0.5, &FsmParams::phi_d},
+    {"zdot_d", "m/s", -1.0, 2.0, &FsmParams::zdot_d},
+    {"i_c", "A", 0.0, 0.01, &FsmParams::i_c},
+    {"r_max", "m", 0.1, 1.0, &FsmParams::r_max},
+    {"k_f", "rad/(m/s)", 0.0, 1.0, &FsmParams::k_f},
+    {"theta_b", "rad", -0.5, 0.5, &FsmParams::theta_b},
+    {"r_0", "m", 0.1, 1.0, &FsmParams::r_0},
+    {"r_ret", "m", 0.1, 1.0, &FsmParams::r_ret},
+    {"f_s", "Hz", 0.5, 50.0, &FsmParams::f_s},
+    {"f_r", "Hz", 0.5, 50.0, &FsmParams::f_r},
+    {"k_1", "A/rad", 0.0, 1.0, &FsmParams::k_1},
+    {"k_2", "A/rad", 0.0, 1.0, &FsmParams::k_2},
+    {"xdot_d", "m/s", -3.0, 3.0, &FsmParams::xdot_d},
+    {"stance_time_initial", "s", 0.01, 1.0, &FsmParams::stance_time_initial},
+    {"i1_max", "A", 0.0, 0.01, &FsmParams::i1_max},
+    {"i2_max", "A", 0.0, 0.01, &FsmParams::i2_max},
+    {"link_length", "m", 0.05, 0.5, &FsmParams::link_length},
+    {"sample_period", "s", 1e-5, 0.01, &FsmParams::sample_period},
+    {"rate_cutoff_frequency", "Hz", 0.1, 1000.0,
+     &FsmParams::rate_cutoff_frequency},
+    {"bottom_min_time", "s", 0.0, 0.1, &FsmParams::bottom_min_time},
+    {"fall_z_min", "m", 0.0, 1.0, &FsmParams::fall_z_min},
+    {"fall_phi_max", "rad", 0.0, 1.5, &FsmParams::fall_phi_max},
+    {"fall_stance_max", "s", 0.05, 5.0, &FsmParams::fall_stance_max},
+    {"fall_flight_max", "s", 0.05, 10.0, &FsmParams::fall_flight_max},
+}};
+
+/// A parameter set or file that cannot be used. what() names the source
+/// (file), the key, the offending value and the valid range.
+class ParamError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Checks every field against its range in kFsmParamFields, then the checks
+/// that involve two fields: r_max, r_0 and r_ret within the reach
+/// [l, 3 l] of the four-bar, and rate_cutoff_frequency < 1/(2 sample_period).
+/// Throws ParamError naming `source` on the first violation.
+void validate(const FsmParams& params, const std::string& source = "FsmParams");
+
+/// Parses and validates YAML text; `source` names it in error messages.
+FsmParams fsmParamsFromYaml(const std::string& yaml_text,
+                            const std::string& source);
+
+/// Reads and validates a parameter file. Throws ParamError.
+FsmParams readFsmParams(const std::string& path);
+
+/// YAML text of all fields in kFsmParamFields order, each value in the
+/// shortest form that reads back to the same double, with its unit and range
+/// as a comment.
+std::string fsmParamsToYaml(const FsmParams& params);
+
+/// Writes fsmParamsToYaml(params) to `path`. Throws ParamError if the file
+/// cannot be written. Does not validate: a study may record a rejected set.
+void writeFsmParams(const FsmParams& params, const std::string& path);
+
+}  // namespace hoptune::controller
