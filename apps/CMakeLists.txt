@@ -1,0 +1,9 @@
+add_executable(hoptune
+  hoptune/main.cc
+  hoptune/simulate_command.cc
+  hoptune/actuator_command.cc
+  hoptune/bench_command.cc
+)
+hoptune_target_defaults(hoptune)
+target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hoptune PRIVATE hoptune_sim CLI11::CLI11)

@@ -1,0 +1,131 @@
+// `hoptune actuator`: one servo-actuator on a test bench (paper Fig. 14).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "hoptune/commands.h"
+#include "sim/actuator_rig.h"
+#include "sim/atomic_file.h"
+#include "sim/run_output.h"
+
+namespace hoptune::app {
+namespace {
+
+struct ActuatorArgs {
+  std::string model = kDefaultModel;
+  std::string out = "out/actuator";
+  std::string mode = "servo";
+  double current = 0.005;
+  double frequency = 2.0;
+  double amplitude = 0.02;
+  double gain = 0.5;
+  double step_time = 0.05;
+  bool plot = false;
+  sim::RigOptions rig;
+};
+
+int runActuator(ActuatorArgs a) {
+  const sim::ModelParams params = sim::loadModelParams(a.model);
+  sim::ChannelSchedule ch;
+  if (a.mode == "servo") {
+    a.rig.servo_gain = a.gain;
+    a.rig.ref_amplitude = a.amplitude;
+    a.rig.ref_frequency = a.frequency;
+  } else if (a.mode == "step") {
+    ch.kind = sim::ChannelSchedule::Kind::kStep;
+    ch.value = a.current;
+    ch.step_time = a.step_time;
+  } else {  // sine
+    ch.kind = sim::ChannelSchedule::Kind::kSine;
+    ch.amplitude = a.current;
+    ch.frequency = a.frequency;
+  }
+  const sim::OpenLoopSchedule schedule(ch, ch);
+  const sim::RigResult r = sim::runActuatorRig(params.hydraulics, schedule, a.rig);
+  sim::makeDirectories(a.out);
+  sim::writeFileAtomic(a.out + "/actuator.csv", sim::rigCsv(r.samples));
+
+  double max_speed = 0, max_force = 0, rms_error = 0;
+  int n = 0;
+  for (const auto& s : r.samples) {
+    max_speed = std::max(max_speed, std::abs(s.xdot));
+    max_force = std::max(max_force, std::abs(s.out.force));
+    if (std::isfinite(s.x_ref)) {
+      rms_error += (s.x - s.x_ref) * (s.x - s.x_ref);
+      ++n;
+    }
+  }
+  nlohmann::json j;
+  j["mode"] = a.mode;
+  j["model_file"] = a.model;
+  j["model_hash"] = sim::modelHash(params);
+  j["error"] = r.error;
+  j["integrator_steps"] = r.steps;
+  j["max_speed"] = max_speed;
+  j["max_force"] = max_force;
+  j["rated_force"] = params.hydraulics.supply_pressure * params.hydraulics.capArea();
+  j["rated_no_load_speed"] = sim::noLoadSpeed(params.hydraulics, 1.0);
+  if (n > 0) j["tracking_rms_error"] = std::sqrt(rms_error / n);
+  sim::writeFileAtomic(a.out + "/summary.json", j.dump(2) + "\n");
+
+  if (a.plot) {
+    const std::string f = a.out + "/actuator.csv";
+    std::string gp =
+        "set datafile separator ','\nset terminal pngcairo size 900,900 font 'Sans,9'\n"
+        "set output '" + a.out + "/actuator.png'\nset grid\n"
+        "set multiplot layout 4,1 title 'Servo-actuator bench (" + a.mode + ")'\n"
+        "set lmargin 12\nf='" + f + "'\n"
+        "plot f u 't':(column('x')*1000) w l lw 1.5 t 'x1 [mm]', f u 't':(column('x_ref')*1000) "
+        "w l dt 2 t 'reference [mm]'\n"
+        "plot f u 't':'xdot' w l lw 1.5 t 'x1D [m/s]'\n"
+        "plot f u 't':'force' w l lw 1.5 t 'f1 [N]'\n"
+        "set xlabel 't [s]'\nplot f u 't':(column('current')*1000) w steps lw 1.5 t 'i1 [mA]'\n"
+        "unset multiplot\n";
+    std::string err;
+    if (!sim::runGnuplot(gp, a.out + "/actuator.gp", &err))
+      std::cerr << "actuator: plot skipped: " << err << "\n";
+  }
+  std::printf("actuator: %s; max |v| = %.3f m/s, max |F| = %.0f N%s\n",
+              r.error.empty() ? "completed" : r.error.c_str(), max_speed, max_force,
+              n > 0 ? (", tracking RMS error " + std::to_string(1000 * std::sqrt(rms_error / n)) +
+                       " mm").c_str()
+                    : "");
+  std::printf("actuator: wrote %s/actuator.csv and %s/summary.json\n", a.out.c_str(),
+              a.out.c_str());
+  return r.error.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+void addActuatorCommand(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<ActuatorArgs>();
+  CLI::App* cmd = app.add_subcommand("actuator", "Drive one servo-actuator on a test bench");
+  cmd->add_option("--model", a->model, "Model YAML file (its hydraulics section)")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
+  cmd->add_option("--mode", a->mode, "servo (sine reference, Fig. 14), step or sine current")
+      ->check(CLI::IsMember({"servo", "step", "sine"}))->capture_default_str();
+  cmd->add_option("--current", a->current, "Step value or sine amplitude of the current [A]")
+      ->check(CLI::Range(-0.1, 0.1))->capture_default_str();
+  cmd->add_option("--frequency", a->frequency, "Sine frequency [Hz]")
+      ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+  cmd->add_option("--amplitude", a->amplitude, "Servo reference amplitude [m]")
+      ->check(CLI::Range(0.0, 0.05))->capture_default_str();
+  cmd->add_option("--gain", a->gain, "Servo gain [A/m]")->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--step-time", a->step_time, "Step time [s]")->capture_default_str();
+  cmd->add_option("--duration", a->rig.duration, "[s]")->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--load-mass", a->rig.load_mass, "Load mass [kg]")
+      ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+  cmd->add_option("--load-stiffness", a->rig.load_stiffness, "Load spring [N/m]")
+      ->check(CLI::Range(0.0, 1e8));
+  cmd->add_option("--load-force", a->rig.load_force, "Constant force against extension [N]");
+  cmd->add_flag("--blocked", a->rig.blocked, "Hold the piston still");
+  cmd->add_flag("--plot", a->plot, "Write a PNG like Fig. 14 (needs gnuplot)");
+  cmd->callback([a, &exit_code] { exit_code = runActuator(*a); });
+}
+
+}  // namespace hoptune::app

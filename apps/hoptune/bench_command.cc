@@ -1,0 +1,74 @@
+// `hoptune bench`: simulator throughput, reported as medians of repeated runs.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "hoptune/commands.h"
+#include "sim/input_schedule.h"
+#include "sim/kenken_model.h"
+#include "sim/simulation.h"
+
+namespace hoptune::app {
+namespace {
+
+struct BenchArgs {
+  std::string model = kDefaultModel;
+  int repeats = 3;
+  double duration = 5.0;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void benchCase(const char* name, const sim::ModelParams& params, sim::InputSource* source,
+               const BenchArgs& a) {
+  std::vector<double> rtf, steps, evals;
+  std::string end;
+  for (int k = 0; k < a.repeats; ++k) {
+    sim::KenkenModel model(params);
+    sim::RunOptions opt;
+    opt.duration = a.duration;
+    opt.record = false;
+    opt.stop_on_fall = false;
+    const auto r = sim::runSimulation(model, source, opt);
+    const double T = std::max(1e-9, r.summary.duration_simulated);
+    rtf.push_back(r.summary.realtime_factor);
+    steps.push_back(r.summary.steps / T);
+    evals.push_back(r.summary.realizations / T);
+    end = sim::toString(r.summary.end);
+  }
+  std::printf("%-28s %10.3f %14.0f %18.0f   (%s, median of %d)\n", name, median(rtf),
+              median(steps), median(evals), end.c_str(), a.repeats);
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Measure simulator throughput (not a test)");
+  cmd->add_option("--model", a->model, "Model YAML file")->capture_default_str();
+  cmd->add_option("--repeats", a->repeats, "Runs per case")->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cmd->add_option("--duration", a->duration, "Simulated seconds per run")
+      ->check(CLI::Range(0.1, 100.0))->capture_default_str();
+  cmd->callback([a, &exit_code] {
+    const sim::ModelParams params = sim::loadModelParams(a->model);
+    std::printf("%-28s %10s %14s %18s\n", "case", "realtime", "steps/sim-s", "dyn-evals/sim-s");
+    benchCase("passive drop (i = 0)", params, nullptr, *a);
+    sim::ChannelSchedule hip{sim::ChannelSchedule::Kind::kSine};
+    hip.amplitude = 0.004;
+    hip.frequency = 2.0;
+    sim::ChannelSchedule knee{sim::ChannelSchedule::Kind::kSine};
+    knee.amplitude = 0.003;
+    knee.frequency = 2.0;
+    sim::OpenLoopSchedule sine(hip, knee);
+    benchCase("open-loop sine currents", params, &sine, *a);
+    exit_code = 0;
+  });
+}
+
+}  // namespace hoptune::app

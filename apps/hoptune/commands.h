@@ -1,0 +1,16 @@
+#pragma once
+// Subcommands of the `hoptune` program. Each registers its options on the
+// CLI11 app and returns the callback's exit code through `exit_code`.
+
+#include <CLI/CLI.hpp>
+
+namespace hoptune::app {
+
+void addSimulateCommand(CLI::App& app, int& exit_code);
+void addActuatorCommand(CLI::App& app, int& exit_code);
+void addBenchCommand(CLI::App& app, int& exit_code);
+
+/// The default model file, relative to the repository root.
+inline constexpr const char* kDefaultModel = "studies/models/kenken.yaml";
+
+}  // namespace hoptune::app

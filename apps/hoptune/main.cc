@@ -1,0 +1,22 @@
+// hoptune: gait design and tuning for Kenken, the hydraulic one-legged hopper.
+#include <iostream>
+
+#include "hoptune/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hoptune: simulate, analyse and tune Kenken's hopping gait"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  hoptune::app::addSimulateCommand(app, exit_code);
+  hoptune::app::addActuatorCommand(app, exit_code);
+  hoptune::app::addBenchCommand(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "hoptune: error: " << e.what() << "\n";
+    return 2;
+  }
+  return exit_code;
+}

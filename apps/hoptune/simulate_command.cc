@@ -1,0 +1,131 @@
+// `hoptune simulate`: one run of the Kenken model.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "hoptune/commands.h"
+#include "sim/input_schedule.h"
+#include "sim/kenken_model.h"
+#include "sim/run_output.h"
+#include "sim/simulation.h"
+
+namespace hoptune::app {
+namespace {
+
+struct SimulateArgs {
+  std::string model = kDefaultModel;
+  std::string out = "out/simulate";
+  double duration = 5.0;
+  std::string initial = "drop";
+  double drop_height = 0.1;
+  double leg_length = 0.45;
+  double initial_speed = 0.0;
+  std::string input = "zero";
+  double i1 = 0.0, i2 = 0.0;
+  double step_time = 0.0;
+  double frequency = 1.0;
+  std::string csv;
+  double accuracy = 0.0;
+  bool plot = false;
+  bool quiet = false;
+};
+
+sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
+  sim::ChannelSchedule c;
+  if (a.input == "zero") c.kind = sim::ChannelSchedule::Kind::kZero;
+  if (a.input == "constant") c.kind = sim::ChannelSchedule::Kind::kConstant;
+  if (a.input == "step") c.kind = sim::ChannelSchedule::Kind::kStep;
+  if (a.input == "sine") c.kind = sim::ChannelSchedule::Kind::kSine;
+  c.value = value;
+  c.step_time = a.step_time;
+  c.amplitude = value;
+  c.frequency = a.frequency;
+  return c;
+}
+
+int runSimulate(const SimulateArgs& a) {
+  const sim::ModelParams params = sim::loadModelParams(a.model);
+  sim::KenkenModel model(params);
+
+  sim::OpenLoopSchedule schedule = a.input == "csv" ? sim::OpenLoopSchedule::fromCsv(a.csv)
+                                                    : sim::OpenLoopSchedule(channel(a, a.i1),
+                                                                            channel(a, a.i2));
+  sim::RunOptions opt;
+  opt.duration = a.duration;
+  opt.accuracy = a.accuracy;
+  if (a.initial == "drop") {
+    opt.initial.kind = sim::InitialCondition::Kind::kDrop;
+  } else if (a.initial == "standing") {
+    opt.initial.kind = sim::InitialCondition::Kind::kStanding;
+  } else {
+    opt.initial.kind = sim::InitialCondition::Kind::kFile;
+    opt.initial.state_file = a.initial;
+  }
+  opt.initial.drop_height = a.drop_height;
+  opt.initial.leg_length = a.leg_length;
+  opt.initial.forward_speed = a.initial_speed;
+  if (!a.quiet)
+    opt.progress = [&](double t) {
+      std::fprintf(stderr, "\rsimulate: t = %6.2f / %.2f s", t, a.duration);
+    };
+
+  const sim::RunResult result = sim::runSimulation(model, &schedule, opt);
+  if (!a.quiet) std::fprintf(stderr, "\n");
+  nlohmann::json extra;
+  extra["model_file"] = a.model;
+  extra["model_hash"] = sim::modelHash(params);
+  extra["input"] = a.input;
+  const nlohmann::json summary = sim::writeRunOutputs(a.out, result, extra);
+  if (a.plot) {
+    std::string err;
+    if (!sim::writeRunPlots(a.out, "hoptune simulate (" + a.input + ")", &err))
+      std::cerr << "simulate: plots skipped: " << err << "\n";
+  }
+  const auto& s = result.summary;
+  std::printf("simulate: %s after %.3f s (%s); %ld steps, %zu hops, realtime factor %.2f\n",
+              sim::toString(s.end), s.duration_simulated, s.detail.empty() ? "-" : s.detail.c_str(),
+              s.steps, s.hops.size(), s.realtime_factor);
+  std::printf("simulate: wrote %s/timeseries.csv and %s/summary.json\n", a.out.c_str(),
+              a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addSimulateCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate Kenken and write CSV, summary, plots");
+  cmd->add_option("--model", args->model, "Model YAML file")->capture_default_str();
+  cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
+  cmd->add_option("--duration", args->duration, "Simulated time [s]")
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+  cmd->add_option("--initial", args->initial,
+                  "Initial condition: drop, standing, or a state JSON file")
+      ->capture_default_str();
+  cmd->add_option("--drop-height", args->drop_height, "Toe height for a drop [m]")
+      ->check(CLI::Range(0.0, 2.0))->capture_default_str();
+  cmd->add_option("--leg-length", args->leg_length, "Virtual leg length of the nominal pose [m]")
+      ->check(CLI::Range(0.31, 0.52))->capture_default_str();
+  cmd->add_option("--initial-speed", args->initial_speed, "Initial forward speed [m/s]")
+      ->check(CLI::Range(-5.0, 5.0))->capture_default_str();
+  cmd->add_option("--input", args->input, "Open-loop currents: zero, constant, step, sine, csv")
+      ->check(CLI::IsMember({"zero", "constant", "step", "sine", "csv"}))->capture_default_str();
+  cmd->add_option("--i1", args->i1, "Hip current: constant/step value or sine amplitude [A]")
+      ->check(CLI::Range(-0.1, 0.1));
+  cmd->add_option("--i2", args->i2, "Knee current: constant/step value or sine amplitude [A]")
+      ->check(CLI::Range(-0.1, 0.1));
+  cmd->add_option("--step-time", args->step_time, "Step time [s]");
+  cmd->add_option("--frequency", args->frequency, "Sine frequency [Hz]")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--csv", args->csv, "Schedule CSV with header t,i1,i2 (for --input csv)");
+  cmd->add_option("--accuracy", args->accuracy, "Integrator accuracy (default: model file)");
+  cmd->add_flag("--plot", args->plot, "Write PNG plots (needs gnuplot)");
+  cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->callback([args, &exit_code] {
+    if (args->input == "csv" && args->csv.empty())
+      throw CLI::ValidationError("--csv", "--input csv needs --csv FILE");
+    exit_code = runSimulate(*args);
+  });
+}
+
+}  // namespace hoptune::app

@@ -1,0 +1,19 @@
+add_library(hoptune_sim
+  actuator_rig.cc
+  atomic_file.cc
+  control_sampler.cc
+  hop_detector.cc
+  hydraulic_actuator.cc
+  hydraulic_force.cc
+  input_schedule.cc
+  kenken_model.cc
+  model_params.cc
+  run_output.cc
+  simulation.cc
+  toe_contact.cc
+)
+hoptune_target_defaults(hoptune_sim)
+target_include_directories(hoptune_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hoptune_sim
+  PUBLIC hoptune_controller SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)

@@ -1,0 +1,201 @@
+#include "sim/run_output.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "sim/atomic_file.h"
+
+namespace hoptune::sim {
+namespace {
+
+/// Columns of the time series: name and accessor, one table for header and rows.
+struct Column {
+  const char* name;
+  double (*get)(const Sample&);
+};
+
+const Column kColumns[] = {
+    {"t", [](const Sample& s) { return s.t; }},
+    {"x", [](const Sample& s) { return s.q.x; }},
+    {"z", [](const Sample& s) { return s.q.z; }},
+    {"xd", [](const Sample& s) { return s.u.xd; }},
+    {"zd", [](const Sample& s) { return s.u.zd; }},
+    {"phi", [](const Sample& s) { return s.q.phi; }},
+    {"phid", [](const Sample& s) { return s.u.phid; }},
+    {"q1", [](const Sample& s) { return s.q.q1; }},
+    {"q2", [](const Sample& s) { return s.q.q2; }},
+    {"q3", [](const Sample& s) { return s.q.q3; }},
+    {"q1d", [](const Sample& s) { return s.u.q1d; }},
+    {"q2d", [](const Sample& s) { return s.u.q2d; }},
+    {"q3d", [](const Sample& s) { return s.u.q3d; }},
+    {"r", [](const Sample& s) { return s.r; }},
+    {"theta", [](const Sample& s) { return s.theta; }},
+    {"r_ideal", [](const Sample& s) { return s.r_ideal; }},
+    {"theta_ideal", [](const Sample& s) { return s.theta_ideal; }},
+    {"cm_x", [](const Sample& s) { return s.cm_x; }},
+    {"cm_z", [](const Sample& s) { return s.cm_z; }},
+    {"toe_x", [](const Sample& s) { return s.toe_x; }},
+    {"toe_z", [](const Sample& s) { return s.toe_z; }},
+    {"foot_switch", [](const Sample& s) { return s.foot_switch ? 1.0 : 0.0; }},
+    {"grf_x", [](const Sample& s) { return s.grf_x; }},
+    {"grf_z", [](const Sample& s) { return s.grf_z; }},
+    {"spring_force", [](const Sample& s) { return s.spring_force; }},
+    {"i1", [](const Sample& s) { return s.hip_current; }},
+    {"i2", [](const Sample& s) { return s.knee_current; }},
+    {"hip_spool", [](const Sample& s) { return s.hip.opening; }},
+    {"knee_spool", [](const Sample& s) { return s.knee.opening; }},
+    {"hip_P1", [](const Sample& s) { return s.hip.P1; }},
+    {"hip_P2", [](const Sample& s) { return s.hip.P2; }},
+    {"knee_P1", [](const Sample& s) { return s.knee.P1; }},
+    {"knee_P2", [](const Sample& s) { return s.knee.P2; }},
+    {"hip_Q1", [](const Sample& s) { return s.hip.Q1; }},
+    {"hip_Q2", [](const Sample& s) { return s.hip.Q2; }},
+    {"knee_Q1", [](const Sample& s) { return s.knee.Q1; }},
+    {"knee_Q2", [](const Sample& s) { return s.knee.Q2; }},
+    {"hip_Qs", [](const Sample& s) { return s.hip.Q_supply; }},
+    {"knee_Qs", [](const Sample& s) { return s.knee.Q_supply; }},
+    {"hip_force", [](const Sample& s) { return s.hip.force; }},
+    {"knee_force", [](const Sample& s) { return s.knee.force; }},
+    {"hip_friction", [](const Sample& s) { return s.hip.friction; }},
+    {"knee_friction", [](const Sample& s) { return s.knee.friction; }},
+    {"hip_supply_energy", [](const Sample& s) { return s.hip_supply_energy; }},
+    {"knee_supply_energy", [](const Sample& s) { return s.knee_supply_energy; }},
+    {"hip_work", [](const Sample& s) { return s.hip_work; }},
+    {"knee_work", [](const Sample& s) { return s.knee_work; }},
+    {"kinetic_energy", [](const Sample& s) { return s.energy.kinetic; }},
+    {"potential_energy", [](const Sample& s) { return s.energy.potential; }},
+    {"mechanical_energy", [](const Sample& s) { return s.energy.mechanical(); }},
+    {"phase", [](const Sample& s) { return static_cast<double>(s.phase); }},
+};
+
+nlohmann::json numberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+std::string timeSeriesCsv(const std::vector<Sample>& samples) {
+  std::ostringstream os;
+  os.precision(10);
+  bool first = true;
+  for (const auto& c : kColumns) {
+    os << (first ? "" : ",") << c.name;
+    first = false;
+  }
+  os << "\n";
+  for (const auto& s : samples) {
+    first = true;
+    for (const auto& c : kColumns) {
+      os << (first ? "" : ",") << c.get(s);
+      first = false;
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+nlohmann::json summaryJson(const RunSummary& sum) {
+  nlohmann::json j;
+  j["duration_requested"] = sum.duration_requested;
+  j["duration"] = sum.duration_simulated;
+  j["end_reason"] = toString(sum.end);
+  j["fell"] = sum.fell();
+  j["detail"] = sum.detail;
+  j["integrator_steps"] = sum.steps;
+  j["integrator_attempts"] = sum.step_attempts;
+  j["dynamics_evaluations"] = sum.realizations;
+  j["wall_time"] = sum.wall_time;
+  j["realtime_factor"] = sum.realtime_factor;
+  nlohmann::json hops = nlohmann::json::array();
+  for (const auto& h : sum.hops) {
+    hops.push_back({{"touchdown", numberOrNull(h.touchdown)},
+                    {"bottom", numberOrNull(h.bottom)},
+                    {"lift_off", numberOrNull(h.lift_off)},
+                    {"apex", numberOrNull(h.apex)},
+                    {"next_touchdown", numberOrNull(h.next_touchdown)},
+                    {"apex_height", numberOrNull(h.apex_height)},
+                    {"bottom_height", numberOrNull(h.bottom_height)},
+                    {"period", numberOrNull(h.period())},
+                    {"stance_time", numberOrNull(h.stance_time())},
+                    {"forward_speed", numberOrNull(h.forward_speed)},
+                    {"pitch_min", numberOrNull(h.pitch_min)},
+                    {"pitch_max", numberOrNull(h.pitch_max)},
+                    {"supply_energy", numberOrNull(h.supply_energy)}});
+  }
+  j["per_hop"] = hops;
+  return j;
+}
+
+nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
+                               const nlohmann::json& extra) {
+  makeDirectories(dir);
+  nlohmann::json j = summaryJson(result.summary);
+  j.update(extra);
+  writeFileAtomic(dir + "/timeseries.csv", timeSeriesCsv(result.samples));
+  writeFileAtomic(dir + "/summary.json", j.dump(2) + "\n");
+  return j;
+}
+
+bool runGnuplot(const std::string& script, const std::string& script_path, std::string* error) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    if (error) *error = "gnuplot is not installed (apt-get install gnuplot-nox)";
+    return false;
+  }
+  writeFileAtomic(script_path, script);
+  const std::string cmd = "gnuplot '" + script_path + "' 2>'" + script_path + ".log'";
+  if (std::system(cmd.c_str()) != 0) {
+    if (error) *error = "gnuplot failed, see " + script_path + ".log";
+    return false;
+  }
+  std::remove((script_path + ".log").c_str());
+  return true;
+}
+
+bool writeRunPlots(const std::string& dir, const std::string& title, std::string* error) {
+  // Layout of the paper's Fig. 21: one column of states against time.
+  std::ostringstream gp;
+  gp << "set datafile separator ','\n"
+     << "set terminal pngcairo size 900,1500 font 'Sans,9'\n"
+     << "set output '" << dir << "/states.png'\n"
+     << "set multiplot layout 9,1 title '" << title << "'\n"
+     << "set lmargin 12; set rmargin 3; set tmargin 0.5; set bmargin 1.5\n"
+     << "set grid; set key right top horizontal\n"
+     << "f = '" << dir << "/timeseries.csv'\n"
+     << "plot f using 't':'x' with lines lw 1.5 title 'x [m]'\n"
+     << "plot f using 't':'xd' with lines lw 1.5 title 'XD [m/s]'\n"
+     << "plot f using 't':'z' with lines lw 1.5 title 'z [m]'\n"
+     << "plot f using 't':'zd' with lines lw 1.5 title 'ZD [m/s]'\n"
+     << "plot f using 't':(column('phi')*180/pi) with lines lw 1.5 title 'phi [deg]'\n"
+     << "plot f using 't':'r' with lines lw 1.5 title 'r [m]', "
+        "f using 't':'r_ideal' with lines dt 2 title 'r if q3=q2'\n"
+     << "plot f using 't':(column('theta')*180/pi) with lines lw 1.5 title 'theta [deg]', "
+        "f using 't':(column('theta_ideal')*180/pi) with lines dt 2 title 'theta if q3=q2'\n"
+     << "set yrange [-0.2:1.2]\n"
+     << "plot f using 't':'foot_switch' with steps lw 1.5 title 'foot SW'\n"
+     << "set autoscale y; set xlabel 't [s]'\n"
+     << "plot f using 't':(column('i1')*1000) with steps lw 1.5 title 'i1 [mA]', "
+        "f using 't':(column('i2')*1000) with steps lw 1.5 title 'i2 [mA]'\n"
+     << "unset multiplot\n"
+     << "set terminal pngcairo size 900,900 font 'Sans,9'\n"
+     << "set output '" << dir << "/hydraulics.png'\n"
+     << "unset xlabel\n"
+     << "set multiplot layout 4,1 title '" << title << ": actuators'\n"
+     << "plot f using 't':(column('hip_P1')/1e6) with lines title 'hip P1 [MPa]', "
+        "f using 't':(column('hip_P2')/1e6) with lines title 'hip P2 [MPa]', "
+        "f using 't':(column('knee_P1')/1e6) with lines title 'knee P1 [MPa]', "
+        "f using 't':(column('knee_P2')/1e6) with lines title 'knee P2 [MPa]'\n"
+     << "plot f using 't':'hip_force' with lines title 'hip F [N]', "
+        "f using 't':'knee_force' with lines title 'knee F [N]'\n"
+     << "plot f using 't':'grf_z' with lines title 'GRF z [N]', "
+        "f using 't':'grf_x' with lines title 'GRF x [N]'\n"
+     << "set xlabel 't [s]'\n"
+     << "plot f using 't':(column('hip_supply_energy')+column('knee_supply_energy')) "
+        "with lines title 'supply energy [J]', f using 't':'mechanical_energy' with lines "
+        "title 'mechanical energy [J]'\n"
+     << "unset multiplot\n";
+  return runGnuplot(gp.str(), dir + "/plots.gp", error);
+}
+
+}  // namespace hoptune::sim

@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// What a run writes: the time series as CSV, summary.json, and PNG plots
+/// laid out like the paper's Fig. 21 (gnuplot). Every file is written
+/// atomically.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/simulation.h"
+
+namespace hoptune::sim {
+
+/// The CSV header and rows (SI units, one row per sample).
+std::string timeSeriesCsv(const std::vector<Sample>& samples);
+
+/// summary.json content: duration, end reason, integrator counters, wall
+/// time, realtime factor, and the per_hop array.
+nlohmann::json summaryJson(const RunSummary& summary);
+
+/// Writes `timeseries.csv` and `summary.json` into `dir` (created if needed)
+/// and merges `extra` into the summary. Returns the summary written.
+nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
+                               const nlohmann::json& extra = nlohmann::json::object());
+
+/// Renders `dir/timeseries.csv` into `dir/states.png` (Fig. 21 layout) and
+/// `dir/hydraulics.png`. Returns false, with the reason in `error`, when
+/// gnuplot is missing or fails; the run's data files are unaffected.
+bool writeRunPlots(const std::string& dir, const std::string& title, std::string* error);
+
+/// Runs a gnuplot script; shared by every plot writer. Returns false and
+/// fills `error` when gnuplot is not installed or fails.
+bool runGnuplot(const std::string& script, const std::string& script_path, std::string* error);
+
+}  // namespace hoptune::sim
