@@ -21,11 +21,22 @@ static_assert(sizeof(FsmParams) == kFsmParamFields.size() * sizeof(double),
 
 namespace {
 
-// Shortest decimal text that reads back to exactly `value`.
+// Shortest decimal text that reads back to exactly `value`: plain notation
+// (0.0005) for ordinary magnitudes, otherwise scientific with a decimal point
+// in the mantissa (1.0e-05), which YAML 1.1 readers also take as a float.
 std::string formatNumber(double value) {
   char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
+  const double magnitude = std::abs(value);
+  const bool plain = value == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
+  const auto result = std::to_chars(
+      buffer, buffer + sizeof(buffer), value,
+      plain ? std::chars_format::fixed : std::chars_format::scientific);
+  std::string text(buffer, result.ec == std::errc() ? result.ptr : buffer);
+  const auto e = text.find('e');
+  if (e != std::string::npos && text.find('.') == std::string::npos) {
+    text.insert(e, ".0");
+  }
+  return text;
 }
 
 std::string formatRange(const FsmParamField& field) {

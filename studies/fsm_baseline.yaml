@@ -1,0 +1,45 @@
+# Baseline parameters of the FSM hopping controller (src/controller/fsm_params.h,
+# eqs. (15)-(22) and Table 2 of Hyon, Emura and Mita, "Dynamics-based control of
+# a one-legged hopping robot"). All values SI; every key is required.
+#
+# Except where a source is named, each value is an initial hand guess, to be
+# tuned in simulation. The paper's Table 3 (its own values) is missing from our
+# copy, so nothing here is taken from it. Kenken facts used for the guesses
+# (Table 1): body 9.66 kg, total 13.26 kg, links 0.18 m, leg spring 2 x 10000
+# N/m, actuators 2200 N / 2.21 m/s on a 0.06 m arm (about 132 N m and 37 rad/s
+# at the rated 10 mA servovalve current).
+
+# --- stance, eqs. (15)-(16) ---
+k_p: 0.05            # [A/rad] hand guess: 0.1 rad pitch error -> 5 mA, half the rated current
+phi_d: -0.1          # [rad] hand guess: the paper's pitch oscillates in 0 .. -15 deg (Fig. 22)
+zdot_d: 0.3          # [m/s] hand guess: knee thrust stops once the hip rises at 0.3 m/s
+i_c: 0.006           # [A] hand guess: 60 % of the rated 10 mA for the knee thrust
+r_max: 0.50          # [m] hand guess: below the 0.52 m maximum leg length of Table 1
+
+# --- flight, eqs. (17)-(22) ---
+k_f: 0.05            # [rad/(m/s)] hand guess: 1 m/s speed error -> 2.9 deg of foot placement
+theta_b: 0.0         # [rad] hand guess: no bias until simulation shows the CM-offset effect
+r_0: 0.45            # [m] hand guess: nominal touchdown leg length, mid-range of 0.31-0.52 m
+r_ret: 0.38          # [m] hand guess: retract by about 0.07 m mid-flight to clear the ground
+f_s: 3.0             # [Hz] hand guess: theta reaches theta_f at 1/(2 f_s) = 0.17 s, within a ~0.3 s flight
+f_r: 4.0             # [Hz] hand guess: r reaches r_0 at 1/f_r = 0.25 s, before touchdown
+k_1: 0.05            # [A/rad] hand guess: about a 5 ms closed-loop time constant at 37 rad/s per 10 mA
+k_2: 0.05            # [A/rad] hand guess: same reasoning as k_1
+xdot_d: 1.0          # [m/s] the paper's main experiment (Figs. 20-22) runs at 1 m/s
+stance_time_initial: 0.15  # [s] hand guess: about a third of the paper's ~0.5 s hopping period
+
+# --- actuators and geometry ---
+i1_max: 0.010        # [A] servovalve rated current, 10 mA
+i2_max: 0.010        # [A] servovalve rated current, 10 mA
+link_length: 0.18    # [m] Table 1: thigh, shank and foot length
+
+# --- rate estimator ---
+sample_period: 0.0005       # [s] the paper's 0.5 ms timer task (section 2.2)
+rate_cutoff_frequency: 50.0 # [Hz] hand guess: 3.2 ms lag, short against a ~0.15 s stance
+
+# --- event and fall detection (our additions) ---
+bottom_min_time: 0.01  # [s] hand guess: about three filter time constants after touchdown
+fall_z_min: 0.20       # [m] hand guess: below the 0.31 m minimum leg length at any usable leg angle
+fall_phi_max: 0.6      # [rad] hand guess: about 34 deg, a little over twice the paper's largest pitch (15 deg)
+fall_stance_max: 0.5   # [s] hand guess: about three times the expected stance time
+fall_flight_max: 1.0   # [s] hand guess: about three times the expected flight time

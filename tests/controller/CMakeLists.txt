@@ -1,0 +1,18 @@
+# Tests of src/controller, one executable per source file.
+#
+# The GoogleTest suites are named after their executable
+# (TEST(controller_four_bar, ...)) so that the CTest names that
+# gtest_discover_tests derives from them, "controller_four_bar.<test>",
+# are selected by `ctest -R controller`.
+hoptune_add_test(controller_four_bar_test
+  SOURCES four_bar_test.cc
+  LIBS hoptune_controller)
+hoptune_add_test(controller_fsm_params_test
+  SOURCES fsm_params_test.cc
+  LIBS hoptune_controller)
+hoptune_add_test(controller_rate_estimator_test
+  SOURCES rate_estimator_test.cc
+  LIBS hoptune_controller)
+hoptune_add_test(controller_fsm_controller_test
+  SOURCES fsm_controller_test.cc
+  LIBS hoptune_controller)

@@ -1,0 +1,354 @@
+#include "controller/fsm_params.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace hoptune::controller {
+namespace {
+
+std::string sourceDir() {
+  const char* dir = std::getenv("HOPTUNE_SOURCE_DIR");
+  return dir != nullptr ? dir : ".";
+}
+
+std::string tempPath(const std::string& name) {
+  return ::testing::TempDir() + "hoptune_fsm_params_test_" + name;
+}
+
+std::string writeText(const std::string& name, const std::string& text) {
+  const std::string path = tempPath(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The what() of the ParamError thrown by `f`, or a failure.
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ParamError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected ParamError, got: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "expected ParamError, nothing thrown";
+  return "";
+}
+
+// The defaults as YAML with the line of `key` replaced by `line` (removed if
+// `line` is empty).
+std::string defaultsWithLine(const std::string& key, const std::string& line) {
+  std::istringstream in(fsmParamsToYaml(FsmParams{}));
+  std::string out, current;
+  bool found = false;
+  while (std::getline(in, current)) {
+    if (current.rfind(key + ":", 0) == 0) {
+      found = true;
+      if (!line.empty()) out += line + "\n";
+    } else {
+      out += current + "\n";
+    }
+  }
+  EXPECT_TRUE(found) << key;
+  return out;
+}
+
+// Loads `text` from a file and returns the error message.
+std::string loadError(const std::string& name, const std::string& text,
+                      std::string* path_out = nullptr) {
+  const std::string path = writeText(name, text);
+  if (path_out != nullptr) *path_out = path;
+  return errorOf([&] { readFsmParams(path); });
+}
+
+bool bitwiseEqual(const FsmParams& a, const FsmParams& b) {
+  for (const FsmParamField& field : kFsmParamFields) {
+    const double x = a.*(field.member);
+    const double y = b.*(field.member);
+    if (std::memcmp(&x, &y, sizeof(double)) != 0) return false;
+  }
+  return true;
+}
+
+// Every field moved by one ulp from its default (towards zero, or up from
+// zero), so that each value needs all 17 significant digits to survive.
+FsmParams oddValues() {
+  FsmParams p;
+  for (const FsmParamField& field : kFsmParamFields) {
+    double& v = p.*(field.member);
+    v = v != 0.0 ? std::nextafter(v, 0.0) : std::nextafter(0.0, 1.0);
+  }
+  return p;
+}
+
+TEST(controller_fsm_params, DefaultsAreValid) { EXPECT_NO_THROW(validate(FsmParams{})); }
+
+TEST(controller_fsm_params, BaselineStudyFileLoads) {
+  const std::string path = sourceDir() + "/studies/fsm_baseline.yaml";
+  FsmParams p;
+  ASSERT_NO_THROW(p = readFsmParams(path));
+  // Spot checks of values the brief fixes: the paper's 0.5 ms sample period,
+  // Table 1 link length and the 10 mA rated servovalve current.
+  EXPECT_EQ(p.sample_period, 0.0005);
+  EXPECT_EQ(p.link_length, 0.18);
+  EXPECT_LE(p.i1_max, 0.010);
+  EXPECT_LE(p.i2_max, 0.010);
+}
+
+TEST(controller_fsm_params, DescriptorTableIsConsistent) {
+  std::set<std::string> keys;
+  std::set<std::ptrdiff_t> offsets;
+  const FsmParams p;
+  for (const FsmParamField& field : kFsmParamFields) {
+    EXPECT_TRUE(keys.insert(field.key).second) << "duplicate " << field.key;
+    const auto offset = reinterpret_cast<const char*>(&(p.*(field.member))) -
+                        reinterpret_cast<const char*>(&p);
+    EXPECT_TRUE(offsets.insert(offset).second) << "shared member " << field.key;
+    EXPECT_LT(field.min, field.max) << field.key;
+    EXPECT_GT(std::strlen(field.unit), 0u) << field.key;
+  }
+  EXPECT_EQ(offsets.size() * sizeof(double), sizeof(FsmParams));
+}
+
+TEST(controller_fsm_params, HeaderDocLinesQuoteTheTableRanges) {
+  // The doc line of each field in fsm_params.h repeats its range; this keeps
+  // the prose and kFsmParamFields from drifting apart.
+  std::ifstream in(sourceDir() + "/src/controller/fsm_params.h");
+  ASSERT_TRUE(in) << "cannot read the header";
+  std::string line, doc;
+  std::map<std::string, std::string> doc_of;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(' ');
+    if (first == std::string::npos) continue;
+    if (line.compare(first, 3, "///") == 0) {
+      doc += line.substr(first + 3);
+    } else if (line.compare(first, 7, "double ") == 0) {
+      const auto end = line.find(' ', first + 7);
+      doc_of[line.substr(first + 7, end - first - 7)] = doc;
+      doc.clear();
+    } else {
+      doc.clear();
+    }
+  }
+  for (const FsmParamField& field : kFsmParamFields) {
+    ASSERT_EQ(doc_of.count(field.key), 1u) << field.key;
+    std::string text = doc_of[field.key];
+    for (std::size_t pos; (pos = text.find("\u2212")) != std::string::npos;) {
+      text.replace(pos, std::strlen("\u2212"), "-");
+    }
+    const auto at = text.find("range [");
+    ASSERT_NE(at, std::string::npos) << field.key << ": no range in doc line";
+    char* end = nullptr;
+    const double low = std::strtod(text.c_str() + at + 7, &end);
+    ASSERT_EQ(*end, ',') << field.key;
+    const double high = std::strtod(end + 1, &end);
+    ASSERT_EQ(*end, ']') << field.key;
+    EXPECT_EQ(low, field.min) << field.key;
+    EXPECT_EQ(high, field.max) << field.key;
+  }
+}
+
+TEST(controller_fsm_params, ReadsTheValuesWritten) {
+  FsmParams p;
+  p.k_p = 0.07;
+  p.phi_d = -0.2;
+  p.r_ret = 0.36;
+  const FsmParams back = fsmParamsFromYaml(fsmParamsToYaml(p), "text");
+  EXPECT_EQ(back.k_p, 0.07);
+  EXPECT_EQ(back.phi_d, -0.2);
+  EXPECT_EQ(back.r_ret, 0.36);
+  EXPECT_EQ(back.f_s, FsmParams{}.f_s);
+}
+
+TEST(controller_fsm_params, TextRoundTripIsBitExact) {
+  const FsmParams p = oddValues();
+  ASSERT_NO_THROW(validate(p));
+  EXPECT_TRUE(bitwiseEqual(fsmParamsFromYaml(fsmParamsToYaml(p), "text"), p));
+  EXPECT_TRUE(bitwiseEqual(
+      fsmParamsFromYaml(fsmParamsToYaml(FsmParams{}), "text"), FsmParams{}));
+}
+
+TEST(controller_fsm_params, FileRoundTripIsBitExact) {
+  const FsmParams p = oddValues();
+  const std::string path = tempPath("round_trip.yaml");
+  writeFsmParams(p, path);
+  EXPECT_TRUE(bitwiseEqual(readFsmParams(path), p));
+}
+
+TEST(controller_fsm_params, WrittenFileNamesUnitsAndRanges) {
+  const std::string text = fsmParamsToYaml(FsmParams{});
+  EXPECT_NE(text.find("k_p: 0.05  # [0, 1] A/rad"), std::string::npos) << text;
+  EXPECT_NE(text.find("sample_period: 0.0005  # [1.0e-05, 0.01] s"),
+            std::string::npos)
+      << text;
+  // Values outside the plain-notation band keep a decimal point (YAML 1.1).
+  FsmParams tiny;
+  tiny.bottom_min_time = 2e-7;
+  EXPECT_NE(fsmParamsToYaml(tiny).find("bottom_min_time: 2.0e-07  #"),
+            std::string::npos);
+}
+
+TEST(controller_fsm_params, AcceptsIntegersSignsAndComments) {
+  const std::string text =
+      defaultsWithLine("k_p", "k_p: 1   # an integer is a number") +
+      "# a trailing comment\n";
+  EXPECT_EQ(fsmParamsFromYaml(text, "text").k_p, 1.0);
+  const std::string plus = defaultsWithLine("theta_b", "theta_b: +0.125");
+  EXPECT_EQ(fsmParamsFromYaml(plus, "text").theta_b, 0.125);
+}
+
+TEST(controller_fsm_params, OutOfRangeNamesFileKeyValueAndRange) {
+  std::string path;
+  const std::string message =
+      loadError("out_of_range.yaml", defaultsWithLine("k_p", "k_p: 2.5"), &path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("'k_p'"), std::string::npos) << message;
+  EXPECT_NE(message.find("2.5"), std::string::npos) << message;
+  EXPECT_NE(message.find("[0, 1] A/rad"), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, BelowMinimumIsRefused) {
+  std::string path;
+  const std::string message = loadError(
+      "below_min.yaml", defaultsWithLine("f_s", "f_s: 0.25"), &path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("'f_s'"), std::string::npos) << message;
+  EXPECT_NE(message.find("0.25"), std::string::npos) << message;
+  EXPECT_NE(message.find("[0.5, 50] Hz"), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, NanIsRefused) {
+  const std::string message =
+      loadError("nan.yaml", defaultsWithLine("k_f", "k_f: nan"));
+  EXPECT_NE(message.find("'k_f'"), std::string::npos) << message;
+  EXPECT_NE(message.find("nan"), std::string::npos) << message;
+  EXPECT_NE(message.find("[0, 1] rad/(m/s)"), std::string::npos) << message;
+  // YAML's own spelling is not a plain decimal number here.
+  EXPECT_NE(loadError("dotnan.yaml", defaultsWithLine("k_f", "k_f: .nan"))
+                .find("'.nan'"),
+            std::string::npos);
+}
+
+TEST(controller_fsm_params, UnknownKeyIsRefused) {
+  std::string path;
+  const std::string message = loadError(
+      "unknown.yaml", fsmParamsToYaml(FsmParams{}) + "k_pp: 0.125\n", &path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown key 'k_pp'"), std::string::npos) << message;
+  EXPECT_NE(message.find("0.125"), std::string::npos) << message;
+  EXPECT_NE(message.find("valid keys are"), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, AngleInDegreesIsAnUnknownKey) {
+  // The file is SI only; a `_deg` key is not silently converted.
+  const std::string message = loadError(
+      "deg.yaml", defaultsWithLine("phi_d", "phi_d_deg: -5.5"));
+  EXPECT_NE(message.find("unknown key 'phi_d_deg'"), std::string::npos)
+      << message;
+}
+
+TEST(controller_fsm_params, MissingKeyIsRefused) {
+  std::string path;
+  const std::string message =
+      loadError("missing.yaml", defaultsWithLine("r_ret", ""), &path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("missing key 'r_ret'"), std::string::npos) << message;
+  EXPECT_NE(message.find("no value"), std::string::npos) << message;
+  EXPECT_NE(message.find("[0.1, 1] m"), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, DuplicateKeyIsRefused) {
+  const std::string message = loadError(
+      "duplicate.yaml", fsmParamsToYaml(FsmParams{}) + "k_1: 0.5\n");
+  EXPECT_NE(message.find("'k_1' appears twice"), std::string::npos) << message;
+  EXPECT_NE(message.find("0.5"), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, WrongTypesAreRefused) {
+  struct Case {
+    const char* line;
+    const char* shown;  // how the message shows the value
+  };
+  const Case cases[] = {
+      {"k_2: fast", "'fast'"},        {"k_2: '0.05'", "'0.05'"},
+      {"k_2: [0.05, 0.06]", "sequence"}, {"k_2: {a: 1}", "map"},
+      {"k_2:", "null"},               {"k_2: true", "'true'"},
+      {"k_2: 0.05 A/rad", "'0.05 A/rad'"},
+  };
+  for (const Case& c : cases) {
+    std::string path;
+    const std::string message =
+        loadError("wrong_type.yaml", defaultsWithLine("k_2", c.line), &path);
+    EXPECT_NE(message.find(path), std::string::npos) << c.line << ": " << message;
+    EXPECT_NE(message.find("'k_2'"), std::string::npos) << c.line << ": " << message;
+    EXPECT_NE(message.find(c.shown), std::string::npos) << c.line << ": " << message;
+    EXPECT_NE(message.find("not a plain number"), std::string::npos)
+        << c.line << ": " << message;
+    EXPECT_NE(message.find("[0, 1] A/rad"), std::string::npos)
+        << c.line << ": " << message;
+  }
+}
+
+TEST(controller_fsm_params, LegLengthsMustBeReachable) {
+  // 0.6 m is inside the static range [0.1, 1] but beyond 3 l = 0.54 m.
+  const std::string message =
+      loadError("reach.yaml", defaultsWithLine("r_max", "r_max: 0.6"));
+  EXPECT_NE(message.find("'r_max'"), std::string::npos) << message;
+  EXPECT_NE(message.find("0.6"), std::string::npos) << message;
+  EXPECT_NE(message.find("[0.18, 0.54] m"), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, CutoffMustBeBelowNyquist) {
+  FsmParams p;
+  p.rate_cutoff_frequency = 1000.0;  // = 1/(2 T) for T = 0.5 ms
+  const std::string message = errorOf([&] { validate(p, "candidate 7"); });
+  EXPECT_NE(message.find("candidate 7"), std::string::npos) << message;
+  EXPECT_NE(message.find("'rate_cutoff_frequency'"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("1000"), std::string::npos) << message;
+  EXPECT_NE(message.find("Nyquist"), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, ValidateNamesTheSource) {
+  FsmParams p;
+  p.i2_max = 0.02;  // twice the rated servovalve current
+  const std::string message = errorOf([&] { validate(p); });
+  EXPECT_NE(message.find("FsmParams"), std::string::npos) << message;
+  EXPECT_NE(message.find("'i2_max'"), std::string::npos) << message;
+  EXPECT_NE(message.find("0.02"), std::string::npos) << message;
+  EXPECT_NE(message.find("[0, 0.01] A"), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, MalformedFilesAreRefused) {
+  std::string path;
+  std::string message = loadError("not_a_map.yaml", "- 1\n- 2\n", &path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("expected a map"), std::string::npos) << message;
+  message = loadError("syntax.yaml", "k_p: [0.05\n", &path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("not valid YAML"), std::string::npos) << message;
+  message = loadError("empty.yaml", "", &path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  const std::string missing = tempPath("does_not_exist.yaml");
+  message = errorOf([&] { readFsmParams(missing); });
+  EXPECT_NE(message.find(missing), std::string::npos) << message;
+}
+
+TEST(controller_fsm_params, UnwritablePathIsReported) {
+  const std::string path = tempPath("no_such_dir/params.yaml");
+  const std::string message =
+      errorOf([&] { writeFsmParams(FsmParams{}, path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace hoptune::controller
