@@ -7,6 +7,7 @@
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
 #include "sim/run_output.h"
+#include "sim/scenario.h"
 #include "sim/simulation.h"
 
 namespace hoptune::app {
@@ -28,6 +29,8 @@ struct SimulateArgs {
   double accuracy = 0.0;
   bool plot = false;
   bool quiet = false;
+  std::string scenario;
+  std::vector<double> snapshots;
 };
 
 sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
@@ -43,14 +46,26 @@ sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
   return c;
 }
 
-int runSimulate(const SimulateArgs& a) {
-  const sim::ModelParams params = sim::loadModelParams(a.model);
-  sim::KenkenModel model(params);
+/// What one run needs once the flags or a scenario file are resolved.
+struct ResolvedRun {
+  std::string model, out, title, input_kind;
+  sim::RunOptions options;
+  sim::OpenLoopSchedule schedule;
+  bool plot = false;
+  std::vector<double> snapshots;
+};
 
-  sim::OpenLoopSchedule schedule = a.input == "csv" ? sim::OpenLoopSchedule::fromCsv(a.csv)
-                                                    : sim::OpenLoopSchedule(channel(a, a.i1),
-                                                                            channel(a, a.i2));
-  sim::RunOptions opt;
+ResolvedRun fromFlags(const SimulateArgs& a) {
+  ResolvedRun r;
+  r.model = a.model;
+  r.out = a.out;
+  r.title = "hoptune simulate (" + a.input + ")";
+  r.input_kind = a.input;
+  r.plot = a.plot;
+  r.snapshots = a.snapshots;
+  r.schedule = a.input == "csv" ? sim::OpenLoopSchedule::fromCsv(a.csv)
+                                : sim::OpenLoopSchedule(channel(a, a.i1), channel(a, a.i2));
+  sim::RunOptions& opt = r.options;
   opt.duration = a.duration;
   opt.accuracy = a.accuracy;
   if (a.initial == "drop") {
@@ -64,29 +79,59 @@ int runSimulate(const SimulateArgs& a) {
   opt.initial.drop_height = a.drop_height;
   opt.initial.leg_length = a.leg_length;
   opt.initial.forward_speed = a.initial_speed;
+  return r;
+}
+
+ResolvedRun fromScenario(const SimulateArgs& a) {
+  const sim::Scenario sc = sim::loadScenario(a.scenario);
+  ResolvedRun r;
+  r.model = sc.model;
+  r.out = sc.output;
+  r.title = sc.title.empty() ? a.scenario : sc.title;
+  r.input_kind = sc.input_kind;
+  r.plot = true;
+  r.snapshots = sc.snapshots;
+  r.schedule = sc.csv.empty() ? sim::OpenLoopSchedule(sc.hip, sc.knee)
+                              : sim::OpenLoopSchedule::fromCsv(sc.csv);
+  r.options = sc.run;
+  return r;
+}
+
+int runSimulate(const SimulateArgs& a) {
+  ResolvedRun run = a.scenario.empty() ? fromFlags(a) : fromScenario(a);
+  const sim::ModelParams params = sim::loadModelParams(run.model);
+  sim::KenkenModel model(params);
   if (!a.quiet)
-    opt.progress = [&](double t) {
-      std::fprintf(stderr, "\rsimulate: t = %6.2f / %.2f s", t, a.duration);
+    run.options.progress = [&](double t) {
+      std::fprintf(stderr, "\rsimulate: t = %6.2f / %.2f s", t, run.options.duration);
     };
 
-  const sim::RunResult result = sim::runSimulation(model, &schedule, opt);
+  const sim::RunResult result = sim::runSimulation(model, &run.schedule, run.options);
   if (!a.quiet) std::fprintf(stderr, "\n");
   nlohmann::json extra;
-  extra["model_file"] = a.model;
+  extra["title"] = run.title;
+  extra["model_file"] = run.model;
   extra["model_hash"] = sim::modelHash(params);
-  extra["input"] = a.input;
-  const nlohmann::json summary = sim::writeRunOutputs(a.out, result, extra);
-  if (a.plot) {
+  extra["input"] = run.input_kind;
+  if (!a.scenario.empty()) extra["scenario"] = a.scenario;
+  sim::writeRunOutputs(run.out, result, extra);
+  if (run.plot) {
     std::string err;
-    if (!sim::writeRunPlots(a.out, "hoptune simulate (" + a.input + ")", &err))
+    if (!sim::writeRunPlots(run.out, run.title, &err))
       std::cerr << "simulate: plots skipped: " << err << "\n";
+  }
+  if (!run.snapshots.empty()) {
+    std::string err;
+    if (!sim::writeStickFigures(run.out + "/stick_figures.png", params, result.samples,
+                                run.snapshots, run.title, &err))
+      std::cerr << "simulate: stick figures skipped: " << err << "\n";
   }
   const auto& s = result.summary;
   std::printf("simulate: %s after %.3f s (%s); %ld steps, %zu hops, realtime factor %.2f\n",
               sim::toString(s.end), s.duration_simulated, s.detail.empty() ? "-" : s.detail.c_str(),
               s.steps, s.hops.size(), s.realtime_factor);
-  std::printf("simulate: wrote %s/timeseries.csv and %s/summary.json\n", a.out.c_str(),
-              a.out.c_str());
+  std::printf("simulate: wrote %s/timeseries.csv and %s/summary.json\n", run.out.c_str(),
+              run.out.c_str());
   return 0;
 }
 
@@ -121,6 +166,9 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--accuracy", args->accuracy, "Integrator accuracy (default: model file)");
   cmd->add_flag("--plot", args->plot, "Write PNG plots (needs gnuplot)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->add_option("--scenario", args->scenario,
+                  "Scenario YAML (studies/...); replaces the run flags above");
+  cmd->add_option("--snapshots", args->snapshots, "Times [s] of a stick-figure strip");
   cmd->callback([args, &exit_code] {
     if (args->input == "csv" && args->csv.empty())
       throw CLI::ValidationError("--csv", "--input csv needs --csv FILE");

@@ -9,6 +9,7 @@ add_library(hoptune_sim
   kenken_model.cc
   model_params.cc
   run_output.cc
+  scenario.cc
   simulation.cc
   toe_contact.cc
 )

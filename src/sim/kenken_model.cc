@@ -195,7 +195,12 @@ SimTK::State KenkenModel::initialState(const InitialCondition& ic) const {
   switch (ic.kind) {
     case InitialCondition::Kind::kDrop:
     case InitialCondition::Kind::kStanding: {
-      const double toe_height = ic.kind == InitialCondition::Kind::kDrop ? ic.drop_height : 0.0;
+      // Standing: the toe pressed in by the static penetration that carries
+      // the robot's weight, k δ^1.5 = m g.
+      const double weight = matter_.calcSystemMass(s) * params_.simulation.gravity;
+      const double static_penetration = std::pow(weight / params_.contact.stiffness, 2.0 / 3.0);
+      const double toe_height =
+          ic.kind == InitialCondition::Kind::kDrop ? ic.drop_height : -static_penetration;
       setConfiguration(s, nominalPose(ic.leg_length, toe_height));
       Velocity v;
       v.xd = ic.forward_speed;

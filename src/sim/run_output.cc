@@ -150,6 +150,7 @@ bool runGnuplot(const std::string& script, const std::string& script_path, std::
     return false;
   }
   std::remove((script_path + ".log").c_str());
+  std::remove(script_path.c_str());
   return true;
 }
 
@@ -196,6 +197,74 @@ bool writeRunPlots(const std::string& dir, const std::string& title, std::string
         "title 'mechanical energy [J]'\n"
      << "unset multiplot\n";
   return runGnuplot(gp.str(), dir + "/plots.gp", error);
+}
+
+bool writeStickFigures(const std::string& png_path, const ModelParams& params,
+                       const std::vector<Sample>& samples, const std::vector<double>& times,
+                       const std::string& title, std::string* error) {
+  if (samples.empty() || times.empty()) {
+    if (error) *error = "no samples or no snapshot times";
+    return false;
+  }
+  const auto& leg = params.leg;
+  const auto& body = params.body;
+  std::ostringstream data;      // one block of polylines per snapshot
+  std::ostringstream plots;
+  data.precision(6);
+  int panel = 0;
+  for (double t : times) {
+    // Nearest sample (samples are in time order).
+    size_t k = 0;
+    while (k + 1 < samples.size() && samples[k + 1].t <= t) ++k;
+    if (k + 1 < samples.size() && samples[k + 1].t - t < t - samples[k].t) ++k;
+    const Sample& s = samples[k];
+    // Absolute link angles measured counter-clockwise from −z (conventions.md).
+    auto dir = [](double a) { return std::pair<double, double>{std::sin(a), -std::cos(a)}; };
+    const double a1 = s.q.phi - s.q.q1, a2 = a1 + s.q.q2, a3 = a2 - s.q.q3;
+    const double hx = s.q.x, hz = s.q.z;
+    const double cx = std::cos(s.q.phi), cz = std::sin(s.q.phi);
+    auto [d1x, d1z] = dir(a1);
+    auto [d2x, d2z] = dir(a2);
+    auto [d3x, d3z] = dir(a3);
+    const double kx = hx + leg.thigh.length * d1x, kz = hz + leg.thigh.length * d1z;
+    const double ax = kx + leg.shank.length * d2x, az = kz + leg.shank.length * d2z;
+    const double tx = ax + leg.foot.length * d3x, tz = az + leg.foot.length * d3z;
+    const double ex = ax - leg.spring_lever * d3x, ez = az - leg.spring_lever * d3z;
+    const double sx = kx - leg.spring_lever * d1x, sz = kz - leg.spring_lever * d1z;
+    const double tail = body.tail_x, nose = body.tail_x + body.length;
+    data << "# t = " << s.t << "\n";
+    data << hx + tail * cx << " " << hz + tail * cz << "\n"
+         << hx + nose * cx << " " << hz + nose * cz << "\n\n";  // body
+    data << hx << " " << hz << "\n" << kx << " " << kz << "\n" << ax << " " << az << "\n"
+         << tx << " " << tz << "\n" << ax << " " << az << "\n" << ex << " " << ez << "\n\n";
+    data << sx << " " << sz << "\n" << ex << " " << ez << "\n\n";  // spring
+    // Ground reaction force arrow, 1 mm per 4 N.
+    data << tx << " " << tz << "\n"
+         << tx + s.grf_x / 4000.0 << " " << tz + s.grf_z / 4000.0 << "\n\n\n";
+    char label[64];
+    std::snprintf(label, sizeof label, "t = %.2f s", s.t);
+    plots << "set title '" << label << "'\n"
+          << "set xrange [" << hx - 0.45 << ":" << hx + 0.75 << "]\n"
+          << "plot f index " << panel << " every :::0::0 w l lw 4 lc rgb '#444444' notitle, "
+          << "f index " << panel << " every :::1::1 w lp lw 3 pt 7 ps 0.6 lc rgb '#1f77b4' notitle, "
+          << "f index " << panel << " every :::2::2 w l lw 1.5 dt 2 lc rgb '#d62728' notitle, "
+          << "f index " << panel << " every :::3::3 w l lw 2 lc rgb '#2ca02c' notitle, "
+          << "0 w l lc rgb 'black' notitle\n";
+    ++panel;
+  }
+  const std::string data_path = png_path + ".dat";
+  writeFileAtomic(data_path, data.str());
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size " << 260 * panel << ",420 font 'Sans,9'\n"
+     << "set output '" << png_path << "'\n"
+     << "set multiplot layout 1," << panel << " title '" << title << "'\n"
+     << "set size ratio -1; unset key; set yrange [-0.05:0.95]; set xtics 0.3; set ytics 0.3\n"
+     << "f = '" << data_path << "'\n"
+     << plots.str() << "unset multiplot\n";
+  const bool ok = runGnuplot(gp.str(), png_path + ".gp", error);
+  std::remove(data_path.c_str());
+  std::remove((png_path + ".gp").c_str());
+  return ok;
 }
 
 }  // namespace hoptune::sim

@@ -29,6 +29,13 @@ nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
 /// gnuplot is missing or fails; the run's data files are unaffected.
 bool writeRunPlots(const std::string& dir, const std::string& title, std::string* error);
 
+/// A strip of stick figures of the robot (body, leg, spring, ground reaction
+/// arrow) at the sample times nearest to `times`, like the paper's Fig. 20,
+/// into `png_path`. Returns false with the reason when gnuplot fails.
+bool writeStickFigures(const std::string& png_path, const ModelParams& params,
+                       const std::vector<Sample>& samples, const std::vector<double>& times,
+                       const std::string& title, std::string* error);
+
 /// Runs a gnuplot script; shared by every plot writer. Returns false and
 /// fills `error` when gnuplot is not installed or fails.
 bool runGnuplot(const std::string& script, const std::string& script_path, std::string* error);
