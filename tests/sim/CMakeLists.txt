@@ -1,1 +1,4 @@
-# Simulator tests
+# Simulator tests: one executable per source file of src/sim they exercise.
+hoptune_add_test(sim_model_params_test
+  SOURCES model_params_test.cc
+  LIBS hoptune_sim)
