@@ -2,3 +2,6 @@
 hoptune_add_test(sim_model_params_test
   SOURCES model_params_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_hydraulic_actuator_test
+  SOURCES hydraulic_actuator_test.cc
+  LIBS hoptune_sim)
