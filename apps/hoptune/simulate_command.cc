@@ -1,9 +1,13 @@
 // `hoptune simulate`: one run of the Kenken model.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "hoptune/commands.h"
+#include "controller/fsm_params.h"
+#include "sim/fsm_source.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
 #include "sim/run_output.h"
@@ -31,6 +35,9 @@ struct SimulateArgs {
   bool quiet = false;
   std::string scenario;
   std::vector<double> snapshots;
+  std::string controller = "open";
+  std::string params_file = "studies/fsm_baseline.yaml";
+  double speed = std::numeric_limits<double>::quiet_NaN();
 };
 
 sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
@@ -106,9 +113,22 @@ int runSimulate(const SimulateArgs& a) {
       std::fprintf(stderr, "\rsimulate: t = %6.2f / %.2f s", t, run.options.duration);
     };
 
-  const sim::RunResult result = sim::runSimulation(model, &run.schedule, run.options);
-  if (!a.quiet) std::fprintf(stderr, "\n");
+  std::unique_ptr<sim::FsmSource> fsm;
+  sim::InputSource* source = &run.schedule;
   nlohmann::json extra;
+  if (a.controller == "fsm") {
+    controller::FsmParams p = controller::readFsmParams(a.params_file);
+    if (!std::isnan(a.speed)) p.xdot_d = a.speed;
+    controller::validate(p, a.params_file);
+    fsm = std::make_unique<sim::FsmSource>(p);
+    source = fsm.get();
+    run.input_kind = "fsm";
+    run.title = "FSM controller, xdot_d = " + std::to_string(p.xdot_d).substr(0, 4) + " m/s";
+    extra["params_file"] = a.params_file;
+    extra["desired_speed"] = p.xdot_d;
+  }
+  const sim::RunResult result = sim::runSimulation(model, source, run.options);
+  if (!a.quiet) std::fprintf(stderr, "\n");
   extra["title"] = run.title;
   extra["model_file"] = run.model;
   extra["model_hash"] = sim::modelHash(params);
@@ -168,6 +188,13 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_option("--scenario", args->scenario,
                   "Scenario YAML (studies/...); replaces the run flags above");
+  cmd->add_option("--controller", args->controller,
+                  "Input source: open (the --input schedule) or fsm (src/controller)")
+      ->check(CLI::IsMember({"open", "fsm"}))->capture_default_str();
+  cmd->add_option("--params", args->params_file, "FSM parameter YAML (with --controller fsm)")
+      ->capture_default_str();
+  cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")
+      ->check(CLI::Range(-3.0, 5.0));
   cmd->add_option("--snapshots", args->snapshots, "Times [s] of a stick-figure strip");
   cmd->callback([args, &exit_code] {
     if (args->input == "csv" && args->csv.empty())

@@ -2,11 +2,13 @@ add_library(hoptune_sim
   actuator_rig.cc
   atomic_file.cc
   control_sampler.cc
+  fsm_source.cc
   hop_detector.cc
   hydraulic_actuator.cc
   hydraulic_force.cc
   input_schedule.cc
   kenken_model.cc
+  leg_spring.cc
   model_params.cc
   run_output.cc
   scenario.cc

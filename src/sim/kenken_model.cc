@@ -73,10 +73,9 @@ KenkenModel::KenkenModel(const ModelParams& params)
   p_TA_ = Vec3(0, -leg.thigh.length + leg.spring_lever, 0);
   p_FH_ = Vec3(0, leg.spring_lever, 0);
   p_FT_ = Vec3(0, -leg.foot.length, 0);
-  spring_ = SimTK::Force::TwoPointLinearSpring(forces_, thigh_, p_TA_, foot_, p_FH_,
-                                                leg.spring_stiffness, leg.shank.length);
-  if (leg.spring_damping > 0)
-    SimTK::Force::TwoPointLinearDamper(forces_, thigh_, p_TA_, foot_, p_FH_, leg.spring_damping);
+  auto* spring = new LegSpring(thigh_, p_TA_, foot_, p_FH_, leg, leg.shank.length);
+  SimTK::Force::Custom(forces_, spring);
+  spring_ = spring;
 
   // Joint stops. Table 1's leg length range 0.31–0.52 m sets the knee stops.
   SimTK::Force::MobilityLinearStop(forces_, thigh_, SimTK::MobilizerQIndex(0), leg.stop_stiffness,
@@ -282,9 +281,7 @@ Sample KenkenModel::sample(const SimTK::State& s) const {
   out.foot_switch = contact.normal > params_.contact.switch_threshold;
   out.grf_x = contact.tangential;
   out.grf_z = contact.normal;
-  const Vec3 anchor = thigh_.findStationLocationInGround(s, p_TA_);
-  const Vec3 heel = foot_.findStationLocationInGround(s, p_FH_);
-  out.spring_force = params_.leg.spring_stiffness * ((heel - anchor).norm() - l);
+  out.spring_force = spring_->tension(s);
   out.hip = hip_->evaluate(s);
   out.knee = knee_->evaluate(s);
   out.hip_current = hip_->current(s);

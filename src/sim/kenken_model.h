@@ -21,6 +21,7 @@
 
 #include "controller/controller_io.h"
 #include "sim/hydraulic_force.h"
+#include "sim/leg_spring.h"
 #include "sim/model_params.h"
 #include "sim/toe_contact.h"
 
@@ -59,7 +60,7 @@ struct Sample {
   double toe_x = 0, toe_z = 0;
   bool foot_switch = false;
   double grf_x = 0, grf_z = 0;          ///< Ground reaction force on the toe [N].
-  double spring_force = 0;              ///< Leg spring tension [N].
+  double spring_force = 0;              ///< Leg spring tension, negative when solid [N].
   ActuatorOutput hip, knee;
   double hip_current = 0, knee_current = 0;  ///< Held valve currents [A].
   double hip_supply_energy = 0, knee_supply_energy = 0;  ///< [J]
@@ -136,7 +137,7 @@ class KenkenModel {
   const HydraulicForce* hip_ = nullptr;   // owned by forces_
   const HydraulicForce* knee_ = nullptr;  // owned by forces_
   const ToeContact* contact_ = nullptr;   // owned by forces_
-  SimTK::Force::TwoPointLinearSpring spring_;
+  const LegSpring* spring_ = nullptr;     // owned by forces_
   ControlSampler* sampler_ = nullptr;     // owned by system_
   SimTK::Vec3 p_FT_, p_FH_, p_TA_;        // toe, heel on foot; spring anchor on thigh
 };

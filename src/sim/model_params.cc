@@ -49,6 +49,8 @@ void forEachField(P& p, F&& f) {
   // leg spring and stops
   f(Field{"leg", "spring_stiffness", "N/m", 0, 1e6, false, false}, p.leg.spring_stiffness);
   f(Field{"leg", "spring_damping", "N*s/m", 0, 1e4, false, false}, p.leg.spring_damping);
+  f(Field{"leg", "spring_solid_stiffness", "N/m", 0, 1e9, false, false}, p.leg.spring_solid_stiffness);
+  f(Field{"leg", "spring_solid_damping", "N*s/m", 0, 1e5, false, false}, p.leg.spring_solid_damping);
   f(Field{"leg", "spring_lever", "m", 0, 0.18, true, false}, p.leg.spring_lever);
   f(Field{"leg", "hip_min", "rad", -2, 0, false, false}, p.leg.hip_min);
   f(Field{"leg", "hip_max", "rad", 0, 2, false, false}, p.leg.hip_max);

@@ -39,7 +39,9 @@ struct LegParams {
   LinkParams shank{0.75, 0.18, 0.2};
   LinkParams foot{0.43, 0.18, 0.3};
   double spring_stiffness = 20000.0;  ///< Both leg springs together [N/m], [0, 1e6].
-  double spring_damping = 0.0;        ///< Parallel damper of the spring [N·s/m], [0, 1e4].
+  double spring_damping = 0.0;        ///< Damping of the stretched spring [N·s/m], [0, 1e4].
+  double spring_solid_stiffness = 1.0e6;  ///< Closed-coil (solid) spring in compression [N/m], [0, 1e9].
+  double spring_solid_damping = 500.0;    ///< Damping of the solid spring [N·s/m], [0, 1e5].
   double spring_lever = 0.06;  ///< Knee→thigh anchor and ankle→heel distance [m], (0, 0.18].
   double hip_min = -1.2217;    ///< Hip stop, flexion side (thigh forward) [rad], [-2, 0].
   double hip_max = 0.5236;     ///< Hip stop, extension side (thigh back) [rad], [0, 2].

@@ -30,6 +30,8 @@ foot:
 leg:
   spring_stiffness: 20000.0  # T1: two springs of 10000 N/m each, in parallel
   spring_damping: 0.0        # choice: coil springs, no damper
+  spring_solid_stiffness: 1.0e6  # choice: tension springs with closed coils are a stiff strut when pushed, which is what makes them "a member of the parallel four-bar linkage" in flight (paper sec. 2.1)
+  spring_solid_damping: 500.0    # choice: the closed coils' contact loses energy
   spring_lever: 0.06         # T1: length of moment arm 0.06 m, read as the heel lever of the spring and its anchor on the thigh (parallelogram of Fig. 4)
   hip_min: -1.2217           # choice: 70 deg of hip flexion (thigh forward); the leg angle range it gives (about +-45 deg) is what limits fast hopping in the paper's section 5
   hip_max: 0.5236            # choice: 30 deg of hip extension
