@@ -32,6 +32,12 @@ struct HopRecord {
 
 class HopDetector {
  public:
+  /// A contact change counts once the foot switch has kept its new value
+  /// for `debounce` seconds; the event is dated at the first sample of the
+  /// change. This keeps the toe's impact bounces (real on the robot too)
+  /// from splitting a stance into several hops.
+  explicit HopDetector(double debounce = 0.01) : debounce_(debounce) {}
+
   /// Feed samples in time order.
   void add(const Sample& s);
   /// Completed hops.
@@ -42,7 +48,10 @@ class HopDetector {
  private:
   std::vector<HopRecord> hops_;
   HopRecord open_;
+  double debounce_;
   bool have_open_ = false;
+  bool pending_ = false;      // raw switch differs from the debounced one
+  Sample change_;             // first sample of the pending change
   bool in_stance_ = false;
   bool first_ = true;
   int touchdowns_ = 0;
