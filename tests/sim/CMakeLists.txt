@@ -5,3 +5,6 @@ hoptune_add_test(sim_model_params_test
 hoptune_add_test(sim_hydraulic_actuator_test
   SOURCES hydraulic_actuator_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_kenken_model_test
+  SOURCES kenken_model_test.cc
+  LIBS hoptune_sim)
