@@ -7,3 +7,4 @@ add_executable(hoptune
 hoptune_target_defaults(hoptune)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hoptune PRIVATE hoptune_sim CLI11::CLI11)
+target_compile_definitions(hoptune PRIVATE HOPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

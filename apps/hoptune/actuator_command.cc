@@ -27,7 +27,7 @@ struct ActuatorArgs {
 };
 
 int runActuator(ActuatorArgs a) {
-  const sim::ModelParams params = sim::loadModelParams(a.model);
+  const sim::ModelParams params = sim::loadModelParams(resolveDataPath(a.model));
   sim::ChannelSchedule ch;
   if (a.mode == "servo") {
     a.rig.servo_gain = a.gain;

@@ -56,7 +56,7 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--duration", a->duration, "Simulated seconds per run")
       ->check(CLI::Range(0.1, 100.0))->capture_default_str();
   cmd->callback([a, &exit_code] {
-    const sim::ModelParams params = sim::loadModelParams(a->model);
+    const sim::ModelParams params = sim::loadModelParams(resolveDataPath(a->model));
     std::printf("%-28s %10s %14s %18s\n", "case", "realtime", "steps/sim-s", "dyn-evals/sim-s");
     benchCase("passive drop (i = 0)", params, nullptr, *a);
     sim::ChannelSchedule hip{sim::ChannelSchedule::Kind::kSine};

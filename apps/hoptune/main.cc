@@ -1,7 +1,19 @@
 // hoptune: gait design and tuning for Kenken, the hydraulic one-legged hopper.
+#include <filesystem>
 #include <iostream>
 
 #include "hoptune/commands.h"
+
+namespace hoptune::app {
+
+std::string resolveDataPath(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute() || fs::exists(path)) return path;
+  const fs::path in_tree = fs::path(HOPTUNE_SOURCE_DIR) / path;
+  return fs::exists(in_tree) ? in_tree.string() : path;
+}
+
+}  // namespace hoptune::app
 
 int main(int argc, char** argv) {
   CLI::App app{"hoptune: simulate, analyse and tune Kenken's hopping gait"};

@@ -106,7 +106,7 @@ ResolvedRun fromScenario(const SimulateArgs& a) {
 
 int runSimulate(const SimulateArgs& a) {
   ResolvedRun run = a.scenario.empty() ? fromFlags(a) : fromScenario(a);
-  const sim::ModelParams params = sim::loadModelParams(run.model);
+  const sim::ModelParams params = sim::loadModelParams(resolveDataPath(run.model));
   sim::KenkenModel model(params);
   if (!a.quiet)
     run.options.progress = [&](double t) {
@@ -117,7 +117,7 @@ int runSimulate(const SimulateArgs& a) {
   sim::InputSource* source = &run.schedule;
   nlohmann::json extra;
   if (a.controller == "fsm") {
-    controller::FsmParams p = controller::readFsmParams(a.params_file);
+    controller::FsmParams p = controller::readFsmParams(resolveDataPath(a.params_file));
     if (!std::isnan(a.speed)) p.xdot_d = a.speed;
     controller::validate(p, a.params_file);
     fsm = std::make_unique<sim::FsmSource>(p);
