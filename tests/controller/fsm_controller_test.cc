@@ -538,6 +538,7 @@ TEST(controller_fsm_controller, TouchdownAngleAtLiftOffUsesEstimatedSpeedAndStan
   d.reading.foot_switch = false;
   advance(1);
   ASSERT_EQ(d.state.phase, Phase::SWING);
+  // T_s = 400 T − 100 T in doubles: rounding ~1e-17 s.
   EXPECT_NEAR(d.state.stance_time, 0.15, 1e-12);
   EXPECT_NEAR(d.state.theta_touchdown, 0.21135792079033078, 1e-9);
 }
