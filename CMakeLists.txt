@@ -21,9 +21,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(Simbody REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
 
 add_subdirectory(src/controller)
 add_subdirectory(src/sim)
+add_subdirectory(src/optimize)
 add_subdirectory(apps)
 
 if(HOPTUNE_BUILD_TESTS)

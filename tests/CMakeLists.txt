@@ -17,3 +17,4 @@ endfunction()
 
 add_subdirectory(controller)
 add_subdirectory(sim)
+add_subdirectory(optimize)

@@ -134,6 +134,11 @@ int runSimulate(const SimulateArgs& a) {
   extra["model_hash"] = sim::modelHash(params);
   extra["input"] = run.input_kind;
   if (!a.scenario.empty()) extra["scenario"] = a.scenario;
+  sim::MetricOptions mo;
+  mo.desired_speed = fsm ? fsm->params().xdot_d : 0.0;
+  const sim::GaitMetrics metrics = sim::computeGaitMetrics(
+      result.summary, model.totalMass(), params.simulation.gravity, mo);
+  extra["metrics"] = sim::metricsJson(metrics);
   sim::writeRunOutputs(run.out, result, extra);
   if (run.plot) {
     std::string err;
@@ -150,6 +155,13 @@ int runSimulate(const SimulateArgs& a) {
   std::printf("simulate: %s after %.3f s (%s); %ld steps, %zu hops, realtime factor %.2f\n",
               sim::toString(s.end), s.duration_simulated, s.detail.empty() ? "-" : s.detail.c_str(),
               s.steps, s.hops.size(), s.realtime_factor);
+  if (metrics.hops > 0)
+    std::printf("simulate: last %d hops: speed %.3f m/s, period %.3f s, apex %.3f m, pitch "
+                "[%.1f, %.1f] deg, %s, CoT %.2f\n",
+                std::min(mo.window, metrics.hops), metrics.mean_speed, metrics.mean_period,
+                metrics.mean_apex_height, metrics.pitch_min * 180 / M_PI,
+                metrics.pitch_max * 180 / M_PI, metrics.steady ? "steady" : "not steady",
+                metrics.cost_of_transport);
   std::printf("simulate: wrote %s/timeseries.csv and %s/summary.json\n", run.out.c_str(),
               run.out.c_str());
   return 0;

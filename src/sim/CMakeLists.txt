@@ -3,6 +3,7 @@ add_library(hoptune_sim
   atomic_file.cc
   control_sampler.cc
   fsm_source.cc
+  gait_metrics.cc
   hop_detector.cc
   hydraulic_actuator.cc
   hydraulic_force.cc

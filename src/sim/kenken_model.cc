@@ -154,6 +154,11 @@ void KenkenModel::setVelocity(SimTK::State& s, const Velocity& v) const {
   foot_.setOneU(s, 0, v.q3d);
 }
 
+double KenkenModel::totalMass() const {
+  const auto& l = params_.leg;
+  return params_.body.mass + l.thigh.mass + l.shank.mass + l.foot.mass;
+}
+
 SimTK::Vec2 KenkenModel::toeInBody(const SimTK::State& s) const {
   const Vec3 p_BT = foot_.findStationLocationInAnotherBody(s, p_FT_, body_);
   return {p_BT[0], p_BT[1]};

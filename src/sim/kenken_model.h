@@ -125,6 +125,9 @@ class KenkenModel {
   /// Why the robot counts as fallen, or nothing. Needs Stage::Position.
   std::optional<std::string> fallReason(const SimTK::State& s) const;
 
+  /// Total mass of the robot [kg].
+  double totalMass() const;
+
   /// Toe position in the body frame B, (x_B, z_B) [m].
   SimTK::Vec2 toeInBody(const SimTK::State& s) const;
 

@@ -128,6 +128,25 @@ nlohmann::json summaryJson(const RunSummary& sum) {
   return j;
 }
 
+nlohmann::json metricsJson(const GaitMetrics& m) {
+  return {{"hops", m.hops},
+          {"fell", m.fell},
+          {"end_reason", m.end_reason},
+          {"fall_detail", m.fall_detail},
+          {"duration", m.duration},
+          {"mean_speed", numberOrNull(m.mean_speed)},
+          {"speed_error", numberOrNull(m.speed_error)},
+          {"mean_period", numberOrNull(m.mean_period)},
+          {"mean_stance_time", numberOrNull(m.mean_stance_time)},
+          {"mean_apex_height", numberOrNull(m.mean_apex_height)},
+          {"pitch_min", numberOrNull(m.pitch_min)},
+          {"pitch_max", numberOrNull(m.pitch_max)},
+          {"supply_energy_per_hop", numberOrNull(m.supply_energy_per_hop)},
+          {"cost_of_transport", numberOrNull(m.cost_of_transport)},
+          {"steady", m.steady},
+          {"hops_to_converge", m.hops_to_converge}};
+}
+
 nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
                                const nlohmann::json& extra) {
   makeDirectories(dir);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/gait_metrics.h"
 #include "sim/simulation.h"
 
 namespace hoptune::sim {
@@ -18,6 +19,9 @@ std::string timeSeriesCsv(const std::vector<Sample>& samples);
 /// summary.json content: duration, end reason, integrator counters, wall
 /// time, realtime factor, and the per_hop array.
 nlohmann::json summaryJson(const RunSummary& summary);
+
+/// The metrics as JSON (non-finite values as null).
+nlohmann::json metricsJson(const GaitMetrics& m);
 
 /// Writes `timeseries.csv` and `summary.json` into `dir` (created if needed)
 /// and merges `extra` into the summary. Returns the summary written.

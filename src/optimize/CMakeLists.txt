@@ -1,0 +1,1 @@
+# hoptune_optimize: written by the Poincare/Floquet work (issue 4).
