@@ -8,3 +8,6 @@ hoptune_add_test(sim_hydraulic_actuator_test
 hoptune_add_test(sim_kenken_model_test
   SOURCES kenken_model_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_energy_test
+  SOURCES energy_test.cc
+  LIBS hoptune_sim)
