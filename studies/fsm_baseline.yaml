@@ -18,15 +18,18 @@ r_max: 0.50          # [m] hand guess: below the 0.52 m maximum leg length of Ta
 
 # --- flight, eqs. (17)-(22) ---
 k_f: 0.05            # [rad/(m/s)] hand guess: 1 m/s speed error -> 2.9 deg of foot placement
-theta_b: 0.0         # [rad] hand guess: no bias until simulation shows the CM-offset effect
+theta_b: 0.2         # [rad] hand guess: puts the toe under the CM, which is about 0.10 m ahead of the hip
+                     # (section 2.2): atan(0.10/0.45) = 0.22. With 0 the first simulated touchdown
+                     # (sim at commit b020f00) landed the toe behind the CM and the nose dived.
 r_0: 0.45            # [m] hand guess: nominal touchdown leg length, mid-range of 0.31-0.52 m
 r_ret: 0.38          # [m] hand guess: retract by about 0.07 m mid-flight to clear the ground
 f_s: 3.0             # [Hz] hand guess: theta reaches theta_f at 1/(2 f_s) = 0.17 s, within a ~0.3 s flight
-f_r: 4.0             # [Hz] hand guess: r reaches r_0 at 1/f_r = 0.25 s, before touchdown
+f_r: 6.0             # [Hz] hand guess: r is back at r_0 after 1/f_r = 0.17 s, before the first touchdown
+                     # of the 0.1 m drop (about 0.16 s in simulation); 4 Hz touched down retracted.
 k_1: 0.05            # [A/rad] hand guess: about a 5 ms closed-loop time constant at 37 rad/s per 10 mA
 k_2: 0.05            # [A/rad] hand guess: same reasoning as k_1
 xdot_d: 1.0          # [m/s] the paper's main experiment (Figs. 20-22) runs at 1 m/s
-stance_time_initial: 0.15  # [s] hand guess: about a third of the paper's ~0.5 s hopping period
+stance_time_initial: 0.2  # [s] hand guess: the first simulated stance lasted about 0.19 s
 
 # --- actuators and geometry ---
 i1_max: 0.010        # [A] servovalve rated current, 10 mA
@@ -40,6 +43,6 @@ rate_cutoff_frequency: 50.0 # [Hz] hand guess: 3.2 ms lag, short against a ~0.15
 # --- event and fall detection (our additions) ---
 bottom_min_time: 0.01  # [s] hand guess: about three filter time constants after touchdown
 fall_z_min: 0.20       # [m] hand guess: below the 0.31 m minimum leg length at any usable leg angle
-fall_phi_max: 0.6      # [rad] hand guess: about 34 deg, a little over twice the paper's largest pitch (15 deg)
+fall_phi_max: 0.8      # [rad] hand guess: 46 deg; the simulated passive drop reaches 0.68 rad and lands
 fall_stance_max: 0.5   # [s] hand guess: about three times the expected stance time
 fall_flight_max: 1.0   # [s] hand guess: about three times the expected flight time

@@ -46,7 +46,7 @@ struct FsmParams {
   /// Forward-speed gain K_f of eq. (17) [rad/(m/s)], range [0, 1].
   double k_f = 0.05;
   /// Touchdown-angle bias θ_b of eq. (17) [rad], range [−0.5, 0.5].
-  double theta_b = 0.0;
+  double theta_b = 0.2;
   /// Nominal leg length r_0 of eqs. (18) and (20) [m], range [0.1, 1] and
   /// within [l, 3 l].
   double r_0 = 0.45;
@@ -58,7 +58,7 @@ struct FsmParams {
   double f_s = 3.0;
   /// Retraction frequency f_r of eq. (20); r̄ reaches r_0 at 1/f_r [Hz],
   /// range [0.5, 50].
-  double f_r = 4.0;
+  double f_r = 6.0;
   /// Hip position gain K_1 of eq. (21) [A/rad], range [0, 1].
   double k_1 = 0.05;
   /// Knee position gain K_2 of eq. (22) [A/rad], range [0, 1].
@@ -67,7 +67,7 @@ struct FsmParams {
   double xdot_d = 1.0;
   /// Stance time T_s used by eq. (18) before the first stance has been
   /// measured [s], range [0.01, 1].
-  double stance_time_initial = 0.15;
+  double stance_time_initial = 0.2;
 
   // Actuators and geometry.
   /// Hip current limit, |i1| ≤ i1_max (servovalve rated current 10 mA) [A],
@@ -98,7 +98,7 @@ struct FsmParams {
   double fall_z_min = 0.20;
   /// Largest admissible |φ|; beyond it the robot has fallen [rad],
   /// range [0, 1.5].
-  double fall_phi_max = 0.6;
+  double fall_phi_max = 0.8;
   /// Longest admissible stance (touchdown to lift-off) [s], range [0.05, 5].
   double fall_stance_max = 0.5;
   /// Longest admissible flight (lift-off to touchdown, or start to the first

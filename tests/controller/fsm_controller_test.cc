@@ -38,6 +38,39 @@ constexpr double kPi = 3.141592653589793238462643383279;
 // above rounding and far below any formula error.
 constexpr double kTol = 1e-12;
 
+// The parameter set every test here uses, written out in full so that the
+// hand-computed values below do not change when the defaults of FsmParams
+// (a hand guess, to be tuned) change.
+FsmParams testParams() {
+  FsmParams p;
+  p.k_p = 0.05;
+  p.phi_d = -0.1;
+  p.zdot_d = 0.3;
+  p.i_c = 0.006;
+  p.r_max = 0.50;
+  p.k_f = 0.05;
+  p.theta_b = 0.0;
+  p.r_0 = 0.45;
+  p.r_ret = 0.38;
+  p.f_s = 3.0;
+  p.f_r = 4.0;
+  p.k_1 = 0.05;
+  p.k_2 = 0.05;
+  p.xdot_d = 1.0;
+  p.stance_time_initial = 0.15;
+  p.i1_max = 0.010;
+  p.i2_max = 0.010;
+  p.link_length = 0.18;
+  p.sample_period = 0.0005;
+  p.rate_cutoff_frequency = 50.0;
+  p.bottom_min_time = 0.01;
+  p.fall_z_min = 0.20;
+  p.fall_phi_max = 0.6;
+  p.fall_stance_max = 0.5;
+  p.fall_flight_max = 1.0;
+  return p;
+}
+
 // A reading of the robot in flight: hip at 0.5 m, body level (φ = 0 > φ_d),
 // knee flexed by 1 rad, foot parallel to the thigh.
 SensorReading flightReading() {
@@ -113,7 +146,7 @@ void passBottom(Driver& d) {
 // ---------------------------------------------------------------- basics
 
 TEST(controller_fsm_controller, InitialState) {
-  const FsmParams p;
+  const FsmParams p = testParams();
   const FsmState s = initialState(p);
   EXPECT_EQ(s.phase, Phase::SWING);
   EXPECT_EQ(s.last_event, Event::NONE);
@@ -148,7 +181,7 @@ TEST(controller_fsm_controller, Names) {
 }
 
 TEST(controller_fsm_controller, FirstSampleStartsTheInitialFlight) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   d.reading.q1 = 0.2;
   d.reading.q2 = -0.8;
   d.step();
@@ -166,7 +199,7 @@ TEST(controller_fsm_controller, FirstSampleStartsTheInitialFlight) {
 // ---------------------------------------------------- Table 2 transitions
 
 TEST(controller_fsm_controller, TdPosGoesToHold) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   d.steps(10);
   d.reading.foot_switch = true;
   d.reading.phi = d.params.phi_d + 1e-9;  // φ − φ_d > 0, just
@@ -180,7 +213,7 @@ TEST(controller_fsm_controller, TdPosGoesToHold) {
 }
 
 TEST(controller_fsm_controller, TdNegGoesToPitch) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   d.steps(10);
   d.reading.foot_switch = true;
   d.reading.phi = d.params.phi_d;  // φ − φ_d = 0 ≤ 0
@@ -191,7 +224,7 @@ TEST(controller_fsm_controller, TdNegGoesToPitch) {
 }
 
 TEST(controller_fsm_controller, NoTouchdownWithoutFootSwitch) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   d.reading.phi = -0.3;
   d.steps(100);
   EXPECT_EQ(d.state.phase, Phase::SWING);
@@ -199,7 +232,7 @@ TEST(controller_fsm_controller, NoTouchdownWithoutFootSwitch) {
 }
 
 TEST(controller_fsm_controller, PhiNegGoesFromHoldToPitch) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownPositive(d);
   d.reading.phi = d.params.phi_d + 0.01;
   d.steps(5);
@@ -211,7 +244,7 @@ TEST(controller_fsm_controller, PhiNegGoesFromHoldToPitch) {
 }
 
 TEST(controller_fsm_controller, BottomGoesFromPitchToExtend) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   moveAnkle(d, -2.0, 60);
   EXPECT_EQ(d.state.phase, Phase::PITCH);
@@ -229,7 +262,7 @@ TEST(controller_fsm_controller, BottomGoesFromPitchToExtend) {
 }
 
 TEST(controller_fsm_controller, BottomBeforePhiNegGoesFromHoldToExtend) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownPositive(d);  // φ = 0 > φ_d throughout
   passBottom(d);
   EXPECT_EQ(d.state.phase, Phase::EXTEND);
@@ -238,7 +271,7 @@ TEST(controller_fsm_controller, BottomBeforePhiNegGoesFromHoldToExtend) {
 
 TEST(controller_fsm_controller, BottomNeedsTheSpringToStretchFirst) {
   // q̇3 = 0 ≥ 0 for the whole stance, but q3 never fell: no bottom.
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   d.steps(400);
   EXPECT_EQ(d.state.phase, Phase::PITCH);
@@ -248,7 +281,7 @@ TEST(controller_fsm_controller, BottomNeedsTheSpringToStretchFirst) {
 TEST(controller_fsm_controller, BottomIgnoresRatesBeforeBottomMinTime) {
   // A q̇3 < 0 → ≥ 0 swing that is over within bottom_min_time (10 ms = 20
   // samples) after touchdown is the flight motion still in the filter.
-  FsmParams p;
+  FsmParams p = testParams();
   Driver d{p};
   touchDownNegative(d);
   moveAnkle(d, -2.0, 4);
@@ -264,7 +297,7 @@ TEST(controller_fsm_controller, BottomIgnoresRatesBeforeBottomMinTime) {
 }
 
 TEST(controller_fsm_controller, ExtMaxOnLegLength) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   passBottom(d);
   ASSERT_EQ(d.state.phase, Phase::EXTEND);
@@ -295,7 +328,7 @@ TEST(controller_fsm_controller, ExtMaxUsesTheMeasuredLegWithActualQ3) {
   // (q1, q2) = (0, −0.9) gives an ideal leg of 0.4925 m < r_max, but with
   // q3 = q2 + 0.45 the foot points along thigh + shank and the actual
   // hip–toe distance is l (2 cos 0.45 + 1) = 0.504 m ≥ r_max.
-  FsmParams p;
+  FsmParams p = testParams();
   const double q2 = -0.9;
   ASSERT_LT(idealForwardKinematics(LegJoints{0.0, q2}, p.link_length).r,
             p.r_max);
@@ -312,7 +345,7 @@ TEST(controller_fsm_controller, ExtMaxUsesTheMeasuredLegWithActualQ3) {
 }
 
 TEST(controller_fsm_controller, ExtMaxOnVerticalSpeed) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   passBottom(d);
   ASSERT_EQ(d.state.phase, Phase::EXTEND);
@@ -333,7 +366,7 @@ TEST(controller_fsm_controller, ExtMaxOnVerticalSpeed) {
 TEST(controller_fsm_controller, ExtMaxComparesSpeedNotHeight) {
   // Table 2 prints "z − z_d > 0"; we use ż. A hip far above ż_d in metres
   // (z = 0.5 m > ż_d = 0.3) but at rest must not fire ext_max.
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   passBottom(d);
   ASSERT_EQ(d.state.phase, Phase::EXTEND);
@@ -342,7 +375,7 @@ TEST(controller_fsm_controller, ExtMaxComparesSpeedNotHeight) {
 }
 
 TEST(controller_fsm_controller, LiftOffFromPoseRecordsLiftOffValues) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   const double t_td = d.state.t_touchdown;
   passBottom(d);
@@ -375,7 +408,7 @@ TEST(controller_fsm_controller, LiftOffFromPoseRecordsLiftOffValues) {
 TEST(controller_fsm_controller, LiftOffFromEveryStancePhase) {
   // HOLD
   {
-    Driver d{FsmParams{}};
+    Driver d{testParams()};
     touchDownPositive(d);
     d.reading.foot_switch = false;
     d.step();
@@ -384,7 +417,7 @@ TEST(controller_fsm_controller, LiftOffFromEveryStancePhase) {
   }
   // PITCH
   {
-    Driver d{FsmParams{}};
+    Driver d{testParams()};
     touchDownNegative(d);
     d.reading.foot_switch = false;
     d.step();
@@ -393,7 +426,7 @@ TEST(controller_fsm_controller, LiftOffFromEveryStancePhase) {
   }
   // EXTEND
   {
-    Driver d{FsmParams{}};
+    Driver d{testParams()};
     touchDownNegative(d);
     passBottom(d);
     ASSERT_EQ(d.state.phase, Phase::EXTEND);
@@ -406,7 +439,7 @@ TEST(controller_fsm_controller, LiftOffFromEveryStancePhase) {
 
 TEST(controller_fsm_controller, LiftOffHasPriorityOverOtherEvents) {
   // In HOLD with φ ≤ φ_d and sw = 0 both phi_neg and lift_off hold.
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownPositive(d);
   d.reading.phi = d.params.phi_d - 0.05;
   d.reading.foot_switch = false;
@@ -416,7 +449,7 @@ TEST(controller_fsm_controller, LiftOffHasPriorityOverOtherEvents) {
 }
 
 TEST(controller_fsm_controller, FullStrideVisitsTable2InOrder) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   std::vector<Event> events;
   const auto record = [&] {
     if (d.state.last_event_time == d.now() &&
@@ -457,7 +490,7 @@ TEST(controller_fsm_controller, FullStrideVisitsTable2InOrder) {
 // ---------------------------------------------------------- control laws
 
 TEST(controller_fsm_controller, PitchLaw) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);  // φ = φ_d − 0.1
   CurrentCommand c = d.step();
   // −K_p (φ − φ_d) = −0.05 · (−0.1) = 0.005 A; i2 = 0.
@@ -470,7 +503,7 @@ TEST(controller_fsm_controller, PitchLaw) {
 }
 
 TEST(controller_fsm_controller, ExtendLawIsEquation15And16) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   passBottom(d);
   ASSERT_EQ(d.state.phase, Phase::EXTEND);
@@ -485,7 +518,7 @@ TEST(controller_fsm_controller, ExtendLawIsEquation15And16) {
 }
 
 TEST(controller_fsm_controller, HoldAndPoseCommandNothing) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownPositive(d);
   d.reading.phi = 0.3;
   CurrentCommand c = d.step();
@@ -503,7 +536,7 @@ TEST(controller_fsm_controller, HoldAndPoseCommandNothing) {
 }
 
 TEST(controller_fsm_controller, TouchdownAngleHandValues) {
-  FsmParams p;  // r_0 = 0.45, K_f = 0.05, ẋ_d = 1, θ_b = 0
+  FsmParams p = testParams();  // r_0 = 0.45, K_f = 0.05, ẋ_d = 1, θ_b = 0
   // ẋ = ẋ_d: θ_f = θ* = asin(1 · 0.15 / 0.9) = asin(1/6).
   EXPECT_NEAR(touchdownAngle(1.0, 0.15, p), 0.16744807921968932, kTol);
   // ẋ = 1.2: asin(0.2) + 0.05 · 0.2.
@@ -522,7 +555,7 @@ TEST(controller_fsm_controller, TouchdownAngleAtLiftOffUsesEstimatedSpeedAndStan
   // the estimator has converged (error a^300 ≈ 1e-20), so eq. (17)–(18)
   // give asin(1.2 · 0.15 / 0.9) + 0.05 · 0.2 up to the ramp rounding of
   // the rate estimator (< 1e-10, see rate_estimator_test).
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   const auto advance = [&](int n) {
     for (int i = 0; i < n; ++i) {
       d.reading.x = 1.2 * d.k * d.params.sample_period;
@@ -544,7 +577,7 @@ TEST(controller_fsm_controller, TouchdownAngleAtLiftOffUsesEstimatedSpeedAndStan
 }
 
 TEST(controller_fsm_controller, InitialStanceTimeIsUsedBeforeTheFirstStance) {
-  FsmParams p;
+  FsmParams p = testParams();
   p.stance_time_initial = 0.3;
   Driver d{p};
   d.step();
@@ -574,7 +607,7 @@ TEST(controller_fsm_controller, SwingReferenceHandValues) {
 }
 
 TEST(controller_fsm_controller, SwingLawHandValues) {
-  FsmParams p;
+  FsmParams p = testParams();
   p.k_1 = 0.02;  // small enough that nothing saturates
   p.k_2 = 0.02;
   FsmState state = initialState(p);
@@ -599,7 +632,7 @@ TEST(controller_fsm_controller, SwingLawHandValues) {
 }
 
 TEST(controller_fsm_controller, SwingStartsWithoutAJumpAndEndsAtTheTarget) {
-  FsmParams p;
+  FsmParams p = testParams();
   p.k_1 = 0.01;  // small enough that the final command does not saturate
   p.k_2 = 0.01;
   Driver d{p};
@@ -627,7 +660,7 @@ TEST(controller_fsm_controller, SwingReferenceIsClampedToTheReach) {
   // r_lo = 3 l and r_ret = r_0 = l: the corrected eq. (20) dips to
   // l − (3l − l)/2 = 0 mid-flight, below the reach; the IK then works on
   // r = l (knee fully folded, q̄2 = −π).
-  FsmParams p;
+  FsmParams p = testParams();
   p.r_ret = p.link_length;
   p.r_0 = p.link_length;
   ASSERT_NO_THROW(validate(p));
@@ -645,7 +678,7 @@ TEST(controller_fsm_controller, SwingReferenceIsClampedToTheReach) {
 }
 
 TEST(controller_fsm_controller, CommandsAreSaturated) {
-  FsmParams p;
+  FsmParams p = testParams();
   p.k_p = 1.0;
   p.i_c = 0.01;
   p.i1_max = 0.004;
@@ -661,7 +694,7 @@ TEST(controller_fsm_controller, CommandsAreSaturated) {
   ASSERT_EQ(d.state.phase, Phase::EXTEND);
   EXPECT_EQ(d.step().i2, 0.005);  // i_c = 0.01 > i2_max
   // SWING: a large gain saturates both joints.
-  FsmParams q;
+  FsmParams q = testParams();
   q.k_1 = 1.0;
   q.k_2 = 1.0;
   Driver s{q};
@@ -686,7 +719,7 @@ void expectFallen(const Driver& d, FallReason reason, const CurrentCommand& c) {
 }
 
 TEST(controller_fsm_controller, FallsWhenHipTooLow) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   d.steps(10);
   d.reading.z = d.params.fall_z_min;  // not below: still fine
   d.step();
@@ -697,7 +730,7 @@ TEST(controller_fsm_controller, FallsWhenHipTooLow) {
 
 TEST(controller_fsm_controller, FallsWhenPitchTooLarge) {
   for (const double sign : {1.0, -1.0}) {
-    Driver d{FsmParams{}};
+    Driver d{testParams()};
     touchDownPositive(d);
     d.reading.phi = sign * d.params.fall_phi_max;  // at the limit: fine
     d.step();
@@ -708,7 +741,7 @@ TEST(controller_fsm_controller, FallsWhenPitchTooLarge) {
 }
 
 TEST(controller_fsm_controller, FallsWhenStanceTooLong) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   const long k_td = d.k - 1;
   while (d.state.phase != Phase::FALLEN && d.k < 10000) d.step();
@@ -721,7 +754,7 @@ TEST(controller_fsm_controller, FallsWhenStanceTooLong) {
 }
 
 TEST(controller_fsm_controller, FallsWhenFlightTooLong) {
-  Driver d{FsmParams{}};  // SWING from the first sample, t_lo = 0
+  Driver d{testParams()};  // SWING from the first sample, t_lo = 0
   while (d.state.phase != Phase::FALLEN && d.k < 10000) d.step();
   expectFallen(d, FallReason::FLIGHT_TOO_LONG, CurrentCommand{});
   // fall_flight_max = 1 s = 2000 samples (± one sample of rounding).
@@ -738,7 +771,7 @@ TEST(controller_fsm_controller, FallsOnNonFiniteSensorValues) {
                                      &SensorReading::q2, &SensorReading::q3};
   for (const double value : bad) {
     for (double SensorReading::*field : fields) {
-      Driver d{FsmParams{}};
+      Driver d{testParams()};
       d.steps(5);
       d.reading.*field = value;
       const CurrentCommand c = d.step();
@@ -748,7 +781,7 @@ TEST(controller_fsm_controller, FallsOnNonFiniteSensorValues) {
       EXPECT_TRUE(std::isfinite(d.state.estimator.rate.q3));
     }
     // Time stamp.
-    FsmParams p;
+    FsmParams p = testParams();
     FsmState state = initialState(p);
     SensorReading s = flightReading();
     s.t = value;
@@ -760,7 +793,7 @@ TEST(controller_fsm_controller, FallsOnNonFiniteSensorValues) {
 }
 
 TEST(controller_fsm_controller, FallsWhenTimeDoesNotIncrease) {
-  FsmParams p;
+  FsmParams p = testParams();
   FsmState state = initialState(p);
   SensorReading s = flightReading();
   s.t = 0.1;
@@ -774,7 +807,7 @@ TEST(controller_fsm_controller, FallsWhenTimeDoesNotIncrease) {
 }
 
 TEST(controller_fsm_controller, FallenIsLatched) {
-  Driver d{FsmParams{}};
+  Driver d{testParams()};
   touchDownNegative(d);
   d.reading.z = 0.1;
   d.step();
@@ -795,7 +828,7 @@ TEST(controller_fsm_controller, FallenIsLatched) {
 }
 
 TEST(controller_fsm_controller, StartingFallenCommandsNothing) {
-  FsmParams p;
+  FsmParams p = testParams();
   FsmState state = initialState(p, Phase::FALLEN);
   const CurrentCommand c = step(flightReading(), p, state);
   EXPECT_EQ(state.phase, Phase::FALLEN);
@@ -807,7 +840,7 @@ TEST(controller_fsm_controller, StartingFallenCommandsNothing) {
 TEST(controller_fsm_controller, UnvalidatedParametersCannotProduceNonFiniteCurrents) {
   // step() does not validate, but a NaN gain must still end in the safe
   // state rather than in a NaN current.
-  FsmParams p;
+  FsmParams p = testParams();
   p.k_1 = std::numeric_limits<double>::quiet_NaN();
   FsmState state = initialState(p);
   const CurrentCommand c = step(flightReading(), p, state);
@@ -887,7 +920,7 @@ bool sameState(const FsmState& a, const FsmState& b) {
 TEST(controller_fsm_controller, SyntheticStridesRunTheWholeCycle) {
   // Noise-free strides: every stride must go through all five Table 2
   // states and never fall.
-  FsmParams p;
+  FsmParams p = testParams();
   FsmState state = initialState(p);
   StrideGenerator gen(0.0);
   std::set<Phase> visited;
@@ -906,7 +939,7 @@ TEST(controller_fsm_controller, SyntheticStridesRunTheWholeCycle) {
 }
 
 TEST(controller_fsm_controller, DeterministicBitForBit) {
-  FsmParams p;
+  FsmParams p = testParams();
   const long n = 20000;  // 10 s, 20 strides
   std::vector<SensorReading> input;
   StrideGenerator gen(1e-4);
@@ -930,7 +963,7 @@ TEST(controller_fsm_controller, DeterministicBitForBit) {
 }
 
 TEST(controller_fsm_controller, StepDoesNotAllocate) {
-  FsmParams p;
+  FsmParams p = testParams();
   FsmState state = initialState(p);
   StrideGenerator gen(1e-4);
   std::vector<SensorReading> input;

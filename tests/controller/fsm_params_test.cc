@@ -185,7 +185,10 @@ TEST(controller_fsm_params, FileRoundTripIsBitExact) {
 }
 
 TEST(controller_fsm_params, WrittenFileNamesUnitsAndRanges) {
-  const std::string text = fsmParamsToYaml(FsmParams{});
+  FsmParams p;
+  p.k_p = 0.05;
+  p.sample_period = 0.0005;
+  const std::string text = fsmParamsToYaml(p);
   EXPECT_NE(text.find("k_p: 0.05  # [0, 1] A/rad"), std::string::npos) << text;
   EXPECT_NE(text.find("sample_period: 0.0005  # [1.0e-05, 0.01] s"),
             std::string::npos)
@@ -309,6 +312,7 @@ TEST(controller_fsm_params, LegLengthsMustBeReachable) {
 
 TEST(controller_fsm_params, CutoffMustBeBelowNyquist) {
   FsmParams p;
+  p.sample_period = 0.0005;
   p.rate_cutoff_frequency = 1000.0;  // = 1/(2 T) for T = 0.5 ms
   const std::string message = errorOf([&] { validate(p, "candidate 7"); });
   EXPECT_NE(message.find("candidate 7"), std::string::npos) << message;
