@@ -1,10 +1,13 @@
 // `hoptune bench`: simulator throughput, reported as medians of repeated runs.
 #include <algorithm>
+#include <functional>
 #include <cstdio>
 #include <memory>
 #include <vector>
 
 #include "hoptune/commands.h"
+#include "controller/fsm_params.h"
+#include "sim/fsm_source.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
 #include "sim/simulation.h"
@@ -14,6 +17,7 @@ namespace {
 
 struct BenchArgs {
   std::string model = kDefaultModel;
+  std::string params = "studies/fsm_baseline.yaml";
   int repeats = 3;
   double duration = 5.0;
 };
@@ -24,17 +28,21 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void benchCase(const char* name, const sim::ModelParams& params, sim::InputSource* source,
+/// Makes a fresh input source for each repeat (controllers carry state).
+using SourceFactory = std::function<std::unique_ptr<sim::InputSource>()>;
+
+void benchCase(const char* name, const sim::ModelParams& params, const SourceFactory& make,
                const BenchArgs& a) {
   std::vector<double> rtf, steps, evals;
   std::string end;
   for (int k = 0; k < a.repeats; ++k) {
     sim::KenkenModel model(params);
+    std::unique_ptr<sim::InputSource> source = make ? make() : nullptr;
     sim::RunOptions opt;
     opt.duration = a.duration;
     opt.record = false;
     opt.stop_on_fall = false;
-    const auto r = sim::runSimulation(model, source, opt);
+    const auto r = sim::runSimulation(model, source.get(), opt);
     const double T = std::max(1e-9, r.summary.duration_simulated);
     rtf.push_back(r.summary.realtime_factor);
     steps.push_back(r.summary.steps / T);
@@ -51,6 +59,8 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Measure simulator throughput (not a test)");
   cmd->add_option("--model", a->model, "Model YAML file")->capture_default_str();
+  cmd->add_option("--params", a->params, "FSM parameters for the closed-loop case")
+      ->capture_default_str();
   cmd->add_option("--repeats", a->repeats, "Runs per case")->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_option("--duration", a->duration, "Simulated seconds per run")
@@ -65,8 +75,12 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
     sim::ChannelSchedule knee{sim::ChannelSchedule::Kind::kSine};
     knee.amplitude = 0.003;
     knee.frequency = 2.0;
-    sim::OpenLoopSchedule sine(hip, knee);
-    benchCase("open-loop sine currents", params, &sine, *a);
+    benchCase("open-loop sine currents", params,
+              [&] { return std::make_unique<sim::OpenLoopSchedule>(hip, knee); }, *a);
+    controller::FsmParams fsm = controller::readFsmParams(resolveDataPath(a->params));
+    fsm.xdot_d = 1.0;
+    benchCase("closed-loop FSM, 1.0 m/s", params,
+              [&] { return std::make_unique<sim::FsmSource>(fsm); }, *a);
     exit_code = 0;
   });
 }

@@ -38,6 +38,7 @@ struct SimulateArgs {
   std::string controller = "open";
   std::string params_file = "studies/fsm_baseline.yaml";
   double speed = std::numeric_limits<double>::quiet_NaN();
+  sim::SensorNoise noise;
 };
 
 sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
@@ -120,7 +121,7 @@ int runSimulate(const SimulateArgs& a) {
     controller::FsmParams p = controller::readFsmParams(resolveDataPath(a.params_file));
     if (!std::isnan(a.speed)) p.xdot_d = a.speed;
     controller::validate(p, a.params_file);
-    fsm = std::make_unique<sim::FsmSource>(p);
+    fsm = std::make_unique<sim::FsmSource>(p, a.noise);
     source = fsm.get();
     run.input_kind = "fsm";
     run.title = "FSM controller, xdot_d = " + std::to_string(p.xdot_d).substr(0, 4) + " m/s";
@@ -207,6 +208,17 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")
       ->check(CLI::Range(-3.0, 5.0));
+  cmd->add_option("--joint-resolution", args->noise.joint_resolution,
+                  "Joint encoder quantum for the FSM [rad] (0 = ideal)")->check(CLI::Range(0.0, 0.1));
+  cmd->add_option("--boom-resolution", args->noise.boom_resolution,
+                  "Boom x/z encoder quantum [m] (0 = ideal)")->check(CLI::Range(0.0, 0.01));
+  cmd->add_option("--pitch-resolution", args->noise.pitch_resolution,
+                  "Boom pitch encoder quantum [rad] (0 = ideal)")->check(CLI::Range(0.0, 0.1));
+  cmd->add_option("--joint-noise", args->noise.joint_noise, "Joint encoder noise std [rad]")
+      ->check(CLI::Range(0.0, 0.1));
+  cmd->add_option("--boom-noise", args->noise.boom_noise, "Boom encoder noise std [m]")
+      ->check(CLI::Range(0.0, 0.01));
+  cmd->add_option("--noise-seed", args->noise.seed, "Seed of the encoder noise");
   cmd->add_option("--snapshots", args->snapshots, "Times [s] of a stick-figure strip");
   cmd->callback([args, &exit_code] {
     if (args->input == "csv" && args->csv.empty())

@@ -14,6 +14,7 @@ add_library(hoptune_sim
   run_output.cc
   scenario.cc
   simulation.cc
+  speed_sweep.cc
   toe_contact.cc
 )
 hoptune_target_defaults(hoptune_sim)
