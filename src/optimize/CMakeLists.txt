@@ -1,1 +1,29 @@
-# hoptune_optimize: written by the Poincare/Floquet work (issue 4).
+# hoptune_optimize: Poincaré-map limit-cycle analysis (fixed point, Jacobian,
+# Floquet multipliers, decay check, basin) on a generic ReturnMap, parallel
+# with OpenMP (one map per thread). The Kenken return map is built on it.
+add_library(hoptune_optimize
+  basin.h
+  basin.cc
+  decay_check.h
+  decay_check.cc
+  fixed_point.h
+  fixed_point.cc
+  floquet.h
+  floquet.cc
+  jacobian.h
+  jacobian.cc
+  map_pool.h
+  map_pool.cc
+  poincare.h
+  poincare.cc
+  poincare_plots.h
+  poincare_plots.cc
+  return_map.h
+  return_map.cc
+  step_size_study.h
+  step_size_study.cc)
+add_library(hoptune::optimize ALIAS hoptune_optimize)
+hoptune_target_defaults(hoptune_optimize)
+target_include_directories(hoptune_optimize PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hoptune_optimize
+  PUBLIC hoptune_sim Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
