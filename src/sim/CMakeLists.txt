@@ -1,5 +1,6 @@
 add_library(hoptune_sim
   actuator_rig.cc
+  apex_watcher.cc
   atomic_file.cc
   control_sampler.cc
   fsm_source.cc
@@ -15,6 +16,7 @@ add_library(hoptune_sim
   scenario.cc
   simulation.cc
   speed_sweep.cc
+  stride_map.cc
   toe_contact.cc
 )
 hoptune_target_defaults(hoptune_sim)

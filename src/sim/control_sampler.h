@@ -42,6 +42,10 @@ class ControlSampler : public SimTK::PeriodicEventHandler {
   void sampleNow(SimTK::State& state) const;
   /// Forget the last sample time, for a fresh run.
   void reset() const { last_sample_time_ = -std::numeric_limits<double>::infinity(); }
+  /// Record that a sample was taken at `t` (a run restarted between samples).
+  void markSampled(double t) const { last_sample_time_ = t; }
+  /// Time of the last sample taken.
+  double lastSampleTime() const { return last_sample_time_; }
   /// Set when the source threw or returned a non-finite current.
   const std::string& error() const { return error_; }
 

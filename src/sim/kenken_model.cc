@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "sim/apex_watcher.h"
 #include "sim/control_sampler.h"
 
 namespace hoptune::sim {
@@ -102,6 +103,9 @@ KenkenModel::KenkenModel(const ModelParams& params)
   auto* sampler = new ControlSampler(*this, params_.simulation.control_period);
   system_.addEventHandler(sampler);
   sampler_ = sampler;
+  auto* apex = new ApexWatcher(*this);
+  system_.addEventHandler(apex);
+  apex_ = apex;
 
   system_.realizeTopology();
 }

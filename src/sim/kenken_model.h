@@ -27,6 +27,7 @@
 
 namespace hoptune::sim {
 
+class ApexWatcher;
 class ControlSampler;
 class InputSource;
 
@@ -98,6 +99,9 @@ class KenkenModel {
 
   /// The sampled-controller adapter (period = simulation.control_period).
   ControlSampler& sampler() { return *sampler_; }
+  const ControlSampler& sampler() const { return *sampler_; }
+  /// The flight-apex section (Poincaré section and precise apex times).
+  const ApexWatcher& apex() const { return *apex_; }
 
   /// A realized default state (Topology done, hydraulics at rest).
   SimTK::State defaultState() const;
@@ -142,6 +146,7 @@ class KenkenModel {
   const ToeContact* contact_ = nullptr;   // owned by forces_
   const LegSpring* spring_ = nullptr;     // owned by forces_
   ControlSampler* sampler_ = nullptr;     // owned by system_
+  ApexWatcher* apex_ = nullptr;           // owned by system_
   SimTK::Vec3 p_FT_, p_FH_, p_TA_;        // toe, heel on foot; spring anchor on thigh
 };
 

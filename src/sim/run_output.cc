@@ -125,6 +125,7 @@ nlohmann::json summaryJson(const RunSummary& sum) {
                     {"supply_energy", numberOrNull(h.supply_energy)}});
   }
   j["per_hop"] = hops;
+  j["apex_times"] = sum.apex_times;
   return j;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 
+#include "sim/apex_watcher.h"
 #include "sim/control_sampler.h"
 
 namespace hoptune::sim {
@@ -11,6 +12,7 @@ namespace hoptune::sim {
 const char* toString(EndReason r) {
   switch (r) {
     case EndReason::kCompleted: return "completed";
+    case EndReason::kSection: return "section";
     case EndReason::kFell: return "fell";
     case EndReason::kNonFinite: return "non_finite";
     case EndReason::kIntegratorFailure: return "integrator_failure";
@@ -56,6 +58,8 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
   ControlSampler& sampler = model.sampler();
   sampler.setSource(source);
   sampler.reset();
+  model.apex().reset();
+  model.apex().stopAfter(options.stop_at_apex, state.getTime() + options.apex_after);
   HopDetector hops;
 
   SimTK::RungeKuttaMersonIntegrator integ(model.system());
@@ -71,7 +75,11 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
 
   try {
     // The first sample at t0; the periodic handler takes the later ones.
-    sampler.sampleNow(state);
+    if (options.sample_at_start) {
+      sampler.sampleNow(state);
+    } else {
+      sampler.markSampled(options.last_sample_time);
+    }
     stepper.initialize(state);
     auto record = [&](const SimTK::State& s) {
       const Sample smp = model.sample(s);
@@ -94,6 +102,10 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
         break;
       }
       record(s);
+      if (model.apex().stopped()) {
+        finish(EndReason::kSection, "");
+        break;
+      }
       if (integ.isSimulationOver() && s.getTime() < t_end - 1e-12) {
         finish(EndReason::kIntegratorFailure,
                std::string("integrator stopped: ") +
@@ -117,11 +129,17 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
     finish(EndReason::kIntegratorFailure, e.what());
   }
 
-  sum.duration_simulated = integ.getTime() - t0;
+  try {
+    result.final_state = integ.getState();
+    sum.duration_simulated = integ.getTime() - t0;
+  } catch (const std::exception&) {
+    result.final_state = state;  // the integrator never started
+  }
   sum.steps = integ.getNumStepsTaken();
   sum.step_attempts = integ.getNumStepsAttempted();
   sum.realizations = integ.getNumRealizations();
   sum.hops = hops.hops();
+  sum.apex_times = model.apex().times();
   sum.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   sum.realtime_factor = sum.wall_time > 0 ? sum.duration_simulated / sum.wall_time : 0;
   sampler.setSource(nullptr);

@@ -21,13 +21,32 @@ struct RunOptions {
   InitialCondition initial;
   bool record = true;          ///< Keep the time series (hops are always kept).
   bool stop_on_fall = true;
+  /// Stop at the n-th flight apex (0: run for `duration`), counting apexes
+  /// from `apex_after` seconds after the start. A run stopped there ends
+  /// with EndReason::kSection.
+  int stop_at_apex = 0;
+  double apex_after = 0.02;
+  /// Take a controller sample at the start time. A run restarted from a
+  /// Poincaré section point between two samples sets this false, so that
+  /// samples stay on the 0.5 ms grid of absolute time.
+  bool sample_at_start = true;
+  /// With sample_at_start false: when the last sample before the start was
+  /// taken (so that a start exactly on the grid is not sampled twice) [s].
+  double last_sample_time = -1e300;
   double accuracy = 0.0;       ///< Overrides simulation.accuracy when > 0.
   /// Called about every 0.1 s of simulated time with the current time.
   std::function<void(double)> progress;
 };
 
 /// How a run ended.
-enum class EndReason { kCompleted, kFell, kNonFinite, kIntegratorFailure, kControllerError };
+enum class EndReason {
+  kCompleted,
+  kSection,  ///< Reached the requested apex.
+  kFell,
+  kNonFinite,
+  kIntegratorFailure,
+  kControllerError
+};
 const char* toString(EndReason r);
 
 struct RunSummary {
@@ -35,7 +54,9 @@ struct RunSummary {
   double duration_simulated = 0;
   EndReason end = EndReason::kCompleted;
   std::string detail;          ///< Why it ended, in words.
-  bool fell() const { return end != EndReason::kCompleted; }
+  /// Anything but a normal end (full duration, or the requested section).
+  bool fell() const { return end != EndReason::kCompleted && end != EndReason::kSection; }
+  std::vector<double> apex_times;  ///< Localized flight apexes [s].
   long steps = 0;              ///< Integrator steps taken.
   long step_attempts = 0;
   long realizations = 0;       ///< Dynamics evaluations (realizations).
@@ -47,6 +68,7 @@ struct RunSummary {
 struct RunResult {
   RunSummary summary;
   std::vector<Sample> samples;
+  SimTK::State final_state;  ///< Where the run ended (the apex, for kSection).
 };
 
 /// Runs `model` from `options.initial` with `source` sampled every control
