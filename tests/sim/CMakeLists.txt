@@ -11,3 +11,24 @@ hoptune_add_test(sim_kenken_model_test
 hoptune_add_test(sim_energy_test
   SOURCES energy_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_convergence_test
+  SOURCES convergence_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_input_schedule_test
+  SOURCES input_schedule_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_release_smoke_test
+  SOURCES release_smoke_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_simulation_test
+  SOURCES simulation_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_actuator_rig_test
+  SOURCES actuator_rig_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_hop_detector_test
+  SOURCES hop_detector_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_toe_contact_test
+  SOURCES toe_contact_test.cc
+  LIBS hoptune_sim)

@@ -8,6 +8,7 @@
 
 #include "sim/actuator_rig.h"
 #include "sim/input_schedule.h"
+#include "test_util.h"
 
 namespace hoptune::sim {
 namespace {
@@ -184,13 +185,14 @@ TEST(HydraulicActuatorTest, NoLoadSpeedMatchesTable1RatedSpeed) {
   EXPECT_NEAR(noLoadSpeed(HydraulicParams{}, 1.0), 2.21, 0.01 * 2.21);
 }
 
-// Runs the bench with a light load from near full retraction and returns the
-// mean speed while the piston crosses the middle of the stroke.
+// Runs the bench with a light load from one end of the stroke and returns
+// the mean speed while the piston crosses the middle of it.
 double measuredSteadySpeed(const HydraulicParams& hp, double current, double v_expected) {
   RigOptions opt;
   opt.load_mass = 0.1;  // with the piston 0.25 kg: light, so the transient is short
-  opt.x0 = 0.005;
-  opt.duration = 0.02 + 0.11 / v_expected;  // settling plus the travel to the end of stroke
+  const bool extend = current > 0;
+  opt.x0 = extend ? 0.005 : hp.stroke - 0.005;
+  opt.duration = 0.02 + 0.11 / v_expected;  // settling plus the travel to the other end
   opt.output_interval = 0.0005;
   const RigResult r = runActuatorRig(hp, constantCurrent(current), opt);
   EXPECT_TRUE(r.error.empty()) << r.error;
@@ -198,30 +200,48 @@ double measuredSteadySpeed(const HydraulicParams& hp, double current, double v_e
   // (ω_n = 2π·250 Hz, ζ = 0.7: 2 % settling in 4/(ζω_n) ≈ 3.6 ms) and the
   // oil column (≈ 700 Hz with this load) have settled, and ends before the
   // end stop.
+  const double x_a = extend ? 0.03 : 0.09, x_b = extend ? 0.09 : 0.03;
   const RigSample* a = nullptr;
   const RigSample* b = nullptr;
   for (const RigSample& s : r.samples) {
-    if (a == nullptr && s.x >= 0.03) a = &s;
-    if (b == nullptr && s.x >= 0.09) b = &s;
+    if (a == nullptr && (extend ? s.x >= x_a : s.x <= x_a)) a = &s;
+    if (b == nullptr && (extend ? s.x >= x_b : s.x <= x_b)) b = &s;
   }
   EXPECT_NE(a, nullptr);
   EXPECT_NE(b, nullptr);
   if (a == nullptr || b == nullptr) return NAN;
-  return (b->x - a->x) / (b->t - a->t);
+  return std::abs(b->x - a->x) / (b->t - a->t);
 }
+
+// 1e-4 relative: the analytic speed neglects only the √Δp regularisation
+// (land drops ≈ 3–10 MPa ≫ δ = 10 kPa: a 1e-6 effect) and the load mass (no
+// acceleration at steady speed); the integrator's relative accuracy 1e-5 on x
+// over a 60 mm window allows about 2e-5. (Measured: 4e-7.) A wrong flow
+// gain, area or land drop is a percent-level error.
+constexpr double kSpeedTol = 1e-4;
 
 TEST(HydraulicActuatorTest, BenchNoLoadSpeedMatchesOrificeLaw) {
   const HydraulicParams hp = ideal();
   for (double fraction : {1.0, 0.5}) {
     const double v_analytic = noLoadSpeed(hp, fraction);
     const double v = measuredSteadySpeed(hp, fraction * hp.rated_current, v_analytic);
-    // 1e-4 relative: the analytic speed neglects only the √Δp
-    // regularisation (land drops ≈ 5–10 MPa ≫ δ = 10 kPa: a 1e-6 effect) and
-    // the load mass (no acceleration at steady speed); the integrator's
-    // relative accuracy 1e-5 on x over a 60 mm window allows about 2e-5.
-    // (Measured: 4e-7.) A wrong flow gain, area or land drop is a percent-level error.
-    EXPECT_NEAR(v, v_analytic, 1e-4 * v_analytic) << "valve opening " << fraction;
+    EXPECT_NEAR(v, v_analytic, kSpeedTol * v_analytic) << "valve opening " << fraction;
   }
+}
+
+TEST(HydraulicActuatorTest, BenchNoLoadRetractionSpeedMatchesOrificeLaw) {
+  // Retracting, the supply feeds the rod end and the cap end drains:
+  // P2 = P_s − (A2 v / K_v u)², P1 = P_t + (A1 v / K_v u)², and P1 A1 = P2 A2
+  // give v = K_v u √((A2 P_s − A1 P_t)/(A1³ + A2³)), i.e. √(A2/A1) times the
+  // extension speed when P_t = 0.
+  const HydraulicParams hp = ideal();
+  const double A1 = capArea(hp), A2 = rodArea(hp);
+  const double Kv = hp.rated_flow / std::sqrt(hp.rated_drop / 2);
+  const double v_analytic = Kv * std::sqrt((A2 * hp.supply_pressure - A1 * hp.tank_pressure) /
+                                           (A1 * A1 * A1 + A2 * A2 * A2));
+  const double v = measuredSteadySpeed(hp, -hp.rated_current, v_analytic);
+  EXPECT_NEAR(v, v_analytic, kSpeedTol * v_analytic);
+  EXPECT_LT(v, noLoadSpeed(hp, 1.0));  // the annulus side is the slow side
 }
 
 // ---------------------------------------------------------------------------
@@ -351,6 +371,65 @@ TEST(HydraulicActuatorTest, PressuresBoundedAgainstOpenValve) {
   const HydraulicParams hp;
   expectPressuresBounded(hp.rated_current);
   expectPressuresBounded(-hp.rated_current);
+}
+
+// ---------------------------------------------------------------------------
+// Conditioning of the scaled states (hydraulic_actuator.h: the states are
+// "scaled to be of order one so that the integrator's absolute error control
+// treats them sensibly").
+
+TEST(HydraulicActuatorTest, CavitatedChamberStateIsWellConditioned) {
+  HOPTUNE_BLOCKED_BY_BUG(
+      "a cavitated chamber's vapour volume is encoded in P - P_vapour < 20 Pa "
+      "(hydraulic_actuator.cc, effectiveBulkModulus/chamberRate), below the integrator's "
+      "resolution of p = P/P_s");
+  // The integrator accepts an error of about accuracy × 1 in every scaled
+  // state, i.e. accuracy × P_s in a chamber pressure, wherever the chamber
+  // is. For that to be sensible, such an error must not grow much through
+  // the dynamics. Here a closed valve's cap-end chamber is expanded by a
+  // piston excursion and recompressed (the rod end stays below the relief
+  // pressure). A perturbation of 1e-6 in p1 (14 Pa) at the largest
+  // excursion is what an integrator at accuracy 1e-6 may introduce there.
+  // While the chamber is liquid, the continuity equation carries it through
+  // unchanged (amplification 1). When the chamber has cavitated, it must not
+  // have grown beyond 20× (280 Pa) after recompression either: otherwise the
+  // state after every cavitation is integrator noise.
+  const HydraulicParams hp = ideal();
+  const double T = 0.02, x0 = hp.stroke / 2;
+  const double h = 1e-7;  // RK4 converged to well below 1 Pa here
+  const int n = static_cast<int>(T / h + 0.5);
+  const double eps = 1e-6;
+  // Returns the pressure change at the end caused by the mid-way perturbation.
+  auto amplification = [&](double a, double* p1_mid) {
+    const auto motion = [&](double t) {
+      const double s = std::sin(kPi * t / T), c = std::cos(kPi * t / T);
+      return PistonMotion{x0 + a * s * s, a * 2 * s * c * kPi / T};
+    };
+    double end[2];
+    for (int run = 0; run < 2; ++run) {
+      ActuatorState s = restState(hp);
+      for (int k = 0; k < n; ++k) {
+        if (k == n / 2) {
+          *p1_mid = s.p1 * hp.supply_pressure;
+          if (run == 1) s.p1 += eps;
+        }
+        s = rk4Step(hp, s, 0.0, motion, k * h, h);
+      }
+      end[run] = s.p1 * hp.supply_pressure;
+    }
+    return (end[1] - end[0]) / (eps * hp.supply_pressure);
+  };
+  double p_mid = 0;
+  // 0.3 mm: the chamber stays liquid (about 1.5 MPa at the deepest point).
+  const double liquid = amplification(0.3e-3, &p_mid);
+  ASSERT_GT(p_mid, 0.5e6);
+  EXPECT_NEAR(liquid, 1.0, 0.05);  // the bulk modulus changes a little with P
+  // 0.8 mm: the chamber cavitates (the 0.63 mm that empties it, and more).
+  const double cavitated = amplification(0.8e-3, &p_mid);
+  ASSERT_LT(p_mid, hp.tank_pressure) << "the excursion must cavitate the chamber";
+  EXPECT_LT(std::abs(cavitated), 20.0)
+      << "a " << eps * hp.supply_pressure << " Pa error in the cavitated chamber became "
+      << cavitated * eps * hp.supply_pressure << " Pa after recompression";
 }
 
 }  // namespace

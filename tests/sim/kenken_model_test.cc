@@ -329,10 +329,12 @@ TEST(KenkenModelTest, BallisticFlightOfTheCentreOfMass) {
   const RunResult r = runSimulationFrom(model, nullptr, s, opt);
   ASSERT_EQ(r.summary.end, EndReason::kCompleted) << r.summary.detail;
   const double g = p.simulation.gravity;
-  // Integrator accuracy 1e-6 (relative, per step, on states of order 1 m):
-  // CM errors stay a small multiple of it over this short flight; 1e-5 m
-  // allows ten. A gravity or mass-distribution error shows up at 1e-3 m.
-  const double tol = 1e-5;
+  // 1e-6 m: the integrator's accuracy (1e-6) on these O(1 m) coordinates,
+  // the error it may commit in a single step. Every Runge–Kutta stage sees
+  // the CM acceleration −g exactly, so the CM error does not accumulate like
+  // the internal motion's (measured: 1e-9 m at accuracies 1e-4 to 1e-6). A
+  // gravity, mass or CM-location error shows up at the millimetre level.
+  const double tol = 1e-6;
   double apex = -1e9;
   for (const Sample& smp : r.samples) {
     const double t = smp.t;

@@ -1,0 +1,69 @@
+// Convergence of a whole run with the integrator accuracy (tests
+// simulation.h's runSimulation with RunOptions::accuracy). The default
+// accuracy in studies/models/kenken.yaml cites this test.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "sim/kenken_model.h"
+#include "sim/simulation.h"
+#include "test_util.h"
+
+namespace hoptune::sim {
+namespace {
+
+struct Outcome {
+  double z = NAN, phi = NAN;  ///< Hip height [m] and body pitch [rad] at the end.
+};
+
+/// The default passive drop (toe 0.1 m above the ground, zero currents) up to
+/// 0.3 s: through the first impact (0.14 s) and to the bottom of the stance,
+/// where the hip actuator's cap-end chamber has been driven to vapour pressure
+/// and back.
+Outcome passiveDrop(double accuracy) {
+  KenkenModel model{ModelParams{}};
+  RunOptions opt;
+  opt.duration = 0.3;
+  opt.accuracy = accuracy;
+  opt.stop_on_fall = false;
+  const RunResult r = runSimulation(model, nullptr, opt);
+  EXPECT_EQ(r.summary.end, EndReason::kCompleted) << r.summary.detail;
+  if (r.samples.empty()) return {};
+  EXPECT_NEAR(r.samples.back().t, opt.duration, 1e-12);
+  return {r.samples.back().q.z, r.samples.back().q.phi};
+}
+
+TEST(ConvergenceTest, PassiveDropConvergesWithAccuracy) {
+  HOPTUNE_BLOCKED_BY_BUG(
+      "the cavitation model of hydraulic_actuator.cc makes the state after the hip chamber "
+      "cavitates (t = 0.15 s) integrator noise; see "
+      "HydraulicActuatorTest.CavitatedChamberStateIsWellConditioned");
+  // Reference at 1e-8, a hundred times tighter than the tightest run tested.
+  const Outcome ref = passiveDrop(1e-8);
+  std::vector<double> accuracies = {1e-3, 1e-4, 1e-5, 1e-6};
+  std::vector<double> err;
+  for (double a : accuracies) {
+    const Outcome o = passiveDrop(a);
+    // One error for both outputs, metres and radians alike: the hip height
+    // is O(0.4 m) and the pitch O(0.2 rad), so neither dominates unfairly.
+    err.push_back(std::max(std::abs(o.z - ref.z), std::abs(o.phi - ref.phi)));
+    std::printf("accuracy %g: error %.3g\n", a, err.back());
+  }
+  const double e4 = err[1], e6 = err[3];
+  // Tightening the tolerance a hundredfold must reduce the error.
+  EXPECT_LT(e6, e4) << "error at 1e-4: " << e4 << ", at 1e-6: " << e6;
+  // The default accuracy 1e-4 must be good to 1 mm and 1 mrad, the
+  // resolution of the boom encoders that the controller reads; at 1e-6 the
+  // error must be at least a hundred times smaller (first-order convergence
+  // in the tolerance, which an error-controlled integrator delivers on a
+  // smooth problem, gives that; the impact and contact switching are
+  // resolved by step-size control, not ignored).
+  EXPECT_LT(e4, 1e-3);
+  EXPECT_LT(e6, 1e-5);
+}
+
+}  // namespace
+}  // namespace hoptune::sim

@@ -1,0 +1,166 @@
+#include "sim/toe_contact.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/kenken_model.h"
+
+namespace hoptune::sim {
+namespace {
+
+/// A point mass on a vertical slider (Simbody's Y, our z) with the toe
+/// contact at its origin, no gravity: an impact on the ground in isolation.
+struct DropRig {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::MobilizedBody::Slider body;
+  const ToeContact* contact = nullptr;
+
+  DropRig(double mass, const ContactParams& cp) {
+    // The slider moves along its F frame's x axis; turn that onto ground Y.
+    const SimTK::Transform X_GF(SimTK::Rotation(SimTK::Pi / 2, SimTK::ZAxis));
+    body = SimTK::MobilizedBody::Slider(
+        matter.Ground(), X_GF,
+        SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(1e-3))),
+        SimTK::Transform());
+    auto* c = new ToeContact(body, SimTK::Vec3(0), cp);
+    SimTK::Force::Custom(forces, c);
+    contact = c;
+    system.realizeTopology();
+  }
+
+  /// Rebound speed over impact speed for an impact at `v` [m/s].
+  double restitution(double v) {
+    SimTK::State s = system.getDefaultState();
+    body.setOneQ(s, 0, 1e-6);  // 1 µm above the ground
+    body.setOneU(s, 0, -v);
+    SimTK::RungeKuttaMersonIntegrator integ(system);
+    integ.setAccuracy(1e-8);
+    SimTK::TimeStepper ts(system, integ);
+    ts.initialize(s);
+    // A Hertzian contact lasts about 3.2 (m/k)^(2/5) v^(-1/5): 7–11 ms here.
+    // Without gravity the speed is constant once the mass is back above its
+    // start, so it can be read at any time after that.
+    for (int k = 1; k <= 500 && ts.getState().getQ()[0] <= 1e-6; ++k) ts.stepTo(k * 1e-4);
+    EXPECT_GT(ts.getState().getQ()[0], 1e-6) << "no rebound within 50 ms";
+    return body.getOneU(ts.getState(), 0) / v;
+  }
+};
+
+/// The same impact integrated here with RK4 on the 1-D Hunt–Crossley law
+/// m δ̈ = −k δ^1.5 (1 + 1.5 c δ̇), the force never pulling.
+double restitutionRk4(double mass, const ContactParams& cp, double v) {
+  double d = 0, dd = v;  // penetration and its rate
+  auto acc = [&](double x, double xd) {
+    if (x <= 0) return 0.0;
+    return -std::max(0.0, cp.stiffness * x * std::sqrt(x) * (1 + 1.5 * cp.dissipation * xd)) /
+           mass;
+  };
+  const double h = 1e-8;
+  for (int i = 0; i < 10000000; ++i) {
+    const double k1x = dd, k1v = acc(d, dd);
+    const double k2x = dd + h / 2 * k1v, k2v = acc(d + h / 2 * k1x, dd + h / 2 * k1v);
+    const double k3x = dd + h / 2 * k2v, k3v = acc(d + h / 2 * k2x, dd + h / 2 * k2v);
+    const double k4x = dd + h * k3v, k4v = acc(d + h * k3x, dd + h * k3v);
+    d += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    dd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (d < 0) break;
+  }
+  return -dd / v;
+}
+
+TEST(ToeContactTest, ElasticImpactRestitutesFully) {
+  ContactParams cp;
+  cp.dissipation = 0;
+  cp.friction = 0;
+  DropRig rig(1.0, cp);
+  // Accuracy 1e-8 on an O(1 m/s) speed: 1e-6 is a hundredfold margin.
+  EXPECT_NEAR(rig.restitution(1.0), 1.0, 1e-6);
+}
+
+TEST(ToeContactTest, HuntCrossleyRestitution) {
+  ContactParams cp;
+  cp.friction = 0;
+  const double mass = 1.0;
+  DropRig rig(mass, cp);
+  for (double v : {0.1, 0.6, 1.4}) {
+    const double e = rig.restitution(v);
+    // Against the same law integrated independently: the two integrations
+    // agree to their accuracy (1e-6 covers the 1 µm start above ground).
+    EXPECT_NEAR(e, restitutionRk4(mass, cp, v), 1e-5) << "v = " << v;
+    EXPECT_LT(e, 1.0);
+  }
+  // Small c·v: Hunt & Crossley's e ≈ 1 − c v for this form of the law
+  // (damping 1.5 c k δ^1.5 δ̇; Marhefka & Orin 1999, λ = 3(1 − e)k/(2v)).
+  // At c v = 0.05 the first-order formula is good to about 10 % of 1 − e.
+  const double v = 0.1;
+  EXPECT_NEAR(1.0 - rig.restitution(v), cp.dissipation * v, 0.1 * cp.dissipation * v);
+}
+
+TEST(ToeContactTest, NormalForceIsHuntCrossleyAndNeverPulls) {
+  ContactParams cp;
+  DropRig rig(1.0, cp);
+  SimTK::State s = rig.system.getDefaultState();
+  const double delta = 1e-3;
+  rig.body.setOneQ(s, 0, -delta);
+  rig.system.realize(s, SimTK::Stage::Velocity);
+  const ContactSample c = rig.contact->evaluate(s);
+  EXPECT_NEAR(c.penetration, delta, 1e-15);
+  // Hertzian static force: rounding only.
+  const double elastic = cp.stiffness * delta * std::sqrt(delta);
+  EXPECT_NEAR(c.normal, elastic, 1e-9 * elastic);
+  EXPECT_EQ(c.tangential, 0.0);  // no slip
+  EXPECT_TRUE(rig.contact->footSwitch(s));
+  // Penetrating at 0.2 m/s adds 1.5 c δ̇ of the elastic force.
+  rig.body.setOneU(s, 0, -0.2);
+  rig.system.realize(s, SimTK::Stage::Velocity);
+  EXPECT_NEAR(rig.contact->evaluate(s).normal, elastic * (1 + 1.5 * cp.dissipation * 0.2),
+              1e-9 * elastic);
+  // Withdrawing faster than 1/(1.5 c) the law would pull: the force is zero.
+  rig.body.setOneU(s, 0, 2.0 / (1.5 * cp.dissipation));
+  rig.system.realize(s, SimTK::Stage::Velocity);
+  EXPECT_EQ(rig.contact->evaluate(s).normal, 0.0);
+  EXPECT_FALSE(rig.contact->footSwitch(s));
+}
+
+TEST(ToeContactTest, FrictionOpposesSlipAndSaturatesAtMuN) {
+  // On the robot: toe 1 mm into the ground, the whole robot sliding at v
+  // (no rotation, so the toe slides at v too). F_t = −μ N v / √(v² + v_s²).
+  const KenkenModel model{ModelParams{}};
+  const ContactParams& cp = model.params().contact;
+  SimTK::State s = model.defaultState();
+  model.setConfiguration(s, model.nominalPose(0.45, -1e-3));
+  for (double v : {0.5, 0.02, -0.01, 0.0}) {
+    Velocity u;
+    u.xd = v;
+    model.setVelocity(s, u);
+    const Sample smp = model.sample(s);
+    const double expected =
+        -cp.friction * smp.grf_z * v / std::sqrt(v * v + cp.slip_velocity * cp.slip_velocity);
+    EXPECT_NEAR(smp.grf_x, expected, 1e-9 * smp.grf_z) << "v = " << v;
+    EXPECT_LE(smp.grf_x * v, 0.0);                            // opposes the slip
+    EXPECT_LE(std::abs(smp.grf_x), cp.friction * smp.grf_z);  // never beyond μN
+  }
+}
+
+TEST(ToeContactTest, PotentialEnergyIsIntegralOfElasticForce) {
+  // 0.4 k δ^2.5 = ∫ k δ^1.5 dδ: its derivative is the static force.
+  ContactParams cp;
+  DropRig rig(1.0, cp);
+  SimTK::State s = rig.system.getDefaultState();
+  auto energy = [&](double delta) {
+    rig.body.setOneQ(s, 0, -delta);
+    rig.system.realize(s, SimTK::Stage::Dynamics);
+    return rig.system.calcPotentialEnergy(s);
+  };
+  const double delta = 2e-3, h = 1e-7;
+  const double force = cp.stiffness * delta * std::sqrt(delta);
+  // Central difference, error O(h²) relative ≈ 1e-9; rounding 1e-16 E/h ≈ 1e-8 N.
+  EXPECT_NEAR((energy(delta + h) - energy(delta - h)) / (2 * h), force, 1e-6 * force);
+  EXPECT_EQ(energy(-1e-3), 0.0);  // no energy in the air
+}
+
+}  // namespace
+}  // namespace hoptune::sim
