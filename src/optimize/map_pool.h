@@ -17,6 +17,7 @@
 /// - Called from inside an active parallel region (an optimizer evaluating
 ///   candidates in parallel, each with its own pool), the loop runs serially
 ///   on map 0.
+/// - A MapPool itself is not thread-safe: use one pool per calling thread.
 
 #include <string>
 #include <vector>

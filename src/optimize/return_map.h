@@ -45,7 +45,30 @@
 /// `apply` is deliberately not `const`: the object *is* the mutable,
 /// per-thread part (Pinocchio's model/data split, ../shared/STYLE.md). The
 /// analysis never shares one ReturnMap between threads; it makes one per
-/// thread with a MapFactory (map_pool.h).
+/// thread with a MapFactory (map_pool.h). The factory captures only
+/// immutable data (model and controller parameters, the reference orbit)
+/// by value, and each map builds its own Simbody system from it.
+///
+/// Notes for the Kenken apex map (not written yet)
+/// -----------------------------------------------
+/// - Section: the flight apex (vertical hip velocity crossing zero from
+///   above, accepted only in flight: the same crossing happens in stance).
+///   The forward position x is dropped (the dynamics are translation
+///   invariant), so it is not a state.
+/// - Controller clock: the 0.5 ms sampler's phase at the apex is part of the
+///   true state. Either restart the sampler at the section (phase 0 by
+///   definition: smooth map, a documented modelling choice), or carry the
+///   phase as a state; say which. A step-size study (step_size_study.h)
+///   shows the kink if the choice leaks into the Jacobian.
+/// - Integrator accuracy near 1e-9 and relative FD steps 1e-7…1e-5 were the
+///   working window for an apex map (../shared/DEPENDENCIES.md); pick the
+///   scales so that ε·scale_i lands there.
+/// - States that are fast and strongly damped (spool positions, chamber
+///   pressures) may be set from a rule (e.g. their value on the reference
+///   orbit at the apex) rather than carried; their multipliers would be ~0.
+/// - A gait whose energy is not regulated by the controller would show a
+///   multiplier near 1; that is information about the controller, so do not
+///   declare it neutral (floquet.h) unless the model really conserves it.
 
 #include <functional>
 #include <limits>

@@ -66,7 +66,9 @@ TEST(DeterminismTest, BasinIsIdenticalOnOneAndTwoThreads) {
   const BasinTable two = estimateBasin(pool2, r.fixed_point.x, o);
   EXPECT_EQ(pool2.lastThreadCount(), 2);
   EXPECT_EQ(basinCsv(one), basinCsv(two));
-  EXPECT_GT(one.recovered, 0);
+  // Both outcomes occur on this grid (the basin is a thin diagonal strip).
+  EXPECT_GT(one.recovered, 1);
+  EXPECT_GT(one.failed, 0);
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
 // Tests of fixed_point.h on closed-form maps with known fixed points.
+// Tolerances: 1e-10 is the default Newton residual (scaled, scales 1 here);
+// on these maps S − I is well conditioned, so the error is of that order.
 #include "optimize/fixed_point.h"
 
 #include <cmath>

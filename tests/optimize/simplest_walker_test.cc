@@ -124,8 +124,11 @@ TEST(SimplestWalkerTest, PeriodDoublingIsNearGamma0151) {
       hi = mid;
     }
   }
-  // Garcia et al. give γ ≈ 0.0151; the issue accepts ±0.0005.
-  EXPECT_NEAR(0.5 * (lo + hi), 0.0151, 5e-4);
+  // Garcia et al. give γ ≈ 0.0151 (4 decimals: ±5e-5 rounding); we find
+  // 0.01509. The issue accepts ±5e-4; 1e-4 is the published rounding plus
+  // the bisection's ±1e-5, with margin.
+  RecordProperty("gamma_period_doubling", std::to_string(0.5 * (lo + hi)));
+  EXPECT_NEAR(0.5 * (lo + hi), 0.0151, 1e-4);
 }
 
 }  // namespace
