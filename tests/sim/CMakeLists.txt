@@ -32,3 +32,9 @@ hoptune_add_test(sim_hop_detector_test
 hoptune_add_test(sim_toe_contact_test
   SOURCES toe_contact_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_control_sampler_test
+  SOURCES control_sampler_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_atomic_file_test
+  SOURCES atomic_file_test.cc
+  LIBS hoptune_sim)

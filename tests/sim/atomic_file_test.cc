@@ -1,0 +1,76 @@
+#include "sim/atomic_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "test_util.h"
+
+namespace hoptune::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(AtomicFileTest, WritesAndReplacesWithoutLeavingTemporaries) {
+  const std::string dir = test::tempPath("atomic_dir");
+  fs::remove_all(dir);
+  makeDirectories(dir + "/a/b");
+  ASSERT_TRUE(fs::is_directory(dir + "/a/b"));
+  makeDirectories(dir + "/a/b");  // existing: fine
+  const std::string path = dir + "/a/b/out.csv";
+  const std::string binary("t,x\n0,1\n\0tail", 13);  // embedded NUL survives
+  writeFileAtomic(path, binary);
+  EXPECT_EQ(readAll(path), binary);
+  writeFileAtomic(path, "second\n");
+  EXPECT_EQ(readAll(path), "second\n");
+  // Only the target is left in the directory.
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir + "/a/b")) {
+    EXPECT_EQ(e.path().filename(), "out.csv");
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1);
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFileTest, FailureNamesThePathAndKeepsTheOldFile) {
+  const std::string dir = test::tempPath("atomic_fail");
+  fs::remove_all(dir);
+  makeDirectories(dir);
+  // A directory in the way of the rename: the old content must stay whole.
+  const std::string target = dir + "/result";
+  makeDirectories(target + "/occupied");
+  try {
+    writeFileAtomic(target, "new");
+    ADD_FAILURE() << "renaming over a non-empty directory succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(target), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_directory(target + "/occupied"));
+  // No temporary left behind.
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    (void)e;
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1);
+  // A file where a directory should be.
+  const std::string file = dir + "/plain";
+  writeFileAtomic(file, "x");
+  EXPECT_THROW(makeDirectories(file + "/sub"), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hoptune::sim
