@@ -121,8 +121,13 @@ void transition(const SensorReading& s, const FsmParams& p, FsmState& state) {
       return;
     case Phase::EXTEND: {
       const double r = measuredVirtualLeg(s.q1, s.q2, s.q3, p.link_length).r;
-      // ext_max: r ≥ r_max or ż − ż_d > 0 → POSE (Table 2, with ż for z)
-      if (r >= p.r_max || state.estimator.rate.z - p.zdot_d > 0.0) {
+      // ext_max: r ≥ r_max or ż − ż_d > 0 → POSE (Table 2, with ż for z);
+      // extension (ext_end_on_phidot = 1): r ≥ r_max or φ̇ ≤ phidot_ext.
+      const bool rate_guard =
+          p.ext_end_on_phidot != 0.0
+              ? state.estimator.rate.phi <= p.phidot_ext
+              : state.estimator.rate.z - p.zdot_d > 0.0;
+      if (r >= p.r_max || rate_guard) {
         state.phase = Phase::POSE;
         fire(Event::EXT_MAX, s.t, state);
       }
@@ -139,8 +144,14 @@ std::optional<CurrentCommand> swingCommand(const SensorReading& s,
                                            const FsmParams& p,
                                            const FsmState& state) {
   const double t = s.t - state.t_lift_off;  // time since lift-off
+  // Body-relative target of eq. (19). Extension (touchdown_frame_world = 1):
+  // θ_f is a world leg angle, so the body-relative target is θ_f − φ with
+  // the pitch of this sample (docs/conventions.md: world angle = θ + φ).
+  const double theta_target = p.touchdown_frame_world != 0.0
+                                  ? state.theta_touchdown - s.phi
+                                  : state.theta_touchdown;
   const double theta_ref = swingAngleReference(  // eq. (19)
-      t, state.theta_lift_off, state.theta_touchdown, p.f_s);
+      t, state.theta_lift_off, theta_target, p.f_s);
   const double r_ref = clamp(  // eq. (20), corrected, within the reach
       legLengthReference(t, state.r_lift_off, p.r_ret, p.r_0, p.f_r),
       minReach(p.link_length), maxReach(p.link_length));
@@ -154,6 +165,15 @@ std::optional<CurrentCommand> swingCommand(const SensorReading& s,
 }
 
 }  // namespace
+
+double attitudeCommand(double phi, double phi_rate, bool one_sided,
+                       const FsmParams& params) {
+  const double pitch_error = phi - params.phi_d;
+  // eq. (15): one-sided, acts only for φ − φ_d ≤ 0
+  if (one_sided && pitch_error > 0.0) return 0.0;
+  // Table 2 PITCH / eq. (15): −K_p (φ − φ_d); extension: − K_d φ̇
+  return -params.k_p * pitch_error - params.k_d * phi_rate;
+}
 
 bool isStance(Phase phase) {
   return phase == Phase::HOLD || phase == Phase::PITCH ||
@@ -237,18 +257,27 @@ CurrentCommand step(const SensorReading& s, const FsmParams& p,
   transition(s, p, state);
 
   // Control action of the (new) phase, Table 2.
-  const double pitch_error = s.phi - p.phi_d;
+  const double phi_rate = state.estimator.rate.phi;
   CurrentCommand command;
   switch (state.phase) {
-    case Phase::HOLD:  // i1 = 0, i2 = 0
+    case Phase::HOLD:
+      // Table 2: i1 = 0, i2 = 0. Extension (hold_attitude = 1): the
+      // two-sided attitude law of PITCH also acts in HOLD.
+      if (p.hold_attitude != 0.0) {
+        command.i1 = attitudeCommand(s.phi, phi_rate, false, p);
+      }
+      break;
     case Phase::POSE:  // i1 = 0, i2 = 0
       break;
     case Phase::PITCH:
-      command.i1 = -p.k_p * pitch_error;  // Table 2: −K_p (φ − φ_d)
+      // Table 2: −K_p (φ − φ_d); extension: − K_d φ̇ (0 for K_d = 0)
+      command.i1 = attitudeCommand(s.phi, phi_rate, false, p);
       break;
     case Phase::EXTEND:
-      command.i1 = pitch_error <= 0.0 ? -p.k_p * pitch_error : 0.0;  // eq. (15)
-      command.i2 = p.i_c;                                            // eq. (16)
+      // eq. (15), one-sided; extension (pitch_two_sided = 1): both signs of
+      // φ − φ_d; extension: − K_d φ̇ (0 for K_d = 0)
+      command.i1 = attitudeCommand(s.phi, phi_rate, p.pitch_two_sided == 0.0, p);
+      command.i2 = p.i_c;  // eq. (16)
       break;
     case Phase::SWING: {
       const std::optional<CurrentCommand> swing = swingCommand(s, p, state);

@@ -12,9 +12,12 @@
 /// of docs/conventions.md.
 ///
 /// States and control actions (Table 2):
-///   HOLD    i1 = 0, i2 = 0
-///   PITCH   i1 = −K_p (φ − φ_d), i2 = 0
-///   EXTEND  i1 = eq. (15): −K_p (φ − φ_d) if φ ≤ φ_d, else 0;  i2 = i_c
+///   HOLD    i1 = 0, i2 = 0   (extension hold_attitude = 1: i1 as in PITCH)
+///   PITCH   i1 = −K_p (φ − φ_d) − K_d φ̇, i2 = 0   (K_d: extension, 0 =
+///           the paper)
+///   EXTEND  i1 = eq. (15): −K_p (φ − φ_d) − K_d φ̇ if φ ≤ φ_d, else 0;
+///           i2 = i_c   (K_d and, with pitch_two_sided = 1, acting for
+///           either sign of φ − φ_d: extensions)
 ///   POSE    i1 = 0, i2 = 0
 ///   SWING   i_j = −K_j (q_j − q̄_j), eqs. (21)–(22), q̄ = IK(r̄(t), θ̄(t))
 ///   FALLEN  i1 = 0, i2 = 0 (our addition: latched safe state)
@@ -26,7 +29,8 @@
 ///            bottom comes before phi_neg (our reading: Table 2 does not say
 ///            what HOLD does at the bottom; staying in HOLD would skip the
 ///            knee thrust of the whole stance)
-///   ext_max  EXTEND → POSE    r ≥ r_max or ż − ż_d > 0
+///   ext_max  EXTEND → POSE    r ≥ r_max or ż − ż_d > 0; with the
+///            extension ext_end_on_phidot = 1: r ≥ r_max or φ̇ ≤ phidot_ext
 ///   lift_off any stance state (HOLD, PITCH, EXTEND, POSE) → SWING, sw = 0
 ///            (Table 2 lists it for POSE; a stance may end earlier)
 ///   fall     any state → FALLEN (our addition, see FallReason)
@@ -50,6 +54,10 @@
 ///  - θ, θ_lo, θ_f, θ̄ are all the body-relative virtual-leg angle (from
 ///    −z_B), as in the paper, whose IK of the four-bar is body-relative; the
 ///    body pitch φ is not added to the touchdown angle of eqs. (17)–(18).
+///    Extension (touchdown_frame_world = 1): θ_f is read as the world leg
+///    angle (from −z_W, Raibert's foot placement, ref. [1] of the paper;
+///    eq. (18)'s neutral angle is a world angle), so the swing target of
+///    eq. (19) is θ_f − φ, with φ of the current sample.
 ///  - θ_lo and r_lo come from the ideal four-bar kinematics of the measured
 ///    (q1, q2), so that q̄ = q at the lift-off sample and the swing command
 ///    starts without a jump; ẋ in eqs. (17)–(18) is the estimated hip speed
@@ -100,7 +108,9 @@ struct FsmState {
   double t_lift_off = 0.0;       ///< Start of the current/last flight [s].
   double theta_lift_off = 0.0;   ///< θ_lo of eq. (19) [rad].
   double r_lift_off = 0.0;       ///< r_lo of eq. (20) [m].
-  double theta_touchdown = 0.0;  ///< Touchdown target θ_f, eq. (17) [rad].
+  double theta_touchdown = 0.0;  ///< Touchdown target θ_f, eq. (17): body-
+                                 ///< relative, or world with
+                                 ///< touchdown_frame_world = 1 [rad].
   double stance_time = 0.0;      ///< T_s of eq. (18) [s].
   bool q3dot_was_negative = false;  ///< q̇3 < 0 seen in this stance, after
                                     ///< bottom_min_time (bottom guard).
@@ -134,6 +144,12 @@ double swingAngleReference(double t, double theta_lift_off,
 /// lift-off, before clamping to the reach of the four-bar [m].
 double legLengthReference(double t, double r_lift_off, double r_ret,
                           double r_0, double f_r);
+
+/// Stance attitude law: −K_p (φ − φ_d) − K_d φ̇, or 0 if `one_sided` and
+/// φ − φ_d > 0 (eq. (15) as printed). K_d = 0 gives Table 2's PITCH law
+/// (one_sided = false) and eq. (15) (one_sided = true) exactly [A].
+double attitudeCommand(double phi, double phi_rate, bool one_sided,
+                       const FsmParams& params);
 
 /// Names for logs: "HOLD", ..., "td_pos", ..., "hip_too_low", ...
 const char* toString(Phase phase);

@@ -159,6 +159,10 @@ FsmParams fromNode(const YAML::Node& root, const std::string& source) {
 
 }  // namespace
 
+bool isSwitch(const FsmParamField& field) {
+  return std::string_view(field.unit) == "-";
+}
+
 void validate(const FsmParams& params, const std::string& source) {
   for (const FsmParamField& field : kFsmParamFields) {
     const double value = params.*(field.member);
@@ -188,6 +192,15 @@ void validate(const FsmParams& params, const std::string& source) {
                     "[" + formatNumber(field.min) + ", " +
                         formatNumber(nyquist) + ") Hz",
                     "below the Nyquist frequency 1/(2 sample_period)");
+  }
+  // Switches of the extensions: exactly 0 (the paper's law) or 1.
+  for (const FsmParamField& field : kFsmParamFields) {
+    if (!isSwitch(field)) continue;
+    const double value = params.*(field.member);
+    if (!(value == 0.0 || value == 1.0)) {
+      throwOutOfRange(source, field, value, "{0, 1}",
+                      "a switch: 0 = the paper's law, 1 = the extension");
+    }
   }
 }
 

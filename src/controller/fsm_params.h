@@ -104,6 +104,36 @@ struct FsmParams {
   /// Longest admissible flight (lift-off to touchdown, or start to the first
   /// touchdown) [s], range [0.05, 10].
   double fall_flight_max = 1.0;
+
+  // Extensions of the paper's laws (our additions, studies/section5/README.md
+  // "Extensions that made it hop"). Each default reproduces the paper's law
+  // exactly; 0/1 switches are doubles because the table holds doubles, and
+  // validate() accepts only 0 or 1 for them.
+  /// 0: θ_f of eq. (17) is a body-relative leg angle (from −z_B), as the
+  /// paper's body-relative IK reads. 1 (extension): θ_f is the world leg
+  /// angle (from −z_W, Raibert's foot placement), so the swing servo places
+  /// the leg at θ_f − φ relative to the body, with φ of the current sample
+  /// [-], range [0, 1], 0 or 1.
+  double touchdown_frame_world = 0.0;
+  /// Pitch-rate damping K_d of the stance attitude law (extension):
+  /// i1 = −K_p (φ − φ_d) − K_d φ̇ in PITCH and EXTEND, φ̇ the estimated rate
+  /// [A/(rad/s)], range [0, 1]. 0 is the paper's law.
+  double k_d = 0.0;
+  /// 0: eq. (15) as printed, the EXTEND hip law acts only when φ ≤ φ_d.
+  /// 1 (extension): the EXTEND hip law acts for either sign of φ − φ_d
+  /// (Raibert's stance attitude servo) [-], range [0, 1], 0 or 1.
+  double pitch_two_sided = 0.0;
+  /// 1 (extension): the attitude law of PITCH also acts in HOLD; 0: HOLD
+  /// commands i1 = 0 (Table 2) [-], range [0, 1], 0 or 1.
+  double hold_attitude = 0.0;
+  /// 1 (extension): ext_max fires on r ≥ r_max or φ̇ ≤ phidot_ext, instead
+  /// of r ≥ r_max or ż − ż_d > 0 (Table 2): the knee thrust, the only
+  /// nose-down stance action, lasts until the nose-up pitch rate is
+  /// cancelled [-], range [0, 1], 0 or 1.
+  double ext_end_on_phidot = 0.0;
+  /// Pitch-rate threshold of the φ̇ ext_max guard (used only when
+  /// ext_end_on_phidot = 1) [rad/s], range [−10, 10].
+  double phidot_ext = 0.0;
 };
 
 /// Key, SI unit and valid (closed) range of one FsmParams field.
@@ -116,8 +146,9 @@ struct FsmParamField {
 };
 
 /// One entry per field of FsmParams, in file order. The optimizer may use
-/// [min, max] as box bounds.
-inline constexpr std::array<FsmParamField, 25> kFsmParamFields{{
+/// [min, max] as box bounds, except for the 0/1 switches (unit "-",
+/// isSwitch()), which take only the values 0 and 1.
+inline constexpr std::array<FsmParamField, 31> kFsmParamFields{{
     {"k_p", "A/rad", 0.0, 1.0, &FsmParams::k_p},
     {"phi_d", "rad", -0.5, 0.5, &FsmParams::phi_d},
     {"zdot_d", "m/s", -1.0, 2.0, &FsmParams::zdot_d},
@@ -144,7 +175,18 @@ inline constexpr std::array<FsmParamField, 25> kFsmParamFields{{
     {"fall_phi_max", "rad", 0.0, 1.5, &FsmParams::fall_phi_max},
     {"fall_stance_max", "s", 0.05, 5.0, &FsmParams::fall_stance_max},
     {"fall_flight_max", "s", 0.05, 10.0, &FsmParams::fall_flight_max},
+    {"touchdown_frame_world", "-", 0.0, 1.0,
+     &FsmParams::touchdown_frame_world},
+    {"k_d", "A/(rad/s)", 0.0, 1.0, &FsmParams::k_d},
+    {"pitch_two_sided", "-", 0.0, 1.0, &FsmParams::pitch_two_sided},
+    {"hold_attitude", "-", 0.0, 1.0, &FsmParams::hold_attitude},
+    {"ext_end_on_phidot", "-", 0.0, 1.0, &FsmParams::ext_end_on_phidot},
+    {"phidot_ext", "rad/s", -10.0, 10.0, &FsmParams::phidot_ext},
 }};
+
+/// True for a 0/1 switch of an extension: unit "-" and range [0, 1];
+/// validate() accepts only 0 or 1 for it.
+bool isSwitch(const FsmParamField& field);
 
 /// A parameter set or file that cannot be used. what() names the source
 /// (file), the key, the offending value and the valid range.
@@ -155,7 +197,9 @@ class ParamError : public std::runtime_error {
 
 /// Checks every field against its range in kFsmParamFields, then the checks
 /// that involve two fields: r_max, r_0 and r_ret within the reach
-/// [l, 3 l] of the four-bar, and rate_cutoff_frequency < 1/(2 sample_period).
+/// [l, 3 l] of the four-bar, rate_cutoff_frequency < 1/(2 sample_period),
+/// and the 0/1 switches (touchdown_frame_world, pitch_two_sided,
+/// hold_attitude, ext_end_on_phidot) exactly 0 or 1.
 /// Throws ParamError naming `source` on the first violation.
 void validate(const FsmParams& params, const std::string& source = "FsmParams");
 

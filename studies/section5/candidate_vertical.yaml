@@ -38,3 +38,11 @@ fall_z_min: 0.20       # [m] hand guess: below the 0.31 m minimum leg length at 
 fall_phi_max: 0.8      # [rad] hand guess: 46 deg; the simulated passive drop reaches 0.68 rad and lands
 fall_stance_max: 0.5   # [s] hand guess: about three times the expected stance time
 fall_flight_max: 1.0   # [s] hand guess: about three times the expected flight time
+
+# --- extensions (src/controller/fsm_params.h; 0 = the paper's law) ---
+touchdown_frame_world: 0  # [-] 0: theta_f body-relative as in the paper (eq. 17)
+k_d: 0.0                  # [A/(rad/s)] 0: no pitch-rate damping (Table 2 PITCH, eq. 15)
+pitch_two_sided: 0        # [-] 0: eq. (15) one-sided in EXTEND
+hold_attitude: 0          # [-] 0: HOLD commands i1 = 0 (Table 2)
+ext_end_on_phidot: 0      # [-] 0: ext_max on r >= r_max or zdot - zdot_d > 0 (Table 2)
+phidot_ext: 0.0           # [rad/s] unused while ext_end_on_phidot = 0

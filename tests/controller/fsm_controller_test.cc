@@ -983,5 +983,242 @@ TEST(controller_fsm_controller, StepDoesNotAllocate) {
   EXPECT_GT(g_allocations.load(), after);
 }
 
+// ---------------------------------------------------- extensions (ours)
+
+// All extensions on, for the allocation and determinism checks.
+FsmParams extensionParams() {
+  FsmParams p = testParams();
+  p.touchdown_frame_world = 1.0;
+  p.k_d = 0.002;
+  p.pitch_two_sided = 1.0;
+  p.hold_attitude = 1.0;
+  p.ext_end_on_phidot = 1.0;
+  p.phidot_ext = -0.5;
+  return p;
+}
+
+TEST(controller_fsm_controller, AttitudeCommandHandValues) {
+  FsmParams p = testParams();  // K_p = 0.05, φ_d = −0.1
+  p.k_d = 0.02;
+  // φ − φ_d = 0.2, φ̇ = 1: −0.05 · 0.2 − 0.02 · 1 = −0.03 A (two-sided).
+  EXPECT_NEAR(attitudeCommand(0.1, 1.0, false, p), -0.03, kTol);
+  // One-sided (eq. (15)) and φ > φ_d: 0, whatever φ̇.
+  EXPECT_EQ(attitudeCommand(0.1, 1.0, true, p), 0.0);
+  EXPECT_EQ(attitudeCommand(0.1, -1.0, true, p), 0.0);
+  // φ − φ_d = −0.2, φ̇ = −0.5: 0.01 + 0.01 = 0.02 A, one- or two-sided.
+  EXPECT_NEAR(attitudeCommand(-0.3, -0.5, true, p), 0.02, kTol);
+  EXPECT_NEAR(attitudeCommand(-0.3, -0.5, false, p), 0.02, kTol);
+  // φ = φ_d: eq. (15) acts (φ ≤ φ_d), only the damping remains.
+  EXPECT_NEAR(attitudeCommand(-0.1, 0.25, true, p), -0.005, kTol);
+}
+
+TEST(controller_fsm_controller, AttitudeCommandDefaultsAreThePapersLaws) {
+  const FsmParams p = testParams();  // K_d = 0 (default)
+  for (double phi : {-0.4, -0.1, -0.05, 0.0, 0.3}) {
+    for (double rate : {-3.0, 0.0, 2.0}) {
+      const double e = phi - p.phi_d;
+      EXPECT_EQ(attitudeCommand(phi, rate, false, p), -p.k_p * e);
+      EXPECT_EQ(attitudeCommand(phi, rate, true, p),
+                e <= 0.0 ? -p.k_p * e : 0.0);
+    }
+  }
+}
+
+// Turns the body at `rate` for n samples; returns the last command.
+CurrentCommand turnBody(Driver& d, double rate, int n) {
+  CurrentCommand c;
+  for (int i = 0; i < n; ++i) {
+    d.reading.phi += rate * d.params.sample_period;
+    c = d.step();
+  }
+  return c;
+}
+
+TEST(controller_fsm_controller, PitchLawWithRateDamping) {
+  FsmParams p = testParams();
+  p.k_d = 0.002;
+  Driver d{p};
+  touchDownNegative(d);  // φ = φ_d − 0.1
+  const CurrentCommand c = turnBody(d, 1.0, 150);
+  ASSERT_EQ(d.state.phase, Phase::PITCH);
+  // φ̇ estimate after 150 samples of a 1 rad/s ramp (and the touchdown step
+  // of φ before it), both transients decayed like a^150 ≈ 6e-11.
+  EXPECT_NEAR(d.state.estimator.rate.phi, 1.0, 1e-8);
+  // φ = φ_d − 0.1 + 0.075: −0.05 · (−0.025) − 0.002 · 1 = −0.00075 A.
+  EXPECT_NEAR(c.i1, -0.00075, 1e-10);
+  EXPECT_NEAR(c.i1,
+              -p.k_p * (d.reading.phi - p.phi_d) -
+                  p.k_d * d.state.estimator.rate.phi,
+              kTol);
+  EXPECT_EQ(c.i2, 0.0);
+}
+
+TEST(controller_fsm_controller, PitchLawDefaultIgnoresTheRate) {
+  Driver d{testParams()};  // K_d = 0
+  touchDownNegative(d);
+  const CurrentCommand c = turnBody(d, 1.0, 100);
+  ASSERT_EQ(d.state.phase, Phase::PITCH);
+  EXPECT_EQ(c.i1, -d.params.k_p * (d.reading.phi - d.params.phi_d));
+}
+
+TEST(controller_fsm_controller, TwoSidedExtendLaw) {
+  FsmParams p = testParams();
+  p.pitch_two_sided = 1.0;
+  Driver d{p};
+  touchDownNegative(d);
+  passBottom(d);
+  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  d.reading.phi = p.phi_d + 0.06;  // φ > φ_d: now −K_p (φ − φ_d) = −0.003 A
+  CurrentCommand c = d.step();
+  EXPECT_NEAR(c.i1, -0.003, kTol);
+  EXPECT_EQ(c.i2, p.i_c);
+  d.reading.phi = p.phi_d - 0.06;  // φ ≤ φ_d: as eq. (15), 0.003 A
+  c = d.step();
+  EXPECT_NEAR(c.i1, 0.003, kTol);
+}
+
+TEST(controller_fsm_controller, OneSidedExtendLawWithRateDamping) {
+  FsmParams p = testParams();
+  p.k_d = 0.002;
+  Driver d{p};
+  touchDownNegative(d);
+  passBottom(d);
+  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  d.reading.phi = p.phi_d - 0.06;
+  CurrentCommand c = turnBody(d, -1.0, 100);  // φ̇ → −1 rad/s, φ ≤ φ_d
+  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  // −0.05 · (−0.06 − 0.05) − 0.002 · (−1) = 0.0055 + 0.002 = 0.0075 A.
+  EXPECT_NEAR(c.i1, 0.0075, 1e-8);
+  d.reading.phi = p.phi_d + 0.06;  // φ > φ_d: eq. (15) switch, i1 = 0
+  c = d.step();
+  EXPECT_EQ(c.i1, 0.0);
+}
+
+TEST(controller_fsm_controller, HoldAttitudeExtension) {
+  FsmParams p = testParams();
+  p.hold_attitude = 1.0;
+  Driver d{p};
+  touchDownPositive(d);  // φ = 0 > φ_d
+  const CurrentCommand c = d.step();
+  ASSERT_EQ(d.state.phase, Phase::HOLD);
+  // −K_p (φ − φ_d) = −0.05 · 0.1 = −0.005 A (Table 2's HOLD: 0).
+  EXPECT_NEAR(c.i1, -0.005, kTol);
+  EXPECT_EQ(c.i2, 0.0);
+}
+
+TEST(controller_fsm_controller, ExtMaxOnPitchRateExtension) {
+  FsmParams p = testParams();
+  p.ext_end_on_phidot = 1.0;
+  p.phidot_ext = -0.5;
+  Driver d{p};
+  touchDownNegative(d);
+  passBottom(d);
+  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  // ż = 0.5 m/s > ż_d no longer ends the thrust.
+  for (int i = 0; i < 100; ++i) {
+    d.reading.z += 0.5 * p.sample_period;
+    d.step();
+  }
+  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  // φ̇ = −1 rad/s: fires on the first sample with estimated φ̇ ≤ −0.5.
+  double previous_rate = 0.0;
+  for (int i = 0; i < 200 && d.state.phase == Phase::EXTEND; ++i) {
+    previous_rate = d.state.estimator.rate.phi;
+    d.reading.phi -= 1.0 * p.sample_period;
+    d.step();
+  }
+  ASSERT_EQ(d.state.phase, Phase::POSE);
+  EXPECT_EQ(d.state.last_event, Event::EXT_MAX);
+  EXPECT_LE(d.state.estimator.rate.phi, -0.5);
+  EXPECT_GT(previous_rate, -0.5);
+}
+
+TEST(controller_fsm_controller, ExtMaxOnPitchRateKeepsTheLegLengthGuard) {
+  FsmParams p = testParams();
+  p.ext_end_on_phidot = 1.0;
+  p.phidot_ext = -0.5;
+  Driver d{p};
+  touchDownNegative(d);
+  passBottom(d);
+  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  d.reading.q2 = 0.0;  // straight leg, r = 3 l = 0.54 ≥ r_max
+  d.reading.q3 = 0.0;
+  d.step();
+  EXPECT_EQ(d.state.phase, Phase::POSE);
+  EXPECT_EQ(d.state.last_event, Event::EXT_MAX);
+}
+
+// A flight reading at t = 1.3 s, 0.3 s after lift-off: θ̄ = θ_f (t ≥ 1/(2 f_s))
+// and r̄ = r_0 (t ≥ 1/f_r); returns the swing command for body pitch φ.
+CurrentCommand swingAtTarget(const FsmParams& p, double phi) {
+  FsmState state = initialState(p);
+  state.started = true;
+  state.t_previous = 1.29;
+  state.t_lift_off = 1.0;
+  state.theta_lift_off = -0.3;
+  state.r_lift_off = 0.5;
+  state.theta_touchdown = 0.2;
+  SensorReading s = flightReading();
+  s.t = 1.3;
+  s.phi = phi;
+  s.q1 = 0.1;
+  s.q2 = -1.0;
+  const CurrentCommand c = step(s, p, state);
+  EXPECT_EQ(state.phase, Phase::SWING);
+  return c;
+}
+
+TEST(controller_fsm_controller, WorldFrameTouchdownAngle) {
+  FsmParams p = testParams();
+  p.k_1 = 0.01;  // small enough that nothing saturates
+  p.k_2 = 0.01;
+  p.touchdown_frame_world = 1.0;
+  // θ_f = 0.2 in W, φ = 0.05: body-relative target θ̄ = 0.15, r̄ = 0.45.
+  // IK by hand: q̄2 = −acos(((0.45/0.18)² − 5)/4) = −acos(0.3125),
+  // q̄1 = −0.15 + atan2(sin q̄2, 2 + cos q̄2).
+  const double q2_ref = -1.252972622867016;
+  const double q1_ref = -0.5397607327974748;
+  const CurrentCommand c = swingAtTarget(p, 0.05);
+  EXPECT_NEAR(c.i1, -0.01 * (0.1 - q1_ref), kTol);   // eq. (21)
+  EXPECT_NEAR(c.i2, -0.01 * (-1.0 - q2_ref), kTol);  // eq. (22)
+}
+
+TEST(controller_fsm_controller, BodyFrameTouchdownAngleIsTheDefault) {
+  FsmParams p = testParams();
+  p.k_1 = 0.01;  // small enough that nothing saturates
+  p.k_2 = 0.01;
+  // Default: θ̄ = θ_f = 0.2 relative to the body, whatever φ.
+  const double q2_ref = -1.252972622867016;
+  const double q1_ref = -0.5897607327974748;
+  for (double phi : {0.0, 0.05, -0.2}) {
+    const CurrentCommand c = swingAtTarget(p, phi);
+    EXPECT_NEAR(c.i1, -0.01 * (0.1 - q1_ref), kTol) << phi;
+    EXPECT_NEAR(c.i2, -0.01 * (-1.0 - q2_ref), kTol) << phi;
+  }
+  // World frame at φ = 0 is the same command.
+  p.touchdown_frame_world = 1.0;
+  const CurrentCommand c = swingAtTarget(p, 0.0);
+  EXPECT_NEAR(c.i1, -0.01 * (0.1 - q1_ref), kTol);
+}
+
+TEST(controller_fsm_controller, ExtensionsDeterministicAndAllocationFree) {
+  const FsmParams p = extensionParams();
+  StrideGenerator gen(1e-4);
+  std::vector<SensorReading> input;
+  for (long k = 0; k < 8000; ++k) input.push_back(gen.sample(k));
+  std::vector<CurrentCommand> out_a(input.size()), out_b(input.size());
+  FsmState a = initialState(p), b = initialState(p);
+  const long before = g_allocations.load();
+  for (std::size_t k = 0; k < input.size(); ++k) out_a[k] = step(input[k], p, a);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  for (std::size_t k = 0; k < input.size(); ++k) out_b[k] = step(input[k], p, b);
+  for (std::size_t k = 0; k < input.size(); ++k) {
+    ASSERT_TRUE(sameBits(out_a[k].i1, out_b[k].i1) &&
+                sameBits(out_a[k].i2, out_b[k].i2))
+        << "k=" << k;
+  }
+  EXPECT_TRUE(sameState(a, b));
+}
+
 }  // namespace
 }  // namespace hoptune::controller

@@ -85,6 +85,10 @@ FsmParams oddValues() {
   FsmParams p;
   for (const FsmParamField& field : kFsmParamFields) {
     double& v = p.*(field.member);
+    if (isSwitch(field)) {
+      v = 1.0;  // a switch takes only 0 or 1; 1 is not its default
+      continue;
+    }
     v = v != 0.0 ? std::nextafter(v, 0.0) : std::nextafter(0.0, 1.0);
   }
   return p;
@@ -198,6 +202,45 @@ TEST(controller_fsm_params, WrittenFileNamesUnitsAndRanges) {
   tiny.bottom_min_time = 2e-7;
   EXPECT_NE(fsmParamsToYaml(tiny).find("bottom_min_time: 2.0e-07  #"),
             std::string::npos);
+}
+
+TEST(controller_fsm_params, SwitchesAcceptOnlyZeroOrOne) {
+  int switches = 0;
+  for (const FsmParamField& field : kFsmParamFields) {
+    if (!isSwitch(field)) continue;
+    ++switches;
+    EXPECT_EQ(field.min, 0.0) << field.key;
+    EXPECT_EQ(field.max, 1.0) << field.key;
+    EXPECT_EQ(FsmParams{}.*(field.member), 0.0) << field.key;  // paper's law
+    FsmParams p;
+    p.*(field.member) = 1.0;
+    EXPECT_NO_THROW(validate(p)) << field.key;
+    p.*(field.member) = 0.5;
+    try {
+      validate(p, "src.yaml");
+      ADD_FAILURE() << field.key << ": 0.5 accepted";
+    } catch (const ParamError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(field.key), std::string::npos) << message;
+      EXPECT_NE(message.find("{0, 1}"), std::string::npos) << message;
+    }
+    const std::string text = fsmParamsToYaml(FsmParams{});
+    const std::string key = std::string(field.key) + ": 0";
+    std::string bad = text;
+    bad.replace(bad.find(key), key.size(), std::string(field.key) + ": 0.25");
+    EXPECT_THROW(fsmParamsFromYaml(bad, "text"), ParamError) << field.key;
+  }
+  // touchdown_frame_world, pitch_two_sided, hold_attitude, ext_end_on_phidot
+  EXPECT_EQ(switches, 4);
+}
+
+TEST(controller_fsm_params, ExtensionDefaultsAreThePapersLaws) {
+  const FsmParams p;
+  EXPECT_EQ(p.touchdown_frame_world, 0.0);
+  EXPECT_EQ(p.k_d, 0.0);
+  EXPECT_EQ(p.pitch_two_sided, 0.0);
+  EXPECT_EQ(p.hold_attitude, 0.0);
+  EXPECT_EQ(p.ext_end_on_phidot, 0.0);
 }
 
 TEST(controller_fsm_params, AcceptsIntegersSignsAndComments) {
