@@ -40,8 +40,11 @@ class ControlSampler : public SimTK::PeriodicEventHandler {
 
   /// Takes one sample at the state's time unless one was already taken then.
   void sampleNow(SimTK::State& state) const;
-  /// Forget the last sample time, for a fresh run.
-  void reset() const { last_sample_time_ = -std::numeric_limits<double>::infinity(); }
+  /// Forget the last sample time and any error, for a fresh run.
+  void reset() const {
+    last_sample_time_ = -std::numeric_limits<double>::infinity();
+    error_.clear();
+  }
   /// Record that a sample was taken at `t` (a run restarted between samples).
   void markSampled(double t) const { last_sample_time_ = t; }
   /// Time of the last sample taken.

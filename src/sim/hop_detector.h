@@ -51,7 +51,10 @@ class HopDetector {
   double debounce_;
   bool have_open_ = false;
   bool pending_ = false;      // raw switch differs from the debounced one
-  Sample change_;             // first sample of the pending change
+  std::vector<Sample> held_;  // samples since the pending change began
+
+  void confirmChange();
+  void track(const Sample& s);  // bottom, apex and pitch range of the open hop
   bool in_stance_ = false;
   bool first_ = true;
   int touchdowns_ = 0;

@@ -39,17 +39,27 @@ OpenLoopSchedule OpenLoopSchedule::fromCsv(const std::string& path) {
     }
     std::stringstream ss(line);
     std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (cells.size() != 3)
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected 3 columns, found " +
+                               std::to_string(cells.size()));
     double v[3];
     for (int c = 0; c < 3; ++c) {
-      if (!std::getline(ss, cell, ','))
-        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected 3 columns");
-      try {
-        size_t used = 0;
-        v[c] = std::stod(cell, &used);
-      } catch (const std::exception&) {
-        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": column " +
-                                 std::to_string(c + 1) + " '" + cell + "' is not a number");
+      std::string text = cells[c];
+      text.erase(std::remove_if(text.begin(), text.end(), ::isspace), text.end());
+      size_t used = 0;
+      bool parsed = !text.empty();
+      if (parsed) {
+        try {
+          v[c] = std::stod(text, &used);
+        } catch (const std::exception&) {
+          parsed = false;
+        }
       }
+      if (!parsed || used != text.size())
+        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": column " +
+                                 std::to_string(c + 1) + " '" + cells[c] + "' is not a number");
       if (!std::isfinite(v[c]))
         throw std::runtime_error(path + ":" + std::to_string(line_no) + ": non-finite value");
     }

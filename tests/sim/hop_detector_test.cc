@@ -95,9 +95,6 @@ TEST(HopDetectorTest, EventsStayInsideTheirPhase) {
   // apex the highest in the flight that follows. Two physically consistent
   // hops where the hip height is still moving the same way across a contact
   // change must keep that order.
-  HOPTUNE_BLOCKED_BY_BUG(
-      "HopDetector::add counts the samples of the debounce window in the old phase, so a "
-      "bottom can come after the (back-dated) lift-off and an apex after the touchdown");
   // (a) Tipping over: the hip sinks at 0.25 m/s through the stance and keeps
   // sinking after the toe leaves the ground at 0.3 s, until the toe lands
   // again at 0.4 s. The lowest hip height in stance is at lift-off, and the

@@ -154,9 +154,6 @@ TEST(InputScheduleTest, CsvErrorsNameFileAndLine) {
 }
 
 TEST(InputScheduleTest, CsvRejectsTrailingGarbageAndExtraColumns) {
-  HOPTUNE_BLOCKED_BY_BUG(
-      "OpenLoopSchedule::fromCsv ignores std::stod's `used` count and any column after the "
-      "third");
   // "0.5x" is not a number and a fourth column is not part of the format;
   // reading them as 0.5 and ignoring the column would run a schedule that
   // is not the one in the file.

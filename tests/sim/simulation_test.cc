@@ -77,9 +77,6 @@ TEST(SimulationTest, ThrowingSourceEndsWithControllerError) {
 TEST(SimulationTest, ModelIsReusableAfterControllerError) {
   // runSimulationFrom resets the sampler "for a fresh run": a second run on
   // the same model must not inherit the first run's controller error.
-  HOPTUNE_BLOCKED_BY_BUG(
-      "ControlSampler::reset() does not clear error_, so every later run on the model "
-      "ends at once with kControllerError");
   KenkenModel model{ModelParams{}};
   NanSource bad;
   RunOptions opt;
