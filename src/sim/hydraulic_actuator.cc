@@ -8,28 +8,34 @@ namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
 
-/// Effective bulk modulus of oil with entrained air. It equals β_e at high
-/// pressure and falls to zero at vapour pressure, so a chamber that is being
-/// emptied approaches the vapour pressure and cannot pass it: what would be
-/// negative absolute pressure is a growing vapour cavity instead. The
-/// exponential shape is our choice; the knee pressure sets how soon the air
-/// softens the oil (Merritt, Hydraulic Control Systems, 1967, §2.5, describes
-/// the loss of bulk modulus with entrained air at low pressure).
-double effectiveBulkModulus(const HydraulicParams& hp, double P) {
-  const double above = P - hp.vapour_pressure;
-  constexpr double kFloor = 1e-4;  // keeps a cavitated chamber able to refill
-  if (above <= 0) return hp.bulk_modulus * kFloor;
-  return hp.bulk_modulus * std::max(kFloor, -std::expm1(-above / hp.air_knee_pressure));
+/// Chamber volume at piston position x (eqs. (7)–(8)); the piston is kept
+/// inside its stroke by the joint stops, the clamp only protects a transient.
+double chamberVolume(const HydraulicParams& hp, int chamber, double x) {
+  x = std::clamp(x, 0.0, hp.stroke);
+  return chamber == 1 ? hp.dead_volume + hp.capArea() * x
+                      : hp.dead_volume + hp.rodArea() * (hp.stroke - x);
 }
 
-/// dP/dt of one chamber, eq. (5) per chamber: V/β_e dP/dt = Q_in − dV/dt.
-/// Below vapour pressure only inflow changes the pressure.
-double chamberRate(const HydraulicParams& hp, double P, double V, double net_inflow) {
-  if (P <= hp.vapour_pressure && net_inflow < 0) return 0.0;
-  return effectiveBulkModulus(hp, P) / V * net_inflow;
-}
+/// ln(1 + e^u) without overflow.
+double softplus(double u) { return u > 30 ? u : std::log1p(std::exp(u)); }
+/// Inverse of softplus for y > 0.
+double softplusInverse(double y) { return y > 30 ? y : std::log(std::expm1(y)); }
 
 }  // namespace
+
+double chamberPressure(const HydraulicParams& hp, double c) {
+  // P − P_v = P_k softplus(c P_s / P_k): c P_s when compressed, falling
+  // smoothly to zero over about P_k, the pressure below which entrained air
+  // softens the oil (Merritt 1967, §2.5, describes that loss of stiffness;
+  // the softplus shape is our choice), and zero once a vapour cavity opens.
+  return hp.vapour_pressure +
+         hp.air_knee_pressure * softplus(c * hp.supply_pressure / hp.air_knee_pressure);
+}
+
+double chamberState(const HydraulicParams& hp, double P) {
+  const double y = std::max(P - hp.vapour_pressure, 1e-12 * hp.air_knee_pressure);
+  return hp.air_knee_pressure * softplusInverse(y / hp.air_knee_pressure) / hp.supply_pressure;
+}
 
 double signedSqrt(double dp, double delta) {
   return dp / std::sqrt(std::sqrt(dp * dp + delta * delta));
@@ -54,8 +60,8 @@ ActuatorOutput evaluateActuator(const HydraulicParams& hp, const ActuatorState& 
   const double u = std::clamp(s.spool, -1.0, 1.0);
   out.opening = u;
 
-  const double P1 = s.p1 * Ps;
-  const double P2 = s.p2 * Ps;
+  const double P1 = chamberPressure(hp, s.c1);
+  const double P2 = chamberPressure(hp, s.c2);
   out.P1 = P1;
   out.P2 = P2;
 
@@ -83,19 +89,15 @@ ActuatorOutput evaluateActuator(const HydraulicParams& hp, const ActuatorState& 
   const double Qr2 = hp.relief_conductance * std::max(0.0, P2 - hp.relief_pressure);
   out.Q_relief = Qr1 + Qr2;
 
-  // eqs. (7)–(8): chamber volumes. The piston is kept inside its stroke by
-  // the joint stops; the clamp only protects the volumes from a transient.
-  const double x = std::clamp(m.x, 0.0, hp.stroke);
-  const double V1 = hp.dead_volume + A1 * x;
-  const double V2 = hp.dead_volume + A2 * (hp.stroke - x);
-
   // eq. (6), one chamber at a time, with internal (C_ip) and external (C_ep)
-  // leakage.
+  // leakage, and eq. (5) for each: V/β_e dP/dt = Q_in − dV/dt, written for
+  // the chamber state (dP/dc = P_s at full bulk modulus).
   const double Q_internal = hp.internal_leakage * (P1 - P2);
   const double in1 = out.Q1 - A1 * m.xdot - Q_internal - hp.external_leakage * P1 - Qr1;
   const double in2 = out.Q2 + A2 * m.xdot + Q_internal - hp.external_leakage * P2 - Qr2;
-  out.derivative.p1 = chamberRate(hp, P1, V1, in1) / Ps;
-  out.derivative.p2 = chamberRate(hp, P2, V2, in2) / Ps;
+  const double scale = hp.bulk_modulus / Ps;
+  out.derivative.c1 = scale * in1 / chamberVolume(hp, 1, m.x);
+  out.derivative.c2 = scale * in2 / chamberVolume(hp, 2, m.x);
 
   // eq. (12): cylinder force less seal friction (Coulomb, regularized with
   // tanh, plus viscous). The piston mass m_c is carried by the mechanism as
@@ -114,8 +116,8 @@ ActuatorState restState(const HydraulicParams& hp, double load_force) {
   const double Ps = hp.supply_pressure;
   const double P1 = std::clamp((load_force + Ps * A2) / (A1 + A2), 0.0, Ps);
   ActuatorState s;
-  s.p1 = P1 / Ps;
-  s.p2 = (Ps - P1) / Ps;
+  s.c1 = chamberState(hp, P1);
+  s.c2 = chamberState(hp, Ps - P1);
   return s;
 }
 

@@ -24,11 +24,22 @@ namespace hoptune::sim {
 
 /// The actuator's continuous states, scaled to be of order one so that the
 /// integrator's absolute error control treats them sensibly.
+///
+/// Each chamber's state c obeys eq. (5) in the form dc/dt = β_e Q_net /
+/// (P_s V), Q_net the net oil inflow less the chamber's growth, and gives the
+/// pressure P = P_v + P_k softplus(c P_s / P_k) (chamberPressure()). When
+/// compressed, P ≈ P_v + c P_s, so c ≈ P/P_s over the working range and the
+/// effective bulk modulus is β_e; it falls smoothly to zero over about P_k
+/// near vapour pressure (entrained air), and once a vapour cavity opens c
+/// goes negative in proportion to the cavity's volume, β_e c V / P_s, while P
+/// stays at the vapour pressure. A pressure state would instead encode a
+/// cavity in an exponentially small P − P_v, below any integrator's
+/// resolution.
 struct ActuatorState {
   double spool = 0.0;       ///< Filtered current / rated current [-].
   double spool_rate = 0.0;  ///< d(spool)/dt / ω_n [-].
-  double p1 = 0.0;          ///< Cap-end chamber pressure / P_s [-].
-  double p2 = 0.0;          ///< Rod-end chamber pressure / P_s [-].
+  double c1 = 0.0;          ///< Cap-end chamber state, ≈ P1/P_s when compressed [-].
+  double c2 = 0.0;          ///< Rod-end chamber state, ≈ P2/P_s when compressed [-].
 };
 
 /// Piston motion imposed by the mechanism.
@@ -55,6 +66,11 @@ struct ActuatorOutput {
 /// Evaluates the actuator for valve current `current` [A].
 ActuatorOutput evaluateActuator(const HydraulicParams& hp, const ActuatorState& s,
                                 double current, const PistonMotion& m);
+
+/// Chamber pressure [Pa] for the chamber state c.
+double chamberPressure(const HydraulicParams& hp, double c);
+/// The chamber state that gives pressure P [Pa] (above vapour pressure).
+double chamberState(const HydraulicParams& hp, double P);
 
 /// Initial state: valve centred, both chambers at the pressures that hold the
 /// piston in force balance with `load_force` [N] (positive resists

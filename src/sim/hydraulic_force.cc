@@ -15,8 +15,8 @@ void HydraulicForce::realizeTopology(SimTK::State& state) const {
   SimTK::Vector z0(kNumZ);
   z0[0] = rest.spool;
   z0[1] = rest.spool_rate;
-  z0[2] = rest.p1;
-  z0[3] = rest.p2;
+  z0[2] = rest.c1;
+  z0[3] = rest.c2;
   z0[4] = 0.0;
   z0[5] = 0.0;
   z0_ = state.allocateZ(subsystem_, z0);
@@ -41,8 +41,8 @@ void HydraulicForce::setActuatorState(SimTK::State& state, const ActuatorState& 
   SimTK::Vector& z = state.updZ(subsystem_);
   z[z0_] = s.spool;
   z[z0_ + 1] = s.spool_rate;
-  z[z0_ + 2] = s.p1;
-  z[z0_ + 3] = s.p2;
+  z[z0_ + 2] = s.c1;
+  z[z0_ + 3] = s.c2;
 }
 
 double HydraulicForce::supplyEnergy(const SimTK::State& state) const {
@@ -82,8 +82,8 @@ void HydraulicForce::calcForce(const SimTK::State& state,
   SimTK::Vector& zdot = state.updZDot(subsystem_);
   zdot[z0_] = out.derivative.spool;
   zdot[z0_ + 1] = out.derivative.spool_rate;
-  zdot[z0_ + 2] = out.derivative.p1;
-  zdot[z0_ + 3] = out.derivative.p2;
+  zdot[z0_ + 2] = out.derivative.c1;
+  zdot[z0_ + 3] = out.derivative.c2;
   zdot[z0_ + 4] = out.supply_power / kEnergyScale;
   zdot[z0_ + 5] = out.force * pistonMotion(state).xdot / kEnergyScale;
 }

@@ -316,7 +316,7 @@ void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::s
   auto act = [&](const HydraulicForce& a) {
     const ActuatorState st = a.actuatorState(s);
     return nlohmann::json{{"spool", st.spool}, {"spool_rate", st.spool_rate},
-                          {"p1", st.p1}, {"p2", st.p2}, {"current", a.current(s)}};
+                          {"c1", st.c1}, {"c2", st.c2}, {"current", a.current(s)}};
   };
   j["hip"] = act(model.hip());
   j["knee"] = act(model.knee());
@@ -366,7 +366,7 @@ void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string&
   auto act = [&](const HydraulicForce& a, const char* name) {
     const auto& node = j[name];
     a.setActuatorState(s, ActuatorState{num(node, name, "spool"), num(node, name, "spool_rate"),
-                                        num(node, name, "p1"), num(node, name, "p2")});
+                                        num(node, name, "c1"), num(node, name, "c2")});
     a.setCurrent(s, num(node, name, "current"));
   };
   act(model.hip(), "hip");

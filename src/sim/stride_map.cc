@@ -13,8 +13,8 @@ const std::vector<std::string>& KenkenStrideMap::names() {
   static const std::vector<std::string> kNames = {
       // plant: every continuous state but x
       "phi", "z", "q1", "q2", "q3", "phid", "xd", "zd", "q1d", "q2d", "q3d",
-      "hip_spool", "hip_spool_rate", "hip_p1", "hip_p2",
-      "knee_spool", "knee_spool_rate", "knee_p1", "knee_p2",
+      "hip_spool", "hip_spool_rate", "hip_c1", "hip_c2",
+      "knee_spool", "knee_spool_rate", "knee_c1", "knee_c2",
       // zero-order hold
       "hip_current", "knee_current",
       // controller memory
@@ -52,7 +52,7 @@ SectionPoint KenkenStrideMap::pack(const KenkenModel& model, const SimTK::State&
   p.x_position = c.x;
   p.clock_phase = s.getTime() - last_sample_time;
   p.x = {c.phi, c.z, c.q1, c.q2, c.q3, v.phid, v.xd, v.zd, v.q1d, v.q2d, v.q3d,
-         h.spool, h.spool_rate, h.p1, h.p2, k.spool, k.spool_rate, k.p1, k.p2,
+         h.spool, h.spool_rate, h.c1, h.c2, k.spool, k.spool_rate, k.c1, k.c2,
          model.hip().current(s), model.knee().current(s),
          s.getTime() - fsm.t_lift_off, fsm.theta_lift_off, fsm.r_lift_off,
          fsm.theta_touchdown, fsm.stance_time,

@@ -40,8 +40,8 @@ OpenLoopSchedule constantCurrent(double i) {
 }
 
 ActuatorState add(const ActuatorState& a, const ActuatorState& d, double h) {
-  return {a.spool + h * d.spool, a.spool_rate + h * d.spool_rate, a.p1 + h * d.p1,
-          a.p2 + h * d.p2};
+  return {a.spool + h * d.spool, a.spool_rate + h * d.spool_rate, a.c1 + h * d.c1,
+          a.c2 + h * d.c2};
 }
 
 /// One classical RK4 step of the actuator ODE with the piston motion given as
@@ -58,8 +58,8 @@ ActuatorState rk4Step(const HydraulicParams& hp, const ActuatorState& s, double 
   ActuatorState out = s;
   out.spool += h / 6 * (k1.spool + 2 * k2.spool + 2 * k3.spool + k4.spool);
   out.spool_rate += h / 6 * (k1.spool_rate + 2 * k2.spool_rate + 2 * k3.spool_rate + k4.spool_rate);
-  out.p1 += h / 6 * (k1.p1 + 2 * k2.p1 + 2 * k3.p1 + k4.p1);
-  out.p2 += h / 6 * (k1.p2 + 2 * k2.p2 + 2 * k3.p2 + k4.p2);
+  out.c1 += h / 6 * (k1.c1 + 2 * k2.c1 + 2 * k3.c1 + k4.c1);
+  out.c2 += h / 6 * (k1.c2 + 2 * k2.c2 + 2 * k3.c2 + k4.c2);
   return out;
 }
 
@@ -76,7 +76,8 @@ TEST(HydraulicActuatorTest, ForceIsPressureTimesAreaLessFriction) {
   for (double p1 : {0.1, 0.6, 1.05}) {
     for (double p2 : {0.0, 0.3, 0.9}) {
       for (double xdot : {-0.3, 0.0, 0.002, 1.5}) {
-        const ActuatorState s{0.2, 0.0, p1, p2};
+        const ActuatorState s{0.2, 0.0, chamberState(hp, p1 * hp.supply_pressure),
+                              chamberState(hp, p2 * hp.supply_pressure)};
         const ActuatorOutput out = evaluateActuator(hp, s, 0.0, PistonMotion{0.05, xdot});
         const double P1 = p1 * hp.supply_pressure, P2 = p2 * hp.supply_pressure;
         const double pressure_force = P1 * A1 - P2 * A2;
@@ -286,16 +287,20 @@ TEST(HydraulicActuatorTest, SpoolStepResponseIsSecondOrder) {
   EXPECT_LE(t_settle, t_envelope);
   EXPECT_GT(t_settle, t_peak);
   // The scaled states: d(spool)/dt = ω_n · spool_rate.
-  const ActuatorOutput out = evaluateActuator(hp, ActuatorState{0.1, 0.25, 0.5, 0.5}, 0.0,
-                                              PistonMotion{0.05, 0.0});
-  EXPECT_NEAR(out.derivative.spool, wn * 0.25, 1e-9 * wn);
+  ActuatorState probe = restState(hp);
+  probe.spool = 0.1;
+  probe.spool_rate = 0.25;
+  const ActuatorOutput probed = evaluateActuator(hp, probe, 0.0, PistonMotion{0.05, 0.0});
+  EXPECT_NEAR(probed.derivative.spool, wn * 0.25, 1e-9 * wn);
 }
 
 TEST(HydraulicActuatorTest, ValveOpeningSaturatesAtRatedStroke) {
   const HydraulicParams hp;
   for (double spool : {-3.0, -1.0, -0.4, 0.0, 0.7, 1.0, 2.5}) {
     const ActuatorOutput out =
-        evaluateActuator(hp, ActuatorState{spool, 0, 0.5, 0.5}, 0.0, PistonMotion{0.05, 0.0});
+        evaluateActuator(hp, ActuatorState{spool, 0, restState(hp).c1,
+                                           restState(hp).c2},
+                         0.0, PistonMotion{0.05, 0.0});
     EXPECT_EQ(out.opening, std::clamp(spool, -1.0, 1.0));
   }
 }
@@ -328,9 +333,9 @@ PressureRange forcedMotionPressures(const HydraulicParams& hp, double current, d
   const int n = static_cast<int>(cycles / f / h);
   for (int k = 0; k < n; ++k) {
     s = rk4Step(hp, s, current, motion, k * h, h);
-    for (double p : {s.p1, s.p2}) {
-      r.lo = std::min(r.lo, p * hp.supply_pressure);
-      r.hi = std::max(r.hi, p * hp.supply_pressure);
+    for (double p : {chamberPressure(hp, s.c1), chamberPressure(hp, s.c2)}) {
+      r.lo = std::min(r.lo, p);
+      r.hi = std::max(r.hi, p);
     }
   }
   return r;
@@ -379,21 +384,18 @@ TEST(HydraulicActuatorTest, PressuresBoundedAgainstOpenValve) {
 // treats them sensibly").
 
 TEST(HydraulicActuatorTest, CavitatedChamberStateIsWellConditioned) {
-  HOPTUNE_BLOCKED_BY_BUG(
-      "a cavitated chamber's vapour volume is encoded in P - P_vapour < 20 Pa "
-      "(hydraulic_actuator.cc, effectiveBulkModulus/chamberRate), below the integrator's "
-      "resolution of p = P/P_s");
   // The integrator accepts an error of about accuracy × 1 in every scaled
-  // state, i.e. accuracy × P_s in a chamber pressure, wherever the chamber
-  // is. For that to be sensible, such an error must not grow much through
-  // the dynamics. Here a closed valve's cap-end chamber is expanded by a
-  // piston excursion and recompressed (the rod end stays below the relief
-  // pressure). A perturbation of 1e-6 in p1 (14 Pa) at the largest
-  // excursion is what an integrator at accuracy 1e-6 may introduce there.
-  // While the chamber is liquid, the continuity equation carries it through
-  // unchanged (amplification 1). When the chamber has cavitated, it must not
-  // have grown beyond 20× (280 Pa) after recompression either: otherwise the
-  // state after every cavitation is integrator noise.
+  // state, which is accuracy × P_s in a compressed chamber's pressure,
+  // wherever the chamber is. For that to be sensible, such an error must not
+  // grow much through the dynamics. Here a closed valve's cap-end chamber is
+  // expanded by a piston excursion and recompressed (the rod end stays below
+  // the relief pressure). A perturbation of 1e-6 in c1 (about 14 Pa when
+  // compressed) at the largest excursion is what an integrator at accuracy
+  // 1e-6 may introduce there. While the chamber is liquid, the continuity
+  // equation carries it through unchanged (amplification 1). When the
+  // chamber has cavitated, the state measures the vapour cavity linearly, so
+  // the error must not have grown beyond 20× (280 Pa) after recompression
+  // either: otherwise the state after every cavitation is integrator noise.
   const HydraulicParams hp = ideal();
   const double T = 0.02, x0 = hp.stroke / 2;
   const double h = 1e-7;  // RK4 converged to well below 1 Pa here
@@ -410,12 +412,12 @@ TEST(HydraulicActuatorTest, CavitatedChamberStateIsWellConditioned) {
       ActuatorState s = restState(hp);
       for (int k = 0; k < n; ++k) {
         if (k == n / 2) {
-          *p1_mid = s.p1 * hp.supply_pressure;
-          if (run == 1) s.p1 += eps;
+          *p1_mid = chamberPressure(hp, s.c1);
+          if (run == 1) s.c1 += eps;
         }
         s = rk4Step(hp, s, 0.0, motion, k * h, h);
       }
-      end[run] = s.p1 * hp.supply_pressure;
+      end[run] = chamberPressure(hp, s.c1);
     }
     return (end[1] - end[0]) / (eps * hp.supply_pressure);
   };

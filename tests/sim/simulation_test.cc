@@ -160,8 +160,8 @@ TEST(SimulationTest, StateJsonRoundTripIsExact) {
     const ActuatorState x = a->actuatorState(s), y = b.actuatorState(t);
     EXPECT_EQ(x.spool, y.spool);
     EXPECT_EQ(x.spool_rate, y.spool_rate);
-    EXPECT_EQ(x.p1, y.p1);
-    EXPECT_EQ(x.p2, y.p2);
+    EXPECT_EQ(x.c1, y.c1);
+    EXPECT_EQ(x.c2, y.c2);
     EXPECT_EQ(a->current(s), b.current(t));
   }
   // The energy integrals (the other Z entries) restart at zero.
