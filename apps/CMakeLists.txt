@@ -4,8 +4,9 @@ add_executable(hoptune
   hoptune/actuator_command.cc
   hoptune/bench_command.cc
   hoptune/sweep_command.cc
+  hoptune/poincare_command.cc
 )
 hoptune_target_defaults(hoptune)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hoptune PRIVATE hoptune_sim CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(hoptune PRIVATE hoptune_optimize hoptune_sim CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_compile_definitions(hoptune PRIVATE HOPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

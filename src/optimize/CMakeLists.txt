@@ -11,6 +11,8 @@ add_library(hoptune_optimize
   floquet.h
   floquet.cc
   jacobian.h
+  kenken_return_map.h
+  kenken_return_map.cc
   jacobian.cc
   map_pool.h
   map_pool.cc
