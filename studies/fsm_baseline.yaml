@@ -54,3 +54,5 @@ pitch_two_sided: 0        # [-] 0: eq. (15) one-sided in EXTEND
 hold_attitude: 0          # [-] 0: HOLD commands i1 = 0 (Table 2)
 ext_end_on_phidot: 0      # [-] 0: ext_max on r >= r_max or zdot - zdot_d > 0 (Table 2)
 phidot_ext: 0.0           # [rad/s] unused while ext_end_on_phidot = 0
+switch_debounce_time: 0.0 # [s] 0: Table 2's foot-switch events, no debounce
+k_neutral: 1.0           # [1] 1: the neutral angle of eq. (18) as printed

@@ -79,7 +79,10 @@ bool bottomGuard(const SensorReading& s, const FsmParams& p,
 // At most one event per sample; lift-off has priority in every stance phase.
 void transition(const SensorReading& s, const FsmParams& p, FsmState& state) {
   const double pitch_error = s.phi - p.phi_d;
-  if (isStance(state.phase) && !s.foot_switch) {
+  // Extension: switch events wait switch_debounce_time into the phase
+  // (always true for the default 0, Table 2's events).
+  if (isStance(state.phase) && !s.foot_switch &&
+      s.t - state.t_touchdown >= p.switch_debounce_time) {
     // lift_off: sw = 0 → SWING (Table 2 lists POSE; any stance phase here)
     state.stance_time = s.t - state.t_touchdown;  // T_s of eq. (18)
     state.phase = Phase::SWING;
@@ -89,6 +92,7 @@ void transition(const SensorReading& s, const FsmParams& p, FsmState& state) {
   }
   switch (state.phase) {
     case Phase::SWING:
+      if (s.t - state.t_lift_off < p.switch_debounce_time) return;
       if (s.foot_switch && pitch_error > 0.0) {
         // td_pos: sw = 1 and φ − φ_d > 0 → HOLD (Table 2)
         state.phase = Phase::HOLD;
@@ -185,8 +189,9 @@ double touchdownAngle(double xdot, double stance_time,
   // eq. (18), neutral angle; the clamp keeps asin defined at any speed.
   const double theta_neutral =
       std::asin(clamp(xdot * stance_time / (2.0 * params.r_0), -1.0, 1.0));
-  // eq. (17), Raibert foot placement
-  return theta_neutral + params.k_f * (xdot - params.xdot_d) + params.theta_b;
+  // eq. (17), Raibert foot placement; k_neutral (extension, 1 = the paper)
+  // scales the neutral angle of eq. (18).
+  return params.k_neutral * theta_neutral + params.k_f * (xdot - params.xdot_d) + params.theta_b;
 }
 
 double swingAngleReference(double t, double theta_lift_off,

@@ -34,6 +34,8 @@
 ///   lift_off any stance state (HOLD, PITCH, EXTEND, POSE) → SWING, sw = 0
 ///            (Table 2 lists it for POSE; a stance may end earlier)
 ///   fall     any state → FALLEN (our addition, see FallReason)
+///   Extension switch_debounce_time (0 = Table 2): td_pos/td_neg fire only
+///   once the flight, lift_off only once the stance, has lasted that long.
 ///
 /// Our readings and corrections of the paper, each marked in the code too:
 ///  - ext_max: the printed table says "z − z_d > 0", but eq. (16) and the
@@ -132,7 +134,8 @@ CurrentCommand step(const SensorReading& reading, const FsmParams& params,
 bool isStance(Phase phase);
 
 /// Touchdown angle θ_f of eqs. (17)–(18) for hip speed ẋ and stance time T_s:
-/// θ_f = asin(clamp(ẋ T_s / (2 r_0), −1, 1)) + K_f (ẋ − ẋ_d) + θ_b [rad].
+/// θ_f = k_n asin(clamp(ẋ T_s / (2 r_0), −1, 1)) + K_f (ẋ − ẋ_d) + θ_b
+/// [rad], k_n = k_neutral (extension; 1 = the paper's eq. (17)–(18)).
 double touchdownAngle(double xdot, double stance_time, const FsmParams& params);
 
 /// Swing reference θ̄ of eq. (19) at time t after lift-off; θ_f for

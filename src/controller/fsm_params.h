@@ -131,6 +131,18 @@ struct FsmParams {
   /// nose-down stance action, lasts until the nose-up pitch rate is
   /// cancelled [-], range [0, 1], 0 or 1.
   double ext_end_on_phidot = 0.0;
+  /// Gain k_n on the neutral angle of eq. (18) (extension): θ_f =
+  /// k_n asin(ẋ T_s / (2 r_0)) + K_f (ẋ − ẋ_d) + θ_b. Eq. (18) assumes the
+  /// symmetric stance of a telescoping leg; our leg's ankle spring rotates
+  /// the virtual leg as it compresses, so the measured neutral angle grows
+  /// more slowly with ẋ [1], range [0, 2]. 1 is the paper's law.
+  double k_neutral = 1.0;
+  /// Foot-switch debounce (extension): lift_off fires only once the stance
+  /// has lasted switch_debounce_time, td_pos/td_neg only once the flight
+  /// has. A toe that bounces at touchdown or drags at lift-off then neither
+  /// restarts the swing nor measures a few-ms T_s for eq. (18) [s],
+  /// range [0, 0.1]. 0 is Table 2's switch events.
+  double switch_debounce_time = 0.0;
   /// Pitch-rate threshold of the φ̇ ext_max guard (used only when
   /// ext_end_on_phidot = 1) [rad/s], range [−10, 10].
   double phidot_ext = 0.0;
@@ -148,7 +160,7 @@ struct FsmParamField {
 /// One entry per field of FsmParams, in file order. The optimizer may use
 /// [min, max] as box bounds, except for the 0/1 switches (unit "-",
 /// isSwitch()), which take only the values 0 and 1.
-inline constexpr std::array<FsmParamField, 31> kFsmParamFields{{
+inline constexpr std::array<FsmParamField, 33> kFsmParamFields{{
     {"k_p", "A/rad", 0.0, 1.0, &FsmParams::k_p},
     {"phi_d", "rad", -0.5, 0.5, &FsmParams::phi_d},
     {"zdot_d", "m/s", -1.0, 2.0, &FsmParams::zdot_d},
@@ -181,6 +193,8 @@ inline constexpr std::array<FsmParamField, 31> kFsmParamFields{{
     {"pitch_two_sided", "-", 0.0, 1.0, &FsmParams::pitch_two_sided},
     {"hold_attitude", "-", 0.0, 1.0, &FsmParams::hold_attitude},
     {"ext_end_on_phidot", "-", 0.0, 1.0, &FsmParams::ext_end_on_phidot},
+    {"k_neutral", "1", 0.0, 2.0, &FsmParams::k_neutral},
+    {"switch_debounce_time", "s", 0.0, 0.1, &FsmParams::switch_debounce_time},
     {"phidot_ext", "rad/s", -10.0, 10.0, &FsmParams::phidot_ext},
 }};
 

@@ -994,6 +994,8 @@ FsmParams extensionParams() {
   p.hold_attitude = 1.0;
   p.ext_end_on_phidot = 1.0;
   p.phidot_ext = -0.5;
+  p.k_neutral = 0.5;
+  p.switch_debounce_time = 0.01;
   return p;
 }
 
@@ -1146,6 +1148,66 @@ TEST(controller_fsm_controller, ExtMaxOnPitchRateKeepsTheLegLengthGuard) {
   d.step();
   EXPECT_EQ(d.state.phase, Phase::POSE);
   EXPECT_EQ(d.state.last_event, Event::EXT_MAX);
+}
+
+TEST(controller_fsm_controller, NeutralAngleGainExtension) {
+  FsmParams p = testParams();  // r_0 = 0.45, K_f = 0.05, ẋ_d = 1, θ_b = 0
+  p.theta_b = 0.1;
+  // Default k_n = 1: eq. (17)–(18), asin(1.5 · 0.15 / 0.9) + 0.05 · 0.5 + 0.1.
+  EXPECT_NEAR(touchdownAngle(1.5, 0.15, p), std::asin(0.25) + 0.125, kTol);
+  EXPECT_EQ(touchdownAngle(1.5, 0.15, p),
+            std::asin(1.5 * 0.15 / (2.0 * 0.45)) + 0.05 * (1.5 - 1.0) + 0.1);
+  p.k_neutral = 0.5;  // half the neutral angle
+  EXPECT_NEAR(touchdownAngle(1.5, 0.15, p), 0.5 * std::asin(0.25) + 0.125,
+              kTol);
+  p.k_neutral = 0.0;  // placement by K_f and θ_b only
+  EXPECT_NEAR(touchdownAngle(1.5, 0.15, p), 0.125, kTol);
+}
+
+TEST(controller_fsm_controller, SwitchDebounceExtension) {
+  FsmParams p = testParams();
+  p.switch_debounce_time = 0.02;  // 40 samples
+  Driver d{p};
+  d.steps(100);  // 50 ms of flight from the first sample: past the debounce
+  d.reading.foot_switch = true;
+  d.step();
+  ASSERT_EQ(d.state.phase, Phase::HOLD);
+  const double t_td = d.now();
+  // The toe bounces off for one sample 5 ms after touchdown: no lift-off.
+  d.steps(9);
+  d.reading.foot_switch = false;
+  d.step();
+  EXPECT_EQ(d.state.phase, Phase::HOLD);
+  EXPECT_EQ(d.state.last_event, Event::TD_POS);
+  d.reading.foot_switch = true;
+  d.steps(29);  // t − t_td = 19.5 ms
+  d.reading.foot_switch = false;
+  d.step();  // 20 ms: lift_off allowed
+  EXPECT_EQ(d.state.phase, Phase::SWING);
+  EXPECT_EQ(d.state.last_event, Event::LIFT_OFF);
+  EXPECT_NEAR(d.state.stance_time, 0.02, kTol);
+  EXPECT_NEAR(d.now() - t_td, 0.02, kTol);
+  // The toe drags 10 ms after lift-off: no touchdown until 20 ms.
+  d.steps(19);
+  d.reading.foot_switch = true;
+  d.step();
+  EXPECT_EQ(d.state.phase, Phase::SWING);
+  d.steps(18);  // 19.5 ms
+  EXPECT_EQ(d.state.phase, Phase::SWING);
+  d.step();  // 20 ms
+  EXPECT_EQ(d.state.phase, Phase::HOLD);
+  EXPECT_EQ(d.state.last_event, Event::TD_POS);
+}
+
+TEST(controller_fsm_controller, NoDebounceByDefault) {
+  Driver d{testParams()};  // switch_debounce_time = 0
+  touchDownPositive(d);
+  d.reading.foot_switch = false;
+  d.step();  // one sample after touchdown
+  EXPECT_EQ(d.state.phase, Phase::SWING);
+  d.reading.foot_switch = true;
+  d.step();  // one sample after lift-off
+  EXPECT_EQ(d.state.phase, Phase::HOLD);
 }
 
 // A flight reading at t = 1.3 s, 0.3 s after lift-off: θ̄ = θ_f (t ≥ 1/(2 f_s))

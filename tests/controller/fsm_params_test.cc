@@ -241,6 +241,7 @@ TEST(controller_fsm_params, ExtensionDefaultsAreThePapersLaws) {
   EXPECT_EQ(p.pitch_two_sided, 0.0);
   EXPECT_EQ(p.hold_attitude, 0.0);
   EXPECT_EQ(p.ext_end_on_phidot, 0.0);
+  EXPECT_EQ(p.k_neutral, 1.0);
 }
 
 TEST(controller_fsm_params, AcceptsIntegersSignsAndComments) {
