@@ -50,9 +50,13 @@ TEST(ConvergenceTest, PassiveDropConvergesWithAccuracy) {
   }
   const double e3 = err[0], e4 = err[1], e6 = err[3];
   // Tightening the tolerance a thousandfold must reduce the error at least
-  // tenfold. (Between 1e-4 and 1e-6 the errors are already at the 1e-7 floor
-  // set by the 1e-8 reference and the event localization, so they are not
-  // compared with each other.)
+  // tenfold (measured: 2e-5 at 1e-3, 6e-7 at 1e-6). Errors between 1e-4 and
+  // 1e-6 are not ranked against each other: all three sit at 1–6e-7, in no
+  // fixed order, because they are made in one place, the 5 ms at t = 0.15 s
+  // when the hip's rod-end chamber is above the relief pressure (a kink in
+  // the relief flow, max(0, P − P_relief), which step-size control resolves
+  // only to about this level). The reference is not the limit: against a
+  // 1e-10 run it is good to 2e-9, and 1e-7 already gives 2e-8.
   EXPECT_LT(e6, 0.1 * e3) << "error at 1e-3: " << e3 << ", at 1e-6: " << e6;
   EXPECT_LT(e4, 1e-3);
   EXPECT_LT(e6, 1e-5);

@@ -160,6 +160,55 @@ TEST(HydraulicActuatorTest, BlockedBenchNegativeCurrentStallsRetracting) {
                      hp.tank_pressure * capArea(hp) - hp.supply_pressure * rodArea(hp));
 }
 
+TEST(HydraulicActuatorTest, ChamberStateRoundTripsAndNeverGoesBelowVapourPressure) {
+  const HydraulicParams hp;
+  for (double P : {hp.vapour_pressure + 1.0, -5e4, 0.0, 1e5, 2e6, 1.4e7, hp.relief_pressure}) {
+    // softplus and its inverse in double: 1e-9 relative to the larger of P
+    // and the knee pressure.
+    EXPECT_NEAR(chamberPressure(hp, chamberState(hp, P)), P,
+                1e-9 * std::max(std::abs(P), hp.air_knee_pressure))
+        << "P = " << P;
+  }
+  // Any state, however deep into cavitation, maps to at least the vapour
+  // pressure (a cavity: P stays there), and pressure never falls as the
+  // state grows; above the vapour pressure it rises strictly.
+  double last = -1e300;
+  for (double c = -1.0; c <= 1.2; c += 0.01) {
+    const double P = chamberPressure(hp, c);
+    EXPECT_GE(P, hp.vapour_pressure);
+    EXPECT_GE(P, last);
+    if (last > hp.vapour_pressure + 1.0) {  // (closer, P − P_v is below the ulp of P_v)
+      EXPECT_GT(P, last) << "c = " << c;
+    }
+    last = P;
+  }
+}
+
+TEST(HydraulicActuatorTest, ClosedChamberStiffnessIsTheBulkModulus) {
+  // eq. (5) with no flow: V/β_e dP = −dV. With the valve closed and no
+  // leakage, extending the piston by dx changes P1 by −β_e A1 dx / V1 and P2
+  // by +β_e A2 dx / V2, at the working pressures where the oil has its full
+  // bulk modulus. dx = 10 µm keeps dV/V near 1e-4, so the linearisation
+  // and the bulk modulus' fall-off near vapour pressure (1e-11 at 5 MPa)
+  // stay below 1e-3 of the change.
+  const HydraulicParams hp = ideal();
+  const double x0 = hp.stroke / 2, dx = 1e-5, T = 1e-3;
+  const auto motion = [&](double t) {
+    return PistonMotion{x0 + dx * t / T, dx / T};
+  };
+  ActuatorState s = restState(hp);
+  const double P1_0 = chamberPressure(hp, s.c1), P2_0 = chamberPressure(hp, s.c2);
+  const double h = 1e-6;
+  for (int k = 0; k < static_cast<int>(T / h + 0.5); ++k)
+    s = rk4Step(hp, s, 0.0, motion, k * h, h);
+  const double A1 = capArea(hp), A2 = rodArea(hp);
+  const double V1 = hp.dead_volume + A1 * x0, V2 = hp.dead_volume + A2 * (hp.stroke - x0);
+  const double dP1 = -hp.bulk_modulus * A1 * dx / V1;
+  const double dP2 = hp.bulk_modulus * A2 * dx / V2;
+  EXPECT_NEAR(chamberPressure(hp, s.c1) - P1_0, dP1, 1e-3 * std::abs(dP1));
+  EXPECT_NEAR(chamberPressure(hp, s.c2) - P2_0, dP2, 1e-3 * std::abs(dP2));
+}
+
 // ---------------------------------------------------------------------------
 // Steady no-load speed, eq. (2) applied to both lands.
 
