@@ -103,10 +103,14 @@ void forEachField(P& p, F&& f) {
   f(Field{"simulation", "fall_pitch", "rad", 0, 3.2, true, false}, s.fall_pitch);
 }
 
+/// Shortest decimal form that reads back to the same double.
 std::string formatNumber(double v) {
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  return os.str();
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream os;
+    os << std::setprecision(digits) << v;
+    if (std::stod(os.str()) == v || !std::isfinite(v)) return os.str();
+  }
+  return std::to_string(v);
 }
 
 std::string rangeText(const Field& f) {
