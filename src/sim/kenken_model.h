@@ -150,7 +150,10 @@ class KenkenModel {
   SimTK::Vec3 p_FT_, p_FH_, p_TA_;        // toe, heel on foot; spring anchor on thigh
 };
 
-/// Writes the continuous state (q, u, z) with named entries as JSON.
+/// Writes the state with named entries as JSON: q, u, each actuator's
+/// spool, spool rate, chamber states and held current. The two energy
+/// integrals of each actuator are bookkeeping, not dynamics, and restart at
+/// zero when the file is loaded.
 void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::string& path);
 /// Reads a state written by saveStateJson(). Throws std::runtime_error.
 void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string& path);

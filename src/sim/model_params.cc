@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -105,12 +106,13 @@ void forEachField(P& p, F&& f) {
 
 /// Shortest decimal form that reads back to the same double.
 std::string formatNumber(double v) {
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::ostringstream os;
-    os << std::setprecision(digits) << v;
-    if (std::stod(os.str()) == v || !std::isfinite(v)) return os.str();
-  }
-  return std::to_string(v);
+  char buf[400];
+  const double a = std::abs(v);
+  // Plain digits for everyday magnitudes (14000000, not 1.4e+07).
+  const auto r = (a >= 1e-3 && a < 1e9)
+                     ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
+                     : std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 std::string rangeText(const Field& f) {

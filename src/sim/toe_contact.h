@@ -6,8 +6,8 @@
 /// friction and restitution (section 3.1, Haug et al.). Here the normal force
 /// is Hunt–Crossley, N = k δ^1.5 (1 + 1.5 c δ̇) with penetration δ and
 /// penetration rate δ̇, which dissipates energy in proportion to impact speed
-/// (coefficient of restitution e ≈ 1 − 0.4·c·v for small c·v, Hunt & Crossley
-/// 1975 and Marhefka & Orin 1999), and never pulls. Friction is Coulomb's law
+/// (coefficient of restitution e ≈ 1 − c·v for small c·v with this 1.5 c
+/// factor, Hunt & Crossley 1975 and Marhefka & Orin 1999), and never pulls. Friction is Coulomb's law
 /// regularized as F_t = −μ N v / √(v² + v_s²), so the toe creeps slowly
 /// instead of sticking; v_s trades accuracy for integrator steps (see
 /// shared/DEPENDENCIES.md).

@@ -32,17 +32,6 @@ inline std::string writeTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
-/// True when HOPTUNE_RUN_BLOCKED is set: run the tests that are skipped
-/// because of a known bug in src/sim, to check a fix.
-inline bool runBlockedTests() { return std::getenv("HOPTUNE_RUN_BLOCKED") != nullptr; }
 
 }  // namespace hoptune::sim::test
 
-/// Skips the current test because of a known, reported bug in src/sim,
-/// unless HOPTUNE_RUN_BLOCKED is set. Remove the line once the bug is fixed.
-#define HOPTUNE_BLOCKED_BY_BUG(why)                                          \
-  do {                                                                       \
-    if (!::hoptune::sim::test::runBlockedTests())                            \
-      GTEST_SKIP() << "blocked by bug: " << why                              \
-                   << " (set HOPTUNE_RUN_BLOCKED=1 to run it)";              \
-  } while (0)
