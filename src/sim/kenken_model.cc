@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "controller/four_bar.h"
 #include "sim/apex_watcher.h"
 #include "sim/control_sampler.h"
 
@@ -275,12 +276,17 @@ Sample KenkenModel::sample(const SimTK::State& s) const {
   out.t = s.getTime();
   out.q = configuration(s);
   out.u = velocity(s);
+  // Virtual leg from the simulated toe, and the paper's "dummy" leg of the
+  // ideal four-bar (q3 = q2) from the controller's kinematics.
   const SimTK::Vec2 toe_B = toeInBody(s);
-  out.r = std::hypot(toe_B[0], toe_B[1]);
-  out.theta = std::atan2(toe_B[0], -toe_B[1]);
-  const double l = params_.leg.shank.length;
-  out.r_ideal = l * std::sqrt(std::max(0.0, 5.0 + 4.0 * std::cos(out.q.q2)));
-  out.theta_ideal = -out.q.q1 + std::atan2(std::sin(out.q.q2), 2.0 + std::cos(out.q.q2));
+  const controller::VirtualLeg actual =
+      controller::virtualLegFromToe(controller::PlanarPoint{toe_B[0], toe_B[1]});
+  out.r = actual.r;
+  out.theta = actual.theta;
+  const controller::VirtualLeg ideal = controller::idealForwardKinematics(
+      controller::LegJoints{out.q.q1, out.q.q2}, params_.leg.shank.length);
+  out.r_ideal = ideal.r;
+  out.theta_ideal = ideal.theta;
   const Vec3 cm = matter_.calcSystemMassCenterLocationInGround(s);
   out.cm_x = cm[0];
   out.cm_z = cm[1];

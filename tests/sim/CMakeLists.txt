@@ -38,3 +38,6 @@ hoptune_add_test(sim_control_sampler_test
 hoptune_add_test(sim_atomic_file_test
   SOURCES atomic_file_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_four_bar_geometry_test
+  SOURCES four_bar_geometry_test.cc
+  LIBS hoptune_sim)
