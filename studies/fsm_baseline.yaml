@@ -1,34 +1,28 @@
 # Baseline parameters of the FSM hopping controller (src/controller/fsm_params.h,
-# eqs. (15)-(22) and Table 2 of Hyon, Emura and Mita, "Dynamics-based control of
-# a one-legged hopping robot"). All values SI; every key is required.
-#
-# Except where a source is named, each value is an initial hand guess, to be
-# tuned in simulation. The paper's Table 3 (its own values) is missing from our
-# copy, so nothing here is taken from it. Kenken facts used for the guesses
-# (Table 1): body 9.66 kg, total 13.26 kg, links 0.18 m, leg spring 2 x 10000
-# N/m, actuators 2200 N / 2.21 m/s on a 0.06 m arm (about 132 N m and 37 rad/s
-# at the rated 10 mA servovalve current).
+# eqs. (15)-(22) and Table 2 of Hyon, Emura and Mita), with the opt-in extensions
+# of studies/section5/README.md section 6 ('Extensions that made it hop').
+# All values SI; every key is required. 'search' = trial 71 of the local random
+# search of README section 6 (/tmp/tune5/search.py; score: survival at
+# xdot_d = 0, 1.0, 0.5 over 8 s plus speed accuracy), re-checked over 20 s.
+# Keys not marked keep their values of fsm_baseline.yaml at 249a482.
 
 # --- stance, eqs. (15)-(16) ---
-k_p: 0.05            # [A/rad] hand guess: 0.1 rad pitch error -> 5 mA, half the rated current
-phi_d: -0.1          # [rad] hand guess: the paper's pitch oscillates in 0 .. -15 deg (Fig. 22)
-zdot_d: 0.3          # [m/s] hand guess: knee thrust stops once the hip rises at 0.3 m/s
-i_c: 0.006           # [A] hand guess: 60 % of the rated 10 mA for the knee thrust
-r_max: 0.50          # [m] hand guess: below the 0.52 m maximum leg length of Table 1
+k_p: 0.01149    # search (local random search, README sec. 6), started from 0.0159 of candidate A
+phi_d: -0.11187    # search; hand start -0.1 (with the two-sided law -0.27 drove the body nose-down in the first stance)
+zdot_d: 1.9906    # search, started from 2 of candidate A
+i_c: 0.00086    # search, started from 0.0009 of candidate A
+r_max: 0.51537    # search, started from 0.5195 of candidate A
 
 # --- flight, eqs. (17)-(22) ---
-k_f: 0.05            # [rad/(m/s)] hand guess: 1 m/s speed error -> 2.9 deg of foot placement
-theta_b: 0.2         # [rad] hand guess: puts the toe under the CM, which is about 0.10 m ahead of the hip
-                     # (section 2.2): atan(0.10/0.45) = 0.22. With 0 the first simulated touchdown
-                     # (sim at commit b020f00) landed the toe behind the CM and the nose dived.
-r_0: 0.45            # [m] hand guess: nominal touchdown leg length, mid-range of 0.31-0.52 m
-r_ret: 0.38          # [m] hand guess: retract by about 0.07 m mid-flight to clear the ground
-f_s: 3.0             # [Hz] hand guess: theta reaches theta_f at 1/(2 f_s) = 0.17 s, within a ~0.3 s flight
-f_r: 6.0             # [Hz] hand guess: r is back at r_0 after 1/f_r = 0.17 s, before the first touchdown
-                     # of the 0.1 m drop (about 0.16 s in simulation); 4 Hz touched down retracted.
-k_1: 0.05            # [A/rad] hand guess: about a 5 ms closed-loop time constant at 37 rad/s per 10 mA
-k_2: 0.05            # [A/rad] hand guess: same reasoning as k_1
-xdot_d: 1.0          # [m/s] the paper's main experiment (Figs. 20-22) runs at 1 m/s
+k_f: 0.06914    # search, started from 0.0688 of candidate A (0.12-0.2 made hopping at xdot_d = 0 unstable)
+theta_b: 0.18773    # search; hand start 0.17 = fitted neutral world angle at rest (README sec. 6, fit.py)
+r_0: 0.49154    # search, started from 0.4911 of candidate A
+r_ret: 0.44529    # search, started from 0.4579 of candidate A
+f_s: 4.78169    # search, started from 5.3187 of candidate A
+f_r: 5.5333    # from candidate A (previous search, README sec. 3); not searched here
+k_1: 0.05    # from candidate A (previous search, README sec. 3); not searched here
+k_2: 0.0605    # from candidate A (previous search, README sec. 3); not searched here
+xdot_d: 1.0          # [m/s] the paper's main experiment (Figs. 20-22); sweeps override it with --speed
 stance_time_initial: 0.2  # [s] hand guess: the first simulated stance lasted about 0.19 s
 
 # --- actuators and geometry ---
@@ -47,12 +41,12 @@ fall_phi_max: 0.8      # [rad] hand guess: 46 deg; the simulated passive drop re
 fall_stance_max: 0.5   # [s] hand guess: about three times the expected stance time
 fall_flight_max: 1.0   # [s] hand guess: about three times the expected flight time
 
-# --- extensions (src/controller/fsm_params.h; 0 = the paper's law) ---
-touchdown_frame_world: 0  # [-] 0: theta_f body-relative as in the paper (eq. 17)
-k_d: 0.0                  # [A/(rad/s)] 0: no pitch-rate damping (Table 2 PITCH, eq. 15)
-pitch_two_sided: 0        # [-] 0: eq. (15) one-sided in EXTEND
-hold_attitude: 0          # [-] 0: HOLD commands i1 = 0 (Table 2)
-ext_end_on_phidot: 0      # [-] 0: ext_max on r >= r_max or zdot - zdot_d > 0 (Table 2)
+# --- extensions (src/controller/fsm_params.h; the paper's law is 0 for the switches and k_d, 1 for k_neutral) ---
+touchdown_frame_world: 1  # [-] hand: extension (1), Raibert's world-frame foot placement
+k_d: 0.00055    # search; hand start 0.0007 from a k_d sweep at xdot_d = 0 (0 and 0.002 fall in the first stance)
+pitch_two_sided: 1.0    # hand: extension (2) of the README, kept by the search
+hold_attitude: 0.0    # hand: 1 drove the nose down after td_pos (runs a0-a5, c4-c6); the search kept 0
+ext_end_on_phidot: 0      # [-] 0: ext_max as Table 2; extension (3) not needed: pitch stays within -13..+21 deg with (1), (2)
 phidot_ext: 0.0           # [rad/s] unused while ext_end_on_phidot = 0
-switch_debounce_time: 0.0 # [s] 0: Table 2's foot-switch events, no debounce
-k_neutral: 1.0           # [1] 1: the neutral angle of eq. (18) as printed
+switch_debounce_time: 0.0 # [s] 0: no debounce (added late, not tried in the search)
+k_neutral: 0.57035    # search; hand start 0.5 = fitted neutral-angle slope 0.12 rad/(m/s) over eq. (18)'s 0.25
