@@ -1166,7 +1166,9 @@ TEST(controller_fsm_controller, NeutralAngleGainExtension) {
 
 TEST(controller_fsm_controller, SwitchDebounceExtension) {
   FsmParams p = testParams();
-  p.switch_debounce_time = 0.02;  // 40 samples
+  // Between 39 and 40 samples of 0.5 ms, so that rounding of t cannot move
+  // the event by a sample: switch events are accepted from 40 samples on.
+  p.switch_debounce_time = 0.01975;
   Driver d{p};
   d.steps(100);  // 50 ms of flight from the first sample: past the debounce
   d.reading.foot_switch = true;
@@ -1182,7 +1184,7 @@ TEST(controller_fsm_controller, SwitchDebounceExtension) {
   d.reading.foot_switch = true;
   d.steps(29);  // t − t_td = 19.5 ms
   d.reading.foot_switch = false;
-  d.step();  // 20 ms: lift_off allowed
+  d.step();  // 20 ms ≥ 19.75 ms: lift_off allowed
   EXPECT_EQ(d.state.phase, Phase::SWING);
   EXPECT_EQ(d.state.last_event, Event::LIFT_OFF);
   EXPECT_NEAR(d.state.stance_time, 0.02, kTol);
@@ -1192,7 +1194,7 @@ TEST(controller_fsm_controller, SwitchDebounceExtension) {
   d.reading.foot_switch = true;
   d.step();
   EXPECT_EQ(d.state.phase, Phase::SWING);
-  d.steps(18);  // 19.5 ms
+  d.steps(19);  // 19.5 ms
   EXPECT_EQ(d.state.phase, Phase::SWING);
   d.step();  // 20 ms
   EXPECT_EQ(d.state.phase, Phase::HOLD);
