@@ -41,3 +41,9 @@ hoptune_add_test(sim_atomic_file_test
 hoptune_add_test(sim_four_bar_geometry_test
   SOURCES four_bar_geometry_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_stride_map_test
+  SOURCES stride_map_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_closed_loop_test
+  SOURCES closed_loop_test.cc
+  LIBS hoptune_sim)

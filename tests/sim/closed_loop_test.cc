@@ -1,0 +1,82 @@
+// Closed-loop hopping of the committed baseline (studies/fsm_baseline.yaml)
+// against the section-5 bands of the paper: a behaviour test with
+// assertions on the gait, not a timing test.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "controller/fsm_params.h"
+#include "sim/fsm_source.h"
+#include "sim/gait_metrics.h"
+#include "sim/run_output.h"
+#include "sim/simulation.h"
+
+namespace hoptune::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::string sourcePath(const std::string& relative) {
+  const char* root = std::getenv("HOPTUNE_SOURCE_DIR");
+  return (root ? std::string(root) + "/" : std::string()) + relative;
+}
+
+RunResult runBaseline(double speed, double duration, bool record) {
+  controller::FsmParams p = controller::readFsmParams(sourcePath("studies/fsm_baseline.yaml"));
+  p.xdot_d = speed;
+  KenkenModel model(loadModelParams(sourcePath("studies/models/kenken.yaml")));
+  FsmSource source(p);
+  RunOptions opt;
+  opt.duration = duration;
+  opt.record = record;
+  return runSimulation(model, &source, opt);  // default: the paper's 0.1 m drop
+}
+
+// What the committed baseline achieves today at ẋ_d = 1.0 m/s, from the
+// paper's 0.1 m drop. The section-5 bands it does not meet yet (speed within
+// ±0.1 m/s by hop 6, pitch within −20° … +5°) are tracked in the issue and
+// in studies/section5/README.md; they are not asserted here.
+TEST(ClosedLoopTest, BaselineAtOneMetrePerSecondHopsTenSecondsInThePeriodBand) {
+  const RunResult r = runBaseline(1.0, 10.0, false);
+  ASSERT_EQ(r.summary.end, EndReason::kCompleted) << r.summary.detail;
+  MetricOptions mo;
+  mo.desired_speed = 1.0;
+  const KenkenModel model{ModelParams{}};
+  const GaitMetrics m = computeGaitMetrics(r.summary, model.totalMass(),
+                                           model.params().simulation.gravity, mo);
+  // 10 s of hops of 0.4–0.6 s: at least 15 complete hops.
+  ASSERT_GE(m.hops, 15);
+  // "The hopping period is about 0.5 s": after the first six hops the mean
+  // period is in 0.4–0.6 s, and no single hop is more than 0.15 s from 0.5 s
+  // (a few hops are at 0.39 s while the speed still oscillates).
+  double sum = 0;
+  for (int k = 6; k < m.hops; ++k) {
+    const HopRecord& h = r.summary.hops[k];
+    sum += h.period();
+    EXPECT_NEAR(h.period(), 0.5, 0.15) << "hop " << k;
+  }
+  const double mean_period = sum / (m.hops - 6);
+  EXPECT_GE(mean_period, 0.4);
+  EXPECT_LE(mean_period, 0.6);
+  // It moves forward: the mean speed of the last six hops is at least half
+  // the desired speed (it is about 0.9 m/s; the ±0.1 m/s band is not met).
+  EXPECT_GT(m.mean_speed, 0.5);
+  // Pitch never near a fall (|φ| < 45°) although not yet inside −20° … +5°.
+  for (const HopRecord& h : r.summary.hops) {
+    EXPECT_GT(h.pitch_min, -45.0 * kDeg);
+    EXPECT_LT(h.pitch_max, 45.0 * kDeg);
+  }
+}
+
+TEST(ClosedLoopTest, IdenticalRunsGiveIdenticalTimeSeries) {
+  const RunResult a = runBaseline(1.0, 1.5, true);
+  const RunResult b = runBaseline(1.0, 1.5, true);
+  ASSERT_FALSE(a.samples.empty());
+  EXPECT_EQ(timeSeriesCsv(a.samples), timeSeriesCsv(b.samples));
+}
+
+}  // namespace
+}  // namespace hoptune::sim
