@@ -56,11 +56,11 @@ int runSweep(const SweepArgs& a) {
     sim::writeRunOutputs(dir, r.result, extra);
     if (a.plot) {
       std::string err;
-      if (!sim::writeRunPlots(dir, std::string("FSM, x_d = ") + name + " m/s", &err))
+      if (!sim::writeRunPlots(dir, "FSM controller, desired speed " + std::string(name).substr(6) + " m/s", &err))
         std::cerr << "sweep: plots skipped: " << err << "\n";
       if (!a.snapshots.empty() &&
           !sim::writeStickFigures(dir + "/stick_figures.png", model, r.result.samples,
-                                  a.snapshots, std::string("FSM stride, ") + name, &err))
+                                  a.snapshots, "FSM stride, desired speed " + std::string(name).substr(6) + " m/s", &err))
         std::cerr << "sweep: stick figures skipped: " << err << "\n";
     }
     all.push_back({{"desired_speed", r.desired_speed}, {"metrics", sim::metricsJson(r.metrics)}});

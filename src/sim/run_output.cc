@@ -178,7 +178,7 @@ bool writeRunPlots(const std::string& dir, const std::string& title, std::string
   // Layout of the paper's Fig. 21: one column of states against time.
   std::ostringstream gp;
   gp << "set datafile separator ','\n"
-     << "set terminal pngcairo size 900,1500 font 'Sans,9'\n"
+     << "set terminal pngcairo size 900,1500 font 'Sans,9' noenhanced\n"
      << "set output '" << dir << "/states.png'\n"
      << "set multiplot layout 9,1 title '" << title << "'\n"
      << "set lmargin 12; set rmargin 3; set tmargin 0.5; set bmargin 1.5\n"
@@ -199,7 +199,7 @@ bool writeRunPlots(const std::string& dir, const std::string& title, std::string
      << "plot f using 't':(column('i1')*1000) with steps lw 1.5 title 'i1 [mA]', "
         "f using 't':(column('i2')*1000) with steps lw 1.5 title 'i2 [mA]'\n"
      << "unset multiplot\n"
-     << "set terminal pngcairo size 900,900 font 'Sans,9'\n"
+     << "set terminal pngcairo size 900,900 font 'Sans,9' noenhanced\n"
      << "set output '" << dir << "/hydraulics.png'\n"
      << "unset xlabel\n"
      << "set multiplot layout 4,1 title '" << title << ": actuators'\n"
@@ -275,7 +275,7 @@ bool writeStickFigures(const std::string& png_path, const ModelParams& params,
   const std::string data_path = png_path + ".dat";
   writeFileAtomic(data_path, data.str());
   std::ostringstream gp;
-  gp << "set terminal pngcairo size " << 260 * panel << ",420 font 'Sans,9'\n"
+  gp << "set terminal pngcairo size " << 260 * panel << ",420 font 'Sans,9' noenhanced\n"
      << "set output '" << png_path << "'\n"
      << "set multiplot layout 1," << panel << " title '" << title << "'\n"
      << "set size ratio -1; unset key; set yrange [-0.05:0.95]; set xtics 0.3; set ytics 0.3\n"
