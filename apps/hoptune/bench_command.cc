@@ -1,5 +1,8 @@
 // `hoptune bench`: simulator throughput, reported as medians of repeated runs.
+#include <omp.h>
+
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <cstdio>
 #include <memory>
@@ -7,6 +10,9 @@
 
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
+#include "optimize/jacobian.h"
+#include "optimize/kenken_return_map.h"
+#include "optimize/map_pool.h"
 #include "sim/fsm_source.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
@@ -20,7 +26,36 @@ struct BenchArgs {
   std::string params = "studies/fsm_baseline.yaml";
   int repeats = 3;
   double duration = 5.0;
+  bool jacobian = false;
 };
+
+/// Wall time of one central-difference Jacobian of the apex map (2n stride
+/// simulations at analysis accuracy) on 1 and on 2 threads.
+void benchJacobian(const sim::ModelParams& params, controller::FsmParams fsm) {
+  fsm.xdot_d = 0.0;  // hopping in place reaches its first apex reliably
+  auto map = std::make_shared<const sim::KenkenStrideMap>(params, fsm, 1e-9);
+  const sim::StrideResult start = map->converge(sim::InitialCondition{}, 1);
+  if (!start.ok) {
+    std::printf("jacobian: no apex to start from: %s\n", start.reason.c_str());
+    return;
+  }
+  const ::Eigen::VectorXd x = optimize::toEigen(start.next.x);
+  const double phase = start.next.clock_phase;
+  std::vector<double> times;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    optimize::MapPool pool(
+        [map, phase] { return std::make_unique<optimize::KenkenReturnMap>(map, phase); });
+    const auto t0 = std::chrono::steady_clock::now();
+    const optimize::JacobianResult j = optimize::finiteDifferenceJacobian(pool, x, 1e-5);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::printf("%-28s %9.1f s on %d thread%s (%d strides at accuracy 1e-9, %s)\n",
+                "apex-map Jacobian", times.back(), threads, threads > 1 ? "s" : "",
+                j.evaluations, j.ok ? "ok" : j.failure.c_str());
+  }
+  std::printf("%-28s %9.2f x speed-up, parallel efficiency %.0f %%\n", "", times[0] / times[1],
+              50.0 * times[0] / times[1]);
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -61,6 +96,7 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--model", a->model, "Model YAML file")->capture_default_str();
   cmd->add_option("--params", a->params, "FSM parameters for the closed-loop case")
       ->capture_default_str();
+  cmd->add_flag("--jacobian", a->jacobian, "Also time one apex-map Jacobian on 1 and 2 threads");
   cmd->add_option("--repeats", a->repeats, "Runs per case")->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_option("--duration", a->duration, "Simulated seconds per run")
@@ -81,6 +117,7 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
     fsm.xdot_d = 1.0;
     benchCase("closed-loop FSM, 1.0 m/s", params,
               [&] { return std::make_unique<sim::FsmSource>(fsm); }, *a);
+    if (a->jacobian) benchJacobian(params, fsm);
     exit_code = 0;
   });
 }
