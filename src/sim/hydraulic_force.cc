@@ -76,7 +76,8 @@ void HydraulicForce::calcForce(const SimTK::State& state,
                                SimTK::Vector_<SimTK::SpatialVec>& /*body_forces*/,
                                SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
                                SimTK::Vector& mobility_forces) const {
-  const ActuatorOutput out = evaluate(state);
+  const PistonMotion motion = pistonMotion(state);
+  const ActuatorOutput out = evaluateActuator(params_, actuatorState(state), current(state), motion);
   mobod_.applyOneMobilityForce(state, 0, linkage_.gain * out.force, mobility_forces);
 
   SimTK::Vector& zdot = state.updZDot(subsystem_);
@@ -85,7 +86,7 @@ void HydraulicForce::calcForce(const SimTK::State& state,
   zdot[z0_ + 2] = out.derivative.c1;
   zdot[z0_ + 3] = out.derivative.c2;
   zdot[z0_ + 4] = out.supply_power / kEnergyScale;
-  zdot[z0_ + 5] = out.force * pistonMotion(state).xdot / kEnergyScale;
+  zdot[z0_ + 5] = out.force * motion.xdot / kEnergyScale;
 }
 
 }  // namespace hoptune::sim
