@@ -29,3 +29,6 @@ hoptune_target_defaults(hoptune_optimize)
 target_include_directories(hoptune_optimize PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hoptune_optimize
   PUBLIC hoptune_sim Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+
+# The generic search layer (NLopt, CMA-ES, Ipopt), its own target.
+add_subdirectory(search)
