@@ -45,3 +45,8 @@ hoptune_add_test(optimize_slip_test
 hoptune_add_test(optimize_determinism_test
   SOURCES determinism_test.cc
   LIBS hoptune_optimize_validation)
+
+# The generic search layer on problems with known optima.
+hoptune_add_test(optimize_search_test
+  SOURCES search_test.cc
+  LIBS hoptune_search OpenMP::OpenMP_CXX)

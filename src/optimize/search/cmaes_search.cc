@@ -35,16 +35,22 @@
 /// (kAbortFitness), which ends c-cmaes at its next termination test; the
 /// exception is rethrown once the driver has finished.
 ///
-/// Files: with diagnostics level 0 SimTK passes the parameter file name
-/// "none", so c-cmaes writes no actparcmaes.par. It still appends warnings
-/// (e.g. "sigma increased due to equal function values", which happens when
-/// half a generation gets the same failure penalty) to errcmaes.err in the
-/// working directory, and exits the process if it cannot open that file.
+/// Files: c-cmaes writes its actual parameters to actparcmaes.par in the
+/// working directory (Debian's 3.7 does so even at diagnostics level 0), and
+/// appends warnings (e.g. "sigma increased due to equal function values",
+/// when half a generation gets the same failure penalty) to errcmaes.err
+/// there; it exits the process if it cannot open errcmaes.err, so the working
+/// directory must be writable. CmaesFileCleanup removes each of the two files
+/// after the run if it did not exist before the first of the CMA-ES runs
+/// active in the process started; a file that existed is left alone (c-cmaes
+/// may have rewritten or appended to it).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
@@ -140,6 +146,50 @@ class RendezvousSystem : public SimTK::OptimizerSystem {
   PopulationRendezvous& rendezvous_;
 };
 
+/// Removes the files c-cmaes leaves in the working directory (see the file
+/// comment). Runs in several threads share one record: the first to start
+/// notes which files exist, the last to finish removes the others.
+class CmaesFileCleanup {
+ public:
+  CmaesFileCleanup() {
+    std::lock_guard<std::mutex> lock(mutex());
+    State& s = state();
+    if (s.active++ == 0) {
+      for (std::size_t i = 0; i < kFiles.size(); ++i) {
+        std::error_code ec;
+        s.existed[i] = std::filesystem::exists(kFiles[i], ec);
+      }
+    }
+  }
+  ~CmaesFileCleanup() {
+    std::lock_guard<std::mutex> lock(mutex());
+    State& s = state();
+    if (--s.active == 0) {
+      for (std::size_t i = 0; i < kFiles.size(); ++i) {
+        std::error_code ec;  // best effort: a failure to remove is not an error
+        if (!s.existed[i]) std::filesystem::remove(kFiles[i], ec);
+      }
+    }
+  }
+  CmaesFileCleanup(const CmaesFileCleanup&) = delete;
+  CmaesFileCleanup& operator=(const CmaesFileCleanup&) = delete;
+
+ private:
+  static constexpr std::array<const char*, 2> kFiles = {"actparcmaes.par", "errcmaes.err"};
+  struct State {
+    int active = 0;
+    std::array<bool, 2> existed = {false, false};
+  };
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static State& state() {
+    static State s;
+    return s;
+  }
+};
+
 /// Indices of `points` in lexicographic order of the points.
 std::vector<int> lexicographicOrder(const std::vector<std::vector<double>>& points) {
   std::vector<int> order(points.size());
@@ -164,6 +214,7 @@ Result runCmaes(const Problem& problem, const Settings& settings, EvaluationLedg
   // c-cmaes treats seed 0 as "use the clock"; map the 64-bit seed to [1, 2^31 − 1).
   const int seed = 1 + static_cast<int>(settings.seed % 2147483646ULL);
 
+  const CmaesFileCleanup cleanup;
   PopulationRendezvous rendezvous(lambda);
   RendezvousSystem system(n, rendezvous);
   SimTK::Optimizer optimizer(system, SimTK::CMAES);

@@ -69,6 +69,9 @@ struct Context {
   /// The evaluation at x, from the cache or as a batch of one.
   const Evaluation& at(unsigned n, const double* x) {
     if (have_cached && std::memcmp(cached_x.data(), x, n * sizeof(double)) == 0) return cached;
+    // After a forced stop some algorithms (CRS2 filling its population) call
+    // again before they look at the stop flag: evaluate nothing more.
+    if (error || budget_stop) throw nlopt::forced_stop();
     if (ledger->remaining() < 1) {
       budget_stop = true;
       throw nlopt::forced_stop();

@@ -71,9 +71,10 @@ struct IpoptSettings {
   /// Finite-difference step in normalized units, in (0, 0.5). Our choice; a
   /// simulation objective with integrator noise may need a larger one.
   double fd_step = 1e-4;
-  /// Central differences (2 evaluations per interior coordinate, error O(h²))
-  /// instead of forward differences (1 per coordinate, error O(h)).
-  bool central_differences = false;
+  /// Central differences (2 evaluations per interior coordinate, error O(h²));
+  /// false selects forward differences (1 per coordinate, error O(h)), half
+  /// the cost but too inaccurate for curved valleys such as Rosenbrock's.
+  bool central_differences = true;
   /// Ipopt's max_iter, >= 0; 0 derives it from the evaluation budget (one
   /// trial point plus one gradient batch per iteration).
   int max_iterations = 0;
