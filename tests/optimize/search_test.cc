@@ -428,6 +428,22 @@ TEST(SeedTest, TheSeedDrivesTheStochasticMethods) {
   }
 }
 
+TEST(SeedTest, ConcurrentRunsInTwoThreadsMatchASerialRun) {
+  // NLopt keeps its random state per thread (thread-local), and each CMA-ES
+  // run owns its c-cmaes state, so studies may run side by side.
+  for (const std::string a : {"crs2", "isres", "cmaes"}) {
+    const Settings s = settingsFor(a, 500);
+    const Result reference = runSearch(hs071Problem(), s);
+    Result one, other;
+    std::thread t1([&] { one = runSearch(hs071Problem(), s); });
+    std::thread t2([&] { other = runSearch(hs071Problem(), s); });
+    t1.join();
+    t2.join();
+    expectIdentical(one, reference);
+    expectIdentical(other, reference);
+  }
+}
+
 TEST(CmaesTest, OneBatchPerGenerationSameSerialAndParallel) {
   Settings s = settingsFor("cmaes", 700);
   s.population = 10;

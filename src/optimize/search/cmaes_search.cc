@@ -21,6 +21,13 @@
 ///   batch is evaluated, and reproducible from the seed (c-cmaes is seeded
 ///   and its eigendecomposition timing is disabled with
 ///   maxTimeFractionForEigendecomposition = 1, as SimTK documents).
+/// This relies on the executor running all λ calls at once, as 3.7 does; an
+/// executor that ran fewer would make the rendezvous wait forever (the CMA-ES
+/// tests would hang rather than pass).
+/// Concurrent runs in several threads each own their cmaes_t and rendezvous;
+/// c-cmaes shares only static buffers for its messages (its termination test
+/// decides on a local pointer), and two concurrent runs matched a serial run
+/// in the tests.
 /// Alternatives rejected: c-cmaes's ask/tell functions are exported by
 /// libSimTKmath but their cmaes_t struct is not in the installed headers;
 /// pagmo 2.18's cmaes evaluates its population one fitness call at a time

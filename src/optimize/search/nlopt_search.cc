@@ -57,7 +57,6 @@ const char* resultName(nlopt::result r) {
 
 /// What the callbacks share.
 struct Context {
-  const Problem* problem = nullptr;
   EvaluationLedger* ledger = nullptr;
   bool penalize = false;  // objective is the penalized one
   bool have_cached = false;
@@ -119,7 +118,6 @@ Result runNlopt(const Problem& problem, const Settings& settings, EvaluationLedg
   opt.set_upper_bounds(1.0);
 
   Context context;
-  context.problem = &problem;
   context.ledger = &ledger;
   const bool constrained = problem.num_constraints > 0;
   context.penalize = constrained && !algorithm->constraints;

@@ -153,8 +153,15 @@ struct AlgorithmInfo {
 /// Runs the search. Throws std::invalid_argument for an invalid Problem or
 /// Settings, std::runtime_error if the evaluator breaks its contract (wrong
 /// sizes, non-finite values), and rethrows what the evaluator or the observer
-/// throws. Runs of "ipopt" in different threads are serialized (MUMPS in
-/// Ipopt 3.11 is not thread-safe).
+/// throws; nothing is evaluated after such an exception.
+///
+/// Threads: runs may go on in several threads at once, each deterministic.
+/// Runs of "ipopt" are serialized by a global mutex (MUMPS in Ipopt 3.11 is
+/// not thread-safe); a binary that links this library must not also use
+/// SimTK::Optimizer(InteriorPoint). "cmaes" starts λ helper threads of its
+/// own that only wait (see cmaes_search.cc), needs a writable working
+/// directory, and removes the c-cmaes files actparcmaes.par and errcmaes.err
+/// from it if the run created them.
 Result runSearch(const Problem& problem, const Settings& settings,
                  const BatchObserver& on_batch = {});
 
