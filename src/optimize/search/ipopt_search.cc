@@ -282,8 +282,8 @@ Result runIpopt(const Problem& problem, const Settings& settings, EvaluationLedg
   if (nlp->error()) std::rethrow_exception(nlp->error());
 
   const bool exhausted = nlp->budgetStop();
-  return ledger.result(exhausted ? std::string("ipopt: budget exhausted (") + statusName(status) + ")"
-                                 : std::string("ipopt: ") + statusName(status),
+  const std::string name = statusName(status);
+  return ledger.result(exhausted ? "ipopt: budget exhausted (" + name + ")" : "ipopt: " + name,
                        exhausted);
 }
 

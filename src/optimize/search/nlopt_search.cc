@@ -110,7 +110,9 @@ Result runNlopt(const Problem& problem, const Settings& settings, EvaluationLedg
   for (const auto& a : kAlgorithms) {
     if (settings.algorithm == a.name) algorithm = &a;
   }
-  if (!algorithm) throw std::invalid_argument("runNlopt: not an NLopt algorithm: " + settings.algorithm);
+  if (!algorithm) {
+    throw std::invalid_argument("runNlopt: not an NLopt algorithm: " + settings.algorithm);
+  }
 
   const unsigned n = static_cast<unsigned>(problem.dimension);
   nlopt::opt opt(algorithm->id, n);
