@@ -5,6 +5,8 @@ add_executable(hoptune
   hoptune/bench_command.cc
   hoptune/sweep_command.cc
   hoptune/poincare_command.cc
+  hoptune/study_command.cc
+  hoptune/check_command.cc
 )
 hoptune_target_defaults(hoptune)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   hoptune::app::addBenchCommand(app, exit_code);
   hoptune::app::addSweepCommand(app, exit_code);
   hoptune::app::addPoincareCommand(app, exit_code);
+  hoptune::app::addStudyCommand(app, exit_code);
+  hoptune::app::addCheckCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

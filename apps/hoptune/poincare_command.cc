@@ -13,6 +13,7 @@
 #include "optimize/kenken_return_map.h"
 #include "optimize/map_pool.h"
 #include "optimize/poincare.h"
+#include "optimize/gait_stability.h"
 #include "optimize/poincare_plots.h"
 #include "sim/atomic_file.h"
 #include "sim/run_output.h"
@@ -31,93 +32,63 @@ struct PoincareArgs {
   double epsilon = 1e-5;
   int newton = 3;
   std::string sweep;
+  int basin = 0;
+  int basin_strides = 12;
 };
 
-struct Analysis {
-  bool ok = false;
-  std::string failure;
-  sim::SectionPoint start;
-  optimize::LimitCycleReport report;
-};
+optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
+  optimize::GaitStabilityOptions o;
+  o.accuracy = a.accuracy;
+  o.settle = a.settle;
+  o.epsilon = a.epsilon;
+  o.newton = a.newton;
+  o.step_study = full;
+  o.check_decay = full;
+  return o;
+}
 
-Analysis analyze(const sim::ModelParams& model, controller::FsmParams params, double speed,
-                 const PoincareArgs& a, bool decay) {
-  Analysis out;
+optimize::GaitStability analyze(const sim::ModelParams& model, const controller::FsmParams& params,
+                                double speed, const PoincareArgs& a, bool full) {
+  std::fprintf(stderr,
+               "poincare: x_d = %.2f m/s: settling (%d apexes), Newton (%d), Jacobians "
+               "(%d threads)\n",
+               speed, a.settle, a.newton, omp_get_max_threads());
+  return optimize::analyzeGait(model, params, speed, options(a, full));
+}
+
+/// Basin of attraction over apex height, forward speed and pitch offsets;
+/// the table of every start, and a plot of the zero-pitch-offset slice.
+void writeBasin(const sim::ModelParams& model, controller::FsmParams params, double speed,
+                const optimize::GaitStability& g, const PoincareArgs& a) {
   params.xdot_d = speed;
   auto map = std::make_shared<const sim::KenkenStrideMap>(model, params, a.accuracy);
-  std::fprintf(stderr, "poincare: x_d = %.2f m/s: converging by simulation (%d apexes)\n", speed,
-               a.settle);
-  const sim::StrideResult settled = map->converge(sim::InitialCondition{}, a.settle);
-  if (!settled.ok) {
-    out.failure = "the gait did not settle: " + settled.reason;
-    return out;
-  }
-  out.start = settled.next;
-  const double phase = settled.next.clock_phase;
+  const double phase = g.start.clock_phase;
   optimize::MapPool pool([map, phase] {
     return std::make_unique<optimize::KenkenReturnMap>(map, phase);
   });
-  optimize::AnalysisOptions opt;
-  opt.fixed_point.max_iterations = a.newton;
-  opt.fixed_point.fd_epsilon = a.epsilon;
-  // The map is only piecewise smooth (sampled controller): a residual at the
-  // level of its noise is a fixed point for practical purposes.
-  opt.fixed_point.tolerance = 1e-7;
-  opt.require_convergence = false;
-  opt.epsilon = a.epsilon;
-  opt.check_decay = decay;
-  opt.decay.amplitude = 1e-3;
-  opt.decay.floor = 1e-6;
-  opt.decay.strides = 8;
-  std::fprintf(stderr, "poincare: Newton refinement and Jacobians (%d states, %d threads)\n",
-               pool.dimension(), omp_get_max_threads());
-  out.report = optimize::analyzeLimitCycle(pool, optimize::toEigen(settled.next.x), opt);
-  out.ok = out.report.floquet.ok;
-  if (!out.ok) out.failure = out.report.failure;
-  return out;
-}
-
-std::string markdownReport(const Analysis& r, double speed, const PoincareArgs& a) {
-  const auto& rep = r.report;
-  std::ostringstream md;
-  md.precision(4);
-  md << "# Stability of the gait at ẋ_d = " << speed << " m/s\n\n"
-     << "Parameters `" << a.params << "`, model `" << a.model << "`. Section: flight apex (ż falls "
-     << "through 0 with the toe off the ground), localized by Simbody's event handling. Integrator "
-     << "accuracy " << a.accuracy << ", finite-difference step ε = " << a.epsilon
-     << " of each state's scale. Clock phase at the section (time since the last 0.5 ms sample): "
-     << r.start.clock_phase * 1e6 << " µs, held for every application of the map.\n\n";
-  if (!r.ok) {
-    md << "**Analysis failed:** " << r.failure << "\n";
-    return md.str();
-  }
-  const auto& fl = rep.floquet;
-  md << "| quantity | value |\n|---|---|\n"
-     << "| verdict | **" << optimize::toString(fl.verdict) << "** |\n"
-     << "| spectral radius | " << fl.spectral_radius << " |\n"
-     << "| stride period | " << rep.fixed_point.period << " s |\n"
-     << "| fixed-point residual (scaled ∞-norm) | " << rep.fixed_point.residual << " after "
-     << rep.fixed_point.iterations << " Newton iterations"
-     << (rep.fixed_point.converged ? "" : " (not below the 1e-7 target)") << " |\n";
-  if (rep.step_study_done)
-    md << "| step-size study, ε vs 10ε: matrix / multipliers / spectral radius | "
-       << rep.step_study.matrix_disagreement << " / " << rep.step_study.multiplier_disagreement
-       << " / " << rep.step_study.spectral_radius_disagreement << " |\n";
-  if (rep.decay_done)
-    md << "| decay along the dominant eigenvector: predicted / measured per stride | "
-       << rep.decay.predicted << " / " << rep.decay.measured << " |\n";
-  md << "\n## Largest multipliers\n\n| # | Re | Im | modulus | class | largest components |\n"
-     << "|---|---|---|---|---|---|\n";
-  for (size_t k = 0; k < fl.multipliers.size() && k < 8; ++k) {
-    const auto& m = fl.multipliers[k];
-    std::string comps;
-    for (const auto& c : m.largest) comps += (comps.empty() ? "" : ", ") + c.name;
-    md << "| " << k + 1 << " | " << m.value.real() << " | " << m.value.imag() << " | "
-       << m.modulus << " | " << m.label << " | " << comps << " |\n";
-  }
-  md << "\n![multipliers](multipliers.png)\n\n";
-  if (rep.decay_done) md << "![decay](decay.png)\n";
-  return md.str();
+  optimize::BasinOptions bo;
+  const int n = a.basin;
+  bo.axes = {{"z", -0.03, 0.03, n}, {"xd", -0.3, 0.3, n}, {"phi", -0.1, 0.1, n | 1}};
+  bo.max_strides = a.basin_strides;
+  // Recovered: every plant state within 1 % of its scale.
+  bo.tolerance = 1e-2;
+  bo.distance_states = {"phi", "z", "q1", "q2", "q3", "phid", "xd", "zd", "q1d", "q2d", "q3d"};
+  std::fprintf(stderr, "poincare: basin, %d x %d x %d starts, up to %d strides each\n", n, n,
+               n | 1, bo.max_strides);
+  const optimize::BasinTable t = optimize::estimateBasin(pool, g.report.fixed_point.x, bo);
+  optimize::writeBasinCsv(t, a.out + "/basin.csv");
+  sim::writeFileAtomic(a.out + "/basin.json",
+                       optimize::toJson(t, sim::KenkenStrideMap::names()).dump(2) + "\n");
+  optimize::BasinTable slice = t;
+  slice.axes = {t.axes[0], t.axes[1]};
+  slice.points.clear();
+  for (const auto& p : t.points)
+    if (std::abs(p.offsets[2]) < 1e-12) slice.points.push_back({{p.offsets[0], p.offsets[1]}, p.recovered, p.strides, p.final_distance, p.failure});
+  optimize::writeBasinPlot(slice, a.out, "basin",
+                           "Basin, zero pitch offset: recovered within " +
+                               std::to_string(bo.max_strides) + " strides");
+  std::printf("poincare: basin: %d of %zu starts recovered, %d fell\n", t.recovered,
+              t.points.size(), t.failed);
 }
 
 int runPoincare(const PoincareArgs& a) {
@@ -131,18 +102,25 @@ int runPoincare(const PoincareArgs& a) {
     if (!(in >> lo >> c1 >> hi >> c2 >> step) || c1 != ':' || c2 != ':' || step <= 0 || hi < lo)
       throw std::runtime_error("--sweep '" + a.sweep + "' must be LO:HI:STEP with STEP > 0");
     std::ostringstream table, dat;
-    table << "| ẋ_d [m/s] | spectral radius | verdict | period [s] | note |\n|---|---|---|---|---|\n";
+    table << "| ẋ_d [m/s] | spectral radius | verdict | period [s] | residual | note |\n"
+          << "|---|---|---|---|---|---|\n";
     nlohmann::json rows = nlohmann::json::array();
     for (double v = lo; v <= hi + 1e-9; v += step) {
-      const Analysis r = analyze(model, params, v, a, false);
+      const optimize::GaitStability r = analyze(model, params, v, a, false);
       const double rho = r.ok ? r.report.floquet.spectral_radius : NAN;
       table << "| " << v << " | " << (r.ok ? std::to_string(rho) : "–") << " | "
             << (r.ok ? optimize::toString(r.report.floquet.verdict) : "–") << " | "
             << (r.ok ? std::to_string(r.report.fixed_point.period) : "–") << " | "
-            << (r.ok ? "" : r.failure) << " |\n";
+            << (r.ok ? std::to_string(r.residual()) : "–") << " | "
+            << (r.ok ? (r.residual() > 1e-3 ? "no period-one cycle: residual above 1e-3, the "
+                                              "radius is that of the last settled point"
+                                            : "")
+                     : r.failure)
+            << " |\n";
       if (r.ok) dat << v << " " << rho << "\n";
       rows.push_back({{"speed", v}, {"ok", r.ok}, {"failure", r.failure},
-                      {"spectral_radius", r.ok ? nlohmann::json(rho) : nlohmann::json(nullptr)}});
+                      {"spectral_radius", r.ok ? nlohmann::json(rho) : nlohmann::json(nullptr)},
+                      {"residual", r.ok ? nlohmann::json(r.residual()) : nlohmann::json(nullptr)}});
     }
     sim::writeFileAtomic(a.out + "/sweep.md", table.str());
     sim::writeFileAtomic(a.out + "/sweep.json", rows.dump(2) + "\n");
@@ -158,33 +136,13 @@ int runPoincare(const PoincareArgs& a) {
     return 0;
   }
   const double speed = std::isnan(a.speed) ? params.xdot_d : a.speed;
-  const Analysis r = analyze(model, params, speed, a, true);
-  nlohmann::json j = r.ok ? optimize::toJson(r.report) : nlohmann::json::object();
-  j["ok"] = r.ok;
-  j["failure"] = r.failure;
-  j["desired_speed"] = speed;
-  j["params_file"] = a.params;
-  j["model_hash"] = sim::modelHash(model);
-  j["clock_phase"] = r.start.clock_phase;
-  j["section"] = "flight apex: hip vertical velocity falls through zero, toe off the ground";
-  sim::writeFileAtomic(a.out + "/stability.json", j.dump(2) + "\n");
-  sim::writeFileAtomic(a.out + "/stability.md", markdownReport(r, speed, a));
+  const optimize::GaitStability r = analyze(model, params, speed, a, true);
+  optimize::writeStabilityReport(r, model, params, options(a, true), a.params, a.model, a.out);
   if (r.ok) {
-    optimize::writeMultiplierPlot(r.report.floquet, a.out, "multipliers",
-                                  "Floquet multipliers, x_d = " + std::to_string(speed));
-    if (r.report.decay_done) optimize::writeDecayPlot(r.report.decay, a.out);
-    // The fixed point as a state file that `hoptune simulate --initial` reads.
-    sim::KenkenStrideMap map(model, params, a.accuracy);
-    sim::KenkenModel km(model);
-    sim::SectionPoint p = r.start;
-    p.x = optimize::fromEigen(r.report.fixed_point.x);
-    SimTK::State s;
-    controller::FsmState fsm;
-    map.unpack(km, p, s, fsm);
-    sim::saveStateJson(km, s, a.out + "/fixed_point_state.json");
-    std::printf("poincare: %s, spectral radius %.4f, period %.4f s\n",
+    std::printf("poincare: %s, spectral radius %.4f, period %.4f s, residual %.2g\n",
                 optimize::toString(r.report.floquet.verdict), r.report.floquet.spectral_radius,
-                r.report.fixed_point.period);
+                r.report.fixed_point.period, r.report.fixed_point.residual);
+    if (a.basin > 0) writeBasin(model, params, speed, r, a);
   } else {
     std::printf("poincare: analysis failed: %s\n", r.failure.c_str());
   }
@@ -211,6 +169,12 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--newton", a->newton, "Newton iterations on P(x) - x")
       ->check(CLI::Range(0, 50))->capture_default_str();
   cmd->add_option("--sweep", a->sweep, "LO:HI:STEP: spectral radius against desired speed");
+  cmd->add_option("--basin", a->basin,
+                  "Basin estimate on an N x N x N grid of apex height (±3 cm), speed (±0.3 m/s) "
+                  "and pitch (±0.1 rad) offsets; 0: off")
+      ->check(CLI::Range(0, 15))->capture_default_str();
+  cmd->add_option("--basin-strides", a->basin_strides, "Strides a basin start may take to recover")
+      ->check(CLI::Range(1, 100))->capture_default_str();
   cmd->callback([a, &exit_code] { exit_code = runPoincare(*a); });
 }
 

@@ -281,4 +281,21 @@ std::string modelHash(const ModelParams& params) {
   return os.str();
 }
 
+std::vector<std::string> modelFieldNames() {
+  std::vector<std::string> names;
+  ModelParams p;
+  forEachField(p, [&](const Field& f, double&) {
+    names.push_back(std::string(f.section) + "." + f.key);
+  });
+  return names;
+}
+
+double* findModelField(ModelParams& params, const std::string& name) {
+  double* found = nullptr;
+  forEachField(params, [&](const Field& f, double& v) {
+    if (!found && name == std::string(f.section) + "." + f.key) found = &v;
+  });
+  return found;
+}
+
 }  // namespace hoptune::sim

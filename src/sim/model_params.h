@@ -13,6 +13,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hoptune::sim {
 
@@ -131,5 +132,11 @@ std::string toYaml(const ModelParams& params);
 void validate(const ModelParams& params, const std::string& origin = "<model>");
 /// A stable hash (FNV-1a, hex) of the canonical YAML of the parameters.
 std::string modelHash(const ModelParams& params);
+
+/// The names "section.key" of every field, in file order (e.g.
+/// "hydraulics.bulk_modulus"): what a study may perturb.
+std::vector<std::string> modelFieldNames();
+/// The field named "section.key" of `params`, or nullptr if there is none.
+double* findModelField(ModelParams& params, const std::string& name);
 
 }  // namespace hoptune::sim

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "sim/apex_watcher.h"
+#include "controller/fsm_controller.h"
 #include "sim/control_sampler.h"
 
 namespace hoptune::sim {
@@ -110,6 +111,12 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
         finish(EndReason::kIntegratorFailure,
                std::string("integrator stopped: ") +
                    SimTK::Integrator::getTerminationReasonString(integ.getTerminationReason()));
+        break;
+      }
+      if (options.stop_on_controller_fall && source &&
+          source->phase() == static_cast<int>(controller::Phase::FALLEN)) {
+        finish(EndReason::kFell,
+               "controller entered its safe state (FALLEN) at t = " + std::to_string(s.getTime()));
         break;
       }
       if (options.stop_on_fall) {

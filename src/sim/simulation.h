@@ -21,6 +21,11 @@ struct RunOptions {
   InitialCondition initial;
   bool record = true;          ///< Keep the time series (hops are always kept).
   bool stop_on_fall = true;
+  /// Also stop, as a fall, as soon as the source reports the controller's
+  /// FALLEN phase (the safe state), instead of integrating the collapse
+  /// until the plant's own fall test fires. An optimizer sets this so that
+  /// a candidate that has clearly fallen costs no more time.
+  bool stop_on_controller_fall = false;
   /// Stop at the n-th flight apex (0: run for `duration`), counting apexes
   /// from `apex_after` seconds after the start. A run stopped there ends
   /// with EndReason::kSection.

@@ -1,0 +1,66 @@
+// `hoptune study`: run an optimization study (studies/*.yaml) and write its
+// results folder.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <omp.h>
+
+#include "hoptune/commands.h"
+#include "optimize/study.h"
+#include "optimize/study_runner.h"
+
+namespace hoptune::app {
+namespace {
+
+struct StudyArgs {
+  std::string file;
+  std::string out;
+  bool resume = false;
+  bool fresh = false;
+  bool no_stability = false;
+  bool quiet = false;
+  int threads = 0;
+};
+
+int runStudyCommand(const StudyArgs& a) {
+  const optimize::Study study = optimize::loadStudy(resolveDataPath(a.file), resolveDataPath);
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+  optimize::StudyRunOptions opt;
+  opt.out = a.out.empty() ? "results/" + study.name : a.out;
+  opt.resume = a.resume;
+  opt.fresh = a.fresh;
+  opt.report_stability = !a.no_stability;
+  opt.progress = !a.quiet;
+  opt.resolve = resolveDataPath;
+  opt.git_revision = optimize::gitRevision(HOPTUNE_SOURCE_DIR);
+  std::fprintf(stderr, "study %s: %s, %d evaluations per speed, %zu speed(s), %d thread(s) -> %s\n",
+               study.name.c_str(), study.algorithm.name.c_str(), study.algorithm.max_evaluations,
+               study.speeds.size(), omp_get_max_threads(), opt.out.c_str());
+  const optimize::StudyOutcome out = optimize::runStudy(study, opt);
+  for (const auto& s : out.speeds) {
+    std::printf("study %s: v = %.2f m/s: best cost %.5g after %d evaluations (%d failed; %s)\n",
+                study.name.c_str(), s.speed, s.best.cost, s.evaluations, s.failed,
+                s.stop_reason.c_str());
+  }
+  std::printf("study %s: results in %s\n", study.name.c_str(), opt.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addStudyCommand(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<StudyArgs>();
+  CLI::App* cmd = app.add_subcommand("study", "Run an optimization study over FSM parameters");
+  cmd->add_option("study", a->file, "Study YAML file (studies/*.yaml)")->required();
+  cmd->add_option("--out", a->out, "Results folder (default results/<study name>)");
+  cmd->add_flag("--resume", a->resume, "Continue from the folder's checkpoint.json");
+  cmd->add_flag("--fresh", a->fresh, "Discard an existing checkpoint and start over");
+  cmd->add_flag("--no-stability", a->no_stability, "Skip the Poincaré report of the best sets");
+  cmd->add_flag("--quiet", a->quiet, "No progress line");
+  cmd->add_option("--threads", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::Range(1, 256));
+  cmd->callback([a, &exit_code] { exit_code = runStudyCommand(*a); });
+}
+
+}  // namespace hoptune::app

@@ -1,0 +1,293 @@
+#include "optimize/candidate_evaluator.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <random>
+
+#include "optimize/gait_stability.h"
+#include "sim/fsm_source.h"
+#include "sim/kenken_model.h"
+#include "sim/simulation.h"
+
+namespace hoptune::optimize {
+namespace {
+
+// Constraint units: pitch in 0.1 rad (about 6°), leg angle in 0.1 rad,
+// currents in mA, so that a unit violation means about the same to every
+// algorithm and to the penalty of the unconstrained ones.
+constexpr double kAngleUnit = 0.1;
+constexpr double kCurrentUnit = 1e-3;
+constexpr double kInf = 1e300;
+// Constraint value of a fallen candidate: larger than any violation a gait
+// that did not fall can reach (the controller declares a fall beyond
+// fall_phi_max, so pitch violations stay below about 8 units), so that with
+// any penalty weight a fall ranks behind every gait that kept hopping.
+constexpr double kFallViolation = 10.0;
+
+/// Uniform in [−1, 1] from a 64-bit draw, portable (no std distribution).
+double symmetric(std::uint64_t bits) {
+  return 2.0 * static_cast<double>(bits >> 11) * 0x1.0p-53 - 1.0;
+}
+
+/// SplitMix64: independent streams from (seed, member).
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// Wraps the FSM adapter to record the largest commanded touchdown angle.
+class MonitoredFsm : public sim::InputSource {
+ public:
+  explicit MonitoredFsm(const controller::FsmParams& p) : fsm_(p) {}
+  controller::CurrentCommand update(const controller::SensorReading& r) override {
+    const controller::CurrentCommand c = fsm_.update(r);
+    if (fsm_.state().phase == controller::Phase::SWING)
+      leg_angle_max_ = std::max(leg_angle_max_, std::abs(fsm_.state().theta_touchdown));
+    return c;
+  }
+  int phase() const override { return fsm_.phase(); }
+  double legAngleMax() const { return leg_angle_max_; }
+
+ private:
+  sim::FsmSource fsm_;
+  double leg_angle_max_ = 0;
+};
+
+}  // namespace
+
+std::vector<Scenario> makeScenarios(const sim::ModelParams& nominal, const Study& study,
+                                    double speed, const EnsembleSpec& e) {
+  std::vector<Scenario> out;
+  char label[64];
+  if (e.members == 0) {
+    Scenario s;
+    s.speed = speed;
+    s.model = nominal;
+    s.initial = study.initial;
+    std::snprintf(label, sizeof label, "v=%.2f", speed);
+    s.label = label;
+    out.push_back(s);
+    return out;
+  }
+  for (int m = 0; m < e.members; ++m) {
+    Scenario s;
+    s.speed = speed;
+    s.member = m;
+    s.model = nominal;
+    s.initial = study.initial;
+    if (!(m == 0 && e.include_nominal)) {
+      std::mt19937_64 rng(mix(e.seed * 1000003ULL + static_cast<std::uint64_t>(m)));
+      for (const auto& [field, half_width] : e.relative) {
+        double* v = sim::findModelField(s.model, field);
+        if (!v) throw StudyError(study.file + ": ensemble field '" + field + "' is unknown");
+        *v *= 1.0 + half_width * symmetric(rng());
+      }
+      s.initial.drop_height = std::max(0.0, s.initial.drop_height + e.drop_height * symmetric(rng()));
+      s.initial.forward_speed += e.forward_speed * symmetric(rng());
+      try {
+        sim::validate(s.model, study.file + " ensemble member " + std::to_string(m));
+      } catch (const std::exception& ex) {
+        throw StudyError(std::string(ex.what()) +
+                         " (reduce the ensemble's relative half-widths)");
+      }
+    }
+    std::snprintf(label, sizeof label, "v=%.2f m%d", speed, m);
+    s.label = label;
+    out.push_back(s);
+  }
+  return out;
+}
+
+double speedRms(const sim::RunSummary& run, double desired, int window) {
+  const int n = std::min<int>(window, static_cast<int>(run.hops.size()));
+  if (n == 0) return std::nan("");
+  double sum = 0;
+  for (int k = static_cast<int>(run.hops.size()) - n; k < static_cast<int>(run.hops.size()); ++k) {
+    const double d = run.hops[k].forward_speed - desired;
+    sum += d * d;
+  }
+  return std::sqrt(sum / n);
+}
+
+CandidateEvaluator::CandidateEvaluator(const Study& study, controller::FsmParams base,
+                                       std::vector<Scenario> scenarios)
+    : study_(study), base_(base), scenarios_(std::move(scenarios)) {
+  if (scenarios_.empty()) throw StudyError(study.file + ": a study needs at least one scenario");
+}
+
+std::vector<std::string> CandidateEvaluator::constraintNames() const {
+  std::vector<std::string> n;
+  const auto& c = study_.constraints;
+  if (c.pitch_max < kInf) n.push_back("pitch_max");
+  if (c.pitch_min > -kInf) n.push_back("pitch_min");
+  if (c.leg_angle_max < kInf) n.push_back("leg_angle_max");
+  if (c.current_max < kInf) n.push_back("current_max");
+  return n;
+}
+
+ScenarioScore CandidateEvaluator::scoreScenario(const controller::FsmParams& params_in,
+                                                const Scenario& sc) const {
+  ScenarioScore out;
+  out.label = sc.label;
+  const int nc = numConstraints();
+  const auto& o = study_.objective;
+  auto fail = [&](const std::string& why, double t) {
+    out.failed = true;
+    out.reason = why;
+    const double frac = std::clamp(t / study_.duration, 0.0, 1.0);
+    out.cost = o.fall_penalty * (2.0 - frac);
+    out.constraints.assign(nc, kFallViolation);
+  };
+  controller::FsmParams params = params_in;
+  params.xdot_d = sc.speed;
+  try {
+    controller::validate(params, "candidate");
+  } catch (const std::exception& e) {
+    fail(std::string("invalid parameters: ") + e.what(), 0);
+    return out;
+  }
+  try {
+    sim::KenkenModel model(sc.model);
+    MonitoredFsm source(params);
+    sim::RunOptions opt;
+    opt.duration = study_.duration;
+    opt.initial = sc.initial;
+    opt.record = false;
+    opt.stop_on_fall = true;
+    opt.stop_on_controller_fall = true;
+    const sim::RunResult run = sim::runSimulation(model, &source, opt);
+    sim::MetricOptions mo;
+    mo.desired_speed = sc.speed;
+    mo.window = study_.window;
+    out.metrics = sim::computeGaitMetrics(run.summary, model.totalMass(),
+                                          sc.model.simulation.gravity, mo);
+    out.leg_angle_max = source.legAngleMax();
+    if (run.summary.fell()) {
+      fail(std::string(sim::toString(run.summary.end)) + ": " + run.summary.detail,
+           run.summary.duration_simulated);
+      return out;
+    }
+    if (out.metrics.hops < study_.window) {
+      fail("only " + std::to_string(out.metrics.hops) + " hops, fewer than the scored window of " +
+               std::to_string(study_.window),
+           run.summary.duration_simulated * 0.5);
+      return out;
+    }
+    const sim::GaitMetrics& m = out.metrics;
+    Terms& t = out.terms;
+    t.speed_rms = speedRms(run.summary, sc.speed, study_.window);
+    t.period = std::abs(m.mean_period - o.period_target);
+    t.apex = std::abs(m.mean_apex_height - o.apex_target);
+    t.pitch = m.pitch_max - m.pitch_min;
+    t.cost_of_transport = std::isfinite(m.cost_of_transport) ? m.cost_of_transport : 1e3;
+    t.energy_per_hop = m.supply_energy_per_hop / 1000.0;
+    if (o.stability > 0 && sc.member == 0) {
+      GaitStabilityOptions so;
+      so.accuracy = study_.stability.accuracy;
+      so.settle = study_.stability.settle;
+      so.epsilon = study_.stability.epsilon;
+      so.newton = 0;
+      so.step_study = false;
+      so.check_decay = false;
+      so.initial = sc.initial;
+      const GaitStability g = analyzeGait(sc.model, params, sc.speed, so);
+      t.spectral_radius = !g.ok || !(g.residual() <= study_.stability.residual_max)
+                              ? study_.stability.no_cycle_radius
+                              : g.spectral_radius();
+    }
+    out.cost = o.speed_error * t.speed_rms + o.period * t.period + o.apex_height * t.apex +
+               o.pitch * t.pitch + o.cost_of_transport * t.cost_of_transport +
+               o.energy_per_hop * t.energy_per_hop + o.stability * t.spectral_radius;
+    if (!std::isfinite(out.cost)) {
+      fail("non-finite cost (metrics: period " + std::to_string(m.mean_period) + ")",
+           run.summary.duration_simulated);
+      return out;
+    }
+    const auto& c = study_.constraints;
+    if (c.pitch_max < kInf) out.constraints.push_back((m.pitch_max - c.pitch_max) / kAngleUnit);
+    if (c.pitch_min > -kInf) out.constraints.push_back((c.pitch_min - m.pitch_min) / kAngleUnit);
+    if (c.leg_angle_max < kInf)
+      out.constraints.push_back((out.leg_angle_max - c.leg_angle_max) / kAngleUnit);
+    if (c.current_max < kInf)
+      out.constraints.push_back(
+          (std::max({params.i_c, params.i1_max, params.i2_max}) - c.current_max) / kCurrentUnit);
+  } catch (const std::exception& e) {
+    fail(std::string("exception: ") + e.what(), 0);
+  }
+  return out;
+}
+
+namespace {
+CandidateScore reduce(std::vector<ScenarioScore>::iterator first, int ns, int num_constraints,
+                      EnsembleSpec::Reduce how) {
+  CandidateScore c;
+  c.constraints.assign(num_constraints, -kInf);
+  double sum = 0, worst = -kInf;
+  for (int j = 0; j < ns; ++j) {
+    ScenarioScore& s = *(first + j);
+    sum += s.cost;
+    worst = std::max(worst, s.cost);
+    for (int q = 0; q < num_constraints; ++q)
+      c.constraints[q] = std::max(c.constraints[q], s.constraints[q]);
+    if (s.failed && !c.failed) {
+      c.failed = true;
+      c.reason = s.label + ": " + s.reason;
+    }
+    c.scenarios.push_back(s);
+  }
+  c.cost = how == EnsembleSpec::Reduce::kWorst ? worst : sum / ns;
+  return c;
+}
+}  // namespace
+
+std::vector<CandidateScore> CandidateEvaluator::evaluate(
+    const std::vector<controller::FsmParams>& candidates,
+    const std::function<void(int, const CandidateScore&)>& on_candidate) const {
+  const int nc = static_cast<int>(candidates.size());
+  const int ns = static_cast<int>(scenarios_.size());
+  const int ncon = numConstraints();
+  std::vector<ScenarioScore> flat(static_cast<size_t>(nc) * ns);
+  std::vector<CandidateScore> out(nc);
+  std::vector<int> remaining(nc, ns);
+  std::string callback_error;  // exceptions must not leave the parallel region
+  // One task per (candidate, scenario); dynamic scheduling because a fall
+  // ends a task early. Each task writes only its own slot; the last task of
+  // a candidate reduces it, under the lock.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < nc * ns; ++k) {
+    ScenarioScore s;
+    try {
+      s = scoreScenario(candidates[k / ns], scenarios_[k % ns]);
+    } catch (...) {
+      s.label = scenarios_[k % ns].label;
+      s.failed = true;
+      s.reason = "unknown exception";
+      s.cost = study_.objective.fall_penalty * 2;
+      s.constraints.assign(ncon, kFallViolation);
+    }
+    flat[k] = std::move(s);
+#pragma omp critical(hoptune_candidate_reduce)
+    {
+      const int i = k / ns;
+      if (--remaining[i] == 0) {
+        out[i] = reduce(flat.begin() + static_cast<long>(i) * ns, ns, ncon,
+                        study_.ensemble.reduce);
+        try {
+          if (on_candidate) on_candidate(i, out[i]);
+        } catch (const std::exception& e) {
+          if (callback_error.empty()) callback_error = e.what();
+        }
+      }
+    }
+  }
+  if (!callback_error.empty()) throw StudyError(callback_error);
+  return out;
+}
+
+}  // namespace hoptune::optimize

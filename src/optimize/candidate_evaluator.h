@@ -1,0 +1,107 @@
+#pragma once
+/// @file
+/// Scores FSM parameter sets for a study: each candidate is simulated in
+/// every scenario (desired speed × ensemble member), its gait metrics become
+/// the weighted objective terms and the constraints of the study, and the
+/// scenarios are reduced (mean or worst) to one cost per candidate.
+///
+/// The evaluation of a batch is parallel with OpenMP over all
+/// (candidate, scenario) pairs. Every pair builds its own Simbody system and
+/// controller state; the study and the scenario models are immutable and
+/// shared. A pair's result depends only on the parameter set and the
+/// scenario, so a batch gives the same numbers on any number of threads.
+///
+/// Nothing escapes: a candidate that falls, produces NaN, makes the
+/// integrator fail or is rejected by the parameter validation is scored
+/// with the fall penalty and its reason is recorded.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "controller/fsm_params.h"
+#include "optimize/study.h"
+#include "sim/gait_metrics.h"
+#include "sim/model_params.h"
+
+namespace hoptune::optimize {
+
+/// One simulated situation: a desired speed on one model and initial condition.
+struct Scenario {
+  double speed = 0;
+  int member = 0;               ///< Ensemble member (0 = nominal if included).
+  sim::ModelParams model;
+  sim::InitialCondition initial;
+  std::string label;            ///< e.g. "v=1.00 m3"
+};
+
+/// The scenarios of one speed: the nominal model, or the ensemble members
+/// drawn from `ensemble` (deterministic in its seed; member k's draw does not
+/// depend on the number of members after it).
+std::vector<Scenario> makeScenarios(const sim::ModelParams& nominal, const Study& study,
+                                    double speed, const EnsembleSpec& ensemble);
+
+/// The objective terms of one scenario, in their units (study.h).
+struct Terms {
+  double speed_rms = 0;     ///< [m/s]
+  double period = 0;        ///< |T − T*| [s]
+  double apex = 0;          ///< |z − z*| [m]
+  double pitch = 0;         ///< max − min [rad]
+  double cost_of_transport = 0;
+  double energy_per_hop = 0;    ///< [kJ]
+  double spectral_radius = 0;   ///< 0 if the stability term is off.
+};
+
+struct ScenarioScore {
+  std::string label;
+  bool failed = false;
+  std::string reason;          ///< Why it failed; empty otherwise.
+  double cost = 0;
+  std::vector<double> constraints;  ///< g ≤ 0 feasible, in normalized units.
+  Terms terms;
+  sim::GaitMetrics metrics;
+  double leg_angle_max = 0;    ///< Largest |θ_f| commanded [rad].
+};
+
+struct CandidateScore {
+  double cost = 0;                  ///< Reduced over the scenarios.
+  std::vector<double> constraints;  ///< Worst over the scenarios.
+  bool failed = false;              ///< Any scenario failed.
+  std::string reason;               ///< The first failure, with its scenario.
+  std::vector<ScenarioScore> scenarios;
+};
+
+class CandidateEvaluator {
+ public:
+  /// `scenarios` must not be empty; `base` gives the untuned keys.
+  CandidateEvaluator(const Study& study, controller::FsmParams base,
+                     std::vector<Scenario> scenarios);
+
+  /// Scores each parameter set (xdot_d is set per scenario). Parallel;
+  /// results in input order; never throws for a bad candidate.
+  /// `on_candidate(i, score)`, if given, is called once per candidate as
+  /// soon as all its scenarios are done (from the worker thread, one call at
+  /// a time), e.g. to checkpoint it.
+  std::vector<CandidateScore> evaluate(
+      const std::vector<controller::FsmParams>& candidates,
+      const std::function<void(int, const CandidateScore&)>& on_candidate = {}) const;
+
+  /// One scenario of one candidate, serial (the building block of evaluate).
+  ScenarioScore scoreScenario(const controller::FsmParams& params, const Scenario& sc) const;
+
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+  int numConstraints() const { return study_.constraints.count(); }
+  /// Names of the constraints, in order.
+  std::vector<std::string> constraintNames() const;
+
+ private:
+  const Study& study_;
+  controller::FsmParams base_;
+  std::vector<Scenario> scenarios_;
+};
+
+/// RMS over the last `window` hops of (hop speed − desired) [m/s]; NaN if
+/// the run has no hop.
+double speedRms(const sim::RunSummary& run, double desired, int window);
+
+}  // namespace hoptune::optimize

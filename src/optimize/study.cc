@@ -1,0 +1,442 @@
+#include "optimize/study.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "optimize/search/search.h"
+
+namespace hoptune::optimize {
+namespace {
+
+constexpr double kInf = 1e300;
+
+std::string num(double v) {
+  if (v >= kInf) return "inf";
+  if (v <= -kInf) return "-inf";
+  std::ostringstream os;
+  os.precision(std::numeric_limits<double>::max_digits10);
+  os << v;
+  // Shortest form that reads back exactly.
+  for (int p = 1; p <= 17; ++p) {
+    std::ostringstream t;
+    t.precision(p);
+    t << v;
+    if (std::stod(t.str()) == v) return t.str();
+  }
+  return os.str();
+}
+
+/// Strict reader of one YAML map: every key read is remembered, and
+/// `finish` refuses the keys that were not, and duplicates.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string origin, std::string path)
+      : node_(node), origin_(std::move(origin)), path_(std::move(path)) {
+    if (node_ && !node_.IsMap()) fail(path_.empty() ? "<top level>" : path_, "must be a map");
+    if (!node_) return;
+    std::set<std::string> seen;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!seen.insert(k).second) fail(full(k), "is given twice");
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw StudyError(origin_ + ": key '" + key + "' " + what);
+  }
+  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  bool has(const std::string& key) {
+    known_.insert(key);
+    return node_ && node_[key];
+  }
+  YAML::Node child(const std::string& key) {
+    known_.insert(key);
+    return node_ ? node_[key] : YAML::Node();
+  }
+
+  double number(const std::string& key, double def, double lo, double hi, bool required = false) {
+    if (!has(key)) {
+      if (required) fail(full(key), "is missing (valid range [" + num(lo) + ", " + num(hi) + "])");
+      return def;
+    }
+    const YAML::Node n = node_[key];
+    double v = 0;
+    if (!n.IsScalar()) fail(full(key), "must be a number in [" + num(lo) + ", " + num(hi) + "]");
+    const std::string text = n.Scalar();
+    if (text == "inf" || text == ".inf") {
+      v = kInf;
+    } else if (text == "-inf" || text == "-.inf") {
+      v = -kInf;
+    } else {
+      try {
+        size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) throw std::invalid_argument(text);
+      } catch (const std::exception&) {
+        fail(full(key), "= '" + text + "' is not a number (valid range [" + num(lo) + ", " +
+                            num(hi) + "])");
+      }
+    }
+    if (!(v >= lo && v <= hi))
+      fail(full(key), "= " + text + " is outside the valid range [" + num(lo) + ", " + num(hi) + "]");
+    return v;
+  }
+  int integer(const std::string& key, int def, int lo, int hi) {
+    const double v = number(key, def, lo, hi);
+    if (v != std::floor(v)) fail(full(key), "= " + num(v) + " must be an integer");
+    return static_cast<int>(v);
+  }
+  std::string text(const std::string& key, const std::string& def, bool required = false) {
+    if (!has(key)) {
+      if (required) fail(full(key), "is missing");
+      return def;
+    }
+    if (!node_[key].IsScalar()) fail(full(key), "must be a string");
+    return node_[key].Scalar();
+  }
+  bool flag(const std::string& key, bool def) {
+    if (!has(key)) return def;
+    const std::string t = node_[key].IsScalar() ? node_[key].Scalar() : "";
+    if (t == "true") return true;
+    if (t == "false") return false;
+    fail(full(key), "= '" + t + "' must be true or false");
+  }
+  std::string choice(const std::string& key, const std::string& def,
+                     const std::vector<std::string>& valid) {
+    const std::string v = text(key, def);
+    for (const auto& c : valid)
+      if (v == c) return v;
+    std::string list;
+    for (const auto& c : valid) list += (list.empty() ? "" : ", ") + c;
+    fail(full(key), "= '" + v + "' is not one of: " + list);
+  }
+
+  void finish() const {
+    if (!node_) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!known_.count(k)) {
+        std::string list;
+        for (const auto& c : known_) list += (list.empty() ? "" : ", ") + c;
+        fail(full(k), "is unknown (valid keys: " + list + ")");
+      }
+    }
+  }
+
+ private:
+  YAML::Node node_;
+  std::string origin_;
+  std::string path_;
+  std::set<std::string> known_;
+};
+
+const controller::FsmParamField* findFsmField(const std::string& key) {
+  for (const auto& f : controller::kFsmParamFields)
+    if (key == f.key) return &f;
+  return nullptr;
+}
+
+void readEnsemble(MapReader& parent, const std::string& key, const std::string& origin,
+                  EnsembleSpec& e) {
+  if (!parent.has(key)) return;
+  MapReader r(parent.child(key), origin, parent.full(key));
+  e.members = r.integer("members", e.members, 0, 64);
+  e.seed = static_cast<std::uint64_t>(r.number("seed", static_cast<double>(e.seed), 0, 4294967295.0));
+  e.include_nominal = r.flag("include_nominal", e.include_nominal);
+  e.reduce = r.choice("reduce", "mean", {"mean", "worst"}) == "worst" ? EnsembleSpec::Reduce::kWorst
+                                                                      : EnsembleSpec::Reduce::kMean;
+  e.drop_height = r.number("drop_height", e.drop_height, 0, 0.1);
+  e.forward_speed = r.number("forward_speed", e.forward_speed, 0, 1.0);
+  if (r.has("relative")) {
+    const YAML::Node rel = r.child("relative");
+    MapReader rr(rel, origin, r.full("relative"));
+    const std::vector<std::string> names = sim::modelFieldNames();
+    for (const auto& kv : rel) {
+      const std::string field = kv.first.as<std::string>();
+      bool ok = false;
+      for (const auto& n : names) ok = ok || n == field;
+      if (!ok)
+        rr.fail(rr.full(field), "is not a model field (see studies/models/kenken.yaml; e.g. "
+                                "body.mass, leg.spring_stiffness, hydraulics.bulk_modulus)");
+      e.relative[field] = rr.number(field, 0, 0, 0.5);
+    }
+    rr.finish();
+  }
+  r.finish();
+}
+
+}  // namespace
+
+int ConstraintSpec::count() const {
+  int n = 0;
+  n += pitch_max < kInf;
+  n += pitch_min > -kInf;
+  n += leg_angle_max < kInf;
+  n += current_max < kInf;
+  return n;
+}
+
+Study parseStudy(const std::string& yaml_text, const std::string& origin,
+                 const std::function<std::string(const std::string&)>& resolve) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw StudyError(origin + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw StudyError(origin + ": a study file must be a YAML map");
+  Study s;
+  s.file = origin;
+  MapReader top(root, origin, "");
+  s.name = top.text("name", "", true);
+  for (char c : s.name)
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
+          c == '_' || c == '-'))
+      top.fail("name", "= '" + s.name + "' may only hold a-z, 0-9, '_' and '-'");
+  if (s.name.empty()) top.fail("name", "must not be empty");
+  s.description = top.text("description", "");
+  s.model_file = top.text("model", s.model_file);
+  s.start_file = top.text("start", s.start_file);
+  auto path = [&](const std::string& p) { return resolve ? resolve(p) : p; };
+
+  // The start set: every untuned key, and the default initial values.
+  controller::FsmParams start;
+  try {
+    start = controller::readFsmParams(path(s.start_file));
+  } catch (const std::exception& e) {
+    top.fail("start", "= '" + s.start_file + "' cannot be used: " + e.what());
+  }
+  try {
+    sim::loadModelParams(path(s.model_file));
+  } catch (const std::exception& e) {
+    top.fail("model", "= '" + s.model_file + "' cannot be used: " + e.what());
+  }
+
+  // parameters
+  {
+    const YAML::Node params = top.child("parameters");
+    if (!params || !params.IsMap() || params.size() == 0)
+      top.fail("parameters", "must be a non-empty map of FSM parameter keys (e.g. k_p, phi_d, "
+                             "i_c, k_f, theta_b) to {lower, upper, initial, scale}");
+    MapReader pr(params, origin, "parameters");
+    for (const auto& kv : params) {
+      const std::string key = kv.first.as<std::string>();
+      const controller::FsmParamField* f = findFsmField(key);
+      if (!f || controller::isSwitch(*f) || key == "xdot_d") {
+        std::string list;
+        for (const auto& g : controller::kFsmParamFields)
+          if (!controller::isSwitch(g) && std::string(g.key) != "xdot_d")
+            list += (list.empty() ? "" : ", ") + std::string(g.key);
+        pr.fail(pr.full(key), "is not a tunable FSM parameter (valid: " + list + ")");
+      }
+      pr.has(key);
+      MapReader r(kv.second, origin, pr.full(key));
+      TunedParameter t;
+      t.key = key;
+      t.lower = r.number("lower", 0, f->min, f->max, true);
+      t.upper = r.number("upper", 0, f->min, f->max, true);
+      if (!(t.upper > t.lower))
+        r.fail(r.full("upper"), "= " + num(t.upper) + " must exceed lower = " + num(t.lower));
+      const double start_value = start.*(f->member);
+      t.initial = r.number("initial", std::min(std::max(start_value, t.lower), t.upper), t.lower,
+                           t.upper);
+      t.log_scale = r.choice("scale", "linear", {"linear", "log"}) == "log";
+      if (t.log_scale && t.lower <= 0)
+        r.fail(r.full("lower"), "= " + num(t.lower) + " must be > 0 for scale: log");
+      r.finish();
+      s.parameters.push_back(t);
+    }
+    pr.finish();
+  }
+
+  // scenario
+  {
+    MapReader r(top.child("scenario"), origin, "scenario");
+    if (r.has("speeds")) {
+      const YAML::Node sp = r.child("speeds");
+      if (!sp.IsSequence() || sp.size() == 0)
+        r.fail("scenario.speeds", "must be a non-empty list of desired speeds in [-3, 3] m/s");
+      s.speeds.clear();
+      for (size_t i = 0; i < sp.size(); ++i) {
+        double v = 0;
+        try {
+          v = sp[i].as<double>();
+        } catch (const std::exception&) {
+          r.fail("scenario.speeds[" + std::to_string(i) + "]", "is not a number");
+        }
+        if (!(v >= -3 && v <= 3))
+          r.fail("scenario.speeds[" + std::to_string(i) + "]",
+                 "= " + num(v) + " is outside the valid range [-3, 3] m/s");
+        s.speeds.push_back(v);
+      }
+    }
+    s.warm_start = r.flag("warm_start", s.warm_start);
+    s.duration = r.number("duration", s.duration, 1, 120);
+    s.window = r.integer("window", s.window, 2, 100);
+    if (r.has("initial")) {
+      MapReader ir(r.child("initial"), origin, "scenario.initial");
+      s.initial.drop_height = ir.number("drop_height", s.initial.drop_height, 0, 1);
+      s.initial.leg_length = ir.number("leg_length", s.initial.leg_length, 0.31, 0.52);
+      s.initial.forward_speed = ir.number("forward_speed", s.initial.forward_speed, -3, 3);
+      ir.finish();
+    }
+    r.finish();
+  }
+
+  readEnsemble(top, "ensemble", origin, s.ensemble);
+  readEnsemble(top, "held_out", origin, s.held_out);
+
+  {
+    MapReader r(top.child("objective"), origin, "objective");
+    auto& o = s.objective;
+    o.speed_error = r.number("speed_error", o.speed_error, 0, 1e6);
+    o.period = r.number("period", o.period, 0, 1e6);
+    o.period_target = r.number("period_target", o.period_target, 0.05, 5);
+    o.apex_height = r.number("apex_height", o.apex_height, 0, 1e6);
+    o.apex_target = r.number("apex_target", o.apex_target, 0.2, 2);
+    o.pitch = r.number("pitch", o.pitch, 0, 1e6);
+    o.cost_of_transport = r.number("cost_of_transport", o.cost_of_transport, 0, 1e6);
+    o.energy_per_hop = r.number("energy_per_hop", o.energy_per_hop, 0, 1e6);
+    o.stability = r.number("stability", o.stability, 0, 1e6);
+    o.fall_penalty = r.number("fall_penalty", o.fall_penalty, 1, 1e9);
+    r.finish();
+  }
+  {
+    MapReader r(top.child("stability"), origin, "stability");
+    auto& st = s.stability;
+    st.accuracy = r.number("accuracy", st.accuracy, 1e-12, 1e-6);
+    st.settle = r.integer("settle", st.settle, 1, 200);
+    st.epsilon = r.number("epsilon", st.epsilon, 1e-8, 1e-2);
+    st.newton = r.integer("newton", st.newton, 0, 20);
+    st.no_cycle_radius = r.number("no_cycle_radius", st.no_cycle_radius, 1, 100);
+    st.residual_max = r.number("residual_max", st.residual_max, 1e-12, 1);
+    r.finish();
+  }
+  {
+    MapReader r(top.child("constraints"), origin, "constraints");
+    auto& c = s.constraints;
+    c.pitch_max = r.number("pitch_max", c.pitch_max, -1.5, kInf);
+    c.pitch_min = r.number("pitch_min", c.pitch_min, -kInf, 1.5);
+    c.leg_angle_max = r.number("leg_angle_max", c.leg_angle_max, 0, kInf);
+    c.current_max = r.number("current_max", c.current_max, 0, kInf);
+    r.finish();
+  }
+  {
+    MapReader r(top.child("algorithm"), origin, "algorithm");
+    auto& a = s.algorithm;
+    std::vector<std::string> names;
+    for (const auto& info : search::supportedAlgorithms()) names.push_back(info.name);
+    a.name = r.choice("name", a.name, names);
+    a.max_evaluations = r.integer("max_evaluations", a.max_evaluations, 1, 100000);
+    a.seed = static_cast<std::uint64_t>(r.number("seed", static_cast<double>(a.seed), 0, 4294967295.0));
+    a.initial_step = r.number("initial_step", a.initial_step, 1e-6, 1);
+    a.population = r.integer("population", a.population, 0, 1000);
+    a.x_tolerance = r.number("x_tolerance", a.x_tolerance, 0, 1);
+    a.f_tolerance = r.number("f_tolerance", a.f_tolerance, 0, 1e6);
+    a.penalty_weight = r.number("penalty_weight", a.penalty_weight, 0, 1e12);
+    a.fd_step = r.number("fd_step", a.fd_step, 1e-6, 0.5);
+    r.finish();
+  }
+  {
+    MapReader r(top.child("acceptance"), origin, "acceptance");
+    auto& a = s.acceptance;
+    a.duration = r.number("duration", a.duration, 1, 120);
+    a.speed_error_max = r.number("speed_error_max", a.speed_error_max, 0, kInf);
+    a.speed_rms_max = r.number("speed_rms_max", a.speed_rms_max, 0, kInf);
+    a.pitch_max = r.number("pitch_max", a.pitch_max, -1.5, kInf);
+    a.pitch_min = r.number("pitch_min", a.pitch_min, -kInf, 1.5);
+    a.period_min = r.number("period_min", a.period_min, 0, 5);
+    a.period_max = r.number("period_max", a.period_max, 0, kInf);
+    a.spectral_radius_max = r.number("spectral_radius_max", a.spectral_radius_max, 0, kInf);
+    a.reproduce_abs = r.number("reproduce_abs", a.reproduce_abs, 0, 1e3);
+    a.reproduce_rel = r.number("reproduce_rel", a.reproduce_rel, 0, 1);
+    r.finish();
+  }
+  top.finish();
+  return s;
+}
+
+Study loadStudy(const std::string& path,
+                const std::function<std::string(const std::string&)>& resolve) {
+  std::ifstream in(path);
+  if (!in) throw StudyError(path + ": cannot open the study file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseStudy(ss.str(), path, resolve);
+}
+
+namespace {
+void writeEnsemble(std::ostream& os, const char* key, const EnsembleSpec& e) {
+  os << key << ":\n"
+     << "  members: " << e.members << "\n"
+     << "  seed: " << e.seed << "\n"
+     << "  include_nominal: " << (e.include_nominal ? "true" : "false") << "\n"
+     << "  reduce: " << (e.reduce == EnsembleSpec::Reduce::kWorst ? "worst" : "mean") << "\n"
+     << "  drop_height: " << num(e.drop_height) << "\n"
+     << "  forward_speed: " << num(e.forward_speed) << "\n"
+     << "  relative:" << (e.relative.empty() ? " {}" : "") << "\n";
+  for (const auto& [k, v] : e.relative) os << "    " << k << ": " << num(v) << "\n";
+}
+}  // namespace
+
+std::string toYaml(const Study& s) {
+  std::ostringstream os;
+  os << "# Resolved study (every default filled in), written by hoptune study.\n"
+     << "name: " << s.name << "\n"
+     << "description: \"" << s.description << "\"\n"
+     << "model: " << s.model_file << "\n"
+     << "start: " << s.start_file << "\n"
+     << "parameters:\n";
+  for (const auto& p : s.parameters)
+    os << "  " << p.key << ": {lower: " << num(p.lower) << ", upper: " << num(p.upper)
+       << ", initial: " << num(p.initial) << ", scale: " << (p.log_scale ? "log" : "linear")
+       << "}\n";
+  os << "scenario:\n  speeds: [";
+  for (size_t i = 0; i < s.speeds.size(); ++i) os << (i ? ", " : "") << num(s.speeds[i]);
+  os << "]\n  warm_start: " << (s.warm_start ? "true" : "false") << "\n"
+     << "  duration: " << num(s.duration) << "\n  window: " << s.window << "\n"
+     << "  initial: {drop_height: " << num(s.initial.drop_height)
+     << ", leg_length: " << num(s.initial.leg_length)
+     << ", forward_speed: " << num(s.initial.forward_speed) << "}\n";
+  writeEnsemble(os, "ensemble", s.ensemble);
+  writeEnsemble(os, "held_out", s.held_out);
+  const auto& o = s.objective;
+  os << "objective:\n  speed_error: " << num(o.speed_error) << "\n  period: " << num(o.period)
+     << "\n  period_target: " << num(o.period_target) << "\n  apex_height: "
+     << num(o.apex_height) << "\n  apex_target: " << num(o.apex_target)
+     << "\n  pitch: " << num(o.pitch) << "\n  cost_of_transport: " << num(o.cost_of_transport)
+     << "\n  energy_per_hop: " << num(o.energy_per_hop) << "\n  stability: " << num(o.stability)
+     << "\n  fall_penalty: " << num(o.fall_penalty) << "\n";
+  const auto& st = s.stability;
+  os << "stability:\n  accuracy: " << num(st.accuracy) << "\n  settle: " << st.settle
+     << "\n  epsilon: " << num(st.epsilon) << "\n  newton: " << st.newton
+     << "\n  no_cycle_radius: " << num(st.no_cycle_radius)
+     << "\n  residual_max: " << num(st.residual_max) << "\n";
+  const auto& c = s.constraints;
+  os << "constraints:\n  pitch_max: " << num(c.pitch_max) << "\n  pitch_min: " << num(c.pitch_min)
+     << "\n  leg_angle_max: " << num(c.leg_angle_max) << "\n  current_max: " << num(c.current_max)
+     << "\n";
+  const auto& a = s.algorithm;
+  os << "algorithm:\n  name: " << a.name << "\n  max_evaluations: " << a.max_evaluations
+     << "\n  seed: " << a.seed << "\n  initial_step: " << num(a.initial_step)
+     << "\n  population: " << a.population << "\n  x_tolerance: " << num(a.x_tolerance)
+     << "\n  f_tolerance: " << num(a.f_tolerance) << "\n  penalty_weight: "
+     << num(a.penalty_weight) << "\n  fd_step: " << num(a.fd_step) << "\n";
+  const auto& ac = s.acceptance;
+  os << "acceptance:\n  duration: " << num(ac.duration) << "\n  speed_error_max: "
+     << num(ac.speed_error_max) << "\n  speed_rms_max: " << num(ac.speed_rms_max)
+     << "\n  pitch_max: " << num(ac.pitch_max) << "\n  pitch_min: " << num(ac.pitch_min)
+     << "\n  period_min: " << num(ac.period_min) << "\n  period_max: " << num(ac.period_max)
+     << "\n  spectral_radius_max: " << num(ac.spectral_radius_max)
+     << "\n  reproduce_abs: " << num(ac.reproduce_abs)
+     << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
+  return os.str();
+}
+
+}  // namespace hoptune::optimize

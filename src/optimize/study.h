@@ -1,0 +1,165 @@
+#pragma once
+/// @file
+/// An optimization study: which FSM parameters to tune and within which
+/// bounds, the scenario each candidate is simulated in, the objective terms
+/// and their weights, the constraints, the search algorithm with its seed
+/// and budget, and the acceptance criteria `hoptune check` keeps verifying.
+///
+/// A study is data: one YAML file under studies/ (format in
+/// docs/studies.md). Loading is strict, like the parameter and model files:
+/// unknown, missing or duplicate keys and out-of-range values are refused
+/// with a StudyError that names the file, the key, the value and the valid
+/// values. Every field below has its default in-class (the one source of
+/// truth), and `toYaml` writes the resolved study with every default filled
+/// in, which is what a results folder records.
+///
+/// All values SI (docs/conventions.md).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "controller/fsm_params.h"
+#include "sim/kenken_model.h"
+#include "sim/model_params.h"
+
+namespace hoptune::optimize {
+
+class StudyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One tuned controller parameter.
+struct TunedParameter {
+  std::string key;        ///< An FsmParams key (kFsmParamFields), not a 0/1 switch.
+  double lower = 0;       ///< Bound, inside the key's valid range.
+  double upper = 0;       ///< Bound, > lower, inside the key's valid range.
+  double initial = 0;     ///< Start value in [lower, upper]; default: the start set's value.
+  bool log_scale = false; ///< Search log(value) (needs lower > 0).
+};
+
+/// Random perturbations of the model and the initial condition: an ensemble
+/// member draws each perturbed quantity uniformly within ±its half-width.
+struct EnsembleSpec {
+  int members = 0;                 ///< 0: nominal model only; [0, 64].
+  std::uint64_t seed = 1;          ///< Seed of the member draws.
+  bool include_nominal = true;     ///< Member 0 is the unperturbed model.
+  enum class Reduce { kMean, kWorst } reduce = Reduce::kMean;  ///< Over members.
+  /// Relative half-widths by model field "section.key" (e.g. 0.1 = ±10 %).
+  std::map<std::string, double> relative;
+  double drop_height = 0;          ///< Absolute half-width of the drop height [m].
+  double forward_speed = 0;        ///< Absolute half-width of the initial ẋ [m/s].
+};
+
+/// The objective: a weighted sum of terms, each in the unit given (weights
+/// convert them to a dimensionless cost). A weight of 0 switches a term off.
+struct ObjectiveSpec {
+  /// RMS over the scored hops of (per-hop speed − ẋ_d) [m/s].
+  double speed_error = 10.0;
+  /// |mean period − period_target| [s].
+  double period = 0.0;
+  double period_target = 0.5;
+  /// |mean apex hip height − apex_target| [m].
+  double apex_height = 0.0;
+  double apex_target = 0.55;
+  /// Pitch excursion over the scored hops, max φ − min φ [rad].
+  double pitch = 1.0;
+  /// Cost of transport over the scored hops [-] (sim/gait_metrics.h).
+  double cost_of_transport = 0.0;
+  /// Supply energy per hop over the scored hops [kJ] (for vertical hopping,
+  /// where the cost of transport is meaningless).
+  double energy_per_hop = 0.0;
+  /// Spectral radius of the apex return map at the gait (Poincaré library),
+  /// computed for candidates that did not fall. Expensive: about 40 strides.
+  double stability = 0.0;
+  /// Cost of a candidate that fell at t: fall_penalty·(2 − t/duration), so
+  /// that surviving longer is always better and any fall is worse than any
+  /// gait whose cost is below fall_penalty.
+  double fall_penalty = 100.0;
+};
+
+/// Settings of the stability term and of the best set's stability report.
+struct StabilitySpec {
+  double accuracy = 1e-9;   ///< Integrator accuracy of the map, [1e-12, 1e-6].
+  int settle = 12;          ///< Apexes simulated before the Jacobian, [1, 200].
+  double epsilon = 1e-5;    ///< Relative finite-difference step, [1e-8, 1e-2].
+  int newton = 2;           ///< Newton iterations of the report (the term uses 0), [0, 20].
+  /// Spectral radius charged when the gait has no period-one cycle (the
+  /// settled apex state still moves by more than `residual_max`) [-].
+  double no_cycle_radius = 2.0;
+  double residual_max = 1e-3;  ///< Scaled ∞-norm of P(x) − x, (0, 1].
+};
+
+/// Inequality constraints on each scenario's result (a fallen candidate
+/// violates all of them). Infinite = not constrained.
+struct ConstraintSpec {
+  double pitch_max = 1e300;      ///< Max pitch over the scored hops ≤ [rad].
+  double pitch_min = -1e300;     ///< Min pitch over the scored hops ≥ [rad].
+  double leg_angle_max = 1e300;  ///< |θ_f| of every commanded touchdown ≤ [rad].
+  double current_max = 1e300;    ///< i_c, i1_max and i2_max ≤ [A].
+  int count() const;             ///< Number of active (finite) constraints.
+};
+
+struct AlgorithmSpec {
+  std::string name = "cmaes";   ///< See search::supportedAlgorithms().
+  int max_evaluations = 48;     ///< Candidate evaluations, [1, 100000].
+  std::uint64_t seed = 1;
+  double initial_step = 0.15;   ///< In normalized units (bounds → [0, 1]), (0, 1].
+  int population = 0;           ///< 0: the algorithm's default.
+  double x_tolerance = 1e-4;
+  double f_tolerance = 1e-6;
+  double penalty_weight = 1e3;  ///< Constraint penalty for unconstrained algorithms.
+  double fd_step = 0.02;        ///< Ipopt finite-difference step (normalized), (0, 0.5].
+};
+
+/// What `hoptune check` verifies on the committed best set.
+struct AcceptanceSpec {
+  double duration = 20.0;             ///< Re-simulated duration [s]; no fall allowed.
+  double speed_error_max = 1e300;     ///< |mean speed − ẋ_d| over the scored hops ≤ [m/s].
+  double speed_rms_max = 1e300;       ///< RMS per-hop speed error ≤ [m/s].
+  double pitch_max = 1e300;           ///< [rad]
+  double pitch_min = -1e300;          ///< [rad]
+  double period_min = 0, period_max = 1e300;  ///< Mean hop period band [s].
+  double spectral_radius_max = 1e300; ///< Checked only if finite.
+  /// A recorded number reproduces if |now − recorded| ≤ abs + rel·|recorded|.
+  double reproduce_abs = 1e-6;
+  double reproduce_rel = 1e-6;
+};
+
+struct Study {
+  std::string file;           ///< Where it was read from (for messages).
+  std::string name;           ///< [a-z0-9_-]+; results go to results/<name>/.
+  std::string description;
+  std::string model_file = "studies/models/kenken.yaml";
+  std::string start_file = "studies/fsm_baseline.yaml";  ///< Untuned keys and initial values.
+  std::vector<TunedParameter> parameters;
+  std::vector<double> speeds{1.0};  ///< Desired speeds; one tuned set per speed (gait library).
+  bool warm_start = true;     ///< Each speed of a library starts from the previous speed's best.
+  double duration = 10.0;     ///< Simulated per scenario [s], [1, 120].
+  sim::InitialCondition initial;  ///< Drop from initial.drop_height.
+  int window = 8;             ///< Scored hops (the last `window` of a run), [2, 100].
+  EnsembleSpec ensemble;
+  ObjectiveSpec objective;
+  StabilitySpec stability;
+  ConstraintSpec constraints;
+  AlgorithmSpec algorithm;
+  AcceptanceSpec acceptance;
+  /// Ensemble used only by the robustness comparison (held-out models).
+  EnsembleSpec held_out;
+};
+
+/// Reads and validates a study file (the start set and model must load too;
+/// their paths are resolved by `resolve`). Throws StudyError.
+Study loadStudy(const std::string& path,
+                const std::function<std::string(const std::string&)>& resolve = {});
+/// Parses a study from YAML text; `origin` names it in messages.
+Study parseStudy(const std::string& yaml_text, const std::string& origin,
+                 const std::function<std::string(const std::string&)>& resolve = {});
+/// The resolved study, every field written.
+std::string toYaml(const Study& study);
+
+}  // namespace hoptune::optimize

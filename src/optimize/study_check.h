@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// `hoptune check`: keeps committed study results honest. For every results
+/// folder (one written by runStudy) it
+/// - reads the resolved study (study.yaml) and its acceptance criteria;
+/// - checks that the model file still hashes to what the study used, and
+///   that best_params.yaml holds the recorded best values;
+/// - re-simulates every best set for the acceptance duration, recomputes
+///   its metrics and, where the study records one, its spectral radius;
+/// - fails a row if a criterion is not met or a recorded number no longer
+///   reproduces within the study's tolerance (|now − recorded| ≤ abs +
+///   rel·|recorded|).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hoptune::optimize {
+
+struct CheckRow {
+  std::string study;
+  std::string speed;      ///< "1.00", or "-" for study-wide rows.
+  std::string criterion;  ///< e.g. "speed_error <= 0.05", "reproduces: mean_speed".
+  std::string recorded;   ///< Recorded value, or "-".
+  std::string now;        ///< Recomputed value.
+  bool pass = false;
+};
+
+struct CheckReport {
+  std::vector<CheckRow> rows;
+  bool pass() const;
+  int failures() const;
+  /// Markdown table of every row, failures first marked FAIL.
+  std::string table() const;
+};
+
+struct CheckOptions {
+  bool stability = true;  ///< Recompute spectral radii (the expensive part).
+  std::function<std::string(const std::string&)> resolve;
+  bool progress = true;
+};
+
+/// Checks one results folder. Never throws for a failed criterion; a folder
+/// that cannot be read gives a failing row that says why.
+CheckReport checkStudyResults(const std::string& results_dir, const CheckOptions& options);
+
+/// The results folders under `root` (every directory holding a study.yaml,
+/// not descending into it), sorted.
+std::vector<std::string> findStudyResults(const std::string& root);
+
+}  // namespace hoptune::optimize

@@ -1,0 +1,669 @@
+#include "optimize/study_runner.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "optimize/gait_stability.h"
+#include "optimize/search/search.h"
+#include "sim/atomic_file.h"
+#include "sim/run_output.h"
+#include "sim/speed_sweep.h"
+
+namespace hoptune::optimize {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+const controller::FsmParamField& field(const std::string& key) {
+  for (const auto& f : controller::kFsmParamFields)
+    if (key == f.key) return f;
+  throw StudyError("unknown FSM parameter '" + key + "'");
+}
+
+/// The exact bits of a candidate, as the cache key.
+std::string keyOf(const std::vector<double>& u) {
+  std::string k;
+  char b[17];
+  for (double v : u) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(bits));
+    k += b;
+  }
+  return k;
+}
+
+std::string fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+std::string hms(double s) {
+  if (!std::isfinite(s) || s < 0) return "--";
+  char b[32];
+  const int t = static_cast<int>(s + 0.5);
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%dh%02dm%02ds", t / 3600, t / 60 % 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%dm%02ds", t / 60, t % 60);
+  return b;
+}
+
+std::string fmt(double v, const char* f = "%.4g") {
+  if (!std::isfinite(v)) return "–";
+  char b[48];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+/// What the history and the checkpoint keep of one evaluated candidate.
+struct Record {
+  std::vector<double> u;
+  double cost = 0;
+  double penalized = 0;
+  std::vector<double> constraints;
+  bool failed = false;
+  std::string reason;
+  // Means over the scenarios that did not fail (NaN if all failed).
+  double speed_rms = NAN, mean_speed = NAN, period = NAN, pitch_min = NAN, pitch_max = NAN;
+  double cost_of_transport = NAN, spectral_radius = NAN;
+};
+
+double penalized(double cost, const std::vector<double>& g, double w) {
+  double p = 0;
+  for (double v : g) p += v > 0 ? v * v : 0;
+  return cost + w * p;
+}
+
+Record toRecord(const std::vector<double>& u, const CandidateScore& c, double w) {
+  Record r;
+  r.u = u;
+  r.cost = c.cost;
+  r.constraints = c.constraints;
+  r.penalized = penalized(c.cost, c.constraints, w);
+  r.failed = c.failed;
+  r.reason = c.reason;
+  double n = 0, rms = 0, sp = 0, per = 0, pmin = 0, pmax = 0, cot = 0, rho = 0;
+  for (const auto& s : c.scenarios) {
+    if (s.failed) continue;
+    ++n;
+    rms += s.terms.speed_rms;
+    sp += s.metrics.mean_speed;
+    per += s.metrics.mean_period;
+    pmin += s.metrics.pitch_min;
+    pmax += s.metrics.pitch_max;
+    cot += s.terms.cost_of_transport;
+    rho += s.terms.spectral_radius;
+  }
+  if (n > 0) {
+    r.speed_rms = rms / n;
+    r.mean_speed = sp / n;
+    r.period = per / n;
+    r.pitch_min = pmin / n;
+    r.pitch_max = pmax / n;
+    r.cost_of_transport = cot / n;
+    r.spectral_radius = rho / n;
+  }
+  return r;
+}
+
+json nullable(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double fromNullable(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
+
+json toJson(const Record& r) {
+  return {{"u", r.u},
+          {"cost", r.cost},
+          {"penalized", r.penalized},
+          {"constraints", r.constraints},
+          {"failed", r.failed},
+          {"reason", r.reason},
+          {"speed_rms", nullable(r.speed_rms)},
+          {"mean_speed", nullable(r.mean_speed)},
+          {"period", nullable(r.period)},
+          {"pitch_min", nullable(r.pitch_min)},
+          {"pitch_max", nullable(r.pitch_max)},
+          {"cost_of_transport", nullable(r.cost_of_transport)},
+          {"spectral_radius", nullable(r.spectral_radius)}};
+}
+
+Record fromJson(const json& j) {
+  Record r;
+  r.u = j.at("u").get<std::vector<double>>();
+  r.cost = j.at("cost").get<double>();
+  r.penalized = j.at("penalized").get<double>();
+  r.constraints = j.at("constraints").get<std::vector<double>>();
+  r.failed = j.at("failed").get<bool>();
+  r.reason = j.at("reason").get<std::string>();
+  r.speed_rms = fromNullable(j.at("speed_rms"));
+  r.mean_speed = fromNullable(j.at("mean_speed"));
+  r.period = fromNullable(j.at("period"));
+  r.pitch_min = fromNullable(j.at("pitch_min"));
+  r.pitch_max = fromNullable(j.at("pitch_max"));
+  r.cost_of_transport = fromNullable(j.at("cost_of_transport"));
+  r.spectral_radius = fromNullable(j.at("spectral_radius"));
+  return r;
+}
+
+/// The checkpoint: every evaluation of every speed, keyed by candidate bits.
+class Checkpoint {
+ public:
+  Checkpoint(std::string path, std::string study_hash)
+      : path_(std::move(path)), hash_(std::move(study_hash)) {}
+
+  void load() {
+    std::ifstream in(path_);
+    if (!in) throw StudyError(path_ + ": --resume given but there is no checkpoint to resume");
+    json j;
+    try {
+      in >> j;
+    } catch (const std::exception& e) {
+      throw StudyError(path_ + ": the checkpoint is not valid JSON (" + e.what() +
+                       "); run with --fresh to start over");
+    }
+    if (j.value("format", "") != "hoptune-checkpoint-1")
+      throw StudyError(path_ + ": unknown checkpoint format; run with --fresh to start over");
+    if (j.value("study_hash", "") != hash_)
+      throw StudyError(path_ + ": the checkpoint belongs to a different version of the study "
+                       "(hash " + j.value("study_hash", "") + ", this study " + hash_ +
+                       "); run with --fresh to start over");
+    for (const auto& [speed_key, list] : j.at("speeds").items())
+      for (const auto& e : list) cache_[speed_key][keyOf(e.at("u").get<std::vector<double>>())] = fromJson(e);
+  }
+
+  const Record* find(const std::string& speed_key, const std::string& key) const {
+    auto s = cache_.find(speed_key);
+    if (s == cache_.end()) return nullptr;
+    auto it = s->second.find(key);
+    return it == s->second.end() ? nullptr : &it->second;
+  }
+  void add(const std::string& speed_key, const Record& r) { cache_[speed_key][keyOf(r.u)] = r; }
+  int size() const {
+    int n = 0;
+    for (const auto& [_, m] : cache_) n += static_cast<int>(m.size());
+    return n;
+  }
+
+  void save() const {
+    json j;
+    j["format"] = "hoptune-checkpoint-1";
+    j["study_hash"] = hash_;
+    j["speeds"] = json::object();
+    for (const auto& [speed_key, m] : cache_) {
+      json list = json::array();
+      for (const auto& [_, r] : m) list.push_back(toJson(r));  // sorted by key: deterministic
+      j["speeds"][speed_key] = list;
+    }
+    sim::writeFileAtomic(path_, j.dump() + "\n");
+  }
+
+ private:
+  std::string path_;
+  std::string hash_;
+  std::map<std::string, std::map<std::string, Record>> cache_;
+};
+
+std::string speedKey(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4f", v);
+  return b;
+}
+
+std::string speedDirName(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "v_%.2f", v);
+  return b;
+}
+
+/// Live progress on stderr: one rewritten line on a terminal, a line per
+/// ten evaluations otherwise (CI logs).
+class Progress {
+ public:
+  Progress(bool on, std::string label, int budget)
+      : on_(on), tty_(isatty(fileno(stderr))), label_(std::move(label)), budget_(budget),
+        start_(Clock::now()) {}
+  void update(int done, int simulated, double best, int failed) {
+    if (!on_) return;
+    const double el = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double eta = simulated > 0 && done < budget_
+                           ? el / simulated * (budget_ - done)
+                           : (done >= budget_ ? 0.0 : NAN);
+    if (!tty_ && done % 10 != 0 && done != budget_) return;
+    std::fprintf(stderr, "%sstudy %s: eval %d/%d | best %s | failed %d | %s elapsed, ETA %s%s",
+                 tty_ ? "\r" : "", label_.c_str(), done, budget_, fmt(best, "%.5g").c_str(), failed,
+                 hms(el).c_str(), hms(eta).c_str(), tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void done() {
+    if (on_ && tty_) std::fprintf(stderr, "\n");
+  }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  bool on_, tty_;
+  std::string label_;
+  int budget_;
+  Clock::time_point start_;
+};
+
+json metricsOf(const sim::SpeedRun& r, int window) {
+  json j = sim::metricsJson(r.metrics);
+  j["speed_rms"] = nullable(speedRms(r.result.summary, r.desired_speed, window));
+  return j;
+}
+
+std::string historyCsv(const Study& study, const std::vector<Record>& history,
+                       const std::vector<std::string>& constraint_names) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "eval,cost,penalized,failed";
+  for (const auto& p : study.parameters) os << "," << p.key;
+  os << ",speed_rms,mean_speed,period,pitch_min,pitch_max,cost_of_transport,spectral_radius";
+  for (const auto& c : constraint_names) os << ",g_" << c;
+  os << ",reason\n";
+  for (size_t i = 0; i < history.size(); ++i) {
+    const Record& r = history[i];
+    os << i + 1 << "," << r.cost << "," << r.penalized << "," << (r.failed ? 1 : 0);
+    for (double v : toPhysical(study, r.u)) os << "," << v;
+    for (double v : {r.speed_rms, r.mean_speed, r.period, r.pitch_min, r.pitch_max,
+                     r.cost_of_transport, r.spectral_radius})
+      os << "," << (std::isfinite(v) ? std::to_string(v) : "");
+    for (double g : r.constraints) os << "," << g;
+    std::string reason = r.reason;
+    for (char& c : reason)
+      if (c == ',' || c == '"' || c == '\n') c = ';';
+    os << "," << reason << "\n";
+  }
+  return os.str();
+}
+
+void convergencePlot(const std::string& dir, const std::vector<Record>& history,
+                     const std::string& title) {
+  std::ostringstream dat;
+  dat.precision(10);
+  double best = INFINITY;
+  for (size_t i = 0; i < history.size(); ++i) {
+    best = std::min(best, history[i].penalized);
+    dat << i + 1 << " " << history[i].penalized << " " << best << " "
+        << (history[i].failed ? 1 : 0) << "\n";
+  }
+  sim::writeFileAtomic(dir + "/convergence.dat", dat.str());
+  const std::string gp =
+      "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" + dir +
+      "/convergence.png'\nset title '" + title +
+      "' noenhanced\nset grid\nset logscale y\nset xlabel 'evaluation'\n"
+      "set ylabel 'cost (penalized)'\nset key top right\n"
+      "plot '" + dir + "/convergence.dat' u 1:($4==0?$2:1/0) w p pt 7 ps 0.6 lc rgb '#7f7f7f' "
+      "t 'candidate', '' u 1:($4==1?$2:1/0) w p pt 2 ps 0.8 lc rgb '#d62728' t 'failed (fell)', "
+      "'' u 1:3 w steps lw 2 lc rgb '#1f77b4' t 'best so far'\n";
+  std::string err;
+  if (!sim::runGnuplot(gp, dir + "/convergence.gp", &err))
+    std::fprintf(stderr, "study: convergence plot: %s\n", err.c_str());
+}
+
+}  // namespace
+
+std::vector<double> toPhysical(const Study& study, const std::vector<double>& u) {
+  std::vector<double> v(u.size());
+  for (size_t i = 0; i < u.size(); ++i) {
+    const TunedParameter& p = study.parameters[i];
+    const double t = std::clamp(u[i], 0.0, 1.0);
+    v[i] = p.log_scale ? std::exp(std::log(p.lower) + t * (std::log(p.upper) - std::log(p.lower)))
+                       : p.lower + t * (p.upper - p.lower);
+    v[i] = std::clamp(v[i], p.lower, p.upper);
+  }
+  return v;
+}
+
+std::vector<double> toUnit(const Study& study, const std::vector<double>& values) {
+  std::vector<double> u(values.size());
+  for (size_t i = 0; i < values.size(); ++i) {
+    const TunedParameter& p = study.parameters[i];
+    u[i] = p.log_scale ? (std::log(values[i]) - std::log(p.lower)) /
+                             (std::log(p.upper) - std::log(p.lower))
+                       : (values[i] - p.lower) / (p.upper - p.lower);
+    u[i] = std::clamp(u[i], 0.0, 1.0);
+  }
+  return u;
+}
+
+controller::FsmParams applyValues(const Study& study, controller::FsmParams base,
+                                  const std::vector<double>& values) {
+  for (size_t i = 0; i < values.size(); ++i) base.*(field(study.parameters[i].key).member) = values[i];
+  return base;
+}
+
+std::string gitRevision(const std::string& dir) {
+  auto run = [](const std::string& cmd) {
+    std::string out;
+    if (FILE* p = popen(cmd.c_str(), "r")) {
+      char b[256];
+      while (std::fgets(b, sizeof b, p)) out += b;
+      if (pclose(p) != 0) return std::string();
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+    return out;
+  };
+  const std::string q = "'" + dir + "'";
+  const std::string sha = run("git -C " + q + " rev-parse HEAD 2>/dev/null");
+  if (sha.empty()) return "unknown";
+  const std::string dirty =
+      run("git -C " + q + " status --porcelain --untracked-files=no -- src apps studies 2>/dev/null");
+  return dirty.empty() ? sha : sha + "-dirty";
+}
+
+StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
+  auto resolve = [&](const std::string& p) { return opt.resolve ? opt.resolve(p) : p; };
+  const sim::ModelParams model = sim::loadModelParams(resolve(study.model_file));
+  const controller::FsmParams start = controller::readFsmParams(resolve(study.start_file));
+  sim::makeDirectories(opt.out);
+
+  const std::string resolved = toYaml(study);
+  Checkpoint checkpoint(opt.out + "/checkpoint.json", fnv1a(resolved));
+  if (opt.resume) {
+    checkpoint.load();
+    std::fprintf(stderr, "study %s: resuming with %d checkpointed evaluations\n",
+                 study.name.c_str(), checkpoint.size());
+  } else if (std::filesystem::exists(opt.out + "/checkpoint.json") && !opt.fresh) {
+    throw StudyError(opt.out + "/checkpoint.json exists: pass --resume to continue that run, or "
+                     "--fresh to discard it");
+  }
+  sim::writeFileAtomic(opt.out + "/study.yaml", resolved);
+  const json info = {{"study", study.name},
+                     {"study_file", study.file},
+                     {"seed", study.algorithm.seed},
+                     {"algorithm", study.algorithm.name},
+                     {"git_revision", opt.git_revision.empty() ? "unknown" : opt.git_revision},
+                     {"model_file", study.model_file},
+                     {"model_hash", sim::modelHash(model)},
+                     {"start_file", study.start_file}};
+  sim::writeFileAtomic(opt.out + "/study_info.json", info.dump(2) + "\n");
+
+  StudyOutcome outcome;
+  json run_info = {{"threads", omp_get_max_threads()}, {"speeds", json::array()}};
+  const bool library = study.speeds.size() > 1;
+  std::vector<double> warm = study.parameters.empty() ? std::vector<double>{} : [&] {
+    std::vector<double> v;
+    for (const auto& p : study.parameters) v.push_back(p.initial);
+    return v;
+  }();
+  const double w = study.algorithm.penalty_weight;
+
+  for (double speed : study.speeds) {
+    const std::string dir = library ? opt.out + "/" + speedDirName(speed) : opt.out;
+    sim::makeDirectories(dir);
+    if (library) sim::writeFileAtomic(dir + "/study_info.json", info.dump(2) + "\n");
+    const std::string skey = speedKey(speed);
+    CandidateEvaluator evaluator(study, start, makeScenarios(model, study, speed, study.ensemble));
+    const std::vector<double> u0 = toUnit(study, library && study.warm_start ? warm : [&] {
+      std::vector<double> v;
+      for (const auto& p : study.parameters) v.push_back(p.initial);
+      return v;
+    }());
+
+    char label[64];
+    std::snprintf(label, sizeof label, "%s v=%.2f", study.name.c_str(), speed);
+    Progress progress(opt.progress, label, study.algorithm.max_evaluations);
+    std::vector<Record> history;
+    int simulated = 0, failed = 0;
+    double best_so_far = INFINITY;
+
+    // Answers a batch from the checkpoint where it can, simulates the rest
+    // in parallel, and checkpoints each candidate as it completes.
+    auto scoreBatch = [&](const std::vector<std::vector<double>>& us) {
+      std::vector<Record> recs(us.size());
+      std::vector<int> todo;
+      for (size_t i = 0; i < us.size(); ++i) {
+        if (const Record* r = checkpoint.find(skey, keyOf(us[i])))
+          recs[i] = *r;
+        else
+          todo.push_back(static_cast<int>(i));
+      }
+      if (!todo.empty()) {
+        std::vector<controller::FsmParams> cands;
+        for (int i : todo) cands.push_back(applyValues(study, start, toPhysical(study, us[i])));
+        evaluator.evaluate(cands, [&](int j, const CandidateScore& c) {
+          recs[todo[j]] = toRecord(us[todo[j]], c, w);
+          checkpoint.add(skey, recs[todo[j]]);
+          checkpoint.save();
+          ++simulated;
+          if (opt.after_checkpoint) opt.after_checkpoint(checkpoint.size());
+        });
+      }
+      return recs;
+    };
+    auto evaluateBatch = [&](const std::vector<std::vector<double>>& us) {
+      std::vector<search::Evaluation> evs;
+      for (const Record& r : scoreBatch(us)) {
+        history.push_back(r);
+        failed += r.failed;
+        best_so_far = std::min(best_so_far, r.penalized);
+        progress.update(static_cast<int>(history.size()), simulated, best_so_far, failed);
+        search::Evaluation e;
+        e.objective = r.cost;
+        e.constraints = r.constraints;
+        e.failed = r.failed;
+        evs.push_back(e);
+      }
+      return evs;
+    };
+
+    search::Problem problem;
+    problem.dimension = static_cast<int>(study.parameters.size());
+    problem.num_constraints = evaluator.numConstraints();
+    problem.initial = u0;
+    problem.evaluate = evaluateBatch;
+    search::Settings settings;
+    settings.algorithm = study.algorithm.name;
+    settings.max_evaluations = study.algorithm.max_evaluations;
+    settings.seed = study.algorithm.seed;
+    settings.initial_step = study.algorithm.initial_step;
+    settings.population = study.algorithm.population;
+    settings.x_tolerance = study.algorithm.x_tolerance;
+    settings.f_tolerance = study.algorithm.f_tolerance;
+    settings.penalty_weight = w;
+    settings.ipopt.fd_step = study.algorithm.fd_step;
+    const search::Result result = search::runSearch(problem, settings);
+    progress.done();
+
+    // The baseline's score: the start point, from the history or evaluated now.
+    const Record start_rec = scoreBatch({u0}).front();
+
+    // Best: lowest penalized cost over the history (first on ties).
+    size_t best_i = 0;
+    for (size_t i = 1; i < history.size(); ++i)
+      if (history[i].penalized < history[best_i].penalized) best_i = i;
+    const Record& best = history[best_i];
+    SpeedOutcome so;
+    so.speed = speed;
+    so.best_values = toPhysical(study, best.u);
+    so.evaluations = static_cast<int>(history.size());
+    so.failed = failed;
+    so.stop_reason = result.stop_reason;
+    controller::FsmParams best_params = applyValues(study, start, so.best_values);
+    best_params.xdot_d = speed;
+    controller::writeFsmParams(best_params, dir + "/best_params.yaml.tmp");
+    std::filesystem::rename(dir + "/best_params.yaml.tmp", dir + "/best_params.yaml");
+    sim::writeFileAtomic(dir + "/history.csv",
+                         historyCsv(study, history, evaluator.constraintNames()));
+    convergencePlot(dir, history, std::string(label) + ": " + study.algorithm.name);
+    if (library && study.warm_start) warm = so.best_values;
+
+    json summary;
+    summary["study"] = study.name;
+    summary["speed"] = speed;
+    summary["algorithm"] = study.algorithm.name;
+    summary["seed"] = study.algorithm.seed;
+    summary["evaluations"] = so.evaluations;
+    summary["failed_evaluations"] = so.failed;
+    summary["stop_reason"] = so.stop_reason;
+    summary["best"] = {{"eval", best_i + 1}, {"cost", best.cost}, {"penalized", best.penalized},
+                       {"feasible", [&] {
+                          for (double g : best.constraints)
+                            if (g > 0) return false;
+                          return !best.failed;
+                        }()},
+                       {"values", json::object()}};
+    for (size_t i = 0; i < study.parameters.size(); ++i)
+      summary["best"]["values"][study.parameters[i].key] = so.best_values[i];
+    summary["start"] = {{"cost", start_rec.cost}, {"penalized", start_rec.penalized},
+                        {"failed", start_rec.failed}, {"reason", start_rec.reason}};
+
+    // Acceptance-length runs of the start set and the best set (nominal model).
+    if (opt.compare) {
+      controller::FsmParams start_at = start;
+      start_at.xdot_d = speed;
+      std::fprintf(stderr, "study %s: %.0f s runs of the start and best sets\n", label,
+                   study.acceptance.duration);
+      sim::SpeedRun runs[2];
+#pragma omp parallel for schedule(static, 1)
+      for (int k = 0; k < 2; ++k)
+        runs[k] = sim::runAtSpeed(model, k == 0 ? start_at : best_params, speed,
+                                  study.acceptance.duration, study.initial, false);
+      summary["acceptance_run"] = metricsOf(runs[1], study.window);
+      summary["start_run"] = metricsOf(runs[0], study.window);
+      double rho[2] = {NAN, NAN};
+      std::string rho_note[2];
+      if (opt.report_stability) {
+        GaitStabilityOptions go;
+        go.accuracy = study.stability.accuracy;
+        go.settle = study.stability.settle;
+        go.epsilon = study.stability.epsilon;
+        go.newton = study.stability.newton;
+        go.initial = study.initial;
+        for (int k = 1; k >= 0; --k) {
+          std::fprintf(stderr, "study %s: stability of the %s set\n", label, k ? "best" : "start");
+          const GaitStability g = analyzeGait(model, k ? best_params : start_at, speed, go);
+          rho[k] = g.spectral_radius();
+          rho_note[k] = g.ok ? (g.residual() <= study.stability.residual_max
+                                    ? ""
+                                    : "no period-one cycle (residual " + fmt(g.residual()) + ")")
+                             : g.failure;
+          if (k == 1)
+            writeStabilityReport(g, model, best_params, go, "best_params.yaml", study.model_file,
+                                 dir + "/stability");
+        }
+        summary["spectral_radius"] = nullable(rho[1]);
+        summary["spectral_radius_note"] = rho_note[1];
+        summary["start_spectral_radius"] = nullable(rho[0]);
+        summary["start_spectral_radius_note"] = rho_note[0];
+      }
+      // comparison.md
+      std::ostringstream md;
+      md << "# " << study.name << " at ẋ_d = " << fmt(speed, "%.2f")
+         << " m/s: start set against the tuned set\n\n"
+         << "Start set `" << study.start_file << "`; tuned set `best_params.yaml` (evaluation "
+         << best_i + 1 << " of " << so.evaluations << ", " << study.algorithm.name << ", seed "
+         << study.algorithm.seed << "). Runs of " << fmt(study.acceptance.duration, "%.0f")
+         << " s on the nominal model from the study's initial condition; metrics over the last "
+         << study.window << " hops.\n\n| | start | tuned |\n|---|---|---|\n";
+      auto row = [&](const std::string& name, const std::string& a, const std::string& b) {
+        md << "| " << name << " | " << a << " | " << b << " |\n";
+      };
+      row("study cost (penalized)", fmt(start_rec.penalized), fmt(best.penalized));
+      auto outcome = [](const sim::SpeedRun& r) {
+        return r.metrics.fell ? "fell: " + r.metrics.fall_detail : std::string("no fall");
+      };
+      row("outcome", outcome(runs[0]), outcome(runs[1]));
+      auto m = [&](auto get, const char* f) {
+        return std::make_pair(fmt(get(runs[0]), f), fmt(get(runs[1]), f));
+      };
+      auto add = [&](const std::string& n, std::pair<std::string, std::string> p) {
+        row(n, p.first, p.second);
+      };
+      add("hops", m([](const sim::SpeedRun& r) { return double(r.metrics.hops); }, "%.0f"));
+      add("mean speed [m/s]", m([](const sim::SpeedRun& r) { return r.metrics.mean_speed; }, "%.3f"));
+      add("speed RMS error [m/s]",
+          m([&](const sim::SpeedRun& r) { return speedRms(r.result.summary, speed, study.window); },
+            "%.3f"));
+      add("hop period [s]", m([](const sim::SpeedRun& r) { return r.metrics.mean_period; }, "%.3f"));
+      add("pitch min [deg]",
+          m([](const sim::SpeedRun& r) { return r.metrics.pitch_min * 180 / M_PI; }, "%.1f"));
+      add("pitch max [deg]",
+          m([](const sim::SpeedRun& r) { return r.metrics.pitch_max * 180 / M_PI; }, "%.1f"));
+      add("cost of transport",
+          m([](const sim::SpeedRun& r) { return r.metrics.cost_of_transport; }, "%.2f"));
+      add("supply energy per hop [J]",
+          m([](const sim::SpeedRun& r) { return r.metrics.supply_energy_per_hop; }, "%.0f"));
+      if (opt.report_stability)
+        row("spectral radius", rho_note[0].empty() ? fmt(rho[0]) : "– (" + rho_note[0] + ")",
+            rho_note[1].empty() ? fmt(rho[1]) : "– (" + rho_note[1] + ")");
+      md << "\n## Tuned values\n\n| parameter | start | tuned | bounds | scale |\n|---|---|---|---|---|\n";
+      for (size_t i = 0; i < study.parameters.size(); ++i) {
+        const auto& p = study.parameters[i];
+        md << "| " << p.key << " | " << fmt(start.*(field(p.key).member), "%.5g") << " | "
+           << fmt(so.best_values[i], "%.5g") << " | [" << fmt(p.lower, "%.4g") << ", "
+           << fmt(p.upper, "%.4g") << "] | " << (p.log_scale ? "log" : "linear") << " |\n";
+      }
+      md << "\n![convergence](convergence.png)\n";
+      if (opt.report_stability) md << "\nStability report: [stability/stability.md](stability/stability.md)\n";
+      sim::writeFileAtomic(dir + "/comparison.md", md.str());
+    }
+    sim::writeFileAtomic(dir + "/summary.json", summary.dump(2) + "\n");
+    so.best = CandidateScore{};
+    so.best.cost = best.cost;
+    so.best.constraints = best.constraints;
+    so.best.failed = best.failed;
+    so.best.reason = best.reason;
+    so.summary = summary;
+    run_info["speeds"].push_back({{"speed", speed}, {"wall_time_s", progress.elapsed()},
+                                  {"simulated_evaluations", simulated}});
+    outcome.speeds.push_back(std::move(so));
+  }
+
+  if (library) {
+    std::ostringstream md, dat;
+    md << "# Gait library: " << study.name << "\n\nOne tuned set per desired speed ("
+       << study.algorithm.name << ", " << study.algorithm.max_evaluations
+       << " evaluations each" << (study.warm_start ? ", each speed started from the previous best" : "")
+       << "). Acceptance runs of " << fmt(study.acceptance.duration, "%.0f") << " s.\n\n"
+       << "| ẋ_d [m/s] | outcome | mean speed [m/s] | speed RMS [m/s] | period [s] | pitch [deg] "
+          "| CoT | spectral radius | folder |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& s : outcome.speeds) {
+      const json& a = s.summary.contains("acceptance_run") ? s.summary["acceptance_run"] : json();
+      auto g = [&](const char* k) { return a.is_object() ? fromNullable(a[k]) : NAN; };
+      const bool fell = a.is_object() && a.value("fell", true);
+      const double rho = s.summary.contains("spectral_radius") ? fromNullable(s.summary["spectral_radius"]) : NAN;
+      md << "| " << fmt(s.speed, "%.2f") << " | " << (a.is_object() ? (fell ? "fell" : "no fall") : "–")
+         << " | " << fmt(g("mean_speed"), "%.3f") << " | " << fmt(g("speed_rms"), "%.3f") << " | "
+         << fmt(g("mean_period"), "%.3f") << " | " << fmt(g("pitch_min") * 180 / M_PI, "%.1f")
+         << " … " << fmt(g("pitch_max") * 180 / M_PI, "%.1f") << " | "
+         << fmt(g("cost_of_transport"), "%.2f") << " | " << fmt(rho, "%.3f") << " | ["
+         << speedDirName(s.speed) << "](" << speedDirName(s.speed) << "/comparison.md) |\n";
+      dat << s.speed << " " << (std::isfinite(rho) ? rho : NAN) << " " << g("mean_speed") << "\n";
+    }
+    md << "\n![library](library.png)\n";
+    sim::writeFileAtomic(opt.out + "/library.md", md.str());
+    sim::writeFileAtomic(opt.out + "/library.dat", dat.str());
+    const std::string gp =
+        "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" + opt.out +
+        "/library.png'\nset grid\nset xlabel 'desired speed [m/s]'\nset ylabel 'spectral radius'\n"
+        "set y2label 'achieved mean speed [m/s]'\nset y2tics\nset ytics nomirror\n"
+        "set arrow from graph 0, first 1 to graph 1, first 1 nohead dt 2\n"
+        "plot '" + opt.out + "/library.dat' u 1:2 w lp pt 7 lw 2 t 'spectral radius', '' u 1:3 "
+        "axes x1y2 w lp pt 5 lw 1 t 'mean speed'\n";
+    std::string err;
+    if (!sim::runGnuplot(gp, opt.out + "/library.gp", &err))
+      std::fprintf(stderr, "study: library plot: %s\n", err.c_str());
+  }
+  checkpoint.save();
+  sim::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
+  return outcome;
+}
+
+}  // namespace hoptune::optimize

@@ -1,0 +1,86 @@
+#pragma once
+/// @file
+/// Runs a study end to end: for each desired speed of the study (one speed,
+/// or a gait library), map the tuned parameters to the unit box, run the
+/// chosen search through the candidate evaluator, checkpoint every batch,
+/// and write the results folder.
+///
+/// Determinism: the search and the evaluator are deterministic, and a
+/// candidate's score depends only on its parameters, so the results depend
+/// only on the study file (and its seed), never on the number of threads.
+///
+/// Checkpoint and resume: after every evaluated batch the runner rewrites
+/// `checkpoint.json` atomically (temporary file, then rename) with every
+/// evaluation so far, keyed by the exact bits of the candidate. A resumed run
+/// replays the search from the start; every candidate already in the
+/// checkpoint is answered from it instead of being simulated again, so a run
+/// killed at any moment (even with kill -9) and resumed loses no evaluation
+/// that had been checkpointed and ends with the same result as an
+/// uninterrupted run.
+///
+/// Results folder (`out`):
+/// - study.yaml: the resolved study; study_info.json: study name, seed, git
+///   revision, model file and hash (what `hoptune export` reads);
+/// - per speed (the folder itself for one speed, v_<speed>/ for a library):
+///   history.csv, best_params.yaml, convergence.png, comparison.md (against
+///   the start set), stability/ (the Poincaré report of the best set) and
+///   summary.json (what `hoptune check` verifies);
+/// - library.md and library.png for a gait library;
+/// - run_info.json: threads and wall times (the only file that differs
+///   between runs on different machines or thread counts).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "optimize/candidate_evaluator.h"
+#include "optimize/study.h"
+
+namespace hoptune::optimize {
+
+struct StudyRunOptions {
+  std::string out;              ///< Results folder.
+  bool resume = false;          ///< Continue from out/checkpoint.json.
+  bool fresh = false;           ///< Discard an existing checkpoint.
+  bool report_stability = true; ///< Poincaré report of each best set.
+  bool compare = true;          ///< Re-simulate start and best for comparison.md.
+  bool progress = true;         ///< Live progress line on stderr.
+  std::string git_revision;     ///< Recorded in study_info.json.
+  /// Resolves a data path of the study (model, start set).
+  std::function<std::string(const std::string&)> resolve;
+  /// Test hook: called after every checkpoint with the number of evaluations.
+  std::function<void(int)> after_checkpoint;
+};
+
+/// Physical value of each tuned parameter at u ∈ [0, 1]^n, and back.
+std::vector<double> toPhysical(const Study& study, const std::vector<double>& u);
+std::vector<double> toUnit(const Study& study, const std::vector<double>& values);
+/// The start set with the tuned keys set to `values`.
+controller::FsmParams applyValues(const Study& study, controller::FsmParams base,
+                                  const std::vector<double>& values);
+
+struct SpeedOutcome {
+  double speed = 0;
+  std::vector<double> best_values;
+  CandidateScore best;
+  int evaluations = 0;
+  int failed = 0;
+  std::string stop_reason;
+  nlohmann::json summary;  ///< What summary.json holds.
+};
+
+struct StudyOutcome {
+  std::vector<SpeedOutcome> speeds;
+};
+
+/// Throws StudyError for a study that cannot run (bad checkpoint, unwritable
+/// folder); never for a bad candidate.
+StudyOutcome runStudy(const Study& study, const StudyRunOptions& options);
+
+/// The git revision of the source tree `dir` ("<sha>" or "<sha>-dirty"),
+/// or "unknown".
+std::string gitRevision(const std::string& dir);
+
+}  // namespace hoptune::optimize
