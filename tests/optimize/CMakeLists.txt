@@ -50,3 +50,31 @@ hoptune_add_test(optimize_determinism_test
 hoptune_add_test(optimize_search_test
   SOURCES search_test.cc
   LIBS hoptune_search OpenMP::OpenMP_CXX)
+
+# Studies (issue 5): the strict study file, the ensemble and the candidate
+# evaluator, the runner (unit box, thread determinism, checkpoint replay),
+# `hoptune check`, and kill -9 / --resume of the real binary. Each test
+# keeps its Kenken runs to 1-1.5 s of simulated time.
+hoptune_add_test(optimize_study_test
+  SOURCES study_test.cc
+  LIBS hoptune_optimize)
+hoptune_add_test(optimize_study_evaluator_test
+  SOURCES candidate_evaluator_test.cc
+  LIBS hoptune_optimize)
+hoptune_add_test(optimize_study_runner_test
+  SOURCES study_runner_test.cc
+  LIBS hoptune_optimize)
+hoptune_add_test(optimize_study_check_test
+  SOURCES study_check_test.cc
+  LIBS hoptune_optimize)
+hoptune_add_test(optimize_study_resume_test
+  SOURCES study_resume_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+foreach(t optimize_study_test optimize_study_evaluator_test optimize_study_runner_test
+          optimize_study_check_test optimize_study_resume_test)
+  # study_test_support.h: the data files of a test run by hand, outside CTest.
+  target_compile_definitions(${t} PRIVATE HOPTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+target_compile_definitions(optimize_study_resume_test PRIVATE
+  HOPTUNE_BINARY="$<TARGET_FILE:hoptune>")
+add_dependencies(optimize_study_resume_test hoptune)

@@ -1,0 +1,298 @@
+// Tests of study_runner.h: the unit-box mapping (toPhysical and toUnit are
+// inverse on linear and log parameters, the bounds map to 0 and 1),
+// applyValues, the determinism of a whole study (1 and 2 OpenMP threads
+// write byte-identical results; only run_info.json differs), the replay of
+// a finished run from its checkpoint, and the refusals around checkpoints.
+// The kill -9 resume of the real binary is in study_resume_test.cc.
+//
+// Simulated time: about 20 s of Kenken in all (CMA-ES, 7 candidates of
+// 1.2 s, twice; Nelder–Mead, 2 candidates of 1.2 s).
+#include "optimize/study_runner.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "controller/fsm_params.h"
+#include "optimize/study.h"
+#include "study_test_support.h"
+
+namespace hoptune::optimize {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::readFile;
+using testing::resolveInSource;
+using testing::ScratchDir;
+using testing::sourceResolver;
+using testing::WorkingDirectory;
+
+// ---------------------------------------------------------------------------
+// The unit box (no simulation).
+
+Study mappingStudy() {
+  return parseStudy(
+      "name: mapping-probe\n"
+      "parameters:\n"
+      "  k_f: {lower: 0.03, upper: 0.12}\n"
+      "  k_p: {lower: 0.001, upper: 0.1, scale: log}\n"
+      "  phi_d: {lower: -0.3, upper: 0.2}\n",
+      "mapping.yaml", sourceResolver());
+}
+
+TEST(StudyRunnerTest, TheBoundsMapToZeroAndOne) {
+  const Study s = mappingStudy();
+  const std::vector<double> lower = {0.03, 0.001, -0.3}, upper = {0.12, 0.1, 0.2};
+  // The bounds map to exactly 0 and 1.
+  EXPECT_EQ(toUnit(s, lower), (std::vector<double>{0, 0, 0}));
+  EXPECT_EQ(toUnit(s, upper), (std::vector<double>{1, 1, 1}));
+  // And back to the bounds: exactly for these linear ones; the log one goes
+  // through exp(log(lower)), which lands 1 ulp above 0.001 (reported: u = 0
+  // and 1 could return the bounds themselves), hence DOUBLE_EQ (4 ulp).
+  const std::vector<double> at0 = toPhysical(s, {0, 0, 0}), at1 = toPhysical(s, {1, 1, 1});
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(at0[i], lower[i]) << i;
+    EXPECT_DOUBLE_EQ(at1[i], upper[i]) << i;
+    EXPECT_GE(at0[i], lower[i]) << i;  // never outside the bounds
+    EXPECT_LE(at1[i], upper[i]) << i;
+  }
+  EXPECT_EQ(at0[0], lower[0]);
+  EXPECT_EQ(at0[2], lower[2]);
+  EXPECT_EQ(at1[0], upper[0]);
+  EXPECT_EQ(at1[2], upper[2]);
+  // Outside the box: clamped to the bounds, both ways.
+  EXPECT_EQ(toPhysical(s, {-0.5, 1.5, -1}), (std::vector<double>{0.03, 0.1, -0.3}));
+  EXPECT_EQ(toUnit(s, {0.5, 1e-6, 0.9}), (std::vector<double>{1, 0, 1}));
+}
+
+TEST(StudyRunnerTest, ToPhysicalAndToUnitAreInverse) {
+  const Study s = mappingStudy();
+  // The log parameter maps u = 1/2 to the geometric mean of its bounds and
+  // the linear ones to the midpoint (to rounding: 1e-15 relative).
+  const std::vector<double> mid = toPhysical(s, {0.5, 0.5, 0.5});
+  EXPECT_NEAR(mid[0], 0.075, 1e-15 * 0.075);
+  EXPECT_NEAR(mid[1], std::sqrt(0.001 * 0.1), 1e-15 * 0.01);
+  EXPECT_NEAR(mid[2], -0.05, 1e-15);
+  // Round trips on a grid. Tolerances: a linear round trip loses a few ulp
+  // of the bound width; the log one goes through log and exp, which lose a
+  // few ulp of ln(upper/lower) ≈ 4.6, i.e. about 1e-15 in u. 1e-13 keeps a
+  // margin of 100 over that and is far below any step a search takes.
+  for (int k = 0; k <= 20; ++k) {
+    const double u = k / 20.0;
+    const std::vector<double> v = toPhysical(s, {u, u, u});
+    const std::vector<double> back = toUnit(s, v);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(back[i], u, 1e-13) << "parameter " << i << " at u = " << u;
+      EXPECT_GE(v[i], s.parameters[i].lower);
+      EXPECT_LE(v[i], s.parameters[i].upper);
+    }
+    // Monotone: the log parameter is spaced geometrically.
+    if (k > 0 && k < 20) {
+      const std::vector<double> prev = toPhysical(s, {u - 0.05, u - 0.05, u - 0.05});
+      const std::vector<double> next = toPhysical(s, {u + 0.05, u + 0.05, u + 0.05});
+      EXPECT_NEAR(v[1] / prev[1], next[1] / v[1], 1e-12);
+      EXPECT_NEAR(v[0] - prev[0], next[0] - v[0], 1e-15);
+    }
+  }
+  for (double value : {0.001, 0.0023, 0.01, 0.05, 0.1}) {
+    const double back = toPhysical(s, toUnit(s, {0.03, value, 0}))[1];
+    EXPECT_NEAR(back, value, 1e-13 * value) << value;
+  }
+}
+
+TEST(StudyRunnerTest, ApplyValuesSetsOnlyTheTunedKeys) {
+  const Study s = mappingStudy();
+  const controller::FsmParams base = controller::readFsmParams(resolveInSource(s.start_file));
+  const controller::FsmParams p = applyValues(s, base, {0.1, 0.02, -0.25});
+  EXPECT_EQ(p.k_f, 0.1);
+  EXPECT_EQ(p.k_p, 0.02);
+  EXPECT_EQ(p.phi_d, -0.25);
+  for (const auto& f : controller::kFsmParamFields) {
+    const std::string key = f.key;
+    if (key == "k_f" || key == "k_p" || key == "phi_d") continue;
+    EXPECT_EQ(p.*(f.member), base.*(f.member)) << key;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Whole studies.
+
+// CMA-ES with λ = 3 (two generations, each one batch that two threads
+// share unevenly) on the baseline's k_f and θ_b; 1.2 s gives the baseline
+// its two scored hops.
+const char kCmaesStudy[] =
+    "name: runner-probe\n"
+    "parameters:\n"
+    "  k_f: {lower: 0.03, upper: 0.12}\n"
+    "  theta_b: {lower: 0.1, upper: 0.3}\n"
+    "scenario: {duration: 1.2, window: 2}\n"
+    "algorithm: {name: cmaes, population: 3, max_evaluations: 6, seed: 5}\n";
+
+StudyRunOptions quietOptions(const std::string& out) {
+  StudyRunOptions o;
+  o.out = out;
+  o.progress = false;
+  o.report_stability = false;  // Poincaré report: tens of strides, not needed here
+  o.compare = false;           // acceptance-length runs: not needed here
+  o.resolve = sourceResolver();
+  return o;
+}
+
+json readJson(const std::string& path) { return json::parse(readFile(path)); }
+
+int simulatedEvaluations(const std::string& dir) {
+  return readJson(dir + "/run_info.json").at("speeds").at(0).at("simulated_evaluations").get<int>();
+}
+
+// The files a results folder must reproduce exactly (run_info.json holds
+// threads and wall times and is the one file allowed to differ).
+const char* const kReproducedFiles[] = {"history.csv",     "best_params.yaml", "summary.json",
+                                        "study.yaml",      "checkpoint.json",  "study_info.json",
+                                        "convergence.dat"};
+
+TEST(StudyRunnerTest, OneAndTwoThreadsWriteByteIdenticalResults) {
+  ScratchDir dir("study-threads");
+  WorkingDirectory cwd(dir.path());  // c-cmaes writes its files here
+  const Study study = parseStudy(kCmaesStudy, "runner.yaml", sourceResolver());
+  const int saved = omp_get_max_threads();
+  StudyOutcome outcome[2];
+  std::vector<int> checkpoints[2];
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    StudyRunOptions o = quietOptions(dir / ("t" + std::to_string(threads)));
+    o.after_checkpoint = [&, threads](int n) { checkpoints[threads - 1].push_back(n); };
+    outcome[threads - 1] = runStudy(study, o);
+  }
+  omp_set_num_threads(saved);
+
+  const std::string a = dir / "t1", b = dir / "t2";
+  for (const char* f : kReproducedFiles) {
+    ASSERT_TRUE(fs::exists(a + "/" + f)) << f;
+    EXPECT_EQ(readFile(a + "/" + f), readFile(b + "/" + f))
+        << f << " differs between 1 and 2 threads";
+  }
+  // The thread count did take effect.
+  EXPECT_EQ(readJson(a + "/run_info.json").at("threads"), 1);
+  EXPECT_EQ(readJson(b + "/run_info.json").at("threads"), 2);
+
+  // The outcome is meaningful: the budget was spent, most candidates hopped,
+  // and the best is one of the candidates of the history.
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_EQ(outcome[k].speeds.size(), 1u);
+    const SpeedOutcome& so = outcome[k].speeds[0];
+    EXPECT_EQ(so.evaluations, study.algorithm.max_evaluations);
+    EXPECT_LT(so.failed, so.evaluations) << "every candidate failed: a weak determinism test";
+    EXPECT_FALSE(so.best.failed) << so.best.reason;
+    // Checkpointed after every simulated candidate, counting up by one; the
+    // start point is simulated too unless the search proposed it.
+    const int sim = simulatedEvaluations(k == 0 ? a : b);
+    ASSERT_EQ(static_cast<int>(checkpoints[k].size()), sim);
+    for (int i = 0; i < sim; ++i) EXPECT_EQ(checkpoints[k][i], i + 1);
+    EXPECT_GE(sim, study.algorithm.max_evaluations);
+    EXPECT_LE(sim, study.algorithm.max_evaluations + 1);
+  }
+  EXPECT_EQ(outcome[0].speeds[0].best_values, outcome[1].speeds[0].best_values);
+  EXPECT_EQ(outcome[0].speeds[0].best.cost, outcome[1].speeds[0].best.cost);
+  // best_params.yaml holds the best values exactly.
+  const controller::FsmParams best = controller::readFsmParams(a + "/best_params.yaml");
+  EXPECT_EQ(best.k_f, outcome[0].speeds[0].best_values[0]);
+  EXPECT_EQ(best.theta_b, outcome[0].speeds[0].best_values[1]);
+  // No c-cmaes file was left behind.
+  EXPECT_FALSE(fs::exists(dir / "actparcmaes.par"));
+}
+
+// Nelder–Mead from the start set, two candidates.
+const char kSmallStudy[] =
+    "name: replay-probe\n"
+    "parameters:\n"
+    "  k_f: {lower: 0.03, upper: 0.12}\n"
+    "scenario: {duration: 1.2, window: 2}\n"
+    "algorithm: {name: neldermead, max_evaluations: 2}\n";
+
+TEST(StudyRunnerTest, ResumingAFinishedRunAnswersEverythingFromTheCheckpoint) {
+  ScratchDir dir("study-replay");
+  const Study study = parseStudy(kSmallStudy, "replay.yaml", sourceResolver());
+  const std::string out = dir / "run";
+  runStudy(study, quietOptions(out));
+  ASSERT_EQ(simulatedEvaluations(out), 2);
+  std::vector<std::string> before;
+  for (const char* f : kReproducedFiles) before.push_back(readFile(out + "/" + f));
+
+  StudyRunOptions o = quietOptions(out);
+  o.resume = true;
+  int checkpoints = 0;
+  o.after_checkpoint = [&](int) { ++checkpoints; };
+  const StudyOutcome again = runStudy(study, o);
+  EXPECT_EQ(simulatedEvaluations(out), 0) << "a replay must not simulate";
+  EXPECT_EQ(checkpoints, 0);
+  EXPECT_EQ(again.speeds.at(0).evaluations, 2);
+  for (size_t i = 0; i < before.size(); ++i)
+    EXPECT_EQ(readFile(out + "/" + kReproducedFiles[i]), before[i]) << kReproducedFiles[i];
+}
+
+/// Runs `f`, which must throw StudyError; returns its message.
+template <class F>
+std::string studyErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const StudyError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("<not a StudyError> ") + e.what();
+  }
+  return "<no exception>";
+}
+
+TEST(StudyRunnerTest, AnExistingCheckpointIsNeverOverwrittenWithoutResumeOrFresh) {
+  // Refused before anything is simulated or written.
+  ScratchDir dir("study-refuse");
+  const Study study = parseStudy(kSmallStudy, "replay.yaml", sourceResolver());
+  const std::string cp = dir / "checkpoint.json";
+  const std::string content = "{\"format\": \"hoptune-checkpoint-1\", \"precious\": true}\n";
+  testing::writeFile(cp, content);
+  const std::string msg = studyErrorOf([&] { runStudy(study, quietOptions(dir.path())); });
+  EXPECT_NE(msg.find(cp), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--resume"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--fresh"), std::string::npos) << msg;
+  EXPECT_EQ(readFile(cp), content);
+  EXPECT_FALSE(fs::exists(dir / "study.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "history.csv"));
+}
+
+TEST(StudyRunnerTest, ResumeRefusesAMissingForeignOrBrokenCheckpoint) {
+  ScratchDir dir("study-badresume");
+  const Study study = parseStudy(kSmallStudy, "replay.yaml", sourceResolver());
+  StudyRunOptions o = quietOptions(dir.path());
+  o.resume = true;
+  const std::string cp = dir / "checkpoint.json";
+
+  std::string msg = studyErrorOf([&] { runStudy(study, o); });
+  EXPECT_NE(msg.find("no checkpoint"), std::string::npos) << msg;
+
+  testing::writeFile(cp, "{\"format\": \"hoptune-checkpoint-1\", \"study_hash\": "
+                         "\"0123456789abcdef\", \"speeds\": {}}\n");
+  msg = studyErrorOf([&] { runStudy(study, o); });
+  EXPECT_NE(msg.find("different version of the study"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("0123456789abcdef"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--fresh"), std::string::npos) << msg;
+
+  testing::writeFile(cp, "{\"format\": \"hoptune-checkpoint-1\", \"speeds\": [");  // torn write
+  msg = studyErrorOf([&] { runStudy(study, o); });
+  EXPECT_NE(msg.find("not valid JSON"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--fresh"), std::string::npos) << msg;
+
+  testing::writeFile(cp, "{\"format\": \"something-else\"}\n");
+  msg = studyErrorOf([&] { runStudy(study, o); });
+  EXPECT_NE(msg.find("unknown checkpoint format"), std::string::npos) << msg;
+  EXPECT_FALSE(fs::exists(dir / "history.csv"));
+}
+
+}  // namespace
+}  // namespace hoptune::optimize
