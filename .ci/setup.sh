@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/deps.sh
 bash .ci/build.sh
-echo "setup: running the main job (hoptune simulate, default drop, 5 s) into out/simulate"
-./build/apps/hoptune simulate --out out/simulate --plot
+echo "setup: running the main job (hoptune study studies/tuning/quick_1ms.yaml) into out/quick_1ms"
+./build/apps/hoptune study studies/tuning/quick_1ms.yaml --out out/quick_1ms --fresh

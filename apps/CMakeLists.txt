@@ -7,6 +7,7 @@ add_executable(hoptune
   hoptune/poincare_command.cc
   hoptune/study_command.cc
   hoptune/check_command.cc
+  hoptune/compare_command.cc
 )
 hoptune_target_defaults(hoptune)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,6 +13,8 @@
 #include "optimize/jacobian.h"
 #include "optimize/kenken_return_map.h"
 #include "optimize/map_pool.h"
+#include "optimize/study.h"
+#include "optimize/study_runner.h"
 #include "sim/fsm_source.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
@@ -27,7 +29,55 @@ struct BenchArgs {
   int repeats = 3;
   double duration = 5.0;
   bool jacobian = false;
+  std::string study;
+  int candidates = 8;
 };
+
+double median(std::vector<double> v);
+
+/// Evaluations per second of a study's candidate evaluator on 1 and on 2
+/// threads, over the same batch of candidates (the study's start point and
+/// deterministic perturbations of it), and the parallel efficiency.
+void benchStudy(const BenchArgs& a) {
+  const optimize::Study study = optimize::loadStudy(resolveDataPath(a.study), resolveDataPath);
+  const sim::ModelParams model = sim::loadModelParams(resolveDataPath(study.model_file));
+  const controller::FsmParams start = controller::readFsmParams(resolveDataPath(study.start_file));
+  std::vector<double> u0;
+  for (const auto& p : study.parameters) u0.push_back(p.initial);
+  u0 = optimize::toUnit(study, u0);
+  std::vector<controller::FsmParams> batch;
+  for (int k = 0; k < a.candidates; ++k) {
+    std::vector<double> u = u0;
+    // A fixed pattern of ±0.02 offsets: different candidates, reproducible.
+    for (size_t i = 0; i < u.size(); ++i) u[i] = std::clamp(u[i] + 0.02 * (((k + i) % 3) - 1.0), 0.0, 1.0);
+    batch.push_back(optimize::applyValues(study, start, optimize::toPhysical(study, u)));
+  }
+  const optimize::CandidateEvaluator ev(
+      study, start, optimize::makeScenarios(model, study, study.speeds.front(), study.ensemble));
+  const int tasks = a.candidates * static_cast<int>(ev.scenarios().size());
+  std::vector<double> rate;
+  std::vector<double> costs[2];
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    std::vector<double> times;
+    for (int r = 0; r < a.repeats; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto scores = ev.evaluate(batch);
+      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      costs[threads - 1].clear();
+      for (const auto& c : scores) costs[threads - 1].push_back(c.cost);
+    }
+    rate.push_back(a.candidates / median(times));
+    std::printf("%-28s %9.3f evaluations/s on %d thread%s (median of %d batches of %d candidates, "
+                "%d simulations of %.0f s each)\n",
+                "study evaluator", rate.back(), threads, threads > 1 ? "s" : "", a.repeats,
+                a.candidates, tasks, study.duration);
+  }
+  std::printf("%-28s %9.2f x speed-up, parallel efficiency %.0f %%; costs identical on 1 and 2 "
+              "threads: %s\n",
+              "", rate[1] / rate[0], 50.0 * rate[1] / rate[0],
+              costs[0] == costs[1] ? "yes" : "NO");
+}
 
 /// Wall time of one central-difference Jacobian of the apex map (2n stride
 /// simulations at analysis accuracy) on 1 and on 2 threads.
@@ -101,7 +151,16 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--duration", a->duration, "Simulated seconds per run")
       ->check(CLI::Range(0.1, 100.0))->capture_default_str();
+  cmd->add_option("--study", a->study,
+                  "Only time a study's candidate evaluator on 1 and 2 threads (evaluations/s)");
+  cmd->add_option("--candidates", a->candidates, "Candidates per batch for --study")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->callback([a, &exit_code] {
+    if (!a->study.empty()) {
+      benchStudy(*a);
+      exit_code = 0;
+      return;
+    }
     const sim::ModelParams params = sim::loadModelParams(resolveDataPath(a->model));
     std::printf("%-28s %10s %14s %18s\n", "case", "realtime", "steps/sim-s", "dyn-evals/sim-s");
     benchCase("passive drop (i = 0)", params, nullptr, *a);

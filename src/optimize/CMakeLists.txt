@@ -32,6 +32,8 @@ add_library(hoptune_optimize
   study.cc
   study_check.h
   study_check.cc
+  study_compare.h
+  study_compare.cc
   study_runner.h
   study_runner.cc)
 add_library(hoptune::optimize ALIAS hoptune_optimize)

@@ -1,0 +1,37 @@
+# Study 4 of issue 5: the same problem under several algorithms (this file:
+# cmaes). Five gains (K_p, phi_d, i_c, K_f, theta_b) at 1.0 m/s from the
+# hand-tuned baseline, 6 s runs, 40 evaluations, the same seed. Only
+# algorithm.name differs between the files of this folder;
+# results/algorithms/README.md compares best cost against evaluations.
+name: alg_cmaes
+description: "Algorithm comparison at 1.0 m/s: cmaes"
+model: studies/models/kenken.yaml
+start: studies/fsm_baseline.yaml
+parameters:
+  k_p: {lower: 0.004, upper: 0.04, scale: log}   # [A/rad]
+  phi_d: {lower: -0.3, upper: 0.05}               # [rad]
+  i_c: {lower: 0.0004, upper: 0.002}              # [A]
+  k_f: {lower: 0.0, upper: 0.2}                   # [rad/(m/s)]
+  theta_b: {lower: 0.1, upper: 0.35}              # [rad]
+scenario:
+  speeds: [1.0]
+  duration: 6
+  window: 6
+objective:
+  speed_error: 20
+  pitch: 1
+constraints:
+  pitch_max: 0.35
+  pitch_min: -0.35
+algorithm:
+  name: cmaes
+  max_evaluations: 40
+  population: 8        # used by cmaes only
+  initial_step: 0.08
+  seed: 1
+  penalty_weight: 10
+stability:
+  settle: 10
+  newton: 1
+acceptance:
+  duration: 20
