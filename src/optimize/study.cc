@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -18,6 +19,11 @@ constexpr double kInf = 1e300;
 std::string num(double v) {
   if (v >= kInf) return "inf";
   if (v <= -kInf) return "-inf";
+  if (v == std::floor(v) && std::abs(v) < 1e15) {
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(0) << v;
+    return t.str();
+  }
   std::ostringstream os;
   os.precision(std::numeric_limits<double>::max_digits10);
   os << v;
@@ -29,6 +35,24 @@ std::string num(double v) {
     if (std::stod(t.str()) == v) return t.str();
   }
   return os.str();
+}
+
+/// A YAML double-quoted scalar.
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (c == '\n') {
+      o += "\\n";
+    } else if (c == '\t') {
+      o += "\\t";
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
 }
 
 /// Strict reader of one YAML map: every key read is remembered, and
@@ -268,7 +292,9 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
         try {
           v = sp[i].as<double>();
         } catch (const std::exception&) {
-          r.fail("scenario.speeds[" + std::to_string(i) + "]", "is not a number");
+          r.fail("scenario.speeds[" + std::to_string(i) + "]",
+                 "= '" + (sp[i].IsScalar() ? sp[i].Scalar() : std::string("<not a scalar>")) +
+                     "' is not a number (valid range [-3, 3] m/s)");
         }
         if (!(v >= -3 && v <= 3))
           r.fail("scenario.speeds[" + std::to_string(i) + "]",
@@ -341,6 +367,21 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     a.f_tolerance = r.number("f_tolerance", a.f_tolerance, 0, 1e6);
     a.penalty_weight = r.number("penalty_weight", a.penalty_weight, 0, 1e12);
     a.fd_step = r.number("fd_step", a.fd_step, 1e-6, 0.5);
+    if (!(a.fd_step < 0.5)) r.fail(r.full("fd_step"), "= " + num(a.fd_step) + " must be < 0.5");
+    if (a.name == "cmaes") {
+      const int n = static_cast<int>(s.parameters.size());
+      if (n < 2)
+        r.fail(r.full("name"), "= 'cmaes' needs at least 2 tuned parameters (SimTK CMAES); this "
+                               "study tunes " + std::to_string(n));
+      if (a.population == 1) r.fail(r.full("population"), "= 1: cmaes needs >= 2 (0 = default)");
+      // SimTK CMAES's default population, 4 + floor(3 ln n).
+      const int lambda =
+          a.population > 0 ? a.population : 4 + static_cast<int>(std::floor(3 * std::log(n)));
+      if (a.max_evaluations < lambda)
+        r.fail(r.full("max_evaluations"), "= " + std::to_string(a.max_evaluations) +
+                                              " is below the cmaes population " +
+                                              std::to_string(lambda));
+    }
     r.finish();
   }
   {
@@ -389,9 +430,9 @@ std::string toYaml(const Study& s) {
   std::ostringstream os;
   os << "# Resolved study (every default filled in), written by hoptune study.\n"
      << "name: " << s.name << "\n"
-     << "description: \"" << s.description << "\"\n"
-     << "model: " << s.model_file << "\n"
-     << "start: " << s.start_file << "\n"
+     << "description: " << quoted(s.description) << "\n"
+     << "model: " << quoted(s.model_file) << "\n"
+     << "start: " << quoted(s.start_file) << "\n"
      << "parameters:\n";
   for (const auto& p : s.parameters)
     os << "  " << p.key << ": {lower: " << num(p.lower) << ", upper: " << num(p.upper)

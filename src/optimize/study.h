@@ -113,7 +113,7 @@ struct AlgorithmSpec {
   double x_tolerance = 1e-4;
   double f_tolerance = 1e-6;
   double penalty_weight = 1e3;  ///< Constraint penalty for unconstrained algorithms.
-  double fd_step = 0.02;        ///< Ipopt finite-difference step (normalized), (0, 0.5].
+  double fd_step = 0.02;        ///< Ipopt finite-difference step (normalized), (0, 0.5).
 };
 
 /// What `hoptune check` verifies on the committed best set.

@@ -63,6 +63,7 @@ std::string CheckReport::table() const {
 std::vector<std::string> findStudyResults(const std::string& root) {
   std::vector<std::string> out;
   if (!fs::exists(root)) return out;
+  if (fs::exists(fs::path(root) / "study.yaml")) return {root};
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
     if (it->is_directory() && fs::exists(it->path() / "study.yaml")) {
       out.push_back(it->path().string());
@@ -148,18 +149,32 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
       add(it.label, "best set readable and runnable", "-", it.error, false);
       continue;
     }
-    // The committed parameter file is the recorded best.
+    // The committed parameter file is the recorded best, field by field; a
+    // missing or non-numeric recorded value counts as a difference.
     bool same = true;
     std::string diff;
-    const json& values = it.summary["best"]["values"];
-    for (const auto& p : study.parameters) {
-      for (const auto& f : controller::kFsmParamFields)
-        if (p.key == f.key && values.contains(p.key) &&
-            values[p.key].get<double>() != it.params.*(f.member)) {
-          same = false;
-          diff = p.key;
-        }
+    const json& all = it.summary.contains("best_params") ? it.summary["best_params"] : json();
+    for (const auto& f : controller::kFsmParamFields) {
+      const bool rec = all.is_object() && all.contains(f.key) && all[f.key].is_number();
+      if (!rec || all[f.key].get<double>() != it.params.*(f.member)) {
+        same = false;
+        diff += (diff.empty() ? "" : ", ") + std::string(f.key);
+      }
     }
+    // And the tuned values recorded with the search's best.
+    const json& values = it.summary.contains("best") && it.summary["best"].contains("values")
+                             ? it.summary["best"]["values"]
+                             : json();
+    for (const auto& p : study.parameters)
+      for (const auto& f : controller::kFsmParamFields)
+        if (p.key == f.key) {
+          const bool rec = values.is_object() && values.contains(p.key) && values[p.key].is_number();
+          if ((!rec || values[p.key].get<double>() != it.params.*(f.member)) &&
+              (", " + diff + ",").find(", " + p.key + ",") == std::string::npos) {
+            same = false;
+            diff += (diff.empty() ? "" : ", ") + std::string("best.values.") + p.key;
+          }
+        }
     add(it.label, "best_params.yaml = recorded best", "-", same ? "identical" : "differs: " + diff,
         same);
 

@@ -323,6 +323,10 @@ std::vector<double> toPhysical(const Study& study, const std::vector<double>& u)
   for (size_t i = 0; i < u.size(); ++i) {
     const TunedParameter& p = study.parameters[i];
     const double t = std::clamp(u[i], 0.0, 1.0);
+    if (t == 0 || t == 1) {  // the bounds exactly, not one ulp off through exp(log())
+      v[i] = t == 0 ? p.lower : p.upper;
+      continue;
+    }
     v[i] = p.log_scale ? std::exp(std::log(p.lower) + t * (std::log(p.upper) - std::log(p.lower)))
                        : p.lower + t * (p.upper - p.lower);
     v[i] = std::clamp(v[i], p.lower, p.upper);
@@ -521,6 +525,9 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
                        {"values", json::object()}};
     for (size_t i = 0; i < study.parameters.size(); ++i)
       summary["best"]["values"][study.parameters[i].key] = so.best_values[i];
+    summary["best_params"] = json::object();
+    for (const auto& f : controller::kFsmParamFields)
+      summary["best_params"][f.key] = best_params.*(f.member);
     summary["start"] = {{"cost", start_rec.cost}, {"penalized", start_rec.penalized},
                         {"failed", start_rec.failed}, {"reason", start_rec.reason}};
 

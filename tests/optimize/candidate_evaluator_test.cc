@@ -40,6 +40,7 @@ const char kEnsembleStudy[] =
     "name: ensemble-probe\n"
     "parameters:\n"
     "  k_f: {lower: 0.03, upper: 0.12}\n"
+    "algorithm: {name: bobyqa}\n"  // one parameter: cmaes needs two
     "ensemble:\n"
     "  members: 16\n"
     "  seed: 7\n"

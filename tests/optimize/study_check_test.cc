@@ -178,16 +178,14 @@ TEST_F(StudyCheckTest, FailsWithAReadableRowOnTamperedEditedOrUnmetResults) {
   }
 }
 
-// BUG (reported, src/optimize/study_check.cc): the "best_params.yaml =
-// recorded best" row compares only the tuned keys and skips a key missing
-// from summary.json, and a recorded value that is not a number throws out
-// of checkStudyResults (documented never to throw: `hoptune check` aborts
-// with a json type_error instead of printing a row). An edit of an untuned
-// key that the short acceptance run does not feel (fall_flight_max 1 → 0.9
-// s; every flight here is shorter) then passes unnoticed. Enable once the
-// check compares the whole file (e.g. a hash recorded in summary.json) and
-// treats a missing or non-numeric recorded value as a difference.
-TEST_F(StudyCheckTest, DISABLED_EveryEditOfTheRecordedBestSetFails) {
+// Regression test (fixed in src/optimize/study_check.cc): the "best_params.yaml =
+// recorded best" row once compared only the tuned keys, skipped a key
+// missing from summary.json, and threw on a recorded value that is not a
+// number. An edit of an untuned key that the short acceptance run does not
+// feel (fall_flight_max 1 → 0.9 s; every flight here is shorter) passed
+// unnoticed. The check now compares every field of the file with the
+// recorded best_params, and the tuned values with best.values.
+TEST_F(StudyCheckTest, EveryEditOfTheRecordedBestSetFails) {
   {
     SCOPED_TRACE("untuned key edited");
     const std::string dir = copyOfResults("edited-untuned");
@@ -259,12 +257,12 @@ TEST(StudyCheckFolderTest, UnreadableFoldersFailWithARowAndResultsAreFound) {
   EXPECT_TRUE(findStudyResults(scratch / "nothing-here").empty());
 }
 
-// BUG (reported, src/optimize/study_check.cc findStudyResults): `hoptune
+// Regression test (fixed in src/optimize/study_check.cc findStudyResults): `hoptune
 // check DIR` promises "results folders or roots to search", but a results
 // folder itself is not found (only folders below the root are looked at),
 // so `hoptune check results/<name>` exits 2 with "no study results". Enable
 // once findStudyResults returns the root itself when it holds a study.yaml.
-TEST(StudyCheckFolderTest, DISABLED_AResultsFolderIsItsOwnRoot) {
+TEST(StudyCheckFolderTest, AResultsFolderIsItsOwnRoot) {
   ScratchDir scratch("study-check-root");
   const Study study = parseStudy(kCheckStudy, "check.yaml", sourceResolver());
   const std::string dir = scratch / "check-probe";

@@ -55,7 +55,7 @@ struct BadStudy {
 
 // Where a range's upper bound is 100 or more, the rows check only its lower
 // bound: study.cc prints 120 as "1.2e+02" today (reported; see
-// DISABLED_NumbersInMessagesAndResolvedStudiesAreWrittenPlainly).
+// NumbersInMessagesAndResolvedStudiesAreWrittenPlainly).
 std::vector<BadStudy> badStudies() {
   return {
       // Unknown keys, at every level; the message lists the valid keys.
@@ -222,7 +222,9 @@ TEST(StudyTest, DefaultsAreFilledInFromTheStructAndTheStartSet) {
   // The start set's k_f lies below these bounds, so the initial is the bound.
   ASSERT_LT(start.k_f, 0.08);
   const Study clamped =
-      parseStudy(withParameters("  k_f: {lower: 0.08, upper: 0.12}\n"), kOrigin, sourceResolver());
+      parseStudy(withParameters("  k_f: {lower: 0.08, upper: 0.12}\n"
+                                "  theta_b: {lower: 0.1, upper: 0.3}\n"),
+                 kOrigin, sourceResolver());  // two parameters: the default cmaes needs two
   EXPECT_EQ(clamped.parameters[0].initial, 0.08);
 
   // The resolved text spells out the defaults.
@@ -330,11 +332,11 @@ TEST(StudyTest, ToYamlRoundTripsAHandBuiltStudy) {
   expectExactRoundTrip(s);
 }
 
-// BUG (reported, src/optimize/study.cc toYaml): the description is written
+// Regression test (fixed in src/optimize/study.cc toYaml): the description is written
 // between double quotes without escaping, so a description holding '"' or
 // '\' produces a study.yaml that parseStudy refuses (and that hoptune check
-// then cannot read). Enable once toYaml escapes it.
-TEST(StudyTest, DISABLED_ToYamlRoundTripsADescriptionWithQuotesAndBackslashes) {
+// then cannot read).
+TEST(StudyTest, ToYamlRoundTripsADescriptionWithQuotesAndBackslashes) {
   Study s = parseStudy(valid(), kOrigin, sourceResolver());
   s.description = "the \"fast\" set, C:\\runs\\a";
   expectExactRoundTrip(s);
@@ -346,7 +348,7 @@ TEST(StudyTest, DISABLED_ToYamlRoundTripsADescriptionWithQuotesAndBackslashes) {
 // written "1.2e+02", 100 "1e+02", 10 "1e+01". Messages then read "valid
 // range [1, 1.2e+02]" and study.yaml records "speed_error: 1e+01". Enable
 // once num() writes integral values plainly.
-TEST(StudyTest, DISABLED_NumbersInMessagesAndResolvedStudiesAreWrittenPlainly) {
+TEST(StudyTest, NumbersInMessagesAndResolvedStudiesAreWrittenPlainly) {
   try {
     parseStudy(valid("scenario: {duration: 500}\n"), kOrigin, sourceResolver());
     ADD_FAILURE() << "duration 500 accepted";
@@ -361,10 +363,10 @@ TEST(StudyTest, DISABLED_NumbersInMessagesAndResolvedStudiesAreWrittenPlainly) {
   EXPECT_NE(y.find("  fall_penalty: 100\n"), std::string::npos) << y;
 }
 
-// BUG (reported, src/optimize/study.cc, scenario.speeds): a speed that is not
+// Regression test (fixed in src/optimize/study.cc, scenario.speeds): a speed that is not
 // a number is refused without naming the value or the valid range, unlike
-// every other key. Enable once the message carries both.
-TEST(StudyTest, DISABLED_ASpeedThatIsNotANumberIsNamedWithTheValidRange) {
+// every other key.
+TEST(StudyTest, ASpeedThatIsNotANumberIsNamedWithTheValidRange) {
   try {
     parseStudy(valid("scenario: {speeds: [0.5, fast]}\n"), kOrigin, sourceResolver());
     ADD_FAILURE() << "speed 'fast' accepted";
@@ -375,13 +377,12 @@ TEST(StudyTest, DISABLED_ASpeedThatIsNotANumberIsNamedWithTheValidRange) {
   }
 }
 
-// BUG (reported, src/optimize/study.cc): these studies load, then
+// Regression test (fixed in src/optimize/study.cc): these studies load, then
 // `hoptune study` fails in runSearch with std::invalid_argument after
 // writing study.yaml: fd_step = 0.5 (study.h documents (0, 0.5], the search
 // wants (0, 0.5)), CMA-ES on one parameter (SimTK's CMAES needs n >= 2), a
-// CMA-ES population of 1, and a budget below the population. Enable once
-// parseStudy refuses them with a StudyError naming the key.
-TEST(StudyTest, DISABLED_StudiesTheSearchWouldRefuseAreRefusedWhenRead) {
+// CMA-ES population of 1, and a budget below the population.
+TEST(StudyTest, StudiesTheSearchWouldRefuseAreRefusedWhenRead) {
   const std::vector<BadStudy> cases = {
       {"fd_step 0.5", valid("algorithm: {name: ipopt, fd_step: 0.5}\n"), {"'algorithm.fd_step'"}},
       {"cmaes on one parameter",
