@@ -5,8 +5,20 @@ add_executable(hoptune
   hoptune/bench_command.cc
   hoptune/sweep_command.cc
   hoptune/poincare_command.cc
+  hoptune/export_command.cc
 )
 hoptune_target_defaults(hoptune)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hoptune PRIVATE hoptune_optimize hoptune_sim CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_compile_definitions(hoptune PRIVATE HOPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# hoptune-controller: the lean robot-side binary. It links hoptune_controller
+# only (and through it yaml-cpp): no Simbody, NLopt, Ipopt, pagmo, TBB or
+# OpenMP.
+add_executable(hoptune-controller
+  hoptune_controller/main.cc
+  hoptune_controller/allocation_counter.h
+  hoptune_controller/allocation_counter.cc)
+hoptune_target_defaults(hoptune-controller)
+target_include_directories(hoptune-controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hoptune-controller PRIVATE hoptune_controller)

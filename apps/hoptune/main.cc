@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   hoptune::app::addBenchCommand(app, exit_code);
   hoptune::app::addSweepCommand(app, exit_code);
   hoptune::app::addPoincareCommand(app, exit_code);
+  hoptune::app::addExportCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,8 @@
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
 #include "sim/fsm_source.h"
+#include "sim/recording_source.h"
+#include "sim/udp_source.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
 #include "sim/run_output.h"
@@ -39,6 +41,8 @@ struct SimulateArgs {
   std::string params_file = "studies/fsm_baseline.yaml";
   double speed = std::numeric_limits<double>::quiet_NaN();
   sim::SensorNoise noise;
+  double controller_timeout_ms = 100.0;
+  std::string sensor_log;
 };
 
 sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
@@ -128,7 +132,23 @@ int runSimulate(const SimulateArgs& a) {
     extra["params_file"] = a.params_file;
     extra["desired_speed"] = p.xdot_d;
   }
+  std::unique_ptr<sim::UdpSource> udp;
+  if (a.controller.rfind("udp://", 0) == 0) {
+    // Hardware in the loop: a running hoptune-controller is the controller.
+    udp = std::make_unique<sim::UdpSource>(controller::parseUdpUrl(a.controller),
+                                           a.controller_timeout_ms / 1000.0);
+    source = udp.get();
+    run.input_kind = "udp";
+    run.title = "FSM controller over " + a.controller;
+    extra["controller"] = a.controller;
+  }
+  std::unique_ptr<sim::RecordingSource> recorder;
+  if (!a.sensor_log.empty()) {
+    recorder = std::make_unique<sim::RecordingSource>(*source);
+    source = recorder.get();
+  }
   const sim::RunResult result = sim::runSimulation(model, source, run.options);
+  if (recorder) sim::writeSensorLog(a.sensor_log, recorder->rows());
   if (!a.quiet) std::fprintf(stderr, "\n");
   extra["title"] = run.title;
   extra["model_file"] = run.model;
@@ -136,7 +156,7 @@ int runSimulate(const SimulateArgs& a) {
   extra["input"] = run.input_kind;
   if (!a.scenario.empty()) extra["scenario"] = a.scenario;
   sim::MetricOptions mo;
-  mo.desired_speed = fsm ? fsm->params().xdot_d : 0.0;
+  mo.desired_speed = fsm ? fsm->params().xdot_d : (std::isnan(a.speed) ? 0.0 : a.speed);
   const sim::GaitMetrics metrics = sim::computeGaitMetrics(
       result.summary, model.totalMass(), params.simulation.gravity, mo);
   extra["metrics"] = sim::metricsJson(metrics);
@@ -202,8 +222,22 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenario", args->scenario,
                   "Scenario YAML (studies/...); replaces the run flags above");
   cmd->add_option("--controller", args->controller,
-                  "Input source: open (the --input schedule) or fsm (src/controller)")
-      ->check(CLI::IsMember({"open", "fsm"}))->capture_default_str();
+                  "Input source: open (the --input schedule), fsm (src/controller), or "
+                  "udp://HOST:PORT (a running hoptune-controller, hardware in the loop)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v == "open" || v == "fsm" || v.rfind("udp://", 0) == 0
+                       ? std::string()
+                       : "expected open, fsm or udp://HOST:PORT, got '" + v + "'";
+          },
+          "open|fsm|udp://HOST:PORT"))
+      ->capture_default_str();
+  cmd->add_option("--controller-timeout-ms", args->controller_timeout_ms,
+                  "Longest wait for each reply of a udp:// controller [ms]")
+      ->check(CLI::Range(1.0, 60000.0))->capture_default_str();
+  cmd->add_option("--sensor-log", args->sensor_log,
+                  "Write every controller sample (sensor frame and applied currents) as a sensor "
+                  "log for hoptune-controller --replay");
   cmd->add_option("--params", args->params_file, "FSM parameter YAML (with --controller fsm)")
       ->capture_default_str();
   cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")

@@ -5,6 +5,7 @@ add_library(hoptune_sim
   control_sampler.cc
   fsm_source.cc
   gait_metrics.cc
+  hardware_export.cc
   hop_detector.cc
   hydraulic_actuator.cc
   hydraulic_force.cc
@@ -12,12 +13,14 @@ add_library(hoptune_sim
   kenken_model.cc
   leg_spring.cc
   model_params.cc
+  recording_source.cc
   run_output.cc
   scenario.cc
   simulation.cc
   speed_sweep.cc
   stride_map.cc
   toe_contact.cc
+  udp_source.cc
 )
 hoptune_target_defaults(hoptune_sim)
 target_include_directories(hoptune_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,0 +1,428 @@
+// hoptune-controller: the lean robot-side program. It loads a hardware
+// parameter file (src/controller/hardware_params.h) and runs the 2 kHz loop
+// of src/controller/robot_loop.h over the UDP frame protocol
+// (docs/robot_protocol.md), replays a recorded sensor stream, or benchmarks
+// the loop. It links hoptune_controller only.
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "controller/frame_protocol.h"
+#include "controller/hardware_params.h"
+#include "controller/robot_loop.h"
+#include "controller/stream_log.h"
+#include "controller/udp_link.h"
+#include "hoptune_controller/allocation_counter.h"
+
+namespace hoptune::app {
+namespace {
+
+namespace ctl = hoptune::controller;
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  hoptune-controller --params HWFILE [--check]\n"
+    "  hoptune-controller --params HWFILE --listen HOST:PORT [--watchdog-ms 10]\n"
+    "                     [--clock wall|frame] [--log FILE]\n"
+    "  hoptune-controller --params HWFILE --replay SENSORLOG --out COMMANDS\n"
+    "                     [--watchdog-ms 10] [--log FILE]\n"
+    "  hoptune-controller --params HWFILE --bench N [--replay SENSORLOG]\n"
+    "\n"
+    "  --params HWFILE   hardware parameter file written by `hoptune export`\n"
+    "  --check           load and check the file, print it, exit\n"
+    "  --listen H:P      serve the frame protocol on UDP H:P (port 0: any free port;\n"
+    "                    the port is printed on stdout)\n"
+    "  --watchdog-ms MS  safe state after MS ms without a valid frame (default 10)\n"
+    "  --clock wall      watchdog on the receive time (default; the robot)\n"
+    "  --clock frame     watchdog on the frames' time stamps (a simulator that is not\n"
+    "                    real time, hardware in the loop)\n"
+    "  --log FILE        FSM transitions and safety events (default: stderr)\n"
+    "  --replay LOG      feed a recorded sensor log (frame clock) ...\n"
+    "  --out FILE        ... and write the commands it would have sent\n"
+    "  --bench N         time N loop passes on the --replay stream or a synthetic one\n";
+
+struct Options {
+  std::string params;
+  bool check = false;
+  std::string listen;
+  double watchdog_ms = 10.0;
+  std::string clock = "wall";
+  std::string log;
+  std::string replay;
+  std::string out;
+  long bench = 0;
+};
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  auto value = [&](int& i) -> std::string {
+    if (i + 1 >= argc) throw UsageError(std::string(argv[i]) + " needs a value");
+    return argv[++i];
+  };
+  auto number = [](const std::string& flag, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+      throw UsageError(flag + ": '" + text + "' is not a number");
+    }
+    return v;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--params") {
+      o.params = value(i);
+    } else if (arg == "--check") {
+      o.check = true;
+    } else if (arg == "--listen") {
+      o.listen = value(i);
+    } else if (arg == "--watchdog-ms") {
+      o.watchdog_ms = number(arg, value(i));
+      if (!(o.watchdog_ms >= 1.0 && o.watchdog_ms <= 1000.0)) {
+        throw UsageError("--watchdog-ms: " + std::to_string(o.watchdog_ms) +
+                         " is outside [1, 1000] ms");
+      }
+    } else if (arg == "--clock") {
+      o.clock = value(i);
+      if (o.clock != "wall" && o.clock != "frame") {
+        throw UsageError("--clock: '" + o.clock + "', expected wall or frame");
+      }
+    } else if (arg == "--log") {
+      o.log = value(i);
+    } else if (arg == "--replay") {
+      o.replay = value(i);
+    } else if (arg == "--out") {
+      o.out = value(i);
+    } else if (arg == "--bench") {
+      const double n = number(arg, value(i));
+      if (!(n >= 1 && n <= 1e8) || n != std::floor(n)) {
+        throw UsageError("--bench: expected a whole number of steps in [1, 1e8]");
+      }
+      o.bench = static_cast<long>(n);
+    } else if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else {
+      throw UsageError("unknown option '" + arg + "'");
+    }
+  }
+  if (o.params.empty()) throw UsageError("--params HWFILE is required");
+  const int modes = (o.check ? 1 : 0) + (!o.listen.empty() ? 1 : 0) + (o.bench > 0 ? 1 : 0) +
+                    (!o.replay.empty() && o.bench == 0 ? 1 : 0);
+  if (modes > 1) throw UsageError("give one of --check, --listen, --replay, --bench");
+  if (!o.replay.empty() && o.bench == 0 && o.out.empty()) {
+    throw UsageError("--replay needs --out COMMANDS");
+  }
+  return o;
+}
+
+// Log lines go straight to a file descriptor: formatEvent() fills a stack
+// buffer and write(2) sends it, so logging in the loop never allocates.
+class EventLog {
+ public:
+  explicit EventLog(const std::string& path) {
+    if (path.empty()) return;
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      throw std::runtime_error(path + ": cannot open the log: " + std::strerror(errno));
+    }
+    owned_ = true;
+  }
+  EventLog(const EventLog&) = delete;
+  EventLog& operator=(const EventLog&) = delete;
+  ~EventLog() {
+    if (owned_) ::close(fd_);
+  }
+
+  void write(const ctl::LoopEvents& events) {
+    for (std::size_t i = 0; i < events.size; ++i) {
+      char line[256];
+      std::size_t n = ctl::formatEvent(events.items[i], line, sizeof line - 1);
+      line[n++] = '\n';
+      writeAll(line, n);
+    }
+  }
+  void line(const std::string& text) {
+    writeAll(text.data(), text.size());
+    writeAll("\n", 1);
+  }
+
+ private:
+  void writeAll(const char* data, std::size_t size) {
+    while (size > 0) {
+      const ssize_t n = ::write(fd_, data, size);
+      if (n <= 0) {
+        if (n < 0 && errno == EINTR) continue;
+        return;  // a full disk must not stop the loop
+      }
+      data += n;
+      size -= static_cast<std::size_t>(n);
+    }
+  }
+  int fd_ = STDERR_FILENO;
+  bool owned_ = false;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+volatile sig_atomic_t g_stop = 0;
+void onSignal(int) { g_stop = 1; }
+
+void installSignalHandlers() {
+  struct sigaction action{};
+  action.sa_handler = onSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;  // no SA_RESTART: ppoll returns EINTR
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
+
+// Temporary file and rename: the output appears whole or not at all.
+void writeFileAtomic(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  if (std::fclose(f) != 0 || !ok) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot rename the temporary file into place");
+  }
+}
+
+void printStats(const char* mode, const ctl::LoopState& s, std::uint64_t allocations) {
+  std::printf("hoptune-controller: %s: %" PRIu64 " frames: %" PRIu64 " ok, %" PRIu64
+              " held, %" PRIu64 " safe; %" PRIu64 " undecodable, %" PRIu64
+              " missing; state %s%s%s; heap allocations in the loop: %" PRIu64 "\n",
+              mode, s.safety.frames, s.replies_ok, s.replies_held, s.replies_safe,
+              s.decode_errors, s.safety.missing, s.safety.safe ? "SAFE (" : "running",
+              s.safety.safe ? ctl::toString(s.safety.safe_reason) : "",
+              s.safety.safe ? ")" : "", allocations);
+  std::fflush(stdout);
+}
+
+int runListen(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
+  ctl::UdpSocket socket(ctl::parseEndpoint(o.listen));
+  installSignalHandlers();
+  std::printf("hoptune-controller: listening on %s (watchdog %g ms, clock %s)\n",
+              ctl::toString(socket.local()).c_str(), o.watchdog_ms, o.clock.c_str());
+  std::fflush(stdout);
+
+  ctl::LoopState state = ctl::initialLoopState(config);
+  ctl::LoopEvents events;
+  ctl::CommandFrame reply;
+  ctl::CommandFrameBytes reply_bytes;
+  std::uint8_t buffer[2 * ctl::kSensorFrameSize];
+  ctl::UdpPeer peer, from;
+  bool have_peer = false;
+  const auto start = std::chrono::steady_clock::now();
+  const std::uint64_t allocations_before = allocationCount();
+  while (g_stop == 0) {
+    const double deadline = ctl::watchdogDeadline(config.safety, state.safety);
+    const double timeout = config.frame_clock || std::isinf(deadline)
+                               ? -1.0
+                               : std::max(0.0, deadline - secondsSince(start));
+    const long n = socket.receive(buffer, sizeof buffer, timeout, from);
+    if (n == ctl::UdpSocket::kInterrupted) continue;
+    const double now = secondsSince(start);
+    events.size = 0;
+    if (n == ctl::UdpSocket::kTimeout) {
+      // No frame before the watchdog deadline: safe state, and tell the robot.
+      if (ctl::handleIdle(now, config, state, reply, events) && have_peer) {
+        ctl::encodeCommandFrame(reply, reply_bytes);
+        socket.send(reply_bytes.data(), reply_bytes.size(), peer);
+      }
+    } else if (ctl::handleDatagram(buffer, static_cast<std::size_t>(n), now, config, state,
+                                   reply, events)) {
+      ctl::encodeCommandFrame(reply, reply_bytes);
+      socket.send(reply_bytes.data(), reply_bytes.size(), from);
+      peer = from;
+      have_peer = true;
+    }
+    log.write(events);
+  }
+  printStats("stopped", state, allocationCount() - allocations_before);
+  return 0;
+}
+
+std::vector<ctl::SensorFrame> framesOf(const std::vector<ctl::SensorLogRow>& rows) {
+  std::vector<ctl::SensorFrame> frames;
+  frames.reserve(rows.size());
+  for (const ctl::SensorLogRow& row : rows) frames.push_back(ctl::SensorFrame{row.seq, row.reading});
+  return frames;
+}
+
+int runReplay(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
+  const std::vector<ctl::SensorFrame> frames = framesOf(ctl::readSensorLog(o.replay));
+  std::vector<ctl::CommandFrame> commands;
+  commands.reserve(frames.size());
+  ctl::LoopState state = ctl::initialLoopState(config);
+  ctl::LoopEvents events;
+  const std::uint64_t allocations_before = allocationCount();
+  for (const ctl::SensorFrame& frame : frames) {
+    events.size = 0;
+    commands.push_back(ctl::handleFrame(frame, 0.0, config, state, events));
+    log.write(events);
+  }
+  const std::uint64_t allocations = allocationCount() - allocations_before;
+  writeFileAtomic(o.out, ctl::commandLogCsv(commands));
+  printStats("replayed", state, allocations);
+  std::printf("hoptune-controller: wrote %s (%zu commands)\n", o.out.c_str(), commands.size());
+  return 0;
+}
+
+// A hopping-like stream for the benchmark when no recording is given: 2 Hz
+// hops, the foot switch closed for 0.15 s of each 0.5 s.
+std::vector<ctl::SensorFrame> syntheticFrames(double period) {
+  constexpr double kTwoPi = 6.283185307179586;
+  std::vector<ctl::SensorFrame> frames;
+  const int count = static_cast<int>(std::lround(1.0 / period));
+  for (int k = 0; k < count; ++k) {
+    const double t = k * period;
+    const double phase = std::fmod(t, 0.5);
+    ctl::SensorFrame f;
+    f.seq = static_cast<std::uint64_t>(k) + 1;
+    f.reading.t = t;
+    f.reading.x = 1.0 * t;
+    f.reading.z = 0.5 + 0.08 * std::sin(kTwoPi * 2.0 * t);
+    f.reading.phi = 0.1 * std::sin(kTwoPi * 2.0 * t);
+    f.reading.q1 = -0.4 + 0.3 * std::sin(kTwoPi * 2.0 * t);
+    f.reading.q2 = -1.0 + 0.3 * std::sin(kTwoPi * 2.0 * t + 1.0);
+    f.reading.q3 = f.reading.q2 + 0.05 * std::sin(kTwoPi * 4.0 * t);
+    f.reading.foot_switch = phase >= 0.3 && phase < 0.45;
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+double percentile(std::vector<double> values, double p) {
+  std::sort(values.begin(), values.end());
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(p * values.size()));
+  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+int runBench(const Options& o, const ctl::LoopConfig& config) {
+  const std::vector<ctl::SensorFrame> frames =
+      o.replay.empty() ? syntheticFrames(config.params.sample_period)
+                       : framesOf(ctl::readSensorLog(o.replay));
+  if (frames.empty()) throw std::runtime_error("bench: the stream is empty");
+  std::vector<ctl::SensorFrameBytes> datagrams(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) ctl::encodeSensorFrame(frames[i], datagrams[i]);
+
+  using Clock = std::chrono::steady_clock;
+  const std::size_t n = static_cast<std::size_t>(o.bench);
+  std::vector<double> loop_us(n), step_us(n);
+  ctl::LoopState state;
+  ctl::LoopEvents events;
+  ctl::CommandFrame reply;
+  ctl::CommandFrameBytes reply_bytes;
+  std::uint64_t ok = 0;
+  const std::uint64_t allocations_before = allocationCount();
+  // One loop pass: decode, safety monitor, FSM step, saturation, encode. The
+  // stream restarts from a fresh state at each pass over it.
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = k % frames.size();
+    if (i == 0) state = ctl::initialLoopState(config);
+    events.size = 0;
+    const auto t0 = Clock::now();
+    ctl::handleDatagram(datagrams[i].data(), datagrams[i].size(), 0.0, config, state, reply,
+                        events);
+    ctl::encodeCommandFrame(reply, reply_bytes);
+    const auto t1 = Clock::now();
+    loop_us[k] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    ok += reply.status == ctl::CommandStatus::OK;
+  }
+  // controller::step() alone on the same readings.
+  ctl::FsmState fsm;
+  double sink = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = k % frames.size();
+    if (i == 0) fsm = ctl::initialState(config.params);
+    const auto t0 = Clock::now();
+    const ctl::CurrentCommand c = ctl::step(frames[i].reading, config.params, fsm);
+    const auto t1 = Clock::now();
+    sink += c.i1;
+    step_us[k] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  }
+  const std::uint64_t allocations = allocationCount() - allocations_before;
+  std::printf("hoptune-controller: bench: %zu steps over a %s stream of %zu frames, %.1f %% "
+              "answered ok\n",
+              n, o.replay.empty() ? "synthetic" : "recorded", frames.size(),
+              100.0 * static_cast<double>(ok) / static_cast<double>(n));
+  std::printf("bench: loop pass (decode + safety + FSM step + encode): median %.3f us, p99 "
+              "%.3f us, max %.3f us\n",
+              percentile(loop_us, 0.5), percentile(loop_us, 0.99), percentile(loop_us, 1.0));
+  std::printf("bench: controller::step alone:                         median %.3f us, p99 "
+              "%.3f us, max %.3f us\n",
+              percentile(step_us, 0.5), percentile(step_us, 0.99), percentile(step_us, 1.0));
+  std::printf("bench: heap allocations in the timed loops: %" PRIu64 " (checksum %g)\n",
+              allocations, sink);
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  Options o;
+  try {
+    o = parseOptions(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "hoptune-controller: %s\n\n%s", e.what(), kUsage);
+    return 2;
+  }
+  ctl::HardwareParams hw;
+  try {
+    hw = ctl::readHardwareParams(o.params);
+  } catch (const ctl::ParamError& e) {
+    std::fprintf(stderr, "hoptune-controller: refusing the parameter file: %s\n", e.what());
+    return 2;
+  }
+  const ctl::LoopConfig config =
+      ctl::loopConfig(hw, o.watchdog_ms / 1000.0, o.clock == "frame" || !o.replay.empty());
+  std::printf("hoptune-controller: loaded %s: schema %d, robot %s, model %s (hash %s), source %s, "
+              "revision %s; i1_max %g A, i2_max %g A, xdot_d %g m/s\n",
+              o.params.c_str(), hw.schema_version, hw.robot_model.c_str(), hw.model_file.c_str(),
+              hw.model_hash.c_str(), hw.source_study.c_str(), hw.git_revision.c_str(),
+              hw.params.i1_max, hw.params.i2_max, hw.params.xdot_d);
+  std::fflush(stdout);
+  if (o.check) return 0;
+  try {
+    if (o.bench > 0) return runBench(o, config);
+    EventLog log(o.log);
+    log.line("# hoptune-controller log: params " + o.params + ", watchdog " +
+             std::to_string(o.watchdog_ms) + " ms, clock " +
+             (config.frame_clock ? "frame" : "wall"));
+    if (!o.replay.empty()) return runReplay(o, config, log);
+    if (!o.listen.empty()) return runListen(o, config, log);
+    std::fprintf(stderr, "hoptune-controller: nothing to do (give --listen, --replay or --bench)\n");
+    return 2;
+  } catch (const ctl::StreamLogError& e) {
+    std::fprintf(stderr, "hoptune-controller: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hoptune-controller: error: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+}  // namespace hoptune::app
+
+int main(int argc, char** argv) { return hoptune::app::run(argc, argv); }

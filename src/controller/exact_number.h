@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// Exact decimal text of a double: the shortest decimal string that reads
+/// back to the same double (std::to_chars without a precision), and its
+/// locale-independent parse (std::from_chars). Files written with these
+/// round-trip bit for bit, which is what lets a hardware parameter file or a
+/// recorded sensor stream reproduce a simulation exactly.
+///
+/// Non-finite values are written as "nan", "inf" and "-inf" and read back.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace hoptune::controller {
+
+/// Longest text formatExact() can produce, without the terminating NUL.
+inline constexpr std::size_t kExactNumberMaxLength = 32;
+
+/// Shortest round-trip decimal text of `value` (e.g. "0.0005", "1e-05").
+std::string formatExact(double value);
+
+/// Same, into `buffer` (NUL-terminated, at least kExactNumberMaxLength + 1
+/// bytes); returns the length. Never allocates, so the control loop's log
+/// can use it.
+std::size_t formatExact(double value, char* buffer, std::size_t capacity);
+
+/// Parses the whole of `text` as one decimal number (a leading '+' is
+/// allowed, as in YAML). Returns false for anything else, including empty
+/// text, trailing characters and hexadecimal.
+bool parseExact(std::string_view text, double& value);
+
+}  // namespace hoptune::controller

@@ -1,0 +1,164 @@
+#include "controller/hardware_limits.h"
+
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+#include "controller/exact_number.h"
+#include "controller/four_bar.h"
+
+namespace hoptune::controller {
+
+static_assert(sizeof(HardwareLimits) == kHardwareLimitFields.size() * sizeof(double),
+              "each HardwareLimits field needs an entry in kHardwareLimitFields");
+
+namespace {
+
+const FsmParamField& paramField(std::string_view key) {
+  for (const FsmParamField& field : kFsmParamFields) {
+    if (key == field.key) return field;
+  }
+  throw ParamError("internal: no FsmParams field '" + std::string(key) + "'");
+}
+
+std::string range(double low, double high, const char* unit) {
+  return "[" + formatExact(low) + ", " + formatExact(high) + "] " + unit;
+}
+
+// Refuses the limit `key` of `source` with the reason `why`.
+[[noreturn]] void refuseLimit(const std::string& source, const char* key, double value,
+                              const std::string& why) {
+  throw ParamError(source + ": hardware limit '" + key + "': value " + formatExact(value) +
+                   " " + why);
+}
+
+// Refuses the parameter `key` unless low ≤ value ≤ high (NaN fails).
+void requireParam(const std::string& source, const FsmParams& params, const char* key,
+                  double low, double high, const std::string& limit) {
+  const FsmParamField& field = paramField(key);
+  const double value = params.*(field.member);
+  if (value >= low && value <= high) return;
+  throw ParamError(source + ": field '" + key + "': value " + formatExact(value) +
+                   " is outside the hardware range " + range(low, high, field.unit) +
+                   " (" + limit + ")");
+}
+
+}  // namespace
+
+void validateLimits(const HardwareLimits& limits, const std::string& source) {
+  for (const HardwareLimitField& field : kHardwareLimitFields) {
+    const double value = limits.*(field.member);
+    if (!std::isfinite(value)) {
+      refuseLimit(source, field.key, value,
+                  "is not a finite number (limits from the model file are filled in by "
+                  "hoptune export)");
+    }
+  }
+  if (!(limits.current_max > 0.0 && limits.current_max <= 1.0)) {
+    refuseLimit(source, "current_max", limits.current_max, "is outside (0, 1] A");
+  }
+  const struct {
+    const char* low_key;
+    double low;
+    const char* high_key;
+    double high;
+  } pairs[] = {
+      {"hip_min", limits.hip_min, "hip_max", limits.hip_max},
+      {"knee_min", limits.knee_min, "knee_max", limits.knee_max},
+      {"ankle_min", limits.ankle_min, "ankle_max", limits.ankle_max},
+      {"leg_length_min", limits.leg_length_min, "leg_length_max", limits.leg_length_max},
+      {"leg_angle_min", limits.leg_angle_min, "leg_angle_max", limits.leg_angle_max},
+      {"rate_cutoff_min", limits.rate_cutoff_min, "rate_cutoff_max", limits.rate_cutoff_max},
+      {"z_min", limits.z_min, "z_max", limits.z_max},
+  };
+  for (const auto& pair : pairs) {
+    if (!(pair.low < pair.high)) {
+      refuseLimit(source, pair.low_key, pair.low,
+                  "is not below " + std::string(pair.high_key) + " = " + formatExact(pair.high));
+    }
+  }
+  for (const char* key : {"leg_length_min", "position_gain_max", "rate_gain_max",
+                          "speed_gain_max", "loop_period", "rate_cutoff_min", "fall_z_min_floor",
+                          "fall_phi_max_ceiling", "x_abs_max", "phi_abs_max", "linear_rate_max",
+                          "pitch_rate_max", "joint_rate_max"}) {
+    for (const HardwareLimitField& field : kHardwareLimitFields) {
+      if (std::string_view(field.key) != key) continue;
+      const double value = limits.*(field.member);
+      if (!(value > 0.0)) refuseLimit(source, field.key, value, "must be positive");
+    }
+  }
+  if (!(limits.joint_margin >= 0.0)) {
+    refuseLimit(source, "joint_margin", limits.joint_margin, "must not be negative");
+  }
+  const double nyquist = 0.5 / limits.loop_period;
+  if (!(limits.rate_cutoff_max < nyquist)) {
+    refuseLimit(source, "rate_cutoff_max", limits.rate_cutoff_max,
+                "is not below the Nyquist frequency 1/(2 loop_period) = " + formatExact(nyquist) +
+                    " Hz");
+  }
+}
+
+void validateForHardware(const FsmParams& params, const HardwareLimits& limits,
+                         const std::string& source) {
+  validate(params, source);
+  validateLimits(limits, source);
+  const HardwareLimits& l = limits;
+  // Current limits: the FSM saturates to i1_max, i2_max, which the valves
+  // must be rated for; the EXTEND thrust i_c passes through that saturation.
+  for (const char* key : {"i1_max", "i2_max"}) {
+    const FsmParamField& field = paramField(key);
+    const double value = params.*(field.member);
+    if (!(value > 0.0 && value <= l.current_max)) {
+      throw ParamError(source + ": field '" + key + "': value " + formatExact(value) +
+                       " is outside the hardware range (0, " + formatExact(l.current_max) +
+                       "] A (limit current_max; zero would disable the valve)");
+    }
+  }
+  requireParam(source, params, "i_c", 0.0, params.i2_max, "at most i2_max");
+  // Leg lengths within what the knee stops allow.
+  for (const char* key : {"r_max", "r_0", "r_ret"}) {
+    requireParam(source, params, key, l.leg_length_min, l.leg_length_max,
+                 "limits leg_length_min, leg_length_max");
+  }
+  // Touchdown-angle bias, and every leg of the (r, θ) box reachable within
+  // the hip and knee stops. The hip angle of the IK is not monotonic in r
+  // (its knee term peaks at q2 = −2π/3), so the box is sampled densely.
+  requireParam(source, params, "theta_b", l.leg_angle_min, l.leg_angle_max,
+               "limits leg_angle_min, leg_angle_max");
+  constexpr int kLengthSamples = 256;
+  for (int i = 0; i <= kLengthSamples; ++i) {
+    const double r = l.leg_length_min + (l.leg_length_max - l.leg_length_min) * i / kLengthSamples;
+    for (const double theta : {l.leg_angle_min, l.leg_angle_max}) {
+      const std::optional<LegJoints> q =
+          idealInverseKinematics(VirtualLeg{r, theta}, params.link_length);
+      const bool reachable = q && q->q1 >= l.hip_min && q->q1 <= l.hip_max &&
+                             q->q2 >= l.knee_min - 1e-9 && q->q2 <= l.knee_max + 1e-9;
+      if (!reachable) {
+        throw ParamError(source + ": leg angle range [" + formatExact(l.leg_angle_min) + ", " +
+                         formatExact(l.leg_angle_max) + "] rad at leg length " + formatExact(r) +
+                         " m is not reachable within the hip stops " +
+                         range(l.hip_min, l.hip_max, "rad") + " and knee stops " +
+                         range(l.knee_min, l.knee_max, "rad") + " with link_length " +
+                         formatExact(params.link_length) + " m");
+      }
+    }
+  }
+  // Gain bounds.
+  for (const char* key : {"k_p", "k_1", "k_2"}) {
+    requireParam(source, params, key, 0.0, l.position_gain_max, "limit position_gain_max");
+  }
+  requireParam(source, params, "k_d", 0.0, l.rate_gain_max, "limit rate_gain_max");
+  requireParam(source, params, "k_f", 0.0, l.speed_gain_max, "limit speed_gain_max");
+  // Rate estimator of the 2 kHz loop.
+  requireParam(source, params, "sample_period", l.loop_period, l.loop_period,
+               "must equal loop_period: the rate estimator assumes the loop's period");
+  requireParam(source, params, "rate_cutoff_frequency", l.rate_cutoff_min, l.rate_cutoff_max,
+               "limits rate_cutoff_min, rate_cutoff_max");
+  // Fall detection stays switched on.
+  requireParam(source, params, "fall_z_min", l.fall_z_min_floor, paramField("fall_z_min").max,
+               "limit fall_z_min_floor");
+  requireParam(source, params, "fall_phi_max", paramField("fall_phi_max").min,
+               l.fall_phi_max_ceiling, "limit fall_phi_max_ceiling");
+}
+
+}  // namespace hoptune::controller

@@ -1,0 +1,191 @@
+#include "controller/safety_monitor.h"
+
+#include <cmath>
+#include <limits>
+
+namespace hoptune::controller {
+namespace {
+
+FrameVerdict refuse(SafetyEvent event, SensorChannel channel, double value, FrameVerdict verdict,
+                    SafetyState& state) {
+  verdict.accept = false;
+  verdict.event = event;
+  verdict.channel = channel;
+  verdict.value = value;
+  ++state.refused;
+  return verdict;
+}
+
+struct Channel {
+  SensorChannel id;
+  double SensorReading::*member;
+};
+
+constexpr Channel kChannels[] = {
+    {SensorChannel::T, &SensorReading::t},     {SensorChannel::X, &SensorReading::x},
+    {SensorChannel::Z, &SensorReading::z},     {SensorChannel::PHI, &SensorReading::phi},
+    {SensorChannel::Q1, &SensorReading::q1},   {SensorChannel::Q2, &SensorReading::q2},
+    {SensorChannel::Q3, &SensorReading::q3},
+};
+
+// Plausible range of a position channel (t has none).
+void rangeOf(SensorChannel c, const HardwareLimits& l, double& low, double& high) {
+  switch (c) {
+    case SensorChannel::X: low = -l.x_abs_max; high = l.x_abs_max; return;
+    case SensorChannel::Z: low = l.z_min; high = l.z_max; return;
+    case SensorChannel::PHI: low = -l.phi_abs_max; high = l.phi_abs_max; return;
+    case SensorChannel::Q1: low = l.hip_min - l.joint_margin; high = l.hip_max + l.joint_margin; return;
+    case SensorChannel::Q2: low = l.knee_min - l.joint_margin; high = l.knee_max + l.joint_margin; return;
+    case SensorChannel::Q3: low = l.ankle_min - l.joint_margin; high = l.ankle_max + l.joint_margin; return;
+    case SensorChannel::T:
+    case SensorChannel::NONE: break;
+  }
+  low = -std::numeric_limits<double>::infinity();
+  high = std::numeric_limits<double>::infinity();
+}
+
+// Largest plausible rate of a position channel.
+double rateOf(SensorChannel c, const HardwareLimits& l) {
+  switch (c) {
+    case SensorChannel::X:
+    case SensorChannel::Z: return l.linear_rate_max;
+    case SensorChannel::PHI: return l.pitch_rate_max;
+    case SensorChannel::Q1:
+    case SensorChannel::Q2:
+    case SensorChannel::Q3: return l.joint_rate_max;
+    case SensorChannel::T:
+    case SensorChannel::NONE: break;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+void enterSafeState(SafetyEvent reason, double now, SafetyState& state) {
+  if (state.safe) return;
+  state.safe = true;
+  state.safe_reason = reason;
+  state.safe_since = now;
+}
+
+double watchdogDeadline(const SafetyConfig& config, const SafetyState& state) {
+  if (!state.have_valid || state.safe) return std::numeric_limits<double>::infinity();
+  return state.last_valid_now + config.watchdog;
+}
+
+bool checkWatchdog(double now, const SafetyConfig& config, SafetyState& state) {
+  // watchdog: no valid frame for more than `watchdog` → safe state
+  if (state.safe || !state.have_valid || !(now - state.last_valid_now > config.watchdog)) {
+    return false;
+  }
+  enterSafeState(SafetyEvent::WATCHDOG, now, state);
+  return true;
+}
+
+FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimits& limits,
+                        const SafetyConfig& config, SafetyState& state) {
+  FrameVerdict verdict;
+  ++state.frames;
+  verdict.entered_safe = checkWatchdog(now, config, state);
+
+  // 1. Sequence: a repeat or an older frame never reaches the FSM.
+  if (state.have_seq && frame.seq == state.newest_seq) {
+    return refuse(SafetyEvent::STALE_SEQUENCE, SensorChannel::NONE,
+                  static_cast<double>(frame.seq), verdict, state);
+  }
+  if (state.have_seq && frame.seq < state.newest_seq) {
+    return refuse(SafetyEvent::OUT_OF_ORDER, SensorChannel::NONE, static_cast<double>(frame.seq),
+                  verdict, state);
+  }
+  verdict.missing = state.have_seq ? frame.seq - state.newest_seq - 1 : 0;
+  state.missing += verdict.missing;
+  state.have_seq = true;
+  state.newest_seq = frame.seq;
+  if (state.safe) return refuse(SafetyEvent::NONE, SensorChannel::NONE, 0.0, verdict, state);
+
+  const SensorReading& r = frame.reading;
+  // 2. Every value finite.
+  for (const Channel& c : kChannels) {
+    if (!std::isfinite(r.*(c.member))) {
+      return refuse(SafetyEvent::NON_FINITE, c.id, r.*(c.member), verdict, state);
+    }
+  }
+  // 3. Time stamps increase.
+  if (state.have_valid && !(r.t > state.last_valid.t)) {
+    return refuse(SafetyEvent::TIME_NOT_INCREASING, SensorChannel::T, r.t, verdict, state);
+  }
+  // 4. Plausible ranges.
+  for (const Channel& c : kChannels) {
+    double low = 0.0, high = 0.0;
+    rangeOf(c.id, limits, low, high);
+    const double v = r.*(c.member);
+    if (!(v >= low && v <= high)) {
+      return refuse(SafetyEvent::OUT_OF_RANGE, c.id, v, verdict, state);
+    }
+  }
+  if (state.have_valid) {
+    const double dt = r.t - state.last_valid.t;
+    // watchdog on the robot's clock: the time stamps say no valid frame for
+    // more than `watchdog` → safe state
+    if (dt > config.watchdog) {
+      enterSafeState(SafetyEvent::WATCHDOG, now, state);
+      verdict.entered_safe = true;
+      return refuse(SafetyEvent::NONE, SensorChannel::T, r.t, verdict, state);
+    }
+    // 5. Plausible change since the last valid frame: |Δy| ≤ rate_max · Δt.
+    for (const Channel& c : kChannels) {
+      if (c.id == SensorChannel::T) continue;
+      const double change = std::abs(r.*(c.member) - state.last_valid.*(c.member));
+      if (!(change <= rateOf(c.id, limits) * dt)) {
+        return refuse(SafetyEvent::JUMP, c.id, r.*(c.member), verdict, state);
+      }
+    }
+  }
+  verdict.accept = true;
+  if (verdict.missing > 0) verdict.event = SafetyEvent::SEQUENCE_GAP;
+  state.have_valid = true;
+  state.last_valid = r;
+  state.last_valid_now = now;
+  return verdict;
+}
+
+CurrentCommand saturate(const CurrentCommand& command, double i1_max, double i2_max) {
+  auto clamp = [](double v, double limit) {
+    if (!std::isfinite(v)) return 0.0;
+    return v < -limit ? -limit : (v > limit ? limit : v);
+  };
+  return CurrentCommand{clamp(command.i1, i1_max), clamp(command.i2, i2_max)};
+}
+
+const char* toString(SafetyEvent event) {
+  switch (event) {
+    case SafetyEvent::NONE: return "none";
+    case SafetyEvent::NON_FINITE: return "non_finite";
+    case SafetyEvent::OUT_OF_RANGE: return "out_of_range";
+    case SafetyEvent::JUMP: return "jump";
+    case SafetyEvent::STALE_SEQUENCE: return "stale_sequence";
+    case SafetyEvent::OUT_OF_ORDER: return "out_of_order";
+    case SafetyEvent::TIME_NOT_INCREASING: return "time_not_increasing";
+    case SafetyEvent::SEQUENCE_GAP: return "sequence_gap";
+    case SafetyEvent::WATCHDOG: return "watchdog";
+    case SafetyEvent::FALL: return "fall";
+    case SafetyEvent::DECODE_ERROR: return "decode_error";
+  }
+  return "unknown";
+}
+
+const char* toString(SensorChannel channel) {
+  switch (channel) {
+    case SensorChannel::NONE: return "-";
+    case SensorChannel::T: return "t";
+    case SensorChannel::X: return "x";
+    case SensorChannel::Z: return "z";
+    case SensorChannel::PHI: return "phi";
+    case SensorChannel::Q1: return "q1";
+    case SensorChannel::Q2: return "q2";
+    case SensorChannel::Q3: return "q3";
+  }
+  return "unknown";
+}
+
+}  // namespace hoptune::controller

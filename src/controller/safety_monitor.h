@@ -1,0 +1,112 @@
+#pragma once
+/// @file
+/// The safety layer between the robot's sensor frames and the FSM
+/// controller: it decides, frame by frame, whether a frame may reach
+/// controller::step(), and when the robot must go to the safe state.
+///
+/// A frame is *refused* (the FSM does not see it; the last command is held)
+/// when, checked in this order:
+///   1. its seq equals the newest seq seen (STALE_SEQUENCE: a repeat) or is
+///      older (OUT_OF_ORDER);
+///   2. a value is NaN or infinite (NON_FINITE);
+///   3. its time stamp does not increase over the last valid frame
+///      (TIME_NOT_INCREASING);
+///   4. a value is outside its plausible range (OUT_OF_RANGE): |x| ≤
+///      x_abs_max, z in [z_min, z_max], |φ| ≤ phi_abs_max, each joint within
+///      its stops widened by joint_margin (hardware_limits.h);
+///   5. a value moved further since the last valid frame than its largest
+///      plausible rate allows over the elapsed time stamps (JUMP).
+/// A valid frame with seq more than one above the newest is accepted and
+/// reported as SEQUENCE_GAP with the number of missing frames.
+///
+/// The *safe state* (zero currents, latched until restart) is entered
+///  - by the watchdog: no valid frame for more than `watchdog` seconds of
+///    the monitor's clock `now` (checked on every frame and between
+///    frames), or a valid frame whose time stamp is more than `watchdog`
+///    after the last valid one (the robot's own clock says frames were
+///    missing);
+///  - on a fall detected by the FSM (the caller reports it, FALL).
+/// The watchdog is armed by the first valid frame.
+///
+/// `now` is the monitor's clock in seconds: the receive time on the robot
+/// (a monotonic clock), or the frame clock when a recorded or simulated
+/// stream is fed faster or slower than real time (robot_loop.h).
+///
+/// Pure: all state is in SafetyState, nothing is allocated.
+
+#include <cstdint>
+
+#include "controller/controller_io.h"
+#include "controller/frame_protocol.h"
+#include "controller/hardware_limits.h"
+
+namespace hoptune::controller {
+
+/// Safety events; the values are sent in the command frame's event byte.
+enum class SafetyEvent : std::uint8_t {
+  NONE = 0,
+  NON_FINITE = 1,
+  OUT_OF_RANGE = 2,
+  JUMP = 3,
+  STALE_SEQUENCE = 4,
+  OUT_OF_ORDER = 5,
+  TIME_NOT_INCREASING = 6,
+  SEQUENCE_GAP = 7,
+  WATCHDOG = 8,
+  FALL = 9,
+  DECODE_ERROR = 10,
+};
+
+/// The sensor channel a refusal is about.
+enum class SensorChannel : std::uint8_t { NONE, T, X, Z, PHI, Q1, Q2, Q3 };
+
+struct SafetyConfig {
+  /// Longest time without a valid frame before the safe state [s].
+  double watchdog = 0.010;
+};
+
+struct SafetyState {
+  bool safe = false;                          ///< Latched safe state.
+  SafetyEvent safe_reason = SafetyEvent::NONE;  ///< WATCHDOG or FALL.
+  double safe_since = 0.0;                    ///< `now` on entering it [s].
+  bool have_seq = false;                      ///< A frame has been seen.
+  std::uint64_t newest_seq = 0;               ///< Newest seq seen.
+  bool have_valid = false;                    ///< A valid frame has been seen.
+  double last_valid_now = 0.0;                ///< `now` of the last valid frame [s].
+  SensorReading last_valid;                   ///< The last valid reading.
+  std::uint64_t frames = 0;                   ///< Frames checked.
+  std::uint64_t refused = 0;                  ///< Frames kept from the FSM (refused, or safe).
+  std::uint64_t missing = 0;                  ///< Frames missing (sequence gaps).
+};
+
+/// The monitor's decision about one frame.
+struct FrameVerdict {
+  bool accept = false;       ///< The frame may reach the FSM.
+  bool entered_safe = false;  ///< The safe state was entered on this frame.
+  SafetyEvent event = SafetyEvent::NONE;  ///< Why refused, or SEQUENCE_GAP.
+  SensorChannel channel = SensorChannel::NONE;  ///< Offending channel.
+  double value = 0.0;         ///< Offending value.
+  std::uint64_t missing = 0;  ///< Frames missing before this one.
+};
+
+/// Checks one decoded frame received at `now` and updates `state`.
+FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimits& limits,
+                        const SafetyConfig& config, SafetyState& state);
+
+/// The watchdog between frames: enters the safe state and returns true when
+/// no valid frame came for more than config.watchdog before `now`.
+bool checkWatchdog(double now, const SafetyConfig& config, SafetyState& state);
+
+/// The `now` at which checkWatchdog() would trip; +∞ while unarmed or safe.
+double watchdogDeadline(const SafetyConfig& config, const SafetyState& state);
+
+/// Enters the latched safe state (no effect if already safe).
+void enterSafeState(SafetyEvent reason, double now, SafetyState& state);
+
+/// Each current clamped to ±its limit; a non-finite current becomes 0.
+CurrentCommand saturate(const CurrentCommand& command, double i1_max, double i2_max);
+
+const char* toString(SafetyEvent event);
+const char* toString(SensorChannel channel);
+
+}  // namespace hoptune::controller

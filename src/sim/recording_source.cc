@@ -1,0 +1,22 @@
+#include "sim/recording_source.h"
+
+#include "sim/atomic_file.h"
+
+namespace hoptune::sim {
+
+controller::CurrentCommand RecordingSource::update(const controller::SensorReading& reading) {
+  const controller::CurrentCommand command = inner_.update(reading);
+  controller::SensorLogRow row;
+  row.seq = rows_.size() + 1;
+  row.reading = reading;
+  row.has_command = true;
+  row.command = command;
+  rows_.push_back(row);
+  return command;
+}
+
+void writeSensorLog(const std::string& path, const std::vector<controller::SensorLogRow>& rows) {
+  writeFileAtomic(path, controller::sensorLogCsv(rows, true));
+}
+
+}  // namespace hoptune::sim
