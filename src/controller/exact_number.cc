@@ -1,16 +1,35 @@
 #include "controller/exact_number.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstring>
 #include <system_error>
 
 namespace hoptune::controller {
 
 std::size_t formatExact(double value, char* buffer, std::size_t capacity) {
   if (capacity == 0) return 0;
-  // Shortest round-trip form: to_chars without a format or precision.
-  const auto result = std::to_chars(buffer, buffer + capacity - 1, value);
-  const std::size_t length =
-      result.ec == std::errc() ? static_cast<std::size_t>(result.ptr - buffer) : 0;
+  // Shortest round-trip digits (to_chars without a precision): plain
+  // notation for ordinary magnitudes (0.0005), scientific otherwise.
+  const double magnitude = std::abs(value);
+  const bool plain = value == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
+  char* const end = buffer + capacity - 1;
+  const auto result = std::to_chars(
+      buffer, end, value, plain ? std::chars_format::fixed : std::chars_format::scientific);
+  std::size_t length = result.ec == std::errc() ? static_cast<std::size_t>(result.ptr - buffer) : 0;
+  // YAML 1.1 readers take "1e-05" for a string; "1.0e-05" is a float.
+  const std::string_view text(buffer, length);
+  const std::size_t e = text.find('e');
+  if (e != std::string_view::npos && text.find('.') == std::string_view::npos) {
+    if (length + 2 > capacity - 1) {
+      length = 0;
+    } else {
+      std::memmove(buffer + e + 2, buffer + e, length - e);
+      buffer[e] = '.';
+      buffer[e + 1] = '0';
+      length += 2;
+    }
+  }
   buffer[length] = '\0';
   return length;
 }

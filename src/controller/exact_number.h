@@ -1,8 +1,10 @@
 #pragma once
 /// @file
 /// Exact decimal text of a double: the shortest decimal string that reads
-/// back to the same double (std::to_chars without a precision), and its
-/// locale-independent parse (std::from_chars). Files written with these
+/// back to the same double (std::to_chars without a precision; plain
+/// notation for magnitudes in [1e-4, 1e15), otherwise scientific with a
+/// decimal point, "1.0e-05", which YAML 1.1 readers also take as a float),
+/// and its locale-independent parse (std::from_chars). Files written with these
 /// round-trip bit for bit, which is what lets a hardware parameter file or a
 /// recorded sensor stream reproduce a simulation exactly.
 ///
@@ -17,7 +19,7 @@ namespace hoptune::controller {
 /// Longest text formatExact() can produce, without the terminating NUL.
 inline constexpr std::size_t kExactNumberMaxLength = 32;
 
-/// Shortest round-trip decimal text of `value` (e.g. "0.0005", "1e-05").
+/// Shortest round-trip decimal text of `value` (e.g. "0.0005", "1.0e-05").
 std::string formatExact(double value);
 
 /// Same, into `buffer` (NUL-terminated, at least kExactNumberMaxLength + 1

@@ -50,10 +50,11 @@ struct HardwareLimits {
 
   // Bounds we chose.
   /// Range of the touchdown-angle bias θ_b of eq. (17) [rad]. Our choice:
-  /// ±0.6 rad (34°), three times the baseline's 0.19 rad; every leg angle in
-  /// it is reachable within the joint stops at every leg length.
-  double leg_angle_min = -0.6;
-  double leg_angle_max = 0.6;
+  /// ±0.4 rad (23°), twice the baseline's 0.19 rad and inside the FSM's own
+  /// ±0.5 rad; every leg angle in it is reachable within the joint stops at
+  /// every leg length.
+  double leg_angle_min = -0.4;
+  double leg_angle_max = 0.4;
   /// Largest position gain k_p, k_1, k_2 [A/rad]. Our choice: a position
   /// error below 20 mrad (1.1°) must not saturate a 10 mA valve
   /// (0.01 A / 0.02 rad); the baseline uses at most 0.06.

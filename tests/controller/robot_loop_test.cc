@@ -1,0 +1,273 @@
+// The robot loop: valid frames give exactly controller::step()'s commands,
+// every FSM transition and safety event is logged, faults injected as
+// datagrams lead to held (saturated) commands or the safe state within the
+// 10 ms watchdog, and a pass allocates nothing on the heap.
+#include "controller/robot_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "hardware_test_data.h"
+
+// Counts every allocation of this test program (the replaceable global
+// operator new), so that a test can assert that a stretch of code makes
+// none.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace hoptune::controller {
+namespace {
+
+using test::baselineHardware;
+using test::hoppingStream;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPeriod = 0.0005;
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+std::string line(const LoopEvent& e) {
+  char buffer[256];
+  formatEvent(e, buffer, sizeof buffer);
+  return buffer;
+}
+
+class RobotLoopTest : public ::testing::Test {
+ protected:
+  RobotLoopTest() : config_(loopConfig(baselineHardware(), 0.010, true)) {
+    state_ = initialLoopState(config_);
+  }
+
+  // Sends one frame as a datagram; returns whether a reply came.
+  bool send(const SensorFrame& f) {
+    SensorFrameBytes bytes;
+    encodeSensorFrame(f, bytes);
+    events_.size = 0;
+    const bool replied = handleDatagram(bytes.data(), bytes.size(), 0.0, config_, state_, reply_,
+                                        events_);
+    for (std::size_t i = 0; i < events_.size; ++i) log_.push_back(line(events_.items[i]));
+    return replied;
+  }
+  void sendValid(int n) {
+    for (int k = 0; k < n; ++k) {
+      ASSERT_TRUE(send(stream_[static_cast<std::size_t>(sent_)]));
+      ASSERT_EQ(reply_.status, CommandStatus::OK) << sent_;
+      ++sent_;
+    }
+  }
+  bool logged(const std::string& part) const {
+    for (const std::string& l : log_)
+      if (l.find(part) != std::string::npos) return true;
+    return false;
+  }
+  void expectSaturated(const CommandFrame& c) const {
+    EXPECT_LE(std::abs(c.command.i1), config_.params.i1_max);
+    EXPECT_LE(std::abs(c.command.i2), config_.params.i2_max);
+  }
+
+  LoopConfig config_;
+  LoopState state_;
+  LoopEvents events_;
+  CommandFrame reply_;
+  std::vector<std::string> log_;
+  std::vector<SensorFrame> stream_ = hoppingStream(4000);
+  int sent_ = 0;
+};
+
+TEST_F(RobotLoopTest, ValidFramesGiveExactlyTheControllersCommands) {
+  FsmState direct = initialState(config_.params);
+  int transitions = 0;
+  for (const SensorFrame& f : stream_) {
+    const Phase before = direct.phase;
+    const CurrentCommand expected = step(f.reading, config_.params, direct);
+    transitions += direct.phase != before;
+    ASSERT_TRUE(send(f));
+    ASSERT_EQ(reply_.status, CommandStatus::OK) << f.seq;
+    ASSERT_EQ(reply_.seq, f.seq);
+    ASSERT_TRUE(sameBits(reply_.t, f.reading.t));
+    ASSERT_TRUE(sameBits(reply_.command.i1, expected.i1)) << f.seq;
+    ASSERT_TRUE(sameBits(reply_.command.i2, expected.i2)) << f.seq;
+    ASSERT_EQ(reply_.phase, static_cast<std::uint8_t>(direct.phase));
+  }
+  EXPECT_NE(direct.phase, Phase::FALLEN);
+  // Every transition is one log line, e.g. "... fsm td_pos SWING->HOLD".
+  EXPECT_GE(transitions, 8);
+  EXPECT_EQ(static_cast<int>(log_.size()), transitions);
+  EXPECT_TRUE(logged(" fsm lift_off "));
+  EXPECT_TRUE(logged("->SWING"));
+}
+
+TEST_F(RobotLoopTest, SingleBadFramesAreHeldWithTheLastSaturatedCommand) {
+  sendValid(100);
+  const CommandFrame last_ok = reply_;
+  auto expectHeld = [&](SafetyEvent event, const char* text) {
+    EXPECT_EQ(reply_.status, CommandStatus::HELD) << text;
+    EXPECT_EQ(reply_.event, static_cast<std::uint8_t>(event)) << text;
+    EXPECT_TRUE(sameBits(reply_.command.i1, last_ok.command.i1)) << text;
+    EXPECT_TRUE(sameBits(reply_.command.i2, last_ok.command.i2)) << text;
+    expectSaturated(reply_);
+    EXPECT_TRUE(logged(text)) << text;
+  };
+  ASSERT_TRUE(send(stream_[99]));  // seq 100 again
+  EXPECT_EQ(reply_.seq, 100u);     // the echo names the frame answered
+  expectHeld(SafetyEvent::STALE_SEQUENCE, "safety stale_sequence");
+  SensorFrame nan_frame = stream_[100];
+  nan_frame.reading.q1 = kNaN;
+  ASSERT_TRUE(send(nan_frame));
+  expectHeld(SafetyEvent::NON_FINITE, "safety non_finite channel=q1 value=nan -> HELD");
+  ASSERT_TRUE(send(stream_[49]));
+  expectHeld(SafetyEvent::OUT_OF_ORDER, "safety out_of_order");
+  SensorFrame range = stream_[101];
+  range.reading.z = 2.0;
+  ASSERT_TRUE(send(range));
+  expectHeld(SafetyEvent::OUT_OF_RANGE, "safety out_of_range channel=z value=2 -> HELD");
+  SensorFrame jump = stream_[102];
+  jump.reading.phi += 0.5;
+  ASSERT_TRUE(send(jump));
+  expectHeld(SafetyEvent::JUMP, "safety jump channel=phi");
+  // The stream resumes.
+  ASSERT_TRUE(send(stream_[103]));
+  EXPECT_EQ(reply_.status, CommandStatus::OK);
+  EXPECT_FALSE(state_.safety.safe);
+}
+
+// Each persistent fault, injected as datagrams every 0.5 ms, ends in the
+// safe state within 10 ms (plus the one period it takes to notice) of the
+// last valid frame; everything after it is zero.
+TEST_F(RobotLoopTest, PersistentFaultsReachTheSafeStateWithinTenMilliseconds) {
+  enum Fault { kNan, kStale, kOutOfRange, kOutOfOrder, kMissing };
+  for (const Fault fault : {kNan, kStale, kOutOfRange, kOutOfOrder, kMissing}) {
+    SCOPED_TRACE(fault);
+    state_ = initialLoopState(config_);
+    sent_ = 0;
+    sendValid(200);
+    const double last_valid = stream_[199].reading.t;
+    double safe_at = -1.0;
+    for (int k = 1; k <= 60 && safe_at < 0.0; ++k) {
+      SensorFrame f = stream_[static_cast<std::size_t>(199 + k)];
+      switch (fault) {
+        case kNan: f.reading.x = kNaN; break;
+        case kStale: f = stream_[199]; break;
+        case kOutOfRange: f.reading.q3 = 1.0; break;
+        case kOutOfOrder: f = stream_[static_cast<std::size_t>(199 - k)]; break;
+        case kMissing: f = stream_[199 + 21]; break;  // 20 frames lost
+      }
+      ASSERT_TRUE(send(f));
+      expectSaturated(reply_);
+      if (reply_.status == CommandStatus::SAFE) {
+        safe_at = fault == kMissing ? f.reading.t : last_valid + k * kPeriod;
+      } else {
+        EXPECT_EQ(reply_.status, CommandStatus::HELD);
+      }
+    }
+    ASSERT_GT(safe_at, 0.0) << "never reached the safe state";
+    EXPECT_LE(safe_at - last_valid, 0.010 + kPeriod + 1e-12);
+    EXPECT_EQ(state_.safety.safe_reason, SafetyEvent::WATCHDOG);
+    EXPECT_TRUE(logged("safety watchdog no valid frame for"));
+    EXPECT_EQ(reply_.command.i1, 0.0);
+    EXPECT_EQ(reply_.command.i2, 0.0);
+    // Latched: valid frames now get zero currents too.
+    ASSERT_TRUE(send(stream_[1000]));
+    EXPECT_EQ(reply_.status, CommandStatus::SAFE);
+    EXPECT_EQ(reply_.command.i1, 0.0);
+  }
+}
+
+TEST(controller_robot_loop, WallClockWatchdogBetweenFramesSendsASafeCommand) {
+  const LoopConfig config = loopConfig(baselineHardware(), 0.010, false);
+  LoopState state = initialLoopState(config);
+  LoopEvents events;
+  CommandFrame reply;
+  const std::vector<SensorFrame> stream = hoppingStream(10);
+  for (const SensorFrame& f : stream) handleFrame(f, 5.0 + f.reading.t, config, state, events);
+  const double last = 5.0 + stream.back().reading.t;
+  EXPECT_DOUBLE_EQ(watchdogDeadline(config.safety, state.safety), last + 0.010);
+  EXPECT_FALSE(handleIdle(last + 0.009, config, state, reply, events));
+  events.size = 0;
+  ASSERT_TRUE(handleIdle(last + 0.0101, config, state, reply, events));
+  EXPECT_EQ(reply.status, CommandStatus::SAFE);
+  EXPECT_EQ(reply.seq, stream.back().seq);
+  EXPECT_EQ(reply.command.i1, 0.0);
+  EXPECT_EQ(reply.command.i2, 0.0);
+  ASSERT_EQ(events.size, 1u);
+  EXPECT_NE(line(events.items[0]).find("watchdog no valid frame for 10.1"), std::string::npos)
+      << line(events.items[0]);
+  EXPECT_FALSE(handleIdle(last + 1.0, config, state, reply, events));  // once
+}
+
+TEST_F(RobotLoopTest, FallDetectedByTheControllerIsTheSafeState) {
+  sendValid(100);
+  // The hip sinks at 1 m/s until z < fall_z_min.
+  for (int k = 100; k < 800 && !state_.safety.safe; ++k) {
+    SensorFrame f = stream_[static_cast<std::size_t>(k)];
+    f.reading.z = stream_[99].reading.z - (k - 99) * kPeriod * 1.0;
+    ASSERT_TRUE(send(f));
+  }
+  ASSERT_TRUE(state_.safety.safe);
+  EXPECT_EQ(state_.safety.safe_reason, SafetyEvent::FALL);
+  EXPECT_EQ(reply_.status, CommandStatus::SAFE);
+  EXPECT_EQ(reply_.phase, static_cast<std::uint8_t>(Phase::FALLEN));
+  EXPECT_TRUE(logged("fsm fall "));
+  EXPECT_TRUE(logged("safety fall hip_too_low -> SAFE"));
+}
+
+TEST_F(RobotLoopTest, UndecodableDatagramsGetNoReplyAndAreLogged) {
+  sendValid(10);
+  SensorFrameBytes bytes;
+  encodeSensorFrame(stream_[10], bytes);
+  bytes[30] ^= 0x01;
+  events_.size = 0;
+  EXPECT_FALSE(handleDatagram(bytes.data(), bytes.size(), 0.0, config_, state_, reply_, events_));
+  ASSERT_EQ(events_.size, 1u);
+  EXPECT_NE(line(events_.items[0]).find("safety decode_error bad_crc (76 bytes dropped)"),
+            std::string::npos);
+  EXPECT_FALSE(handleDatagram(bytes.data(), 3, 0.0, config_, state_, reply_, events_));
+  EXPECT_EQ(state_.decode_errors, 2u);
+}
+
+TEST_F(RobotLoopTest, APassAllocatesNothing) {
+  sendValid(1);  // warm-up outside the count
+  log_.reserve(100000);
+  char buffer[256];
+  const long before = g_allocations.load();
+  for (int k = 1; k < 4000; ++k) {
+    SensorFrame f = stream_[static_cast<std::size_t>(k)];
+    if (k % 97 == 0) f.reading.q2 = kNaN;  // refusals take the same path
+    SensorFrameBytes bytes;
+    encodeSensorFrame(f, bytes);
+    events_.size = 0;
+    handleDatagram(bytes.data(), bytes.size(), 0.0, config_, state_, reply_, events_);
+    CommandFrameBytes out;
+    encodeCommandFrame(reply_, out);
+    for (std::size_t i = 0; i < events_.size; ++i) formatEvent(events_.items[i], buffer, sizeof buffer);
+  }
+  const long allocations = g_allocations.load() - before;
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(state_.replies_held, 30u);
+}
+
+}  // namespace
+}  // namespace hoptune::controller
