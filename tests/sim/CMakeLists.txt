@@ -47,3 +47,9 @@ hoptune_add_test(sim_stride_map_test
 hoptune_add_test(sim_closed_loop_test
   SOURCES closed_loop_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_hardware_export_test
+  SOURCES hardware_export_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_udp_source_test
+  SOURCES udp_source_test.cc
+  LIBS hoptune_sim)
