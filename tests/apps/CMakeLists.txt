@@ -1,0 +1,29 @@
+# End-to-end tests of the programs in apps/: they run the built binaries
+# (paths passed in as compile definitions) and talk to hoptune-controller
+# over loopback UDP on a port it picks itself.
+set(HOPTUNE_APP_BINARIES
+  HOPTUNE_CONTROLLER_BINARY="$<TARGET_FILE:hoptune-controller>"
+  HOPTUNE_BINARY="$<TARGET_FILE:hoptune>"
+  HOPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Closed loop over UDP against the in-process run (5 s hop at 1 m/s), and the
+# replay of its sensor log.
+hoptune_add_test(apps_hil_test
+  SOURCES hil_test.cc
+  LIBS hoptune_sim)
+target_compile_definitions(apps_hil_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_hil_test hoptune hoptune-controller)
+
+# hoptune-controller: footprint, refusals, fault injection through the protocol.
+hoptune_add_test(apps_controller_binary_test
+  SOURCES controller_binary_test.cc
+  LIBS hoptune_controller)
+target_compile_definitions(apps_controller_binary_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_controller_binary_test hoptune-controller)
+
+# hoptune export as a command.
+hoptune_add_test(apps_export_cli_test
+  SOURCES export_cli_test.cc
+  LIBS hoptune_controller)
+target_compile_definitions(apps_export_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_export_cli_test hoptune hoptune-controller)

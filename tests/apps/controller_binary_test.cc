@@ -1,0 +1,344 @@
+// hoptune-controller as a program: its footprint (ldd), its refusal of bad
+// parameter files, and fault injection through the UDP protocol: NaN,
+// stale, missing, out-of-range, out-of-order and undecodable frames each
+// lead to saturated (held) commands or to the safe state within 10 ms.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../controller/hardware_test_data.h"
+#include "controller/frame_protocol.h"
+#include "controller/hardware_params.h"
+#include "controller/safety_monitor.h"
+#include "running_controller.h"
+
+namespace hoptune::apps::test {
+namespace {
+
+namespace ctl = hoptune::controller;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPeriod = 0.0005;
+
+// The hardware file of the baseline with Kenken's limits.
+std::string hardwareFile() {
+  static const std::string path = [] {
+    const std::string p = tempPath("binary_hw.yaml");
+    std::ofstream(p) << ctl::hardwareParamsToText(ctl::test::baselineHardware());
+    return p;
+  }();
+  return path;
+}
+
+// A test-side robot: sends sensor frames, reads command frames.
+class Robot {
+ public:
+  explicit Robot(const ctl::UdpPeer& controller) : socket_({0x7F000001u, 0}), controller_(controller) {}
+
+  void send(const ctl::SensorFrame& frame) {
+    ctl::SensorFrameBytes bytes;
+    ctl::encodeSensorFrame(frame, bytes);
+    ASSERT_TRUE(socket_.send(bytes.data(), bytes.size(), controller_));
+  }
+  void sendRaw(const std::vector<std::uint8_t>& bytes) {
+    socket_.send(bytes.data(), bytes.size(), controller_);
+  }
+  /// The next command frame, or nothing within `timeout_s`.
+  std::optional<ctl::CommandFrame> receive(double timeout_s = 5.0) {
+    std::uint8_t buffer[256];
+    ctl::UdpPeer from;
+    const long n = socket_.receive(buffer, sizeof buffer, timeout_s, from);
+    if (n < 0) return std::nullopt;
+    ctl::CommandFrame c;
+    if (ctl::decodeCommandFrame(buffer, static_cast<std::size_t>(n), c) != ctl::DecodeError::NONE) {
+      ADD_FAILURE() << "undecodable reply";
+      return std::nullopt;
+    }
+    return c;
+  }
+  ctl::CommandFrame exchange(const ctl::SensorFrame& frame) {
+    send(frame);
+    const std::optional<ctl::CommandFrame> c = receive();
+    EXPECT_TRUE(c.has_value()) << "no reply to seq " << frame.seq;
+    EXPECT_EQ(c ? c->seq : 0, frame.seq);
+    return c.value_or(ctl::CommandFrame{});
+  }
+
+ private:
+  ctl::UdpSocket socket_;
+  ctl::UdpPeer controller_;
+};
+
+class ControllerBinaryTest : public ::testing::Test {
+ protected:
+  void start(const std::vector<std::string>& extra) {
+    log_ = tempPath("binary.log");
+    std::vector<std::string> args = extra;
+    args.insert(args.end(), {"--log", log_});
+    controller_ = startController(hardwareFile(), args);
+    ASSERT_NE(controller_.address.port, 0);
+    robot_ = std::make_unique<Robot>(controller_.address);
+  }
+  void TearDown() override {
+    if (controller_.process) controller_.process->stop();
+    std::remove(log_.c_str());
+  }
+  // Sends stream frames [0, n) and expects fresh commands.
+  void sendValid(int n) {
+    for (int k = 0; k < n; ++k) {
+      const ctl::CommandFrame c = robot_->exchange(stream_[static_cast<std::size_t>(k)]);
+      ASSERT_EQ(c.status, ctl::CommandStatus::OK) << k;
+      last_ok_ = c;
+    }
+  }
+  void expectSaturated(const ctl::CommandFrame& c) {
+    EXPECT_LE(std::abs(c.command.i1), 0.010);
+    EXPECT_LE(std::abs(c.command.i2), 0.010);
+    EXPECT_FALSE(std::isnan(c.command.i1) || std::isnan(c.command.i2));
+  }
+  std::string log() { return readFile(log_); }
+
+  RunningController controller_;
+  std::unique_ptr<Robot> robot_;
+  std::string log_;
+  ctl::CommandFrame last_ok_;
+  std::vector<ctl::SensorFrame> stream_ = ctl::test::hoppingStream(2000);
+};
+
+TEST(controller_binary, LinksNoSimulatorOptimizerOrThreadingLibrary) {
+  const ProcessResult r = runProcess({"/usr/bin/ldd", HOPTUNE_CONTROLLER_BINARY});
+  if (r.exit_code != 0) GTEST_SKIP() << "ldd unavailable: " << r.err;
+  for (const char* heavy : {"SimTK", "simbody", "nlopt", "ipopt", "pagmo", "tbb", "gomp",
+                            "libomp", "boost"}) {
+    EXPECT_EQ(r.out.find(heavy), std::string::npos) << heavy << " in:\n" << r.out;
+  }
+  EXPECT_NE(r.out.find("libyaml-cpp"), std::string::npos) << r.out;  // the small parser
+}
+
+TEST(controller_binary, LoadsAGoodFileAndRefusesBadOnes) {
+  const std::string good = ctl::hardwareParamsToText(ctl::test::baselineHardware());
+  ProcessResult r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--check"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("schema 1, robot kenken"), std::string::npos) << r.out;
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    return text;
+  };
+  const struct {
+    const char* name;
+    std::string text;
+    const char* expected;
+  } cases[] = {
+      {"tampered", replaced("k_2: {value: 0.0605", "k_2: {value: 0.0606"), "field 'checksum'"},
+      {"schema", ctl::test::reseal(replaced("schema_version: 1", "schema_version: 0")),
+       "stale file"},
+      {"missing", ctl::test::reseal(replaced("  k_d: {value: 0.00055, unit: \"A/(rad/s)\"}\n", "")),
+       "missing field 'params.k_d'"},
+      {"gain", ctl::test::reseal(replaced("k_2: {value: 0.0605", "k_2: {value: 0.7")),
+       "field 'k_2': value 0.7 is outside the hardware range"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = tempPath(std::string("bad_") + c.name + ".yaml");
+    std::ofstream(path) << c.text;
+    r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", path, "--listen", "127.0.0.1:0"});
+    EXPECT_EQ(r.exit_code, 2) << c.name;
+    EXPECT_NE(r.err.find("refusing the parameter file"), std::string::npos) << c.name << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_EQ(r.out.find("listening"), std::string::npos) << "it must not start: " << c.name;
+    std::remove(path.c_str());
+  }
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", tempPath("absent.yaml"), "--check"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot open"), std::string::npos) << r.err;
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--watchdog-ms", "0"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(ControllerBinaryTest, CurrentsAreSaturatedToTheFileLimits) {
+  start({"--clock", "frame"});
+  // In flight, the hip encoder ramps 0.8 rad away from the swing reference:
+  // −K_1 (q1 − q̄1) reaches −0.04 A, which must leave as −i1_max.
+  ctl::SensorFrame f = stream_[0];
+  f.reading.foot_switch = false;
+  int saturated = 0;
+  for (int k = 0; k < 100; ++k) {
+    f.seq = static_cast<std::uint64_t>(k) + 1;
+    f.reading.t = k * kPeriod;
+    f.reading.q1 = -0.4 + 0.008 * k;
+    const ctl::CommandFrame c = robot_->exchange(f);
+    ASSERT_EQ(c.status, ctl::CommandStatus::OK);
+    expectSaturated(c);
+    saturated += c.command.i1 == -0.010;
+  }
+  EXPECT_GT(saturated, 50);
+}
+
+TEST_F(ControllerBinaryTest, NanFramesAreHeldThenTheSafeStateWithinTenMilliseconds) {
+  start({"--clock", "frame"});
+  sendValid(100);
+  const double last_valid = stream_[99].reading.t;
+  bool safe = false;
+  for (int k = 1; k <= 40 && !safe; ++k) {
+    ctl::SensorFrame f = stream_[static_cast<std::size_t>(99 + k)];
+    f.reading.q2 = kNaN;
+    const ctl::CommandFrame c = robot_->exchange(f);
+    expectSaturated(c);
+    if (c.status == ctl::CommandStatus::SAFE) {
+      safe = true;
+      EXPECT_LE(f.reading.t - last_valid, 0.010 + kPeriod + 1e-12);
+      EXPECT_EQ(c.command.i1, 0.0);
+      EXPECT_EQ(c.command.i2, 0.0);
+    } else {
+      ASSERT_EQ(c.status, ctl::CommandStatus::HELD);
+      EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::NON_FINITE));
+      EXPECT_EQ(c.command.i1, last_ok_.command.i1);  // the last command, held
+      EXPECT_EQ(c.command.i2, last_ok_.command.i2);
+    }
+  }
+  EXPECT_TRUE(safe);
+  // Latched.
+  EXPECT_EQ(robot_->exchange(stream_[200]).status, ctl::CommandStatus::SAFE);
+  controller_.process->stop();
+  const std::string text = log();
+  EXPECT_NE(text.find("safety non_finite channel=q2 value=nan -> HELD"), std::string::npos) << text;
+  EXPECT_NE(text.find("safety watchdog no valid frame for"), std::string::npos) << text;
+}
+
+TEST_F(ControllerBinaryTest, StaleAndOutOfOrderFramesAreHeld) {
+  start({"--clock", "frame"});
+  sendValid(50);
+  ctl::CommandFrame c = robot_->exchange(stream_[49]);  // seq 50 again
+  EXPECT_EQ(c.status, ctl::CommandStatus::HELD);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::STALE_SEQUENCE));
+  EXPECT_EQ(c.command.i1, last_ok_.command.i1);
+  c = robot_->exchange(stream_[20]);  // seq 21, long gone
+  EXPECT_EQ(c.status, ctl::CommandStatus::HELD);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::OUT_OF_ORDER));
+  // A frame that overtook its predecessor is taken; the predecessor is then
+  // out of order.
+  c = robot_->exchange(stream_[51]);
+  EXPECT_EQ(c.status, ctl::CommandStatus::OK);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::SEQUENCE_GAP));
+  c = robot_->exchange(stream_[50]);
+  EXPECT_EQ(c.status, ctl::CommandStatus::HELD);
+  EXPECT_EQ(robot_->exchange(stream_[52]).status, ctl::CommandStatus::OK);
+  controller_.process->stop();
+  const std::string text = log();
+  EXPECT_NE(text.find("safety stale_sequence"), std::string::npos) << text;
+  EXPECT_NE(text.find("safety out_of_order"), std::string::npos) << text;
+  EXPECT_NE(text.find("safety sequence_gap missing=1"), std::string::npos) << text;
+}
+
+TEST_F(ControllerBinaryTest, OutOfRangeFramesAreHeldThenTheSafeState) {
+  start({"--clock", "frame"});
+  sendValid(100);
+  const double last_valid = stream_[99].reading.t;
+  bool safe = false;
+  for (int k = 1; k <= 40 && !safe; ++k) {
+    ctl::SensorFrame f = stream_[static_cast<std::size_t>(99 + k)];
+    f.reading.q1 = 2.0;  // far beyond the hip stop
+    const ctl::CommandFrame c = robot_->exchange(f);
+    expectSaturated(c);
+    if (c.status == ctl::CommandStatus::SAFE) {
+      safe = true;
+      EXPECT_LE(f.reading.t - last_valid, 0.010 + kPeriod + 1e-12);
+    } else {
+      EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::OUT_OF_RANGE));
+    }
+  }
+  EXPECT_TRUE(safe);
+}
+
+TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
+  start({});  // the robot's clock: receive time
+  sendValid(20);
+  const auto last_reply = std::chrono::steady_clock::now();
+  // No more frames: the controller must command zero on its own.
+  const std::optional<ctl::CommandFrame> c = robot_->receive(5.0);
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last_reply).count();
+  ASSERT_TRUE(c.has_value()) << "no safe command without frames";
+  EXPECT_EQ(c->status, ctl::CommandStatus::SAFE);
+  EXPECT_EQ(c->seq, 20u);  // names the newest frame
+  EXPECT_EQ(c->command.i1, 0.0);
+  EXPECT_EQ(c->command.i2, 0.0);
+  // The upper bound allows for a loaded machine (this is not a real-time
+  // kernel); the watchdog's own timing is checked exactly in
+  // robot_loop_test. Measured here from our receipt of the last reply, the
+  // wait can be shorter than 10 ms when this process is scheduled late, so
+  // the 10 ms are checked on the controller's own clock, in its log.
+  EXPECT_GT(waited, 0.0);
+  EXPECT_LT(waited, 0.5);
+  EXPECT_EQ(robot_->exchange(stream_[20]).status, ctl::CommandStatus::SAFE);
+  controller_.process->stop();
+  const std::string text = log();
+  const std::string marker = "watchdog no valid frame for ";
+  const std::size_t at = text.find(marker);
+  ASSERT_NE(at, std::string::npos) << text;
+  const double ms = std::strtod(text.c_str() + at + marker.size(), nullptr);
+  EXPECT_GT(ms, 10.0) << text;
+  EXPECT_LT(ms, 500.0) << text;
+}
+
+TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {
+  start({"--clock", "frame"});
+  sendValid(100);
+  const ctl::CommandFrame c = robot_->exchange(stream_[99 + 21]);  // 10.5 ms later
+  EXPECT_EQ(c.status, ctl::CommandStatus::SAFE);
+  EXPECT_EQ(c.command.i1, 0.0);
+}
+
+// Seeded fuzz through the socket: undecodable datagrams get no reply, are
+// logged, and the loop carries on with the next valid frame. Garbage comes
+// in bursts of five between valid frames: on the frame clock every datagram
+// counts as one 0.5 ms period, so twenty in a row would (rightly) trip the
+// watchdog.
+TEST_F(ControllerBinaryTest, UndecodableDatagramsAreDroppedAndTheLoopGoesOn) {
+  start({"--clock", "frame"});
+  sendValid(10);
+  std::mt19937_64 rng(20240608);  // fixed seed
+  const int kRounds = 60, kBurst = 5;
+  for (int round = 0; round < kRounds; ++round) {
+    const ctl::SensorFrame& next = stream_[static_cast<std::size_t>(10 + round)];
+    ctl::SensorFrameBytes valid;
+    ctl::encodeSensorFrame(next, valid);
+    for (int i = 0; i < kBurst; ++i) {
+      std::vector<std::uint8_t> bytes;
+      if (i % 2 == 0) {
+        bytes.resize(rng() % 200);
+        for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+      } else {
+        bytes.assign(valid.begin(), valid.end());  // a valid frame, one byte corrupted
+        bytes[rng() % bytes.size()] ^= static_cast<std::uint8_t>(1 + rng() % 255);
+      }
+      robot_->sendRaw(bytes);
+    }
+    // The first reply after the garbage is the one for the valid frame.
+    const ctl::CommandFrame c = robot_->exchange(next);
+    ASSERT_EQ(c.status, ctl::CommandStatus::OK) << round;
+  }
+  EXPECT_FALSE(robot_->receive(0.05).has_value());  // nothing else came back
+  ASSERT_EQ(controller_.process->stop(), 0);
+  const std::string out = controller_.process->output();
+  EXPECT_NE(out.find(std::to_string(10 + kRounds) + " frames: " + std::to_string(10 + kRounds) +
+                     " ok"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find(std::to_string(kRounds * kBurst) + " undecodable"), std::string::npos) << out;
+  EXPECT_NE(out.find("heap allocations in the loop: 0"), std::string::npos) << out;
+  EXPECT_NE(log().find("safety decode_error"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hoptune::apps::test

@@ -1,0 +1,79 @@
+// `hoptune export` as a command: a study or parameter file becomes a
+// hardware file that hoptune-controller loads; a refused export exits
+// non-zero and writes nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "child_process.h"
+
+namespace hoptune::apps::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string inTree(const std::string& relative) {
+  return std::string(HOPTUNE_SOURCE_DIR) + "/" + relative;
+}
+
+TEST(export_cli, ExportedFileLoadsInTheController) {
+  const std::string out = tempPath("cli_hw.yaml");
+  ProcessResult r = runProcess({HOPTUNE_BINARY, "export", "--params",
+                                inTree("studies/fsm_baseline.yaml"), "--speed", "0.5",
+                                "--git-revision", "cli-test", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("export: wrote " + out), std::string::npos) << r.out;
+  const std::string text = readFile(out);
+  EXPECT_NE(text.find("git_revision: \"cli-test\""), std::string::npos);
+  EXPECT_NE(text.find("  xdot_d: {value: 0.5, unit: \"m/s\"}"), std::string::npos);
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", out, "--check"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("xdot_d 0.5 m/s"), std::string::npos) << r.out;
+  std::remove(out.c_str());
+}
+
+TEST(export_cli, StudyFolderExports) {
+  const std::string dir = tempPath("cli_study");
+  fs::create_directories(dir);
+  fs::copy_file(inTree("studies/fsm_baseline.yaml"), dir + "/best_params.yaml");
+  // Without study_info.json the model must be named.
+  const std::string out = tempPath("cli_study_hw.yaml");
+  ProcessResult r = runProcess({HOPTUNE_BINARY, "export", "--study", dir, "--out", out});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--model"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = runProcess({HOPTUNE_BINARY, "export", "--study", dir, "--model",
+                  inTree("studies/models/kenken.yaml"), "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(readFile(out).find("source_study: \"hoptune_apps_test_"), std::string::npos);
+  fs::remove_all(dir);
+  std::remove(out.c_str());
+}
+
+TEST(export_cli, RefusedExportExitsNonZeroAndWritesNothing) {
+  const std::string params = tempPath("cli_unsafe.yaml");
+  std::string text = readFile(inTree("studies/fsm_baseline.yaml"));
+  const std::size_t at = text.find("k_1: 0.05");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 9, "k_1: 0.95");
+  std::ofstream(params) << text;
+  const std::string out = tempPath("cli_refused.yaml");
+  ProcessResult r = runProcess({HOPTUNE_BINARY, "export", "--params", params, "--out", out});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("field 'k_1': value 0.95 is outside the hardware range [0, 0.5] A/rad"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // An existing file is left as it was.
+  std::ofstream(out) << "earlier export\n";
+  r = runProcess({HOPTUNE_BINARY, "export", "--params", params, "--out", out});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(readFile(out), "earlier export\n");
+  std::remove(out.c_str());
+  std::remove(params.c_str());
+}
+
+}  // namespace
+}  // namespace hoptune::apps::test
