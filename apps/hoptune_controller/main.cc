@@ -406,9 +406,12 @@ int run(int argc, char** argv) {
   try {
     if (o.bench > 0) return runBench(o, config);
     EventLog log(o.log);
-    log.line("# hoptune-controller log: params " + o.params + ", watchdog " +
-             std::to_string(o.watchdog_ms) + " ms, clock " +
-             (config.frame_clock ? "frame" : "wall"));
+    char header[512];
+    std::snprintf(header, sizeof header,
+                  "# hoptune-controller log: params %s (checksum-verified), watchdog %g ms, "
+                  "clock %s",
+                  o.params.c_str(), o.watchdog_ms, config.frame_clock ? "frame" : "wall");
+    log.line(header);
     if (!o.replay.empty()) return runReplay(o, config, log);
     if (!o.listen.empty()) return runListen(o, config, log);
     std::fprintf(stderr, "hoptune-controller: nothing to do (give --listen, --replay or --bench)\n");

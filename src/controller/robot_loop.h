@@ -107,8 +107,8 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
                          LoopState& state, LoopEvents& events);
 
 /// Between frames: runs the watchdog. Returns true when it tripped at `now`;
-/// `reply` then holds the SAFE command (seq and t of the newest frame) to
-/// send unsolicited to the robot.
+/// `reply` then holds the SAFE command (the newest seq, the t of the last
+/// valid frame) to send unsolicited to the robot.
 bool handleIdle(double now, const LoopConfig& config, LoopState& state, CommandFrame& reply,
                 LoopEvents& events);
 

@@ -1,5 +1,7 @@
 #include "sim/recording_source.h"
 
+#include <filesystem>
+
 #include "sim/atomic_file.h"
 
 namespace hoptune::sim {
@@ -16,6 +18,8 @@ controller::CurrentCommand RecordingSource::update(const controller::SensorReadi
 }
 
 void writeSensorLog(const std::string& path, const std::vector<controller::SensorLogRow>& rows) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) makeDirectories(parent.string());
   writeFileAtomic(path, controller::sensorLogCsv(rows, true));
 }
 

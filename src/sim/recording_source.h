@@ -32,7 +32,8 @@ class RecordingSource : public InputSource {
   std::vector<controller::SensorLogRow> rows_;
 };
 
-/// Writes `rows` with their commands as a sensor log, atomically.
+/// Writes `rows` with their commands as a sensor log, atomically, creating
+/// the folder if needed.
 void writeSensorLog(const std::string& path, const std::vector<controller::SensorLogRow>& rows);
 
 }  // namespace hoptune::sim

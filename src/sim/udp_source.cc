@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "controller/exact_number.h"
+
 namespace hoptune::sim {
 
 UdpSource::UdpSource(const controller::UdpPeer& controller, double timeout)
@@ -25,8 +27,9 @@ controller::CurrentCommand UdpSource::update(const controller::SensorReading& re
     const double remaining = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (remaining <= 0.0) {
       throw std::runtime_error(where + ": no reply to sensor frame seq " +
-                               std::to_string(frame.seq) + " (t = " + std::to_string(reading.t) +
-                               " s) within " + std::to_string(timeout_ * 1000.0) +
+                               std::to_string(frame.seq) + " (t = " +
+                               controller::formatExact(reading.t) + " s) within " +
+                               controller::formatExact(timeout_ * 1000.0) +
                                " ms; is hoptune-controller running?");
     }
     controller::UdpPeer from;
