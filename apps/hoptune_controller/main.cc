@@ -109,8 +109,8 @@ Options parseOptions(int argc, char** argv) {
       o.out = value(i);
     } else if (arg == "--bench") {
       const double n = number(arg, value(i));
-      if (!(n >= 1 && n <= 1e8) || n != std::floor(n)) {
-        throw UsageError("--bench: expected a whole number of steps in [1, 1e8]");
+      if (!(n >= 1 && n <= 1e7) || n != std::floor(n)) {
+        throw UsageError("--bench: expected a whole number of steps in [1, 1e7]");
       }
       o.bench = static_cast<long>(n);
     } else if (arg == "--help" || arg == "-h") {
@@ -220,6 +220,8 @@ void printStats(const char* mode, const ctl::LoopState& s, std::uint64_t allocat
   std::fflush(stdout);
 }
 
+constexpr double kMaxWait = 0.1;  // [s]
+
 int runListen(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
   ctl::UdpSocket socket(ctl::parseEndpoint(o.listen));
   installSignalHandlers();
@@ -237,10 +239,12 @@ int runListen(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t allocations_before = allocationCount();
   while (g_stop == 0) {
+    // Wake at the watchdog deadline, and at least every 100 ms so that a
+    // stop signal that lands just before the wait is not missed for long.
     const double deadline = ctl::watchdogDeadline(config.safety, state.safety);
     const double timeout = config.frame_clock || std::isinf(deadline)
-                               ? -1.0
-                               : std::max(0.0, deadline - secondsSince(start));
+                               ? kMaxWait
+                               : std::clamp(deadline - secondsSince(start), 0.0, kMaxWait);
     const long n = socket.receive(buffer, sizeof buffer, timeout, from);
     if (n == ctl::UdpSocket::kInterrupted) continue;
     const double now = secondsSince(start);
