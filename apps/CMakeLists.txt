@@ -1,11 +1,11 @@
 add_executable(hoptune
   hoptune/main.cc
   hoptune/simulate_command.cc
+  hoptune/export_command.cc
   hoptune/actuator_command.cc
   hoptune/bench_command.cc
   hoptune/sweep_command.cc
   hoptune/poincare_command.cc
-  hoptune/export_command.cc
 )
 hoptune_target_defaults(hoptune)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

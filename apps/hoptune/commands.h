@@ -8,11 +8,11 @@
 namespace hoptune::app {
 
 void addSimulateCommand(CLI::App& app, int& exit_code);
+void addExportCommand(CLI::App& app, int& exit_code);
 void addActuatorCommand(CLI::App& app, int& exit_code);
 void addBenchCommand(CLI::App& app, int& exit_code);
 void addSweepCommand(CLI::App& app, int& exit_code);
 void addPoincareCommand(CLI::App& app, int& exit_code);
-void addExportCommand(CLI::App& app, int& exit_code);
 
 /// The default model file, relative to the repository root.
 inline constexpr const char* kDefaultModel = "studies/models/kenken.yaml";

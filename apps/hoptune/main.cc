@@ -20,11 +20,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   hoptune::app::addSimulateCommand(app, exit_code);
+  hoptune::app::addExportCommand(app, exit_code);
   hoptune::app::addActuatorCommand(app, exit_code);
   hoptune::app::addBenchCommand(app, exit_code);
   hoptune::app::addSweepCommand(app, exit_code);
   hoptune::app::addPoincareCommand(app, exit_code);
-  hoptune::app::addExportCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

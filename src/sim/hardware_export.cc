@@ -104,6 +104,20 @@ controller::HardwareParams prepareExport(const ExportRequest& request) {
   if (model_file.empty()) model_file = kDefaultModelFile;
   if (hw.git_revision.empty()) hw.git_revision = "unknown";
 
+  if (from_study && !fs::exists(params_path)) {
+    // A study over several speeds keeps one best set per speed folder.
+    std::string folders;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(fs::path(params_path).parent_path(), ec)) {
+      if (fs::exists(entry.path() / "best_params.yaml")) {
+        folders += (folders.empty() ? "" : ", ") + entry.path().string();
+      }
+    }
+    throw ExportError(params_path + ": missing" +
+                      (folders.empty() ? std::string(" (is this a study result folder?)")
+                                       : "; a study over several speeds has one per speed: "
+                                         "export one of " + folders));
+  }
   controller::FsmParams params = controller::readFsmParams(params_path);
   if (request.speed) {
     params.xdot_d = *request.speed;

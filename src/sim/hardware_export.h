@@ -7,8 +7,10 @@
 ///  - a parameter file (readFsmParams) and a model file, or
 ///  - a study folder holding best_params.yaml and study_info.json, the
 ///    latter with at least {"study": name, "git_revision": sha,
-///    "model_file": path, "model_hash": hex}. If study_info.json is absent
-///    the model file must be given.
+///    "model_file": path, "model_hash": hex}: the result folder of a study
+///    at one speed, or one speed folder of a study over several (see
+///    docs/studies.md). If study_info.json is absent the model file must be
+///    given.
 /// The model file gives the robot's limits that the model is the source of
 /// (hardwareLimitsFromModel) and its hash; with a study_info.json the hash
 /// of the model file now must equal the hash the study recorded, so a set

@@ -197,6 +197,25 @@ TEST(HardwareExportTest, UnsafeOrIncompleteSetsWriteNothing) {
   std::remove(out.c_str());
 }
 
+TEST(HardwareExportTest, MultiSpeedStudyFolderNamesItsSpeedFolders) {
+  const std::string info = "{\"study\": \"lib\", \"git_revision\": \"abc\", \"model_file\": \"" +
+                           std::string(kDefaultModelFile) + "\", \"model_hash\": \"" +
+                           modelHashOfTree() + "\"}";
+  const std::string dir = tempPath("study_library");
+  fs::create_directories(dir);
+  std::ofstream(dir + "/study_info.json") << info;
+  const std::string speed_dir = makeStudy("study_library/speed_1.00", info, baselineText());
+  ExportRequest r = fromParams("");
+  r.params_file.clear();
+  r.study_dir = dir;
+  const std::string e = errorOf<ExportError>([&] { prepareExport(r); });
+  EXPECT_NE(e.find("one per speed"), std::string::npos) << e;
+  EXPECT_NE(e.find("speed_1.00"), std::string::npos) << e;
+  r.study_dir = speed_dir;
+  EXPECT_EQ(prepareExport(r).source_study, "lib");
+  fs::remove_all(dir);
+}
+
 TEST(HardwareExportTest, ExactlyOneInputIsRequired) {
   ExportRequest r = fromParams("studies/fsm_baseline.yaml");
   r.study_dir = "somewhere";
