@@ -56,15 +56,16 @@ int runExport(const ExportArgs& a) {
 void addExportCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ExportArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "export", "Validate a parameter set against the hardware limits and write a hardware "
-                "parameter file for hoptune-controller");
+      "export",
+      "Validate a parameter set against the hardware limits and write a hardware "
+      "parameter file for hoptune-controller");
   auto* params = cmd->add_option("--params", args->params_file, "FSM parameter YAML to export");
   auto* study = cmd->add_option("--study", args->study_dir,
                                 "Study folder with best_params.yaml and study_info.json");
   params->excludes(study);
-  cmd->add_option("--model", args->model_file,
-                  std::string("Model YAML the tuning used (default: the study's, else ") +
-                      kDefaultModel + ")");
+  cmd->add_option(
+      "--model", args->model_file,
+      std::string("Model YAML the tuning used (default: the study's, else ") + kDefaultModel + ")");
   cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")
       ->check(CLI::Range(-3.0, 3.0));
   cmd->add_option("--git-revision", args->git_revision,

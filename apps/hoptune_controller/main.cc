@@ -185,7 +185,7 @@ volatile sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
 void installSignalHandlers() {
-  struct sigaction action{};
+  struct sigaction action {};
   action.sa_handler = onSignal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = 0;  // no SA_RESTART: ppoll returns EINTR
@@ -213,10 +213,10 @@ void printStats(const char* mode, const ctl::LoopState& s, std::uint64_t allocat
   std::printf("hoptune-controller: %s: %" PRIu64 " frames: %" PRIu64 " ok, %" PRIu64
               " held, %" PRIu64 " safe; %" PRIu64 " undecodable, %" PRIu64
               " missing; state %s%s%s; heap allocations in the loop: %" PRIu64 "\n",
-              mode, s.safety.frames, s.replies_ok, s.replies_held, s.replies_safe,
-              s.decode_errors, s.safety.missing, s.safety.safe ? "SAFE (" : "running",
-              s.safety.safe ? ctl::toString(s.safety.safe_reason) : "",
-              s.safety.safe ? ")" : "", allocations);
+              mode, s.safety.frames, s.replies_ok, s.replies_held, s.replies_safe, s.decode_errors,
+              s.safety.missing, s.safety.safe ? "SAFE (" : "running",
+              s.safety.safe ? ctl::toString(s.safety.safe_reason) : "", s.safety.safe ? ")" : "",
+              allocations);
   std::fflush(stdout);
 }
 
@@ -255,8 +255,8 @@ int runListen(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
         ctl::encodeCommandFrame(reply, reply_bytes);
         socket.send(reply_bytes.data(), reply_bytes.size(), peer);
       }
-    } else if (ctl::handleDatagram(buffer, static_cast<std::size_t>(n), now, config, state,
-                                   reply, events)) {
+    } else if (ctl::handleDatagram(buffer, static_cast<std::size_t>(n), now, config, state, reply,
+                                   events)) {
       ctl::encodeCommandFrame(reply, reply_bytes);
       socket.send(reply_bytes.data(), reply_bytes.size(), from);
       peer = from;
@@ -271,7 +271,8 @@ int runListen(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
 std::vector<ctl::SensorFrame> framesOf(const std::vector<ctl::SensorLogRow>& rows) {
   std::vector<ctl::SensorFrame> frames;
   frames.reserve(rows.size());
-  for (const ctl::SensorLogRow& row : rows) frames.push_back(ctl::SensorFrame{row.seq, row.reading});
+  for (const ctl::SensorLogRow& row : rows)
+    frames.push_back(ctl::SensorFrame{row.seq, row.reading});
   return frames;
 }
 
@@ -325,9 +326,9 @@ double percentile(std::vector<double> values, double p) {
 }
 
 int runBench(const Options& o, const ctl::LoopConfig& config) {
-  const std::vector<ctl::SensorFrame> frames =
-      o.replay.empty() ? syntheticFrames(config.params.sample_period)
-                       : framesOf(ctl::readSensorLog(o.replay));
+  const std::vector<ctl::SensorFrame> frames = o.replay.empty()
+                                                   ? syntheticFrames(config.params.sample_period)
+                                                   : framesOf(ctl::readSensorLog(o.replay));
   if (frames.empty()) throw std::runtime_error("bench: the stream is empty");
   std::vector<ctl::SensorFrameBytes> datagrams(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) ctl::encodeSensorFrame(frames[i], datagrams[i]);
@@ -368,16 +369,19 @@ int runBench(const Options& o, const ctl::LoopConfig& config) {
     step_us[k] = std::chrono::duration<double, std::micro>(t1 - t0).count();
   }
   const std::uint64_t allocations = allocationCount() - allocations_before;
-  std::printf("hoptune-controller: bench: %zu steps over a %s stream of %zu frames, %.1f %% "
-              "answered ok\n",
-              n, o.replay.empty() ? "synthetic" : "recorded", frames.size(),
-              100.0 * static_cast<double>(ok) / static_cast<double>(n));
-  std::printf("bench: loop pass (decode + safety + FSM step + encode): median %.3f us, p99 "
-              "%.3f us, max %.3f us\n",
-              percentile(loop_us, 0.5), percentile(loop_us, 0.99), percentile(loop_us, 1.0));
-  std::printf("bench: controller::step alone:                         median %.3f us, p99 "
-              "%.3f us, max %.3f us\n",
-              percentile(step_us, 0.5), percentile(step_us, 0.99), percentile(step_us, 1.0));
+  std::printf(
+      "hoptune-controller: bench: %zu steps over a %s stream of %zu frames, %.1f %% "
+      "answered ok\n",
+      n, o.replay.empty() ? "synthetic" : "recorded", frames.size(),
+      100.0 * static_cast<double>(ok) / static_cast<double>(n));
+  std::printf(
+      "bench: loop pass (decode + safety + FSM step + encode): median %.3f us, p99 "
+      "%.3f us, max %.3f us\n",
+      percentile(loop_us, 0.5), percentile(loop_us, 0.99), percentile(loop_us, 1.0));
+  std::printf(
+      "bench: controller::step alone:                         median %.3f us, p99 "
+      "%.3f us, max %.3f us\n",
+      percentile(step_us, 0.5), percentile(step_us, 0.99), percentile(step_us, 1.0));
   std::printf("bench: heap allocations in the timed loops: %" PRIu64 " (checksum %g)\n",
               allocations, sink);
   return 0;
@@ -400,11 +404,12 @@ int run(int argc, char** argv) {
   }
   const ctl::LoopConfig config =
       ctl::loopConfig(hw, o.watchdog_ms / 1000.0, o.clock == "frame" || !o.replay.empty());
-  std::printf("hoptune-controller: loaded %s: schema %d, robot %s, model %s (hash %s), source %s, "
-              "revision %s; i1_max %g A, i2_max %g A, xdot_d %g m/s\n",
-              o.params.c_str(), hw.schema_version, hw.robot_model.c_str(), hw.model_file.c_str(),
-              hw.model_hash.c_str(), hw.source_study.c_str(), hw.git_revision.c_str(),
-              hw.params.i1_max, hw.params.i2_max, hw.params.xdot_d);
+  std::printf(
+      "hoptune-controller: loaded %s: schema %d, robot %s, model %s (hash %s), source %s, "
+      "revision %s; i1_max %g A, i2_max %g A, xdot_d %g m/s\n",
+      o.params.c_str(), hw.schema_version, hw.robot_model.c_str(), hw.model_file.c_str(),
+      hw.model_hash.c_str(), hw.source_study.c_str(), hw.git_revision.c_str(), hw.params.i1_max,
+      hw.params.i2_max, hw.params.xdot_d);
   std::fflush(stdout);
   if (o.check) return 0;
   try {
@@ -418,7 +423,8 @@ int run(int argc, char** argv) {
     log.line(header);
     if (!o.replay.empty()) return runReplay(o, config, log);
     if (!o.listen.empty()) return runListen(o, config, log);
-    std::fprintf(stderr, "hoptune-controller: nothing to do (give --listen, --replay or --bench)\n");
+    std::fprintf(stderr,
+                 "hoptune-controller: nothing to do (give --listen, --replay or --bench)\n");
     return 2;
   } catch (const ctl::StreamLogError& e) {
     std::fprintf(stderr, "hoptune-controller: %s\n", e.what());

@@ -36,9 +36,7 @@ std::uint64_t fnv1a64(const void* data, std::size_t size) {
   return hash;
 }
 
-std::uint64_t fnv1a64(std::string_view text) {
-  return fnv1a64(text.data(), text.size());
-}
+std::uint64_t fnv1a64(std::string_view text) { return fnv1a64(text.data(), text.size()); }
 
 std::uint32_t crc32(const void* data, std::size_t size) {
   const auto* bytes = static_cast<const unsigned char*>(data);

@@ -114,8 +114,8 @@ DecodeError decodeSensorFrame(const std::uint8_t* data, std::size_t size, Sensor
 DecodeError decodeCommandFrame(const std::uint8_t* data, std::size_t size, CommandFrame& out) {
   const DecodeError envelope = checkEnvelope(data, size, kCommandFrameSize, kCommandFrameMagic);
   if (envelope != DecodeError::NONE) return envelope;
-  if (data[6] > static_cast<std::uint8_t>(CommandStatus::SAFE) || data[41] != 0 ||
-      data[42] != 0 || data[43] != 0) {
+  if (data[6] > static_cast<std::uint8_t>(CommandStatus::SAFE) || data[41] != 0 || data[42] != 0 ||
+      data[43] != 0) {
     return DecodeError::BAD_STATUS;
   }
   out.status = static_cast<CommandStatus>(data[6]);

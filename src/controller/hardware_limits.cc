@@ -28,19 +28,19 @@ std::string range(double low, double high, const char* unit) {
 // Refuses the limit `key` of `source` with the reason `why`.
 [[noreturn]] void refuseLimit(const std::string& source, const char* key, double value,
                               const std::string& why) {
-  throw ParamError(source + ": hardware limit '" + key + "': value " + formatExact(value) +
-                   " " + why);
+  throw ParamError(source + ": hardware limit '" + key + "': value " + formatExact(value) + " " +
+                   why);
 }
 
 // Refuses the parameter `key` unless low ≤ value ≤ high (NaN fails).
-void requireParam(const std::string& source, const FsmParams& params, const char* key,
-                  double low, double high, const std::string& limit) {
+void requireParam(const std::string& source, const FsmParams& params, const char* key, double low,
+                  double high, const std::string& limit) {
   const FsmParamField& field = paramField(key);
   const double value = params.*(field.member);
   if (value >= low && value <= high) return;
   throw ParamError(source + ": field '" + key + "': value " + formatExact(value) +
-                   " is outside the hardware range " + range(low, high, field.unit) +
-                   " (" + limit + ")");
+                   " is outside the hardware range " + range(low, high, field.unit) + " (" + limit +
+                   ")");
 }
 
 }  // namespace
@@ -77,10 +77,10 @@ void validateLimits(const HardwareLimits& limits, const std::string& source) {
                   "is not below " + std::string(pair.high_key) + " = " + formatExact(pair.high));
     }
   }
-  for (const char* key : {"leg_length_min", "position_gain_max", "rate_gain_max",
-                          "speed_gain_max", "loop_period", "rate_cutoff_min", "fall_z_min_floor",
-                          "fall_phi_max_ceiling", "x_abs_max", "phi_abs_max", "linear_rate_max",
-                          "pitch_rate_max", "joint_rate_max"}) {
+  for (const char* key :
+       {"leg_length_min", "position_gain_max", "rate_gain_max", "speed_gain_max", "loop_period",
+        "rate_cutoff_min", "fall_z_min_floor", "fall_phi_max_ceiling", "x_abs_max", "phi_abs_max",
+        "linear_rate_max", "pitch_rate_max", "joint_rate_max"}) {
     for (const HardwareLimitField& field : kHardwareLimitFields) {
       if (std::string_view(field.key) != key) continue;
       const double value = limits.*(field.member);
@@ -92,9 +92,9 @@ void validateLimits(const HardwareLimits& limits, const std::string& source) {
   }
   const double nyquist = 0.5 / limits.loop_period;
   if (!(limits.rate_cutoff_max < nyquist)) {
-    refuseLimit(source, "rate_cutoff_max", limits.rate_cutoff_max,
-                "is not below the Nyquist frequency 1/(2 loop_period) = " + formatExact(nyquist) +
-                    " Hz");
+    refuseLimit(
+        source, "rate_cutoff_max", limits.rate_cutoff_max,
+        "is not below the Nyquist frequency 1/(2 loop_period) = " + formatExact(nyquist) + " Hz");
   }
 }
 

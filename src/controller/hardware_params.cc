@@ -15,9 +15,9 @@ namespace {
 constexpr std::string_view kChecksumKey = "checksum: ";
 constexpr std::string_view kChecksumPrefix = "fnv1a64:";
 
-const char* const kTopLevelKeys[] = {"schema_version", "robot_model", "model_file",
+const char* const kTopLevelKeys[] = {"schema_version", "robot_model",  "model_file",
                                      "model_hash",     "source_study", "git_revision",
-                                     "limits",         "params",      "checksum"};
+                                     "limits",         "params",       "checksum"};
 
 [[noreturn]] void refuse(const std::string& source, const std::string& what) {
   throw HardwareFileError(source + ": " + what);
@@ -72,8 +72,8 @@ double readEntry(const YAML::Node& entry, const std::string& section, const char
       // A quoted scalar is a string in YAML, hence the tag test.
       const bool plain = item_value.IsScalar() && item_value.Tag() != "!";
       if (!plain || !parseExact(item_value.Scalar(), value)) {
-        refuse(source, "field '" + name + "': value " + describe(item_value) +
-                           " is not a plain number");
+        refuse(source,
+               "field '" + name + "': value " + describe(item_value) + " is not a plain number");
       }
     } else if (item_key == "unit" && !have_unit) {
       have_unit = true;
@@ -115,14 +115,13 @@ void readSection(const YAML::Node& node, const std::string& section, const Field
   }
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (!seen[i]) {
-      refuse(source, "missing field '" + section + "." + fields[i].key + "' [" + fields[i].unit +
-                         "]");
+      refuse(source,
+             "missing field '" + section + "." + fields[i].key + "' [" + fields[i].unit + "]");
     }
   }
 }
 
-std::string readString(const YAML::Node& node, const std::string& key,
-                       const std::string& source) {
+std::string readString(const YAML::Node& node, const std::string& key, const std::string& source) {
   if (!node.IsScalar()) {
     refuse(source, "field '" + key + "': expected a string, found " + describe(node));
   }
@@ -134,7 +133,8 @@ std::string readString(const YAML::Node& node, const std::string& key,
 bool splitChecksum(std::string_view text, std::string_view& body, std::string_view& value) {
   std::string_view rest = text;
   if (!rest.empty() && rest.back() == '\n') rest.remove_suffix(1);
-  const std::size_t line_start = rest.rfind('\n') == std::string_view::npos ? 0 : rest.rfind('\n') + 1;
+  const std::size_t line_start =
+      rest.rfind('\n') == std::string_view::npos ? 0 : rest.rfind('\n') + 1;
   const std::string_view line = rest.substr(line_start);
   if (line.substr(0, kChecksumKey.size()) != kChecksumKey) return false;
   body = text.substr(0, line_start);
@@ -233,8 +233,8 @@ std::string hardwareParamsToText(const HardwareParams& hw) {
   }
   checkMetadata("robot_model", hw.robot_model, source);
   if (hw.robot_model != kRobotModel) {
-    refuse(source, "field 'robot_model': value '" + hw.robot_model + "', expected '" +
-                       kRobotModel + "'");
+    refuse(source,
+           "field 'robot_model': value '" + hw.robot_model + "', expected '" + kRobotModel + "'");
   }
   checkMetadata("model_file", hw.model_file, source);
   checkMetadata("model_hash", hw.model_hash, source);

@@ -84,8 +84,7 @@ LoopState initialLoopState(const LoopConfig& config) {
 CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig& config,
                          LoopState& state, LoopEvents& events) {
   if (config.frame_clock) now = tickFrameClock(frame.reading.t, config, state);
-  const FrameVerdict verdict =
-      checkFrame(frame, now, config.limits, config.safety, state.safety);
+  const FrameVerdict verdict = checkFrame(frame, now, config.limits, config.safety, state.safety);
   if (verdict.entered_safe) push(events, state, watchdogEvent(now, frame, state.safety));
   if (verdict.missing > 0) {
     LoopEvent gap = safetyEvent(SafetyEvent::SEQUENCE_GAP, now, frame);
@@ -178,18 +177,20 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
   formatExact(event.value, value, sizeof value);
   int n = 0;
   if (event.kind == LoopEvent::Kind::FSM_TRANSITION) {
-    n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s fsm %s %s->%s",
-                      event.now, event.seq, t, toString(event.fsm_event), toString(event.from),
+    n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s fsm %s %s->%s", event.now,
+                      event.seq, t, toString(event.fsm_event), toString(event.from),
                       toString(event.to));
   } else {
     switch (event.safety) {
       case SafetyEvent::SEQUENCE_GAP:
-        n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s safety %s missing=%" PRIu64,
-                          event.now, event.seq, t, toString(event.safety), event.count);
+        n = std::snprintf(buffer, capacity,
+                          "now=%.6f seq=%" PRIu64 " t=%s safety %s missing=%" PRIu64, event.now,
+                          event.seq, t, toString(event.safety), event.count);
         break;
       case SafetyEvent::WATCHDOG:
         n = std::snprintf(buffer, capacity,
-                          "now=%.6f seq=%" PRIu64 " t=%s safety %s no valid frame for %.3f ms -> SAFE",
+                          "now=%.6f seq=%" PRIu64
+                          " t=%s safety %s no valid frame for %.3f ms -> SAFE",
                           event.now, event.seq, t, toString(event.safety), event.value);
         break;
       case SafetyEvent::FALL:
@@ -202,10 +203,9 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
                           toString(event.safety), toString(event.decode), event.count);
         break;
       default:
-        n = std::snprintf(buffer, capacity,
-                          "now=%.6f seq=%" PRIu64 " t=%s safety %s channel=%s value=%s -> HELD",
-                          event.now, event.seq, t, toString(event.safety), toString(event.channel),
-                          value);
+        n = std::snprintf(
+            buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s safety %s channel=%s value=%s -> HELD",
+            event.now, event.seq, t, toString(event.safety), toString(event.channel), value);
         break;
     }
   }

@@ -61,8 +61,8 @@ struct LoopState {
   std::uint64_t replies_ok = 0, replies_held = 0, replies_safe = 0;
   std::uint64_t decode_errors = 0;
   std::uint64_t events_dropped = 0;  ///< Events beyond LoopEvents capacity.
-  bool clock_started = false;  ///< Frame clock: a datagram has been seen.
-  double clock = 0.0;          ///< Frame clock: its current time [s].
+  bool clock_started = false;        ///< Frame clock: a datagram has been seen.
+  double clock = 0.0;                ///< Frame clock: its current time [s].
 };
 
 /// State before the first frame: the FSM starts in SWING, as the simulated
@@ -73,17 +73,17 @@ LoopState initialLoopState(const LoopConfig& config);
 struct LoopEvent {
   enum class Kind : std::uint8_t { FSM_TRANSITION, SAFETY };
   Kind kind = Kind::SAFETY;
-  double now = 0.0;        ///< Monitor clock [s].
-  std::uint64_t seq = 0;   ///< seq of the frame, 0 if none.
-  double t = 0.0;          ///< Time stamp of the frame [s].
+  double now = 0.0;       ///< Monitor clock [s].
+  std::uint64_t seq = 0;  ///< seq of the frame, 0 if none.
+  double t = 0.0;         ///< Time stamp of the frame [s].
   // FSM_TRANSITION
   Event fsm_event = Event::NONE;
   Phase from = Phase::SWING, to = Phase::SWING;
   // SAFETY
   SafetyEvent safety = SafetyEvent::NONE;
   SensorChannel channel = SensorChannel::NONE;
-  double value = 0.0;        ///< Offending value, or ms without a valid frame.
-  std::uint64_t count = 0;   ///< Frames missing (SEQUENCE_GAP), bytes (DECODE_ERROR).
+  double value = 0.0;       ///< Offending value, or ms without a valid frame.
+  std::uint64_t count = 0;  ///< Frames missing (SEQUENCE_GAP), bytes (DECODE_ERROR).
   DecodeError decode = DecodeError::NONE;
   FallReason fall = FallReason::NONE;
 };

@@ -22,21 +22,39 @@ struct Channel {
 };
 
 constexpr Channel kChannels[] = {
-    {SensorChannel::T, &SensorReading::t},     {SensorChannel::X, &SensorReading::x},
-    {SensorChannel::Z, &SensorReading::z},     {SensorChannel::PHI, &SensorReading::phi},
-    {SensorChannel::Q1, &SensorReading::q1},   {SensorChannel::Q2, &SensorReading::q2},
+    {SensorChannel::T, &SensorReading::t},   {SensorChannel::X, &SensorReading::x},
+    {SensorChannel::Z, &SensorReading::z},   {SensorChannel::PHI, &SensorReading::phi},
+    {SensorChannel::Q1, &SensorReading::q1}, {SensorChannel::Q2, &SensorReading::q2},
     {SensorChannel::Q3, &SensorReading::q3},
 };
 
 // Plausible range of a position channel (t has none).
 void rangeOf(SensorChannel c, const HardwareLimits& l, double& low, double& high) {
   switch (c) {
-    case SensorChannel::X: low = -l.x_abs_max; high = l.x_abs_max; return;
-    case SensorChannel::Z: low = l.z_min; high = l.z_max; return;
-    case SensorChannel::PHI: low = -l.phi_abs_max; high = l.phi_abs_max; return;
-    case SensorChannel::Q1: low = l.hip_min - l.joint_margin; high = l.hip_max + l.joint_margin; return;
-    case SensorChannel::Q2: low = l.knee_min - l.joint_margin; high = l.knee_max + l.joint_margin; return;
-    case SensorChannel::Q3: low = l.ankle_min - l.joint_margin; high = l.ankle_max + l.joint_margin; return;
+    case SensorChannel::X:
+      low = -l.x_abs_max;
+      high = l.x_abs_max;
+      return;
+    case SensorChannel::Z:
+      low = l.z_min;
+      high = l.z_max;
+      return;
+    case SensorChannel::PHI:
+      low = -l.phi_abs_max;
+      high = l.phi_abs_max;
+      return;
+    case SensorChannel::Q1:
+      low = l.hip_min - l.joint_margin;
+      high = l.hip_max + l.joint_margin;
+      return;
+    case SensorChannel::Q2:
+      low = l.knee_min - l.joint_margin;
+      high = l.knee_max + l.joint_margin;
+      return;
+    case SensorChannel::Q3:
+      low = l.ankle_min - l.joint_margin;
+      high = l.ankle_max + l.joint_margin;
+      return;
     case SensorChannel::T:
     case SensorChannel::NONE: break;
   }
@@ -90,8 +108,8 @@ FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimi
 
   // 1. Sequence: a repeat or an older frame never reaches the FSM.
   if (state.have_seq && frame.seq == state.newest_seq) {
-    return refuse(SafetyEvent::STALE_SEQUENCE, SensorChannel::NONE,
-                  static_cast<double>(frame.seq), verdict, state);
+    return refuse(SafetyEvent::STALE_SEQUENCE, SensorChannel::NONE, static_cast<double>(frame.seq),
+                  verdict, state);
   }
   if (state.have_seq && frame.seq < state.newest_seq) {
     return refuse(SafetyEvent::OUT_OF_ORDER, SensorChannel::NONE, static_cast<double>(frame.seq),

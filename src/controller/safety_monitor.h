@@ -66,27 +66,27 @@ struct SafetyConfig {
 };
 
 struct SafetyState {
-  bool safe = false;                          ///< Latched safe state.
+  bool safe = false;                            ///< Latched safe state.
   SafetyEvent safe_reason = SafetyEvent::NONE;  ///< WATCHDOG or FALL.
-  double safe_since = 0.0;                    ///< `now` on entering it [s].
-  bool have_seq = false;                      ///< A frame has been seen.
-  std::uint64_t newest_seq = 0;               ///< Newest seq seen.
-  bool have_valid = false;                    ///< A valid frame has been seen.
-  double last_valid_now = 0.0;                ///< `now` of the last valid frame [s].
-  SensorReading last_valid;                   ///< The last valid reading.
-  std::uint64_t frames = 0;                   ///< Frames checked.
-  std::uint64_t refused = 0;                  ///< Frames kept from the FSM (refused, or safe).
-  std::uint64_t missing = 0;                  ///< Frames missing (sequence gaps).
+  double safe_since = 0.0;                      ///< `now` on entering it [s].
+  bool have_seq = false;                        ///< A frame has been seen.
+  std::uint64_t newest_seq = 0;                 ///< Newest seq seen.
+  bool have_valid = false;                      ///< A valid frame has been seen.
+  double last_valid_now = 0.0;                  ///< `now` of the last valid frame [s].
+  SensorReading last_valid;                     ///< The last valid reading.
+  std::uint64_t frames = 0;                     ///< Frames checked.
+  std::uint64_t refused = 0;                    ///< Frames kept from the FSM (refused, or safe).
+  std::uint64_t missing = 0;                    ///< Frames missing (sequence gaps).
 };
 
 /// The monitor's decision about one frame.
 struct FrameVerdict {
-  bool accept = false;       ///< The frame may reach the FSM.
-  bool entered_safe = false;  ///< The safe state was entered on this frame.
-  SafetyEvent event = SafetyEvent::NONE;  ///< Why refused, or SEQUENCE_GAP.
+  bool accept = false;                          ///< The frame may reach the FSM.
+  bool entered_safe = false;                    ///< The safe state was entered on this frame.
+  SafetyEvent event = SafetyEvent::NONE;        ///< Why refused, or SEQUENCE_GAP.
   SensorChannel channel = SensorChannel::NONE;  ///< Offending channel.
-  double value = 0.0;         ///< Offending value.
-  std::uint64_t missing = 0;  ///< Frames missing before this one.
+  double value = 0.0;                           ///< Offending value.
+  std::uint64_t missing = 0;                    ///< Frames missing before this one.
 };
 
 /// Checks one decoded frame received at `now` and updates `state`.

@@ -109,14 +109,15 @@ std::vector<SensorLogRow> parseSensorLog(std::string_view text, const std::strin
                       header.substr(0, kSensorHeader.size()) == kSensorHeader &&
                       header.substr(kSensorHeader.size()) == kSensorCommandColumns;
       if (header != kSensorHeader && !with_commands) {
-        refuse(source, line - 1, "header '" + std::string(header) + "', expected '" +
-                                     std::string(kSensorHeader) + "' (optionally with ,i1,i2)");
+        refuse(source, line - 1,
+               "header '" + std::string(header) + "', expected '" + std::string(kSensorHeader) +
+                   "' (optionally with ,i1,i2)");
       }
     }
     const std::size_t columns = with_commands ? 11 : 9;
     if (f.size() != columns) {
-      refuse(source, line, std::to_string(f.size()) + " columns, expected " +
-                               std::to_string(columns));
+      refuse(source, line,
+             std::to_string(f.size()) + " columns, expected " + std::to_string(columns));
     }
     SensorLogRow row;
     if (!parseUnsigned(f[0], row.seq)) {
@@ -127,8 +128,9 @@ std::vector<SensorLogRow> parseSensorLog(std::string_view text, const std::strin
                         &row.reading.q1, &row.reading.q2, &row.reading.q3};
     for (std::size_t i = 0; i < 7; ++i) {
       if (!parseExact(f[i + 1], *values[i])) {
-        refuse(source, line, std::string("column ") + kNames[i] + ": '" + std::string(f[i + 1]) +
-                                 "' is not a number");
+        refuse(source, line,
+               std::string("column ") + kNames[i] + ": '" + std::string(f[i + 1]) +
+                   "' is not a number");
       }
     }
     if (f[8] != "0" && f[8] != "1") {
@@ -185,8 +187,9 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
     if (!checked) {
       checked = true;
       if (header != kCommandHeader) {
-        refuse(source, line - 1, "header '" + std::string(header) + "', expected '" +
-                                     std::string(kCommandHeader) + "'");
+        refuse(
+            source, line - 1,
+            "header '" + std::string(header) + "', expected '" + std::string(kCommandHeader) + "'");
       }
     }
     if (f.size() != 7) refuse(source, line, std::to_string(f.size()) + " columns, expected 7");

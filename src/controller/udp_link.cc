@@ -27,9 +27,7 @@ UdpPeer fromSockaddr(const sockaddr_in& addr) {
   return UdpPeer{ntohl(addr.sin_addr.s_addr), ntohs(addr.sin_port)};
 }
 
-std::string systemError(const std::string& what) {
-  return what + ": " + std::strerror(errno);
-}
+std::string systemError(const std::string& what) { return what + ": " + std::strerror(errno); }
 
 }  // namespace
 
@@ -138,8 +136,8 @@ long UdpSocket::receive(std::uint8_t* buffer, std::size_t capacity, double timeo
   sockaddr_in addr{};
   socklen_t length = sizeof addr;
   // MSG_TRUNC: the datagram's real size, so an oversized one is refused.
-  const ssize_t n = ::recvfrom(fd_, buffer, capacity, MSG_TRUNC,
-                               reinterpret_cast<sockaddr*>(&addr), &length);
+  const ssize_t n =
+      ::recvfrom(fd_, buffer, capacity, MSG_TRUNC, reinterpret_cast<sockaddr*>(&addr), &length);
   if (n < 0) {
     if (errno == EINTR) return kInterrupted;
     // ECONNREFUSED: an ICMP error from an earlier send; nothing to read.

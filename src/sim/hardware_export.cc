@@ -70,8 +70,9 @@ controller::HardwareParams prepareExport(const ExportRequest& request) {
   namespace fs = std::filesystem;
   const bool from_study = !request.study_dir.empty();
   if (from_study == !request.params_file.empty()) {
-    throw ExportError("export: give exactly one of a parameter file (--params) or a study "
-                      "folder (--study)");
+    throw ExportError(
+        "export: give exactly one of a parameter file (--params) or a study "
+        "folder (--study)");
   }
   controller::HardwareParams hw;
   std::string params_path, model_file = request.model_file;
@@ -89,8 +90,9 @@ controller::HardwareParams prepareExport(const ExportRequest& request) {
       recorded_hash = info.model_hash;
     } else {
       if (model_file.empty()) {
-        throw ExportError(info_path + ": missing, so the model the study used is unknown; give "
-                                      "it with --model FILE");
+        throw ExportError(info_path +
+                          ": missing, so the model the study used is unknown; give "
+                          "it with --model FILE");
       }
       hw.source_study = fs::path(request.study_dir).lexically_normal().filename().string();
       if (hw.source_study.empty()) hw.source_study = request.study_dir;
@@ -116,7 +118,8 @@ controller::HardwareParams prepareExport(const ExportRequest& request) {
     throw ExportError(params_path + ": missing" +
                       (folders.empty() ? std::string(" (is this a study result folder?)")
                                        : "; a study over several speeds has one per speed: "
-                                         "export one of " + folders));
+                                         "export one of " +
+                                             folders));
   }
   controller::FsmParams params = controller::readFsmParams(params_path);
   if (request.speed) {
@@ -133,8 +136,8 @@ controller::HardwareParams prepareExport(const ExportRequest& request) {
                       " (the model changed since the study: rerun it or give the model it used)");
   }
   // The controller's kinematics must be the robot's.
-  for (const double length : {model.leg.thigh.length, model.leg.shank.length,
-                              model.leg.foot.length}) {
+  for (const double length :
+       {model.leg.thigh.length, model.leg.shank.length, model.leg.foot.length}) {
     if (std::abs(length - params.link_length) > 1e-9) {
       throw ExportError(params_path + ": field 'link_length': value " +
                         controller::formatExact(params.link_length) +

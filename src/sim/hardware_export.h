@@ -56,10 +56,10 @@ StudyInfo readStudyInfo(const std::string& path);
 controller::HardwareLimits hardwareLimitsFromModel(const ModelParams& model);
 
 struct ExportRequest {
-  std::string params_file;  ///< A parameter YAML; or empty, with study_dir.
-  std::string study_dir;    ///< A study folder; or empty, with params_file.
-  std::string model_file;   ///< Empty: the study's, else kDefaultModelFile.
-  std::string git_revision;  ///< Used when no study_info.json gives one.
+  std::string params_file;      ///< A parameter YAML; or empty, with study_dir.
+  std::string study_dir;        ///< A study folder; or empty, with params_file.
+  std::string model_file;       ///< Empty: the study's, else kDefaultModelFile.
+  std::string git_revision;     ///< Used when no study_info.json gives one.
   std::optional<double> speed;  ///< Overrides xdot_d [m/s].
   /// Maps a relative data path to a readable one (the app's
   /// resolveDataPath); identity by default.

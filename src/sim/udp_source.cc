@@ -26,11 +26,10 @@ controller::CurrentCommand UdpSource::update(const controller::SensorReading& re
   while (true) {
     const double remaining = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (remaining <= 0.0) {
-      throw std::runtime_error(where + ": no reply to sensor frame seq " +
-                               std::to_string(frame.seq) + " (t = " +
-                               controller::formatExact(reading.t) + " s) within " +
-                               controller::formatExact(timeout_ * 1000.0) +
-                               " ms; is hoptune-controller running?");
+      throw std::runtime_error(
+          where + ": no reply to sensor frame seq " + std::to_string(frame.seq) +
+          " (t = " + controller::formatExact(reading.t) + " s) within " +
+          controller::formatExact(timeout_ * 1000.0) + " ms; is hoptune-controller running?");
     }
     controller::UdpPeer from;
     const long n = socket_.receive(buffer, sizeof buffer, remaining, from);

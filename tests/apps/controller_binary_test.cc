@@ -41,7 +41,8 @@ std::string hardwareFile() {
 // A test-side robot: sends sensor frames, reads command frames.
 class Robot {
  public:
-  explicit Robot(const ctl::UdpPeer& controller) : socket_({0x7F000001u, 0}), controller_(controller) {}
+  explicit Robot(const ctl::UdpPeer& controller)
+      : socket_({0x7F000001u, 0}), controller_(controller) {}
 
   void send(const ctl::SensorFrame& frame) {
     ctl::SensorFrameBytes bytes;
@@ -116,8 +117,8 @@ class ControllerBinaryTest : public ::testing::Test {
 TEST(controller_binary, LinksNoSimulatorOptimizerOrThreadingLibrary) {
   const ProcessResult r = runProcess({"/usr/bin/ldd", HOPTUNE_CONTROLLER_BINARY});
   if (r.exit_code != 0) GTEST_SKIP() << "ldd unavailable: " << r.err;
-  for (const char* heavy : {"SimTK", "simbody", "nlopt", "ipopt", "pagmo", "tbb", "gomp",
-                            "libomp", "boost"}) {
+  for (const char* heavy :
+       {"SimTK", "simbody", "nlopt", "ipopt", "pagmo", "tbb", "gomp", "libomp", "boost"}) {
     EXPECT_EQ(r.out.find(heavy), std::string::npos) << heavy << " in:\n" << r.out;
   }
   EXPECT_NE(r.out.find("libyaml-cpp"), std::string::npos) << r.out;  // the small parser
@@ -331,9 +332,9 @@ TEST_F(ControllerBinaryTest, UndecodableDatagramsAreDroppedAndTheLoopGoesOn) {
   EXPECT_FALSE(robot_->receive(0.05).has_value());  // nothing else came back
   ASSERT_EQ(controller_.process->stop(), 0);
   const std::string out = controller_.process->output();
-  EXPECT_NE(out.find(std::to_string(10 + kRounds) + " frames: " + std::to_string(10 + kRounds) +
-                     " ok"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find(std::to_string(10 + kRounds) + " frames: " + std::to_string(10 + kRounds) + " ok"),
+      std::string::npos)
       << out;
   EXPECT_NE(out.find(std::to_string(kRounds * kBurst) + " undecodable"), std::string::npos) << out;
   EXPECT_NE(out.find("heap allocations in the loop: 0"), std::string::npos) << out;

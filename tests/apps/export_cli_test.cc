@@ -20,9 +20,9 @@ std::string inTree(const std::string& relative) {
 
 TEST(export_cli, ExportedFileLoadsInTheController) {
   const std::string out = tempPath("cli_hw.yaml");
-  ProcessResult r = runProcess({HOPTUNE_BINARY, "export", "--params",
-                                inTree("studies/fsm_baseline.yaml"), "--speed", "0.5",
-                                "--git-revision", "cli-test", "--out", out});
+  ProcessResult r =
+      runProcess({HOPTUNE_BINARY, "export", "--params", inTree("studies/fsm_baseline.yaml"),
+                  "--speed", "0.5", "--git-revision", "cli-test", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("export: wrote " + out), std::string::npos) << r.out;
   const std::string text = readFile(out);

@@ -71,7 +71,8 @@ TEST_F(HilTest, UdpControllerGivesTheInProcessTrajectoryBitForBit) {
   const std::string log = tempPath("hil_controller.log");
   // --clock frame: the simulator is not real time, so the watchdog follows
   // the frames' time stamps (robot_loop.h LoopConfig::frame_clock).
-  RunningController controller = startController(hardware_file_, {"--clock", "frame", "--log", log});
+  RunningController controller =
+      startController(hardware_file_, {"--clock", "frame", "--log", log});
   ASSERT_NE(controller.address.port, 0);
 
   sim::KenkenModel model(sim::loadModelParams(inTree(sim::kDefaultModelFile)));
@@ -91,13 +92,24 @@ TEST_F(HilTest, UdpControllerGivesTheInProcessTrajectoryBitForBit) {
     const sim::Sample& a = hil.samples[i];
     const sim::Sample& b = in_process_.samples[i];
     ASSERT_TRUE(sameBits(a.t, b.t)) << i;
-    for (const auto& pair : {std::pair{a.q.x, b.q.x}, {a.q.z, b.q.z}, {a.q.phi, b.q.phi},
-                             {a.q.q1, b.q.q1}, {a.q.q2, b.q.q2}, {a.q.q3, b.q.q3},
-                             {a.u.xd, b.u.xd}, {a.u.zd, b.u.zd}, {a.u.phid, b.u.phid},
-                             {a.u.q1d, b.u.q1d}, {a.u.q2d, b.u.q2d}, {a.u.q3d, b.u.q3d},
-                             {a.hip_current, b.hip_current}, {a.knee_current, b.knee_current},
-                             {a.hip.P1, b.hip.P1}, {a.knee.P2, b.knee.P2},
-                             {a.hip.force, b.hip.force}, {a.knee.force, b.knee.force}}) {
+    for (const auto& pair : {std::pair{a.q.x, b.q.x},
+                             {a.q.z, b.q.z},
+                             {a.q.phi, b.q.phi},
+                             {a.q.q1, b.q.q1},
+                             {a.q.q2, b.q.q2},
+                             {a.q.q3, b.q.q3},
+                             {a.u.xd, b.u.xd},
+                             {a.u.zd, b.u.zd},
+                             {a.u.phid, b.u.phid},
+                             {a.u.q1d, b.u.q1d},
+                             {a.u.q2d, b.u.q2d},
+                             {a.u.q3d, b.u.q3d},
+                             {a.hip_current, b.hip_current},
+                             {a.knee_current, b.knee_current},
+                             {a.hip.P1, b.hip.P1},
+                             {a.knee.P2, b.knee.P2},
+                             {a.hip.force, b.hip.force},
+                             {a.knee.force, b.knee.force}}) {
       ASSERT_TRUE(sameBits(pair.first, pair.second)) << "sample " << i << " t = " << a.t;
     }
     ASSERT_EQ(a.phase, b.phase) << i;
@@ -134,10 +146,10 @@ TEST(apps_replay, ReplayOfALoggedSimulationReproducesTheLoggedCurrentsExactly) {
   const std::string sensor_log = tempPath("replay_sensor.csv");
   const std::string commands = tempPath("replay_commands.csv");
   const std::string hw = tempPath("replay_hw.yaml");
-  ProcessResult r = runProcess({HOPTUNE_BINARY, "simulate", "--controller", "fsm", "--params",
-                                inTree("studies/fsm_baseline.yaml"), "--speed", "1.0",
-                                "--duration", "2", "--quiet", "--out", tempPath("replay_sim"),
-                                "--sensor-log", sensor_log});
+  ProcessResult r =
+      runProcess({HOPTUNE_BINARY, "simulate", "--controller", "fsm", "--params",
+                  inTree("studies/fsm_baseline.yaml"), "--speed", "1.0", "--duration", "2",
+                  "--quiet", "--out", tempPath("replay_sim"), "--sensor-log", sensor_log});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   r = runProcess({HOPTUNE_BINARY, "export", "--params", inTree("studies/fsm_baseline.yaml"),
                   "--speed", "1.0", "--out", hw});

@@ -22,8 +22,8 @@ struct RunningController {
 /// the test (fatal) when it does not report a port within 10 s.
 inline RunningController startController(const std::string& hardware_file,
                                          const std::vector<std::string>& extra) {
-  std::vector<std::string> args = {HOPTUNE_CONTROLLER_BINARY, "--params", hardware_file,
-                                   "--listen", "127.0.0.1:0"};
+  std::vector<std::string> args = {HOPTUNE_CONTROLLER_BINARY, "--params", hardware_file, "--listen",
+                                   "127.0.0.1:0"};
   args.insert(args.end(), extra.begin(), extra.end());
   RunningController c;
   c.process = std::make_unique<ChildProcess>(args);
@@ -33,8 +33,9 @@ inline RunningController startController(const std::string& hardware_file,
     const std::size_t at = line.find(marker);
     if (at == std::string::npos) continue;
     const std::size_t start = at + marker.size();
-    c.address = controller::UdpPeer{0x7F000001u, static_cast<std::uint16_t>(std::stoi(
-                                                     line.substr(start, line.find(' ', start) - start)))};
+    c.address = controller::UdpPeer{
+        0x7F000001u,
+        static_cast<std::uint16_t>(std::stoi(line.substr(start, line.find(' ', start) - start)))};
     return c;
   }
   ADD_FAILURE() << "hoptune-controller did not start: " << c.process->output()

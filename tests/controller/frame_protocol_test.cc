@@ -34,7 +34,7 @@ bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 TEST(controller_frame_protocol, SensorFrameByteLayoutIsLittleEndian) {
   SensorFrameBytes b;
   encodeSensorFrame(sampleFrame(), b);
-  const std::uint8_t head[] = {'H', 'T', 'S', 'F', 1, 0, 1, 0,  // magic, version, flags
+  const std::uint8_t head[] = {'H', 'T', 'S', 'F', 1, 0, 1, 0,   // magic, version, flags
                                8,   7,   6,   5,   4, 3, 2, 1};  // seq
   EXPECT_EQ(std::memcmp(b.data(), head, sizeof head), 0);
   // t = 1.5 = 0x3FF8000000000000, little-endian.
@@ -84,9 +84,9 @@ TEST(controller_frame_protocol, RoundTripKeepsEveryBitEvenOfNonFiniteValues) {
   ASSERT_EQ(decodeSensorFrame(b.data(), b.size(), back), DecodeError::NONE);
   EXPECT_EQ(back.seq, f.seq);
   EXPECT_EQ(back.reading.foot_switch, true);
-  for (double SensorReading::*m : {&SensorReading::t, &SensorReading::x, &SensorReading::z,
-                                   &SensorReading::phi, &SensorReading::q1, &SensorReading::q2,
-                                   &SensorReading::q3}) {
+  for (double SensorReading::*m :
+       {&SensorReading::t, &SensorReading::x, &SensorReading::z, &SensorReading::phi,
+        &SensorReading::q1, &SensorReading::q2, &SensorReading::q3}) {
     EXPECT_TRUE(sameBits(back.reading.*m, f.reading.*m));
   }
 }
@@ -159,7 +159,8 @@ TEST(controller_frame_protocol, FuzzedDatagramsAreRefusedCleanly) {
     } else {
       data.assign(good.begin(), good.end());
       const int bytes = 2 + static_cast<int>(rng() % 7);
-      for (int k = 0; k < bytes; ++k) data[rng() % data.size()] ^= static_cast<std::uint8_t>(1 + rng() % 255);
+      for (int k = 0; k < bytes; ++k)
+        data[rng() % data.size()] ^= static_cast<std::uint8_t>(1 + rng() % 255);
     }
     SensorFrame out;
     out.seq = 777;

@@ -68,7 +68,8 @@ TEST(controller_hardware_limits, LegLengthAndLegAngleRanges) {
   expectContains(refusal(p), "field 'r_ret'");
   p = baselineParams();
   p.theta_b = 0.45;  // within the FSM's ±0.5 rad
-  expectContains(refusal(p), "field 'theta_b': value 0.45 is outside the hardware range [-0.4, 0.4]");
+  expectContains(refusal(p),
+                 "field 'theta_b': value 0.45 is outside the hardware range [-0.4, 0.4]");
 }
 
 TEST(controller_hardware_limits, LegAngleRangeMustBeReachableWithinTheJointStops) {

@@ -165,12 +165,15 @@ TEST(controller_hardware_params, RefusesAnOutOfLimitGain) {
 
 TEST(controller_hardware_params, RefusesOtherInconsistencies) {
   const std::string text = hardwareParamsToText(baselineHardware());
-  expectContains(refusal(reseal(replaceLine(text, "  k_1:", "  k_1: {value: 0.05, unit: \"A/deg\"}"))),
-                 "unit 'A/deg', expected 'A/rad'");
-  expectContains(refusal(reseal(replaceLine(text, "  k_1:", "  k_1: {value: \"0.05\", unit: \"A/rad\"}"))),
-                 "is not a plain number");
-  expectContains(refusal(reseal(replaceLine(text, "  k_1:", "  k_one: {value: 0.05, unit: \"A/rad\"}"))),
-                 "unknown field 'params.k_one'");
+  expectContains(
+      refusal(reseal(replaceLine(text, "  k_1:", "  k_1: {value: 0.05, unit: \"A/deg\"}"))),
+      "unit 'A/deg', expected 'A/rad'");
+  expectContains(
+      refusal(reseal(replaceLine(text, "  k_1:", "  k_1: {value: \"0.05\", unit: \"A/rad\"}"))),
+      "is not a plain number");
+  expectContains(
+      refusal(reseal(replaceLine(text, "  k_1:", "  k_one: {value: 0.05, unit: \"A/rad\"}"))),
+      "unknown field 'params.k_one'");
   expectContains(refusal(reseal(replaceLine(text, "robot_model:", "robot_model: \"other\""))),
                  "this controller is for 'kenken'");
   expectContains(refusal(reseal(replaceLine(text, "  current_max:",
@@ -210,7 +213,9 @@ TEST(controller_hardware_params, ReadsAFileAndNamesAMissingOne) {
 TEST(controller_hardware_params, FuzzedFilesAreRefusedCleanly) {
   const std::string original = hardwareParamsToText(baselineHardware());
   std::mt19937_64 rng(20240606);  // fixed seed
-  auto uniform = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
+  auto uniform = [&](std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+  };
   int accepted = 0, refused = 0;
   for (int iteration = 0; iteration < 1500; ++iteration) {
     std::string text = original;
@@ -233,7 +238,8 @@ TEST(controller_hardware_params, FuzzedFilesAreRefusedCleanly) {
           break;
         case 4: {  // duplicate a line
           const std::size_t at = text.find('\n', uniform(text.size()));
-          const std::size_t end = at == std::string::npos ? std::string::npos : text.find('\n', at + 1);
+          const std::size_t end =
+              at == std::string::npos ? std::string::npos : text.find('\n', at + 1);
           if (end != std::string::npos) text.insert(at + 1, text.substr(at + 1, end - at));
           break;
         }

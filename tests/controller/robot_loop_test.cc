@@ -66,8 +66,8 @@ class RobotLoopTest : public ::testing::Test {
     SensorFrameBytes bytes;
     encodeSensorFrame(f, bytes);
     events_.size = 0;
-    const bool replied = handleDatagram(bytes.data(), bytes.size(), 0.0, config_, state_, reply_,
-                                        events_);
+    const bool replied =
+        handleDatagram(bytes.data(), bytes.size(), 0.0, config_, state_, reply_, events_);
     for (std::size_t i = 0; i < events_.size; ++i) log_.push_back(line(events_.items[i]));
     return replied;
   }
@@ -262,7 +262,8 @@ TEST_F(RobotLoopTest, APassAllocatesNothing) {
     handleDatagram(bytes.data(), bytes.size(), 0.0, config_, state_, reply_, events_);
     CommandFrameBytes out;
     encodeCommandFrame(reply_, out);
-    for (std::size_t i = 0; i < events_.size; ++i) formatEvent(events_.items[i], buffer, sizeof buffer);
+    for (std::size_t i = 0; i < events_.size; ++i)
+      formatEvent(events_.items[i], buffer, sizeof buffer);
   }
   const long allocations = g_allocations.load() - before;
   EXPECT_EQ(allocations, 0);

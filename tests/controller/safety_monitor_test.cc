@@ -51,10 +51,11 @@ TEST_F(SafetyMonitorTest, NonFiniteValuesAreRefusedAndNamed) {
   const struct {
     double SensorReading::*member;
     SensorChannel channel;
-  } channels[] = {{&SensorReading::t, SensorChannel::T},     {&SensorReading::x, SensorChannel::X},
-                  {&SensorReading::z, SensorChannel::Z},     {&SensorReading::phi, SensorChannel::PHI},
-                  {&SensorReading::q1, SensorChannel::Q1},   {&SensorReading::q2, SensorChannel::Q2},
-                  {&SensorReading::q3, SensorChannel::Q3}};
+  } channels[] = {
+      {&SensorReading::t, SensorChannel::T},   {&SensorReading::x, SensorChannel::X},
+      {&SensorReading::z, SensorChannel::Z},   {&SensorReading::phi, SensorChannel::PHI},
+      {&SensorReading::q1, SensorChannel::Q1}, {&SensorReading::q2, SensorChannel::Q2},
+      {&SensorReading::q3, SensorChannel::Q3}};
   std::uint64_t seq = 10;
   for (const auto& c : channels) {
     for (const double bad : {kNaN, std::numeric_limits<double>::infinity()}) {

@@ -36,8 +36,9 @@ TEST(controller_stream_log, SensorLogRoundTripsExactly) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
       EXPECT_EQ(back[i].seq, rows[i].seq);
       EXPECT_EQ(back[i].reading.foot_switch, rows[i].reading.foot_switch);
-      for (double SensorReading::*m : {&SensorReading::t, &SensorReading::z, &SensorReading::phi,
-                                       &SensorReading::q1, &SensorReading::q2, &SensorReading::q3}) {
+      for (double SensorReading::*m :
+           {&SensorReading::t, &SensorReading::z, &SensorReading::phi, &SensorReading::q1,
+            &SensorReading::q2, &SensorReading::q3}) {
         EXPECT_TRUE(sameBits(back[i].reading.*m, rows[i].reading.*m)) << i;
       }
       EXPECT_EQ(back[i].has_command, with_commands);

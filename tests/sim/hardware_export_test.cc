@@ -100,9 +100,11 @@ TEST(HardwareExportTest, SpeedOverrideIsExported) {
 }
 
 TEST(HardwareExportTest, StudyFolderWithStudyInfo) {
-  const std::string info = "{\"study\": \"cmaes_1mps\", \"git_revision\": \"abc123\", "
-                           "\"model_file\": \"" + std::string(kDefaultModelFile) +
-                           "\", \"model_hash\": \"" + modelHashOfTree() + "\", \"extra\": 1}";
+  const std::string info =
+      "{\"study\": \"cmaes_1mps\", \"git_revision\": \"abc123\", "
+      "\"model_file\": \"" +
+      std::string(kDefaultModelFile) + "\", \"model_hash\": \"" + modelHashOfTree() +
+      "\", \"extra\": 1}";
   ExportRequest r = fromParams("");
   r.params_file.clear();
   r.study_dir = makeStudy("study_ok", info, baselineText());
@@ -144,8 +146,8 @@ TEST(HardwareExportTest, StudyWithoutStudyInfoNeedsTheModel) {
 TEST(HardwareExportTest, StudyInfoWithoutAKeyIsRefused) {
   ExportRequest r = fromParams("");
   r.params_file.clear();
-  r.study_dir = makeStudy("study_badinfo", "{\"study\": \"x\", \"git_revision\": \"y\"}",
-                          baselineText());
+  r.study_dir =
+      makeStudy("study_badinfo", "{\"study\": \"x\", \"git_revision\": \"y\"}", baselineText());
   const std::string e = errorOf<ExportError>([&] { prepareExport(r); });
   EXPECT_NE(e.find("missing key 'model_file'"), std::string::npos) << e;
   fs::remove_all(r.study_dir);
@@ -183,8 +185,8 @@ TEST(HardwareExportTest, UnsafeOrIncompleteSetsWriteNothing) {
       {withLine("link_length", "link_length: 0.2"), "field 'link_length'"},
   };
   for (const auto& c : cases) {
-    const std::string e = errorOf<std::runtime_error>(
-        [&] { exportHardwareParams(fromParams(c.file), out); });
+    const std::string e =
+        errorOf<std::runtime_error>([&] { exportHardwareParams(fromParams(c.file), out); });
     EXPECT_NE(e.find(c.expected), std::string::npos) << e;
     EXPECT_NE(e.find(c.file), std::string::npos) << "names the file: " << e;
     EXPECT_EQ(readText(out), "previous content\n");
