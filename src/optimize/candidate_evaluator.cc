@@ -115,6 +115,20 @@ double speedRms(const sim::RunSummary& run, double desired, int window) {
   return std::sqrt(sum / n);
 }
 
+double hopVariation(const sim::RunSummary& run, int window) {
+  const int n = std::min<int>(window, static_cast<int>(run.hops.size()));
+  if (n < 2) return std::nan("");
+  double dv = 0, dp = 0;
+  const int first = static_cast<int>(run.hops.size()) - n;
+  for (int k = first + 1; k < first + n; ++k) {
+    const double a = run.hops[k].forward_speed - run.hops[k - 1].forward_speed;
+    const double b = run.hops[k].pitch_max - run.hops[k - 1].pitch_max;
+    dv += a * a;
+    dp += b * b;
+  }
+  return std::sqrt(dv / (n - 1)) + std::sqrt(dp / (n - 1));
+}
+
 CandidateEvaluator::CandidateEvaluator(const Study& study, controller::FsmParams base,
                                        std::vector<Scenario> scenarios)
     : study_(study), base_(base), scenarios_(std::move(scenarios)) {
@@ -185,6 +199,7 @@ ScenarioScore CandidateEvaluator::scoreScenario(const controller::FsmParams& par
     t.period = std::abs(m.mean_period - o.period_target);
     t.apex = std::abs(m.mean_apex_height - o.apex_target);
     t.pitch = m.pitch_max - m.pitch_min;
+    t.hop_variation = hopVariation(run.summary, study_.window);
     t.cost_of_transport = std::isfinite(m.cost_of_transport) ? m.cost_of_transport : 1e3;
     t.energy_per_hop = m.supply_energy_per_hop / 1000.0;
     if (o.stability > 0 && sc.member == 0) {
@@ -202,7 +217,8 @@ ScenarioScore CandidateEvaluator::scoreScenario(const controller::FsmParams& par
                               : g.spectral_radius();
     }
     out.cost = o.speed_error * t.speed_rms + o.period * t.period + o.apex_height * t.apex +
-               o.pitch * t.pitch + o.cost_of_transport * t.cost_of_transport +
+               o.pitch * t.pitch + o.hop_variation * t.hop_variation +
+               o.cost_of_transport * t.cost_of_transport +
                o.energy_per_hop * t.energy_per_hop + o.stability * t.spectral_radius;
     if (!std::isfinite(out.cost)) {
       fail("non-finite cost (metrics: period " + std::to_string(m.mean_period) + ")",

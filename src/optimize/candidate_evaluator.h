@@ -47,6 +47,7 @@ struct Terms {
   double period = 0;        ///< |T − T*| [s]
   double apex = 0;          ///< |z − z*| [m]
   double pitch = 0;         ///< max − min [rad]
+  double hop_variation = 0; ///< RMS Δ speed [m/s] + RMS Δ pitch peak [rad]
   double cost_of_transport = 0;
   double energy_per_hop = 0;    ///< [kJ]
   double spectral_radius = 0;   ///< 0 if the stability term is off.
@@ -103,5 +104,9 @@ class CandidateEvaluator {
 /// RMS over the last `window` hops of (hop speed − desired) [m/s]; NaN if
 /// the run has no hop.
 double speedRms(const sim::RunSummary& run, double desired, int window);
+
+/// Over the last `window` hops: RMS of the hop-to-hop change of the speed
+/// [m/s] plus RMS of the change of the pitch peak [rad]; NaN with < 2 hops.
+double hopVariation(const sim::RunSummary& run, int window);
 
 }  // namespace hoptune::optimize

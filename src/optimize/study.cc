@@ -327,6 +327,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     o.apex_height = r.number("apex_height", o.apex_height, 0, 1e6);
     o.apex_target = r.number("apex_target", o.apex_target, 0.2, 2);
     o.pitch = r.number("pitch", o.pitch, 0, 1e6);
+    o.hop_variation = r.number("hop_variation", o.hop_variation, 0, 1e6);
     o.cost_of_transport = r.number("cost_of_transport", o.cost_of_transport, 0, 1e6);
     o.energy_per_hop = r.number("energy_per_hop", o.energy_per_hop, 0, 1e6);
     o.stability = r.number("stability", o.stability, 0, 1e6);
@@ -451,7 +452,8 @@ std::string toYaml(const Study& s) {
   os << "objective:\n  speed_error: " << num(o.speed_error) << "\n  period: " << num(o.period)
      << "\n  period_target: " << num(o.period_target) << "\n  apex_height: "
      << num(o.apex_height) << "\n  apex_target: " << num(o.apex_target)
-     << "\n  pitch: " << num(o.pitch) << "\n  cost_of_transport: " << num(o.cost_of_transport)
+     << "\n  pitch: " << num(o.pitch) << "\n  hop_variation: " << num(o.hop_variation)
+     << "\n  cost_of_transport: " << num(o.cost_of_transport)
      << "\n  energy_per_hop: " << num(o.energy_per_hop) << "\n  stability: " << num(o.stability)
      << "\n  fall_penalty: " << num(o.fall_penalty) << "\n";
   const auto& st = s.stability;

@@ -68,6 +68,11 @@ struct ObjectiveSpec {
   double apex_target = 0.55;
   /// Pitch excursion over the scored hops, max φ − min φ [rad].
   double pitch = 1.0;
+  /// Hop-to-hop variation over the scored hops: RMS of the change of the
+  /// per-hop speed [m/s] plus RMS of the change of the per-hop pitch peak
+  /// [rad]; zero for a period-one gait, so it rewards a limit cycle the
+  /// Poincaré analysis can find.
+  double hop_variation = 0.0;
   /// Cost of transport over the scored hops [-] (sim/gait_metrics.h).
   double cost_of_transport = 0.0;
   /// Supply energy per hop over the scored hops [kJ] (for vertical hopping,

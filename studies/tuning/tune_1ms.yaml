@@ -28,13 +28,14 @@ scenario:
 objective:
   speed_error: 20     # RMS of per-hop speed error: 0.1 m/s costs 2 (includes hop-to-hop swings)
   pitch: 1            # pitch excursion over the scored hops [rad]
+  hop_variation: 5    # hop-to-hop RMS change of speed [m/s] + of pitch peak [rad]: rewards a period-one gait
   cost_of_transport: 0.1   # CoT 5 costs 0.5
 constraints:
   pitch_max: 0.35     # [rad] 20 deg nose-up
   pitch_min: -0.35    # [rad] 20 deg nose-down, the lower end of the issue's band
 algorithm:
   name: cmaes
-  max_evaluations: 96
+  max_evaluations: 128
   population: 8
   initial_step: 0.08
   seed: 1
