@@ -90,6 +90,13 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
     return md.str();
   }
   const auto& fl = rep.floquet;
+  if (!(rep.fixed_point.residual <= 1e-3))
+    md << "**No period-one limit cycle.** After " << o.settle << " settling apexes and "
+       << rep.fixed_point.iterations << " Newton iterations the apex state still moves by "
+       << rep.fixed_point.residual
+       << " (scaled ∞-norm) per stride, far above the map's noise: the gait is not periodic "
+          "from stride to stride, and the multipliers below are those of the linearization at a "
+          "point that is not a fixed point. They do not certify stability.\n\n";
   md << "| quantity | value |\n|---|---|\n"
      << "| verdict | **" << toString(fl.verdict) << "** |\n"
      << "| spectral radius | " << fl.spectral_radius << " |\n"

@@ -389,6 +389,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     MapReader r(top.child("acceptance"), origin, "acceptance");
     auto& a = s.acceptance;
     a.duration = r.number("duration", a.duration, 1, 120);
+    a.no_fall_up_to = r.number("no_fall_up_to", a.no_fall_up_to, -3, kInf);
     a.speed_error_max = r.number("speed_error_max", a.speed_error_max, 0, kInf);
     a.speed_rms_max = r.number("speed_rms_max", a.speed_rms_max, 0, kInf);
     a.pitch_max = r.number("pitch_max", a.pitch_max, -1.5, kInf);
@@ -472,7 +473,8 @@ std::string toYaml(const Study& s) {
      << "\n  f_tolerance: " << num(a.f_tolerance) << "\n  penalty_weight: "
      << num(a.penalty_weight) << "\n  fd_step: " << num(a.fd_step) << "\n";
   const auto& ac = s.acceptance;
-  os << "acceptance:\n  duration: " << num(ac.duration) << "\n  speed_error_max: "
+  os << "acceptance:\n  duration: " << num(ac.duration)
+     << "\n  no_fall_up_to: " << num(ac.no_fall_up_to) << "\n  speed_error_max: "
      << num(ac.speed_error_max) << "\n  speed_rms_max: " << num(ac.speed_rms_max)
      << "\n  pitch_max: " << num(ac.pitch_max) << "\n  pitch_min: " << num(ac.pitch_min)
      << "\n  period_min: " << num(ac.period_min) << "\n  period_max: " << num(ac.period_max)

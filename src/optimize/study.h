@@ -123,7 +123,11 @@ struct AlgorithmSpec {
 
 /// What `hoptune check` verifies on the committed best set.
 struct AcceptanceSpec {
-  double duration = 20.0;             ///< Re-simulated duration [s]; no fall allowed.
+  double duration = 20.0;             ///< Re-simulated duration [s].
+  /// Speeds up to this one must not fall within `duration` (a gait library
+  /// states the highest speed it reaches); above it a fall is reported but
+  /// accepted, and the other criteria are not applied [m/s].
+  double no_fall_up_to = 1e300;
   double speed_error_max = 1e300;     ///< |mean speed − ẋ_d| over the scored hops ≤ [m/s].
   double speed_rms_max = 1e300;       ///< RMS per-hop speed error ≤ [m/s].
   double pitch_max = 1e300;           ///< [rad]

@@ -180,11 +180,17 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
 
     const sim::GaitMetrics& m = it.run.metrics;
     const double rms = speedRms(it.run.result.summary, it.speed, study.window);
-    add(it.label, "no fall in " + fmt(ac.duration) + " s", "-",
-        m.fell ? "fell: " + m.fall_detail : "no fall", !m.fell);
+    const bool required = it.speed <= ac.no_fall_up_to;
+    add(it.label,
+        "no fall in " + fmt(ac.duration) + " s" + (required ? "" : " (not required above " +
+                                                                       fmt(ac.no_fall_up_to) + " m/s)"),
+        "-", m.fell ? "fell: " + m.fall_detail : "no fall", !m.fell || !required);
     auto crit = [&](const std::string& what, double value, bool ok) {
       add(it.label, what, "-", fmt(value), ok && std::isfinite(value));
     };
+    if (!required && m.fell) {
+      // Beyond the stated reach: only reproduction is checked.
+    } else {
     if (ac.speed_error_max < kInf)
       crit("speed error <= " + fmt(ac.speed_error_max) + " m/s", m.speed_error,
            m.speed_error <= ac.speed_error_max);
@@ -198,6 +204,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
       crit("period in [" + fmt(ac.period_min) + ", " + fmt(ac.period_max) + "] s", m.mean_period,
            m.mean_period >= ac.period_min && m.mean_period <= ac.period_max);
 
+    }
     // Recorded numbers reproduce.
     if (it.summary.contains("acceptance_run")) {
       const json& rec = it.summary["acceptance_run"];
@@ -205,7 +212,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
           {"mean_speed", m.mean_speed},       {"speed_rms", rms},
           {"mean_period", m.mean_period},     {"pitch_min", m.pitch_min},
           {"pitch_max", m.pitch_max},         {"cost_of_transport", m.cost_of_transport},
-          {"hops", static_cast<double>(m.hops)}};
+          {"hops", static_cast<double>(m.hops)}, {"duration", m.duration}};
       for (const auto& [key, value] : now) {
         const double r = num(rec, key);
         add(it.label, std::string("reproduces: ") + key, fmt(r), fmt(value), reproduces(r, value));

@@ -378,7 +378,14 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   sim::makeDirectories(opt.out);
 
   const std::string resolved = toYaml(study);
-  Checkpoint checkpoint(opt.out + "/checkpoint.json", fnv1a(resolved));
+  // The checkpoint belongs to what decides the evaluations: the resolved
+  // study without its description and acceptance criteria, which only
+  // `hoptune check` reads (acceptance is the last section of toYaml).
+  std::string evaluated = resolved.substr(0, resolved.find("\nacceptance:\n"));
+  evaluated.erase(evaluated.find("\ndescription: "),
+                  evaluated.find('\n', evaluated.find("\ndescription: ") + 1) -
+                      evaluated.find("\ndescription: "));
+  Checkpoint checkpoint(opt.out + "/checkpoint.json", fnv1a(evaluated));
   if (opt.resume) {
     checkpoint.load();
     std::fprintf(stderr, "study %s: resuming with %d checkpointed evaluations\n",
@@ -555,14 +562,20 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
         go.initial = study.initial;
         for (int k = 1; k >= 0; --k) {
           std::fprintf(stderr, "study %s: stability of the %s set\n", label, k ? "best" : "start");
-          const GaitStability g = analyzeGait(model, k ? best_params : start_at, speed, go);
-          rho[k] = g.spectral_radius();
-          rho_note[k] = g.ok ? (g.residual() <= study.stability.residual_max
-                                    ? ""
-                                    : "no period-one cycle (residual " + fmt(g.residual()) + ")")
+          // The best set gets the full report (step-size study, decay check);
+          // the start set only its spectral radius.
+          GaitStabilityOptions gk = go;
+          gk.step_study = gk.check_decay = k == 1;
+          const GaitStability g = analyzeGait(model, k ? best_params : start_at, speed, gk);
+          // A spectral radius means something only at a fixed point: none is
+          // recorded for a gait without a period-one cycle.
+          const bool cycle = g.ok && g.residual() <= study.stability.residual_max;
+          rho[k] = cycle ? g.spectral_radius() : NAN;
+          rho_note[k] = g.ok ? (cycle ? ""
+                                      : "no period-one cycle (residual " + fmt(g.residual()) + ")")
                              : g.failure;
           if (k == 1)
-            writeStabilityReport(g, model, best_params, go, "best_params.yaml", study.model_file,
+            writeStabilityReport(g, model, best_params, gk, "best_params.yaml", study.model_file,
                                  dir + "/stability");
         }
         summary["spectral_radius"] = nullable(rho[1]);

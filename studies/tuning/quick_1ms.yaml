@@ -33,6 +33,6 @@ algorithm:
   penalty_weight: 10
 stability:
   settle: 10
-  newton: 1
+  newton: 0   # analyse the settled point: keeps the main job to a few minutes
 acceptance:
   duration: 20
