@@ -142,6 +142,8 @@ std::vector<std::string> CandidateEvaluator::constraintNames() const {
   if (c.pitch_min > -kInf) n.push_back("pitch_min");
   if (c.leg_angle_max < kInf) n.push_back("leg_angle_max");
   if (c.current_max < kInf) n.push_back("current_max");
+  if (c.speed_rms_max < kInf) n.push_back("speed_rms_max");
+  if (c.spectral_radius_max < kInf) n.push_back("spectral_radius_max");
   return n;
 }
 
@@ -202,7 +204,8 @@ ScenarioScore CandidateEvaluator::scoreScenario(const controller::FsmParams& par
     t.hop_variation = hopVariation(run.summary, study_.window);
     t.cost_of_transport = std::isfinite(m.cost_of_transport) ? m.cost_of_transport : 1e3;
     t.energy_per_hop = m.supply_energy_per_hop / 1000.0;
-    if (o.stability > 0 && sc.member == 0) {
+    const bool need_rho = o.stability > 0 || study_.constraints.spectral_radius_max < kInf;
+    if (need_rho && sc.member == 0) {
       GaitStabilityOptions so;
       so.accuracy = study_.stability.accuracy;
       so.settle = study_.stability.settle;
@@ -233,6 +236,10 @@ ScenarioScore CandidateEvaluator::scoreScenario(const controller::FsmParams& par
     if (c.current_max < kInf)
       out.constraints.push_back(
           (std::max({params.i_c, params.i1_max, params.i2_max}) - c.current_max) / kCurrentUnit);
+    if (c.speed_rms_max < kInf) out.constraints.push_back((t.speed_rms - c.speed_rms_max) / 0.1);
+    if (c.spectral_radius_max < kInf)
+      out.constraints.push_back(
+          sc.member == 0 ? (t.spectral_radius - c.spectral_radius_max) / 0.1 : -1.0);
   } catch (const std::exception& e) {
     fail(std::string("exception: ") + e.what(), 0);
   }

@@ -203,6 +203,8 @@ int ConstraintSpec::count() const {
   n += pitch_min > -kInf;
   n += leg_angle_max < kInf;
   n += current_max < kInf;
+  n += speed_rms_max < kInf;
+  n += spectral_radius_max < kInf;
   return n;
 }
 
@@ -352,6 +354,8 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     c.pitch_min = r.number("pitch_min", c.pitch_min, -kInf, 1.5);
     c.leg_angle_max = r.number("leg_angle_max", c.leg_angle_max, 0, kInf);
     c.current_max = r.number("current_max", c.current_max, 0, kInf);
+    c.speed_rms_max = r.number("speed_rms_max", c.speed_rms_max, 0, kInf);
+    c.spectral_radius_max = r.number("spectral_radius_max", c.spectral_radius_max, 0, kInf);
     r.finish();
   }
   {
@@ -465,7 +469,8 @@ std::string toYaml(const Study& s) {
   const auto& c = s.constraints;
   os << "constraints:\n  pitch_max: " << num(c.pitch_max) << "\n  pitch_min: " << num(c.pitch_min)
      << "\n  leg_angle_max: " << num(c.leg_angle_max) << "\n  current_max: " << num(c.current_max)
-     << "\n";
+     << "\n  speed_rms_max: " << num(c.speed_rms_max)
+     << "\n  spectral_radius_max: " << num(c.spectral_radius_max) << "\n";
   const auto& a = s.algorithm;
   os << "algorithm:\n  name: " << a.name << "\n  max_evaluations: " << a.max_evaluations
      << "\n  seed: " << a.seed << "\n  initial_step: " << num(a.initial_step)

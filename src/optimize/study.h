@@ -100,12 +100,17 @@ struct StabilitySpec {
 };
 
 /// Inequality constraints on each scenario's result (a fallen candidate
-/// violates all of them). Infinite = not constrained.
+/// violates all of them). Infinite = not constrained. Units of g: 0.1 rad
+/// for angles, 1 mA for currents, 0.1 m/s for speeds, 0.1 for the radius.
 struct ConstraintSpec {
   double pitch_max = 1e300;      ///< Max pitch over the scored hops ≤ [rad].
   double pitch_min = -1e300;     ///< Min pitch over the scored hops ≥ [rad].
   double leg_angle_max = 1e300;  ///< |θ_f| of every commanded touchdown ≤ [rad].
   double current_max = 1e300;    ///< i_c, i1_max and i2_max ≤ [A].
+  double speed_rms_max = 1e300;  ///< RMS per-hop speed error ≤ [m/s] (tracking).
+  /// Spectral radius of the apex map ≤ (computed as for the stability term,
+  /// on the first scenario of each speed; expensive) [-].
+  double spectral_radius_max = 1e300;
   int count() const;             ///< Number of active (finite) constraints.
 };
 
