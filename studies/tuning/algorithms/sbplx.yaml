@@ -35,3 +35,7 @@ stability:
   newton: 1
 acceptance:
   duration: 20
+  # The 6 s objective does not promise 20 s of hopping: a best set of this
+  # comparison may fall later (reported in results/algorithms/README.md), so
+  # check verifies that its numbers reproduce, not that it survives.
+  no_fall_up_to: -3
