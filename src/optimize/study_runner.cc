@@ -648,6 +648,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
 
   if (library) {
     std::ostringstream md, dat;
+    bool any_rho = false;
     md << "# Gait library: " << study.name << "\n\nOne tuned set per desired speed ("
        << study.algorithm.name << ", " << study.algorithm.max_evaluations
        << " evaluations each" << (study.warm_start ? ", each speed started from the previous best" : "")
@@ -665,20 +666,54 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
          << " … " << fmt(g("pitch_max") * 180 / M_PI, "%.1f") << " | "
          << fmt(g("cost_of_transport"), "%.2f") << " | " << fmt(rho, "%.3f") << " | ["
          << speedDirName(s.speed) << "](" << speedDirName(s.speed) << "/comparison.md) |\n";
-      dat << s.speed << " " << (std::isfinite(rho) ? rho : NAN) << " " << g("mean_speed") << "\n";
+      dat << s.speed << " " << g("mean_speed") << " " << g("speed_rms") << " " << (fell ? 1 : 0)
+          << " " << (std::isfinite(rho) ? rho : NAN) << "\n";
+      any_rho = any_rho || std::isfinite(rho);
     }
+    // The reach, stated plainly.
+    double reach = NAN, fastest = -INFINITY, fastest_at = NAN, fastest_rms = NAN;
+    for (const auto& s : outcome.speeds) {
+      const json& a = s.summary.contains("acceptance_run") ? s.summary["acceptance_run"] : json();
+      if (!a.is_object()) break;
+      if (a.value("fell", true)) break;
+      reach = s.speed;
+    }
+    for (const auto& s : outcome.speeds) {
+      const json& a = s.summary.contains("acceptance_run") ? s.summary["acceptance_run"] : json();
+      if (!a.is_object() || a.value("fell", true)) continue;
+      const double v = fromNullable(a["mean_speed"]);
+      if (v > fastest) {
+        fastest = v;
+        fastest_at = s.speed;
+        fastest_rms = fromNullable(a["speed_rms"]);
+      }
+    }
+    md << "\n**Reach:** every desired speed up to " << fmt(reach, "%.2f")
+       << " m/s hops for " << fmt(study.acceptance.duration, "%.0f")
+       << " s without falling; the fastest achieved mean speed of a gait that did not fall is "
+       << fmt(fastest, "%.2f") << " m/s (at ẋ_d = " << fmt(fastest_at, "%.2f")
+       << " m/s, per-hop RMS error " << fmt(fastest_rms, "%.2f") << " m/s).\n";
     md << "\n![library](library.png)\n";
     sim::writeFileAtomic(opt.out + "/library.md", md.str());
     sim::writeFileAtomic(opt.out + "/library.dat", dat.str());
-    const std::string gp =
+    // Achieved against desired speed (the diagonal is perfect tracking), the
+    // per-hop RMS error as bars, falls marked; the spectral radius on the
+    // right axis where a speed has a period-one cycle.
+    const std::string d = "'" + opt.out + "/library.dat'";
+    std::string gp =
         "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" + opt.out +
-        "/library.png'\nset grid\nset xlabel 'desired speed [m/s]'\nset ylabel 'spectral radius'\n"
-        "set y2label 'achieved mean speed [m/s]'\nset y2tics\nset ytics nomirror\n"
-        "set arrow from graph 0, first 1 to graph 1, first 1 nohead dt 2\n"
-        "plot '" + opt.out + "/library.dat' u 1:2 w lp pt 7 lw 2 t 'spectral radius', '' u 1:3 "
-        "axes x1y2 w lp pt 5 lw 1 t 'mean speed'\n";
+        "/library.png'\nset grid\nset key top left noenhanced\nset xlabel 'desired speed [m/s]'\n"
+        "set ylabel 'achieved mean speed [m/s]'\nset xrange [-0.1:*]\nset yrange [*:*]\n";
+    std::string plot = "plot x w l dt 2 lc rgb '#7f7f7f' t 'achieved = desired', " + d +
+                       " u 1:($4==0?$2:1/0):3 w yerrorbars pt 7 lc rgb '#1f77b4' "
+                       "t 'mean speed, bar = per-hop RMS error', " +
+                       d + " u 1:($4==1?$2:1/0) w p pt 2 ps 2 lc rgb '#d62728' t 'fell within 20 s'";
+    if (any_rho) {
+      gp += "set y2label 'spectral radius'\nset y2tics\nset ytics nomirror\n";
+      plot += ", " + d + " u 1:5 axes x1y2 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius'";
+    }
     std::string err;
-    if (!sim::runGnuplot(gp, opt.out + "/library.gp", &err))
+    if (!sim::runGnuplot(gp + plot + "\n", opt.out + "/library.gp", &err))
       std::fprintf(stderr, "study: library plot: %s\n", err.c_str());
   }
   checkpoint.save();
