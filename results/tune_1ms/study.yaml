@@ -1,0 +1,84 @@
+# Resolved study (every default filled in), written by hoptune study.
+name: tune_1ms
+description: "CMA-ES tuning of eleven FSM gains at 1.0 m/s from the hand-tuned baseline"
+model: "studies/models/kenken.yaml"
+start: "studies/fsm_baseline.yaml"
+parameters:
+  k_p: {lower: 0.004, upper: 0.04, initial: 0.01149, scale: log}
+  phi_d: {lower: -0.3, upper: 0.05, initial: -0.11187, scale: linear}
+  i_c: {lower: 0.0004, upper: 0.002, initial: 0.00086, scale: linear}
+  k_f: {lower: 0, upper: 0.2, initial: 0.06914, scale: linear}
+  theta_b: {lower: 0.1, upper: 0.35, initial: 0.18773, scale: linear}
+  k_d: {lower: 0.0001, upper: 0.003, initial: 0.00055, scale: log}
+  k_neutral: {lower: 0.2, upper: 1.2, initial: 0.57035, scale: linear}
+  zdot_d: {lower: 0.5, upper: 2, initial: 1.9906, scale: linear}
+  r_0: {lower: 0.44, upper: 0.51, initial: 0.49154, scale: linear}
+  f_s: {lower: 3, upper: 8, initial: 4.78169, scale: linear}
+  k_1: {lower: 0.02, upper: 0.1, initial: 0.05, scale: linear}
+scenario:
+  speeds: [1]
+  warm_start: true
+  duration: 10
+  window: 12
+  initial: {drop_height: 0.1, leg_length: 0.45, forward_speed: 0}
+ensemble:
+  members: 0
+  seed: 1
+  include_nominal: true
+  reduce: mean
+  drop_height: 0
+  forward_speed: 0
+  relative: {}
+held_out:
+  members: 0
+  seed: 1
+  include_nominal: true
+  reduce: mean
+  drop_height: 0
+  forward_speed: 0
+  relative: {}
+objective:
+  speed_error: 20
+  period: 0
+  period_target: 0.5
+  apex_height: 0
+  apex_target: 0.55
+  pitch: 1
+  hop_variation: 5
+  cost_of_transport: 0.1
+  energy_per_hop: 0
+  stability: 0
+  fall_penalty: 100
+stability:
+  accuracy: 1e-09
+  settle: 10
+  epsilon: 1e-05
+  newton: 1
+  no_cycle_radius: 2
+  residual_max: 0.001
+constraints:
+  pitch_max: 0.35
+  pitch_min: -0.35
+  leg_angle_max: inf
+  current_max: inf
+algorithm:
+  name: cmaes
+  max_evaluations: 128
+  seed: 1
+  initial_step: 0.08
+  population: 8
+  x_tolerance: 0.0001
+  f_tolerance: 1e-06
+  penalty_weight: 10
+  fd_step: 0.02
+acceptance:
+  duration: 20
+  speed_error_max: 0.15
+  speed_rms_max: inf
+  pitch_max: 0.45
+  pitch_min: -0.45
+  period_min: 0.4
+  period_max: 0.6
+  spectral_radius_max: inf
+  reproduce_abs: 1e-06
+  reproduce_rel: 1e-06
