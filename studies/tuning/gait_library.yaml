@@ -39,3 +39,6 @@ stability:
   newton: 1
 acceptance:
   duration: 20
+  # The reach stated by results/gait_library/library.md: every speed up to
+  # 2.0 m/s desired hops 20 s without falling; 2.25 and 2.5 fall.
+  no_fall_up_to: 2.0
