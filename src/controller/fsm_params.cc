@@ -44,12 +44,6 @@ std::string formatRange(const FsmParamField& field) {
          "] " + field.unit;
 }
 
-const FsmParamField* findField(std::string_view key) {
-  for (const FsmParamField& field : kFsmParamFields) {
-    if (key == field.key) return &field;
-  }
-  return nullptr;
-}
 
 std::string validKeyList() {
   std::string list;
@@ -118,7 +112,7 @@ FsmParams fromNode(const YAML::Node& root, const std::string& source) {
     const YAML::Node& value_node = entry.second;
     const std::string key =
         key_node.IsScalar() ? key_node.Scalar() : describeNode(key_node);
-    const FsmParamField* field = findField(key);
+    const FsmParamField* field = findFsmParamField(key);
     if (field == nullptr) {
       throw ParamError(where(source, key_node.Mark()) + ": unknown key '" +
                        key + "' (value " + describeNode(value_node) +
@@ -177,7 +171,7 @@ void validate(const FsmParams& params, const std::string& source) {
   const std::string reach_range = "[" + formatNumber(reach_min) + ", " +
                                   formatNumber(reach_max) + "] m";
   for (const char* key : {"r_max", "r_0", "r_ret"}) {
-    const FsmParamField& field = *findField(key);
+    const FsmParamField& field = *findFsmParamField(key);
     const double value = params.*(field.member);
     if (!(value >= reach_min && value <= reach_max)) {
       throwOutOfRange(source, field, value, reach_range,
@@ -187,7 +181,7 @@ void validate(const FsmParams& params, const std::string& source) {
   // The low-pass cut-off must lie below the Nyquist frequency.
   const double nyquist = 0.5 / params.sample_period;
   if (!(params.rate_cutoff_frequency < nyquist)) {
-    const FsmParamField& field = *findField("rate_cutoff_frequency");
+    const FsmParamField& field = *findFsmParamField("rate_cutoff_frequency");
     throwOutOfRange(source, field, params.rate_cutoff_frequency,
                     "[" + formatNumber(field.min) + ", " +
                         formatNumber(nyquist) + ") Hz",
@@ -244,6 +238,13 @@ void writeFsmParams(const FsmParams& params, const std::string& path) {
   file << fsmParamsToYaml(params);
   file.close();
   if (!file) throw ParamError(path + ": write failed");
+}
+
+const FsmParamField* findFsmParamField(std::string_view key) {
+  for (const FsmParamField& field : kFsmParamFields) {
+    if (key == field.key) return &field;
+  }
+  return nullptr;
 }
 
 }  // namespace hoptune::controller

@@ -23,6 +23,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace hoptune::controller {
 
@@ -197,6 +198,9 @@ inline constexpr std::array<FsmParamField, 33> kFsmParamFields{{
     {"switch_debounce_time", "s", 0.0, 0.1, &FsmParams::switch_debounce_time},
     {"phidot_ext", "rad/s", -10.0, 10.0, &FsmParams::phidot_ext},
 }};
+
+/// The entry of kFsmParamFields with this key, or nullptr.
+const FsmParamField* findFsmParamField(std::string_view key);
 
 /// True for a 0/1 switch of an extension: unit "-" and range [0, 1];
 /// validate() accepts only 0 or 1 for it.

@@ -160,12 +160,6 @@ class MapReader {
   std::set<std::string> known_;
 };
 
-const controller::FsmParamField* findFsmField(const std::string& key) {
-  for (const auto& f : controller::kFsmParamFields)
-    if (key == f.key) return &f;
-  return nullptr;
-}
-
 void readEnsemble(MapReader& parent, const std::string& key, const std::string& origin,
                   EnsembleSpec& e) {
   if (!parent.has(key)) return;
@@ -253,7 +247,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     MapReader pr(params, origin, "parameters");
     for (const auto& kv : params) {
       const std::string key = kv.first.as<std::string>();
-      const controller::FsmParamField* f = findFsmField(key);
+      const controller::FsmParamField* f = controller::findFsmParamField(key);
       if (!f || controller::isSwitch(*f) || key == "xdot_d") {
         std::string list;
         for (const auto& g : controller::kFsmParamFields)

@@ -165,16 +165,15 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
     const json& values = it.summary.contains("best") && it.summary["best"].contains("values")
                              ? it.summary["best"]["values"]
                              : json();
-    for (const auto& p : study.parameters)
-      for (const auto& f : controller::kFsmParamFields)
-        if (p.key == f.key) {
-          const bool rec = values.is_object() && values.contains(p.key) && values[p.key].is_number();
-          if ((!rec || values[p.key].get<double>() != it.params.*(f.member)) &&
-              (", " + diff + ",").find(", " + p.key + ",") == std::string::npos) {
-            same = false;
-            diff += (diff.empty() ? "" : ", ") + std::string("best.values.") + p.key;
-          }
-        }
+    for (const auto& p : study.parameters) {
+      const controller::FsmParamField& f = *controller::findFsmParamField(p.key);
+      const bool rec = values.is_object() && values.contains(p.key) && values[p.key].is_number();
+      if ((!rec || values[p.key].get<double>() != it.params.*(f.member)) &&
+          (", " + diff + ",").find(", " + p.key + ",") == std::string::npos) {
+        same = false;
+        diff += (diff.empty() ? "" : ", ") + std::string("best.values.") + p.key;
+      }
+    }
     add(it.label, "best_params.yaml = recorded best", "-", same ? "identical" : "differs: " + diff,
         same);
 

@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "controller/checksum.h"
 #include "optimize/gait_stability.h"
 #include "optimize/search/search.h"
 #include "sim/atomic_file.h"
@@ -25,8 +26,7 @@ using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
 const controller::FsmParamField& field(const std::string& key) {
-  for (const auto& f : controller::kFsmParamFields)
-    if (key == f.key) return f;
+  if (const auto* f = controller::findFsmParamField(key)) return *f;
   throw StudyError("unknown FSM parameter '" + key + "'");
 }
 
@@ -41,17 +41,6 @@ std::string keyOf(const std::vector<double>& u) {
     k += b;
   }
   return k;
-}
-
-std::string fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
 }
 
 std::string hms(double s) {
@@ -385,7 +374,8 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   evaluated.erase(evaluated.find("\ndescription: "),
                   evaluated.find('\n', evaluated.find("\ndescription: ") + 1) -
                       evaluated.find("\ndescription: "));
-  Checkpoint checkpoint(opt.out + "/checkpoint.json", fnv1a(evaluated));
+  Checkpoint checkpoint(opt.out + "/checkpoint.json",
+                        controller::toHex64(controller::fnv1a64(evaluated)));
   if (opt.resume) {
     checkpoint.load();
     std::fprintf(stderr, "study %s: resuming with %d checkpointed evaluations\n",
