@@ -4,9 +4,11 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
+#include "sim/controller_state_json.h"
 #include "sim/fsm_source.h"
 #include "sim/recording_source.h"
 #include "sim/udp_source.h"
@@ -141,6 +143,22 @@ int runSimulate(const SimulateArgs& a) {
     run.input_kind = "udp";
     run.title = "FSM controller over " + a.controller;
     extra["controller"] = a.controller;
+  }
+  if (run.options.initial.kind == sim::InitialCondition::Kind::kFile) {
+    // A state file written by `hoptune poincare` also holds the controller's
+    // memory and the time of its last sample: restore both, so the run
+    // continues the stride instead of restarting the controller.
+    const std::optional<sim::ControllerSnapshot> snap =
+        sim::readControllerSnapshot(run.options.initial.state_file);
+    if (snap && fsm) {
+      fsm->mutableState() = snap->fsm;
+      run.options.sample_at_start = false;
+      run.options.last_sample_time = snap->last_sample_time;
+      extra["controller_state"] = "restored from " + run.options.initial.state_file;
+    } else if (snap) {
+      std::cerr << "simulate: " << run.options.initial.state_file
+                << ": its controller memory is for --controller fsm and is not used here\n";
+    }
   }
   std::unique_ptr<sim::RecordingSource> recorder;
   if (!a.sensor_log.empty()) {

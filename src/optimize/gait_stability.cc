@@ -11,6 +11,7 @@
 #include "optimize/map_pool.h"
 #include "optimize/poincare_plots.h"
 #include "sim/atomic_file.h"
+#include "sim/controller_state_json.h"
 
 namespace hoptune::optimize {
 
@@ -124,8 +125,8 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
   if (rep.decay_done) md << "![decay](decay.png)\n";
   md << "\nRerun from the fixed point: `hoptune simulate --controller fsm --params "
      << params_file << " --speed " << r.desired_speed
-     << " --initial fixed_point_state.json` (the file holds the plant state; the controller "
-        "starts in SWING with fresh memory, so the first stride differs slightly).\n";
+     << " --initial fixed_point_state.json` (the file holds the plant state, the controller's memory "
+        "and the phase of its sample clock, so the run continues the cycle).\n";
   return md.str();
 }
 
@@ -154,7 +155,10 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
   SimTK::State s;
   controller::FsmState fsm;
   map.unpack(km, p, s, fsm);
-  sim::saveStateJson(km, s, dir + "/fixed_point_state.json");
+  // unpack() puts the last controller sample at t = 0 and the section at
+  // t = clock phase; the file keeps both, and the controller's memory.
+  const sim::ControllerSnapshot snapshot{fsm, 0.0};
+  sim::saveStateJson(km, s, dir + "/fixed_point_state.json", &snapshot);
 }
 
 }  // namespace hoptune::optimize

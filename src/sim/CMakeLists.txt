@@ -3,6 +3,7 @@ add_library(hoptune_sim
   apex_watcher.cc
   atomic_file.cc
   control_sampler.cc
+  controller_state_json.cc
   fsm_source.cc
   gait_metrics.cc
   hardware_export.cc

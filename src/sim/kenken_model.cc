@@ -8,6 +8,7 @@
 #include "controller/four_bar.h"
 #include "sim/apex_watcher.h"
 #include "sim/control_sampler.h"
+#include "sim/controller_state_json.h"
 
 namespace hoptune::sim {
 namespace {
@@ -310,7 +311,8 @@ Sample KenkenModel::sample(const SimTK::State& s) const {
   return out;
 }
 
-void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::string& path) {
+void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::string& path,
+                   const ControllerSnapshot* controller) {
   nlohmann::json j;
   j["format"] = "hoptune-state-1";
   j["t"] = s.getTime();
@@ -326,6 +328,7 @@ void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::s
   };
   j["hip"] = act(model.hip());
   j["knee"] = act(model.knee());
+  if (controller != nullptr) j["controller"] = controllerSnapshotJson(*controller);
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);

@@ -27,6 +27,8 @@
 
 namespace hoptune::sim {
 
+struct ControllerSnapshot;  // sim/controller_state_json.h
+
 class ApexWatcher;
 class ControlSampler;
 class InputSource;
@@ -153,8 +155,11 @@ class KenkenModel {
 /// Writes the state with named entries as JSON: q, u, each actuator's
 /// spool, spool rate, chamber states and held current. The two energy
 /// integrals of each actuator are bookkeeping, not dynamics, and restart at
-/// zero when the file is loaded.
-void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::string& path);
+/// zero when the file is loaded. With `controller`, the file also carries
+/// the FSM controller's memory and sample-clock time
+/// (sim/controller_state_json.h), so a run can continue the same stride.
+void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::string& path,
+                   const ControllerSnapshot* controller = nullptr);
 /// Reads a state written by saveStateJson(). Throws std::runtime_error.
 void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string& path);
 
