@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -87,7 +88,12 @@ TEST(StrideMapTest, StateFileWithControllerMemoryContinuesTheStride) {
   const StrideResult direct = map.apply(start.next);
   ASSERT_TRUE(direct.ok) << direct.reason;
 
-  const std::string path = "stride_map_state_" + std::to_string(::getpid()) + ".json";
+  const std::string path =
+      ::testing::TempDir() + "stride_map_state_" + std::to_string(::getpid()) + ".json";
+  struct RemoveOnExit {
+    std::string path;
+    ~RemoveOnExit() { std::remove(path.c_str()); }
+  } remove_on_exit{path};
   {
     KenkenModel model(map.model());
     SimTK::State s;
@@ -111,7 +117,6 @@ TEST(StrideMapTest, StateFileWithControllerMemoryContinuesTheStride) {
   opt.last_sample_time = snap->last_sample_time;
   opt.accuracy = 1e-7;
   const RunResult run = runSimulation(model, &source, opt);
-  std::remove(path.c_str());
   ASSERT_EQ(run.summary.end, EndReason::kSection) << run.summary.detail;
   const SectionPoint again =
       map.pack(model, run.final_state, source.state(), model.sampler().lastSampleTime());
