@@ -99,11 +99,9 @@ void KenkenStrideMap::unpack(const KenkenModel& model, const SectionPoint& p, Si
                 c.q3 + x[37]};
 }
 
-namespace {
-
-StrideResult finishStride(const KenkenStrideMap& map, const KenkenModel& model,
-                          const FsmSource& source, const RunResult& run, double start_time,
-                          double start_x) {
+StrideResult KenkenStrideMap::finishAtSample(KenkenModel& model, FsmSource& source,
+                                             const RunResult& run, double start_time,
+                                             double start_x) const {
   StrideResult r;
   if (run.summary.end != EndReason::kSection) {
     r.reason = std::string(toString(run.summary.end)) +
@@ -116,7 +114,45 @@ StrideResult finishStride(const KenkenStrideMap& map, const KenkenModel& model,
                controller::toString(source.state().phase) + ")";
     return r;
   }
-  r.next = map.pack(model, run.final_state, source.state(), model.sampler().lastSampleTime());
+  // From the localized apex to the controller's next sample, which is then
+  // taken: the section point is a sample instant (clock phase 0), so the map
+  // is one of the sampled system and its fixed point a true periodic orbit.
+  const double last_sample = model.sampler().lastSampleTime();
+  const double t_sample = last_sample + model_.simulation.control_period;
+  SimTK::State s = run.final_state;
+  if (t_sample > s.getTime()) {
+    RunOptions opt;
+    opt.duration = t_sample - s.getTime();
+    opt.record = false;
+    opt.sample_at_start = false;
+    opt.last_sample_time = last_sample;
+    opt.accuracy = accuracy_;
+    const RunResult rest = runSimulationFrom(model, &source, s, opt);
+    if (rest.summary.end != EndReason::kCompleted) {
+      r.reason = std::string("after the apex: ") + toString(rest.summary.end) +
+                 (rest.summary.detail.empty() ? "" : ": " + rest.summary.detail);
+      return r;
+    }
+    s = rest.final_state;
+  }
+  // The periodic handler may or may not have fired at the end time (it lies
+  // within rounding of it); take the sample here if it did not.
+  if (!(model.sampler().lastSampleTime() > last_sample)) {
+    model.sampler().setSource(&source);  // a finished run detaches it
+    model.sampler().sampleNow(s);
+  }
+  if (!model.sampler().error().empty()) {
+    r.reason = "controller error at the section sample: " + model.sampler().error();
+    return r;
+  }
+  if (source.state().phase != controller::Phase::SWING) {
+    r.reason = std::string("controller not in SWING at the section sample (") +
+               controller::toString(source.state().phase) + ")";
+    return r;
+  }
+  r.next = pack(model, s, source.state(), model.sampler().lastSampleTime());
+  // The end time and the handler's sample time agree to rounding only.
+  if (std::abs(r.next.clock_phase) < 1e-9) r.next.clock_phase = 0.0;
   r.period = r.next.time - start_time;
   r.distance = r.next.x_position - start_x;
   for (double v : r.next.x)
@@ -127,8 +163,6 @@ StrideResult finishStride(const KenkenStrideMap& map, const KenkenModel& model,
   r.ok = true;
   return r;
 }
-
-}  // namespace
 
 StrideResult KenkenStrideMap::converge(const InitialCondition& initial, int apexes) const {
   try {
@@ -141,7 +175,7 @@ StrideResult KenkenStrideMap::converge(const InitialCondition& initial, int apex
     opt.stop_at_apex = apexes;
     opt.accuracy = accuracy_;
     const RunResult run = runSimulation(model, &source, opt);
-    return finishStride(*this, model, source, run, 0.0, 0.0);
+    return finishAtSample(model, source, run, 0.0, 0.0);
   } catch (const std::exception& e) {
     StrideResult r;
     r.reason = e.what();
@@ -164,7 +198,7 @@ StrideResult KenkenStrideMap::apply(const SectionPoint& start, double max_time) 
     opt.last_sample_time = 0.0;
     opt.accuracy = accuracy_;
     const RunResult run = runSimulationFrom(model, &source, s, opt);
-    return finishStride(*this, model, source, run, start.clock_phase, 0.0);
+    return finishAtSample(model, source, run, start.clock_phase, 0.0);
   } catch (const std::exception& e) {
     StrideResult r;
     r.reason = e.what();

@@ -32,18 +32,25 @@ KenkenStrideMap makeMap() {
   return KenkenStrideMap(loadModelParams(dir + "studies/models/kenken.yaml"), p, 1e-7);
 }
 
-TEST(StrideMapTest, FirstApexIsAFlightApex) {
+TEST(StrideMapTest, FirstSectionIsTheSampleAfterAFlightApex) {
   const KenkenStrideMap map = makeMap();
   const StrideResult r = map.converge(InitialCondition{}, 1);
   ASSERT_TRUE(r.ok) << r.reason;
   ASSERT_EQ(static_cast<int>(r.next.x.size()), map.dimension());
-  // ż = 0 at the section, to the 1e-8 s localization window times g.
-  EXPECT_NEAR(r.next.x[7], 0.0, 1e-6);
-  // The clock phase is a time since the last 0.5 ms sample.
-  EXPECT_GE(r.next.clock_phase, 0.0);
-  EXPECT_LT(r.next.clock_phase, 0.0005 + 1e-12);
+  // At most one 0.5 ms sample after the apex: -g T <= zdot <= 0.
+  const double T = map.model().simulation.control_period;
+  EXPECT_LE(r.next.x[7], 1e-6);
+  EXPECT_GE(r.next.x[7], -9.81 * T - 1e-6);
+  // A sample instant: clock phase 0, and the estimator's stored positions
+  // are the positions of this very sample (offsets exactly 0).
+  EXPECT_EQ(r.next.clock_phase, 0.0);
+  for (int i = 32; i < 38; ++i) EXPECT_EQ(r.next.x[i], 0.0) << KenkenStrideMap::names()[i];
   // The controller is in flight: time since lift-off is positive.
   EXPECT_GT(r.next.x[21], 0.0);
+  // A stride of the sampled system lasts a whole number of samples.
+  const StrideResult next = map.apply(r.next);
+  ASSERT_TRUE(next.ok) << next.reason;
+  EXPECT_NEAR(std::remainder(next.period, T), 0.0, 1e-9) << next.period;
 }
 
 TEST(StrideMapTest, PackOfUnpackIsTheIdentity) {
@@ -80,7 +87,7 @@ TEST(StrideMapTest, ApplyIsDeterministic) {
 
 // The state file with the controller's memory (what `hoptune poincare`
 // writes as fixed_point_state.json) restarts the same stride: a run from it
-// reaches the apex the stride map reaches from the point itself.
+// reaches the section point the stride map reaches from the point itself.
 TEST(StrideMapTest, StateFileWithControllerMemoryContinuesTheStride) {
   const KenkenStrideMap map = makeMap();
   const StrideResult start = map.converge(InitialCondition{}, 2);
@@ -117,9 +124,9 @@ TEST(StrideMapTest, StateFileWithControllerMemoryContinuesTheStride) {
   opt.last_sample_time = snap->last_sample_time;
   opt.accuracy = 1e-7;
   const RunResult run = runSimulation(model, &source, opt);
-  ASSERT_EQ(run.summary.end, EndReason::kSection) << run.summary.detail;
-  const SectionPoint again =
-      map.pack(model, run.final_state, source.state(), model.sampler().lastSampleTime());
+  const StrideResult end = map.finishAtSample(model, source, run, 0.0, 0.0);
+  ASSERT_TRUE(end.ok) << end.reason;
+  const SectionPoint& again = end.next;
   ASSERT_EQ(again.x.size(), direct.next.x.size());
   for (size_t i = 0; i < again.x.size(); ++i)
     EXPECT_NEAR(again.x[i], direct.next.x[i], 1e-12 * (1 + std::abs(direct.next.x[i])))
