@@ -5,6 +5,8 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <omp.h>
 
@@ -34,6 +36,9 @@ struct PoincareArgs {
   std::string sweep;
   int basin = 0;
   int basin_strides = 12;
+  double basin_tolerance = 1e-2;
+  std::vector<std::string> basin_states = {"phi", "z",   "q1",  "q2",  "q3", "phid",
+                                           "xd",  "zd",  "q1d", "q2d", "q3d"};
 };
 
 optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
@@ -70,9 +75,10 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
   const int n = a.basin;
   bo.axes = {{"z", -0.03, 0.03, n}, {"xd", -0.3, 0.3, n}, {"phi", -0.1, 0.1, n | 1}};
   bo.max_strides = a.basin_strides;
-  // Recovered: every plant state within 1 % of its scale.
-  bo.tolerance = 1e-2;
-  bo.distance_states = {"phi", "z", "q1", "q2", "q3", "phid", "xd", "zd", "q1d", "q2d", "q3d"};
+  // Recovered: every state of --basin-states within --basin-tolerance of its
+  // scale (default: every plant state within 1 %).
+  bo.tolerance = a.basin_tolerance;
+  bo.distance_states = a.basin_states;
   std::fprintf(stderr, "poincare: basin, %d x %d x %d starts, up to %d strides each\n", n, n,
                n | 1, bo.max_strides);
   const optimize::BasinTable t = optimize::estimateBasin(pool, g.report.fixed_point.x, bo);
@@ -175,6 +181,15 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 15))->capture_default_str();
   cmd->add_option("--basin-strides", a->basin_strides, "Strides a basin start may take to recover")
       ->check(CLI::Range(1, 100))->capture_default_str();
+  cmd->add_option("--basin-tolerance", a->basin_tolerance,
+                  "Recovered: each --basin-states state within this fraction of its scale")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  cmd->add_option("--basin-states", a->basin_states,
+                  "States the recovery distance is measured over (comma list of section names, "
+                  "e.g. z,xd,phi,phid for the gait without the swinging leg's rates)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(sim::KenkenStrideMap::names()))
+      ->capture_default_str();
   cmd->callback([a, &exit_code] { exit_code = runPoincare(*a); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -67,7 +68,9 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
   j["params_file"] = params_file;
   j["model_hash"] = sim::modelHash(model);
   j["clock_phase"] = g.start.clock_phase;
-  j["section"] = "flight apex: hip vertical velocity falls through zero, toe off the ground";
+  j["section"] =
+      "the first 0.5 ms controller sample after the flight apex (hip vertical velocity falls "
+      "through zero, toe off the ground)";
   return j;
 }
 
@@ -80,12 +83,13 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
   md.precision(4);
   md << "# Stability of the gait at ẋ_d = " << r.desired_speed << " m/s\n\n"
      << "Parameters `" << params_file << "`, model `" << model_file
-     << "`. Section: flight apex (ż falls through 0 with the toe off the ground), localized by "
-        "Simbody's event handling. Integrator accuracy "
+     << "`. Section: the first 0.5 ms controller sample after the flight apex (ż falls "
+        "through 0 with the toe off the ground, localized by Simbody's event handling), so the "
+        "clock phase is 0 at every point and a fixed point is a periodic orbit of the sampled "
+        "system (src/sim/stride_map.h). Integrator accuracy "
      << o.accuracy << ", finite-difference step ε = " << o.epsilon
      << " of each state's scale. The gait was settled for " << o.settle
-     << " apexes first. Clock phase at the section (time since the last 0.5 ms sample): "
-     << r.start.clock_phase * 1e6 << " µs, held for every application of the map.\n\n";
+     << " apexes first.\n\n";
   if (!r.ok) {
     md << "**Analysis failed:** " << r.failure << "\n";
     return md.str();
@@ -93,11 +97,29 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
   const auto& fl = rep.floquet;
   if (!(rep.fixed_point.residual <= 1e-3))
     md << "**No period-one limit cycle.** After " << o.settle << " settling apexes and "
-       << rep.fixed_point.iterations << " Newton iterations the apex state still moves by "
+       << rep.fixed_point.iterations << " Newton iterations the section state still moves by "
        << rep.fixed_point.residual
        << " (scaled ∞-norm) per stride, far above the map's noise: the gait is not periodic "
           "from stride to stride, and the multipliers below are those of the linearization at a "
           "point that is not a fixed point. They do not certify stability.\n\n";
+  const auto& fp = rep.fixed_point;
+  if (!(fp.residual <= 1e-3) && fp.image.size() == fp.x.size() &&
+      rep.scales.size() == fp.x.size() && rep.names.size() == static_cast<size_t>(fp.x.size())) {
+    // Which coordinates still move, in their own units: it tells a gait that
+    // wanders from one whose swing timing jitters by a sample.
+    std::vector<int> idx(static_cast<size_t>(fp.x.size()));
+    for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+    auto moved = [&](int i) { return std::abs(fp.image[i] - fp.x[i]) / rep.scales[i]; };
+    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return moved(a) > moved(b); });
+    md << "Largest changes over one stride at the reported point:\n\n"
+       << "| state | x | P(x) | change / scale |\n|---|---|---|---|\n";
+    for (size_t k = 0; k < idx.size() && k < 5; ++k) {
+      const int i = idx[k];
+      md << "| " << rep.names[static_cast<size_t>(i)] << " | " << fp.x[i] << " | " << fp.image[i]
+         << " | " << moved(i) << " |\n";
+    }
+    md << "\n";
+  }
   md << "| quantity | value |\n|---|---|\n"
      << "| verdict | **" << toString(fl.verdict) << "** |\n"
      << "| spectral radius | " << fl.spectral_radius << " |\n"

@@ -27,3 +27,10 @@ hoptune_add_test(apps_export_cli_test
   LIBS hoptune_controller)
 target_compile_definitions(apps_export_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_export_cli_test hoptune hoptune-controller)
+
+# simulate --initial with the controller's memory; poincare's basin options.
+hoptune_add_test(apps_state_file_cli_test
+  SOURCES state_file_cli_test.cc
+  LIBS hoptune_sim)
+target_compile_definitions(apps_state_file_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_state_file_cli_test hoptune)
