@@ -61,6 +61,8 @@ constraints:
   pitch_min: -0.35
   leg_angle_max: inf
   current_max: inf
+  speed_rms_max: inf
+  spectral_radius_max: inf
 algorithm:
   name: cmaes
   max_evaluations: 128
@@ -73,6 +75,7 @@ algorithm:
   fd_step: 0.02
 acceptance:
   duration: 20
+  no_fall_up_to: inf
   speed_error_max: 0.15
   speed_rms_max: inf
   pitch_max: 0.45
