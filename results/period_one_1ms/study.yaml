@@ -64,7 +64,7 @@ constraints:
   pitch_min: -0.35
   leg_angle_max: inf
   current_max: inf
-  speed_rms_max: inf
+  speed_rms_max: 0.05
   spectral_radius_max: inf
 algorithm:
   name: cmaes
@@ -80,9 +80,9 @@ acceptance:
   duration: 20
   no_fall_up_to: inf
   speed_error_max: 0.1
-  speed_rms_max: inf
-  pitch_max: 0.45
-  pitch_min: -0.45
+  speed_rms_max: 0.05
+  pitch_max: 0.09
+  pitch_min: -0.35
   period_min: 0.4
   period_max: 0.6
   spectral_radius_max: inf

@@ -52,8 +52,9 @@ stability:
 acceptance:
   duration: 20
   speed_error_max: 0.1       # [m/s] the issue's band
-  pitch_max: 0.45            # [rad]
-  pitch_min: -0.45           # [rad]
+  speed_rms_max: 0.05        # [m/s] per-hop RMS error: what makes this gait the repeating one
+  pitch_max: 0.09            # [rad] +5 deg, the upper end of the issue's band
+  pitch_min: -0.35           # [rad] -20 deg, the lower end of the issue's band
   period_min: 0.4            # [s]
   period_max: 0.6
   reproduce_abs: 1.0e-6
