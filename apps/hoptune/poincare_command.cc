@@ -90,13 +90,7 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
   slice.points.clear();
   for (const auto& p : t.points)
     if (std::abs(p.offsets[2]) < 1e-12) slice.points.push_back({{p.offsets[0], p.offsets[1]}, p.recovered, p.strides, p.final_distance, p.failure});
-  // The slice's own counts (the plot title reports them).
-  slice.recovered = 0;
-  slice.failed = 0;
-  for (const auto& p : slice.points) {
-    slice.recovered += p.recovered ? 1 : 0;
-    slice.failed += p.failure.empty() ? 0 : 1;
-  }
+  optimize::countOutcomes(slice);  // the slice's own counts, which the plot title reports
   optimize::writeBasinPlot(slice, a.out, "basin",
                            "Basin, zero pitch offset: recovered within " +
                                std::to_string(bo.max_strides) + " strides");

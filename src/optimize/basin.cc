@@ -99,10 +99,18 @@ BasinTable estimateBasin(MapPool& pool, const ::Eigen::VectorXd& fixed_point,
       point.recovered = false;
       point.failure = "exception: " + errors[static_cast<std::size_t>(p)];
     }
+  }
+  countOutcomes(table);
+  return table;
+}
+
+void countOutcomes(BasinTable& table) {
+  table.recovered = 0;
+  table.failed = 0;
+  for (const BasinPoint& point : table.points) {
     table.recovered += point.recovered ? 1 : 0;
     table.failed += point.failure.empty() ? 0 : 1;
   }
-  return table;
 }
 
 std::string basinCsv(const BasinTable& table) {

@@ -68,6 +68,10 @@ BasinTable estimateBasin(MapPool& pool, const ::Eigen::VectorXd& fixed_point,
 
 /// CSV text: one column per axis (offset), then recovered (0/1), strides,
 /// final_distance, failure (quoted).
+/// Sets `recovered` and `failed` from the points (after a table is built or
+/// its points filtered, for example to a slice).
+void countOutcomes(BasinTable& table);
+
 std::string basinCsv(const BasinTable& table);
 
 /// Writes basinCsv atomically; throws std::runtime_error naming the path.

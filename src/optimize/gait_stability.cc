@@ -95,30 +95,30 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
     return md.str();
   }
   const auto& fl = rep.floquet;
-  if (!(rep.fixed_point.residual <= 1e-3))
+  const auto& fp = rep.fixed_point;
+  if (!(fp.residual <= 1e-3)) {
     md << "**No period-one limit cycle.** After " << o.settle << " settling apexes and "
-       << rep.fixed_point.iterations << " Newton iterations the section state still moves by "
-       << rep.fixed_point.residual
+       << fp.iterations << " Newton iterations the section state still moves by " << fp.residual
        << " (scaled ∞-norm) per stride, far above the map's noise: the gait is not periodic "
           "from stride to stride, and the multipliers below are those of the linearization at a "
           "point that is not a fixed point. They do not certify stability.\n\n";
-  const auto& fp = rep.fixed_point;
-  if (!(fp.residual <= 1e-3) && fp.image.size() == fp.x.size() &&
-      rep.scales.size() == fp.x.size() && rep.names.size() == static_cast<size_t>(fp.x.size())) {
     // Which coordinates still move, in their own units: it tells a gait that
     // wanders from one whose swing timing jitters by a sample.
-    std::vector<int> idx(static_cast<size_t>(fp.x.size()));
-    for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
-    auto moved = [&](int i) { return std::abs(fp.image[i] - fp.x[i]) / rep.scales[i]; };
-    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return moved(a) > moved(b); });
-    md << "Largest changes over one stride at the reported point:\n\n"
-       << "| state | x | P(x) | change / scale |\n|---|---|---|---|\n";
-    for (size_t k = 0; k < idx.size() && k < 5; ++k) {
-      const int i = idx[k];
-      md << "| " << rep.names[static_cast<size_t>(i)] << " | " << fp.x[i] << " | " << fp.image[i]
-         << " | " << moved(i) << " |\n";
+    const auto n = fp.x.size();
+    if (fp.image.size() == n && rep.scales.size() == n && rep.names.size() == static_cast<size_t>(n)) {
+      std::vector<int> idx(static_cast<size_t>(fp.x.size()));
+      for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+      auto moved = [&](int i) { return std::abs(fp.image[i] - fp.x[i]) / rep.scales[i]; };
+      std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return moved(a) > moved(b); });
+      md << "Largest changes over one stride at the reported point:\n\n"
+         << "| state | x | P(x) | change / scale |\n|---|---|---|---|\n";
+      for (size_t k = 0; k < idx.size() && k < 5; ++k) {
+        const int i = idx[k];
+        md << "| " << rep.names[static_cast<size_t>(i)] << " | " << fp.x[i] << " | " << fp.image[i]
+           << " | " << moved(i) << " |\n";
+      }
+      md << "\n";
     }
-    md << "\n";
   }
   md << "| quantity | value |\n|---|---|\n"
      << "| verdict | **" << toString(fl.verdict) << "** |\n"

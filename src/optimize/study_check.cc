@@ -187,22 +187,20 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
     auto crit = [&](const std::string& what, double value, bool ok) {
       add(it.label, what, "-", fmt(value), ok && std::isfinite(value));
     };
-    if (!required && m.fell) {
-      // Beyond the stated reach: only reproduction is checked.
-    } else {
-    if (ac.speed_error_max < kInf)
-      crit("speed error <= " + fmt(ac.speed_error_max) + " m/s", m.speed_error,
-           m.speed_error <= ac.speed_error_max);
-    if (ac.speed_rms_max < kInf)
-      crit("speed RMS <= " + fmt(ac.speed_rms_max) + " m/s", rms, rms <= ac.speed_rms_max);
-    if (ac.pitch_max < kInf)
-      crit("pitch max <= " + fmt(ac.pitch_max) + " rad", m.pitch_max, m.pitch_max <= ac.pitch_max);
-    if (ac.pitch_min > -kInf)
-      crit("pitch min >= " + fmt(ac.pitch_min) + " rad", m.pitch_min, m.pitch_min >= ac.pitch_min);
-    if (ac.period_min > 0 || ac.period_max < kInf)
-      crit("period in [" + fmt(ac.period_min) + ", " + fmt(ac.period_max) + "] s", m.mean_period,
-           m.mean_period >= ac.period_min && m.mean_period <= ac.period_max);
-
+    // Beyond the stated reach a fall is allowed, and only reproduction is checked.
+    if (required || !m.fell) {
+      if (ac.speed_error_max < kInf)
+        crit("speed error <= " + fmt(ac.speed_error_max) + " m/s", m.speed_error,
+             m.speed_error <= ac.speed_error_max);
+      if (ac.speed_rms_max < kInf)
+        crit("speed RMS <= " + fmt(ac.speed_rms_max) + " m/s", rms, rms <= ac.speed_rms_max);
+      if (ac.pitch_max < kInf)
+        crit("pitch max <= " + fmt(ac.pitch_max) + " rad", m.pitch_max, m.pitch_max <= ac.pitch_max);
+      if (ac.pitch_min > -kInf)
+        crit("pitch min >= " + fmt(ac.pitch_min) + " rad", m.pitch_min, m.pitch_min >= ac.pitch_min);
+      if (ac.period_min > 0 || ac.period_max < kInf)
+        crit("period in [" + fmt(ac.period_min) + ", " + fmt(ac.period_max) + "] s", m.mean_period,
+             m.mean_period >= ac.period_min && m.mean_period <= ac.period_max);
     }
     // Recorded numbers reproduce.
     if (it.summary.contains("acceptance_run")) {

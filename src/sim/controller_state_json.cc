@@ -32,27 +32,20 @@ class Reader {
  public:
   explicit Reader(const std::string& path) : path_(path) {}
 
+  // Each accessor takes the key's full path below "controller" (for the
+  // message) and looks up its last component in `node`.
   double number(const nlohmann::json& node, const std::string& key) const {
-    const std::string leaf = key.substr(key.rfind('.') + 1);
-    if (!node.contains(leaf) || !node[leaf].is_number())
-      throw std::runtime_error(path_ + ": missing or non-numeric 'controller." + key + "'");
-    return node[leaf].get<double>();
+    return get(node, key, &nlohmann::json::is_number, "missing or non-numeric").get<double>();
   }
   bool flag(const nlohmann::json& node, const std::string& key) const {
-    if (!node.contains(key) || !node[key].is_boolean())
-      throw std::runtime_error(path_ + ": missing or non-boolean 'controller." + key + "'");
-    return node[key].get<bool>();
+    return get(node, key, &nlohmann::json::is_boolean, "missing or non-boolean").get<bool>();
   }
   std::string text(const nlohmann::json& node, const std::string& key) const {
-    if (!node.contains(key) || !node[key].is_string())
-      throw std::runtime_error(path_ + ": missing or non-string 'controller." + key + "'");
-    return node[key].get<std::string>();
+    return get(node, key, &nlohmann::json::is_string, "missing or non-string")
+        .get<std::string>();
   }
   const nlohmann::json& object(const nlohmann::json& node, const std::string& key) const {
-    const std::string leaf = key.substr(key.rfind('.') + 1);
-    if (!node.contains(leaf) || !node[leaf].is_object())
-      throw std::runtime_error(path_ + ": missing object 'controller." + key + "'");
-    return node[leaf];
+    return get(node, key, &nlohmann::json::is_object, "missing object");
   }
   controller::SensorChannels channels(const nlohmann::json& node, const std::string& key) const {
     const nlohmann::json& o = object(node, key);
@@ -61,6 +54,15 @@ class Reader {
   }
 
  private:
+  const nlohmann::json& get(const nlohmann::json& node, const std::string& key,
+                            bool (nlohmann::json::*is_kind)() const noexcept,
+                            const char* problem) const {
+    const std::string leaf = key.substr(key.rfind('.') + 1);
+    if (!node.contains(leaf) || !(node[leaf].*is_kind)())
+      throw std::runtime_error(path_ + ": " + problem + " 'controller." + key + "'");
+    return node[leaf];
+  }
+
   std::string path_;
 };
 
@@ -112,15 +114,13 @@ std::optional<ControllerSnapshot> parseControllerSnapshot(const nlohmann::json& 
   s.stance_time = r.number(c, "stance_time");
   s.q3dot_was_negative = r.flag(c, "q3dot_was_negative");
   const nlohmann::json& e = r.object(c, "estimator");
-  if (!e.contains("initialized") || !e["initialized"].is_boolean())
-    throw std::runtime_error(path + ": missing or non-boolean 'controller.estimator.initialized'");
-  s.estimator.initialized = e["initialized"].get<bool>();
+  s.estimator.initialized = r.flag(e, "estimator.initialized");
   s.estimator.previous = r.channels(e, "estimator.previous");
   s.estimator.rate = r.channels(e, "estimator.rate");
   return out;
 }
 
-std::optional<ControllerSnapshot> readControllerSnapshot(const std::string& path) {
+nlohmann::json readStateFileJson(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the state file");
   nlohmann::json j;
@@ -129,7 +129,11 @@ std::optional<ControllerSnapshot> readControllerSnapshot(const std::string& path
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }
-  return parseControllerSnapshot(j, path);
+  return j;
+}
+
+std::optional<ControllerSnapshot> readControllerSnapshot(const std::string& path) {
+  return parseControllerSnapshot(readStateFileJson(path), path);
 }
 
 }  // namespace hoptune::sim

@@ -34,6 +34,11 @@ nlohmann::json controllerSnapshotJson(const ControllerSnapshot& snapshot);
 std::optional<ControllerSnapshot> parseControllerSnapshot(const nlohmann::json& root,
                                                           const std::string& path);
 
+/// Reads and parses the state file `path` (also what loadStateJson() reads).
+/// Throws std::runtime_error naming the file if it cannot be opened or is not
+/// JSON.
+nlohmann::json readStateFileJson(const std::string& path);
+
 /// Reads the state file `path` and returns its controller snapshot, if any.
 std::optional<ControllerSnapshot> readControllerSnapshot(const std::string& path);
 

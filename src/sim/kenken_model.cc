@@ -7,6 +7,7 @@
 
 #include "controller/four_bar.h"
 #include "sim/apex_watcher.h"
+#include "sim/atomic_file.h"
 #include "sim/control_sampler.h"
 #include "sim/controller_state_json.h"
 
@@ -329,25 +330,11 @@ void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::s
   j["hip"] = act(model.hip());
   j["knee"] = act(model.knee());
   if (controller != nullptr) j["controller"] = controllerSnapshotJson(*controller);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(path + ": cannot write the state file");
-    out << j.dump(2) << "\n";
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot move the state file into place");
+  writeFileAtomic(path, j.dump(2) + "\n");
 }
 
 void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the state file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  }
+  const nlohmann::json j = readStateFileJson(path);
   auto num = [&](const nlohmann::json& node, const std::string& group, const std::string& key) {
     if (!node.contains(key) || !node[key].is_number())
       throw std::runtime_error(path + ": missing or non-numeric '" + group + "." + key + "'");

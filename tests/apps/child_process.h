@@ -32,6 +32,13 @@ inline std::string tempPath(const std::string& name) {
   return ::testing::TempDir() + "hoptune_apps_test_" + std::to_string(::getpid()) + "_" + name;
 }
 
+#ifdef HOPTUNE_SOURCE_DIR
+/// A file of the source tree, e.g. inTree("studies/fsm_baseline.yaml").
+inline std::string inTree(const std::string& relative) {
+  return std::string(HOPTUNE_SOURCE_DIR) + "/" + relative;
+}
+#endif
+
 inline std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

@@ -14,10 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string inTree(const std::string& relative) {
-  return std::string(HOPTUNE_SOURCE_DIR) + "/" + relative;
-}
-
 TEST(export_cli, ExportedFileLoadsInTheController) {
   const std::string out = tempPath("cli_hw.yaml");
   ProcessResult r =

@@ -23,10 +23,6 @@
 namespace hoptune::apps::test {
 namespace {
 
-std::string inTree(const std::string& relative) {
-  return std::string(HOPTUNE_SOURCE_DIR) + "/" + relative;
-}
-
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 constexpr double kDuration = 5.0;  // the 5 s hop at 1.0 m/s

@@ -22,10 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string inTree(const std::string& relative) {
-  return std::string(HOPTUNE_SOURCE_DIR) + "/" + relative;
-}
-
 // The restored run continues the stride: its first flight apex falls in the
 // sample interval that ends where the stride map's next section point is.
 // A controller restarted fresh would place the foot from a zero speed

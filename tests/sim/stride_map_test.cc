@@ -32,6 +32,15 @@ KenkenStrideMap makeMap() {
   return KenkenStrideMap(loadModelParams(dir + "studies/models/kenken.yaml"), p, 1e-7);
 }
 
+// Every coordinate of `got` within rounding of `want` (relative 1e-12).
+void expectSamePoint(const SectionPoint& got, const SectionPoint& want, double phase_tolerance) {
+  ASSERT_EQ(got.x.size(), want.x.size());
+  for (size_t i = 0; i < got.x.size(); ++i)
+    EXPECT_NEAR(got.x[i], want.x[i], 1e-12 * (1 + std::abs(want.x[i])))
+        << KenkenStrideMap::names()[i];
+  EXPECT_NEAR(got.clock_phase, want.clock_phase, phase_tolerance);
+}
+
 TEST(StrideMapTest, FirstSectionIsTheSampleAfterAFlightApex) {
   const KenkenStrideMap map = makeMap();
   const StrideResult r = map.converge(InitialCondition{}, 1);
@@ -61,13 +70,8 @@ TEST(StrideMapTest, PackOfUnpackIsTheIdentity) {
   SimTK::State s;
   controller::FsmState fsm;
   map.unpack(model, r.next, s, fsm);
-  const SectionPoint again = map.pack(model, s, fsm, 0.0);
-  ASSERT_EQ(again.x.size(), r.next.x.size());
-  for (size_t i = 0; i < again.x.size(); ++i)
-    // Offsets are rebuilt by one subtraction and one addition: rounding only.
-    EXPECT_NEAR(again.x[i], r.next.x[i], 1e-12 * (1 + std::abs(r.next.x[i])))
-        << KenkenStrideMap::names()[i];
-  EXPECT_NEAR(again.clock_phase, r.next.clock_phase, 1e-15);
+  // Offsets are rebuilt by one subtraction and one addition: rounding only.
+  expectSamePoint(map.pack(model, s, fsm, 0.0), r.next, 1e-15);
 }
 
 TEST(StrideMapTest, ApplyIsDeterministic) {
@@ -126,12 +130,7 @@ TEST(StrideMapTest, StateFileWithControllerMemoryContinuesTheStride) {
   const RunResult run = runSimulation(model, &source, opt);
   const StrideResult end = map.finishAtSample(model, source, run, 0.0, 0.0);
   ASSERT_TRUE(end.ok) << end.reason;
-  const SectionPoint& again = end.next;
-  ASSERT_EQ(again.x.size(), direct.next.x.size());
-  for (size_t i = 0; i < again.x.size(); ++i)
-    EXPECT_NEAR(again.x[i], direct.next.x[i], 1e-12 * (1 + std::abs(direct.next.x[i])))
-        << KenkenStrideMap::names()[i];
-  EXPECT_NEAR(again.clock_phase, direct.next.clock_phase, 1e-12);
+  expectSamePoint(end.next, direct.next, 1e-12);
 }
 
 // Every field of the controller's memory survives the JSON round trip.
