@@ -24,6 +24,8 @@ add_library(hoptune_optimize
   poincare.cc
   poincare_plots.h
   poincare_plots.cc
+  regression_jacobian.h
+  regression_jacobian.cc
   return_map.h
   return_map.cc
   step_size_study.h

@@ -26,6 +26,9 @@ hoptune_add_test(optimize_floquet_test
 hoptune_add_test(optimize_poincare_test
   SOURCES poincare_test.cc
   LIBS hoptune_optimize_validation)
+hoptune_add_test(optimize_regression_jacobian_test
+  SOURCES regression_jacobian_test.cc
+  LIBS hoptune_optimize_validation)
 
 # The test-support integrator itself.
 hoptune_add_test(optimize_dormand_prince_test

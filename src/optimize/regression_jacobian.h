@@ -1,0 +1,109 @@
+#pragma once
+/// @file
+/// Least-squares (regression) linearization of a return map over a cloud of
+/// perturbed states, for maps that are only piecewise smooth at the scale of
+/// a finite-difference step.
+///
+/// Why. Kenken's stride map runs a controller sampled every 0.5 ms, which
+/// dates lift-off and touchdown to its sample. The map therefore jumps by one
+/// sample's worth of motion across thin bands of state space, and a
+/// central difference with steps of 1e-5 (jacobian.h) measures either the
+/// smooth part or a jump, depending on which band the step straddles. Newton
+/// cannot drive P(x) − x below the size of those jumps, so no fixed point is
+/// certified and a Jacobian at the settled point is not trustworthy. The
+/// remedy used on data from walking robots and people (empirical Floquet
+/// analysis: Hurmuzlu & Basdogan, J. Biomech. Eng. 116 (1994) 30–36;
+/// Dingwell & Kang, J. Biomech. Eng. 129 (2007) 586–593) is to fit the
+/// linear map over perturbations much larger than the jitter:
+///
+///   z' ≈ c + S (z − z̄),   z = D⁻¹x scaled, D = diag(scales),
+///
+/// by least squares over 2N strides started at z̄ ± a·d_k, d_k uniform in the
+/// unit hypercube (antithetic pairs, which cancel the map's curvature in S as
+/// a central difference does). S estimates the multipliers of the gait at the
+/// scale a; the jumps appear as the fit's residual, which is reported per
+/// state. The affine fit also gives the fixed point of the averaged map,
+/// ẑ* = z̄ + (I − S)⁻¹ (c − z̄).
+///
+/// Uncertainty. The spectral radius of S is resampled by the bootstrap over
+/// the pairs (each pair is kept together), which gives a percentile interval
+/// ρ ∈ [lower, upper]. A claim "ρ < 1" should be made on `upper`.
+///
+/// Held coordinates. Coordinates that the section fixes (for Kenken the
+/// estimator offsets, exactly 0 at every controller sample) have a constant
+/// output. Their rows of the Jacobian are 0, so they add only zero
+/// multipliers and their columns do not change the others: they are not
+/// perturbed, their rows and columns of S are 0, and the fit has that many
+/// fewer unknowns. `constantCoordinates` finds them on a settled orbit.
+///
+/// Determinism. The cloud is drawn on the calling thread from a seeded
+/// 64-bit Mersenne Twister (bits turned into doubles here, not by a standard
+/// distribution, whose algorithm is implementation-defined); the strides run
+/// in parallel on the pool, each writing its own slot; the fit and the
+/// bootstrap are serial. The result is the same for any thread count.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "optimize/map_pool.h"
+
+namespace hoptune::optimize {
+
+struct RegressionOptions {
+  /// Half-width a of the cloud in scaled units: z̄_i ± a for coordinate i,
+  /// (0, 10]. Chosen: 0.2 of the map's state scales (for Kenken 1 cm of apex
+  /// height, 0.2 m/s of speed, 0.02 rad of pitch), several times the jitter
+  /// of its sampled controller and well inside the recovery region.
+  double amplitude = 0.2;
+  /// Antithetic pairs N (2N strides); 0: twice the free (not held)
+  /// coordinates. The slopes come from the N differences of the pairs, so
+  /// N must be at least free + 1.
+  int pairs = 0;
+  std::uint64_t seed = 1;
+  int bootstrap = 400;      ///< Bootstrap resamples of the pairs, [0, 100000].
+  double confidence = 0.9;  ///< Two-sided level of the radius interval, (0, 1).
+};
+
+struct RegressionResult {
+  bool ok = false;
+  std::string failure;
+  ::Eigen::VectorXd center;          ///< x̄, the cloud's centre [units of x].
+  std::vector<bool> held;            ///< Coordinates not perturbed (see file comment).
+  double amplitude = 0;
+  int pairs = 0;
+  int evaluations = 0;               ///< Strides simulated.
+  ::Eigen::MatrixXd scaled;          ///< S (dimensionless).
+  ::Eigen::MatrixXd jacobian;        ///< D S D⁻¹, in the units of the states.
+  ::Eigen::VectorXd image_center;    ///< c: the fitted P(x̄) [units of x].
+  ::Eigen::VectorXd fixed_point;     ///< x̂* of the affine fit [units of x]; empty if I − S is singular.
+  /// RMS of the fit's residual per output, scaled: the part of the stride the
+  /// linear map does not explain (the sampled controller's jumps, curvature).
+  ::Eigen::VectorXd residual_rms;
+  /// Fraction of each output's variance the fit explains (1: all); NaN for
+  /// an output that does not vary.
+  ::Eigen::VectorXd explained;
+  double spectral_radius = 0;        ///< Of S.
+  double radius_lower = 0;           ///< Bootstrap percentile interval of the radius.
+  double radius_upper = 0;
+  double confidence = 0;
+  int bootstrap = 0;
+};
+
+/// Coordinates whose value is the same, to `tolerance` in scaled units, at
+/// every point of `points` (the states of a settled orbit).
+std::vector<bool> constantCoordinates(const std::vector<::Eigen::VectorXd>& points,
+                                      const ::Eigen::VectorXd& scales, double tolerance = 1e-12);
+
+/// Fits the map's linearization around x̄ = `center` (see the file comment).
+/// `held` may be empty (nothing held). Never throws for a failed stride: a
+/// failure anywhere in the cloud makes the result !ok and names the stride,
+/// because a cloud that leaves the basin does not measure the gait.
+/// Throws std::invalid_argument for invalid options, naming the field.
+RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& center,
+                                    const std::vector<bool>& held,
+                                    const RegressionOptions& options = {});
+
+}  // namespace hoptune::optimize

@@ -1,0 +1,223 @@
+// Tests of regression_jacobian.h on closed-form maps: exact on an affine map,
+// the averaged multipliers on a map with sample-sized jumps (where a central
+// difference fails), held coordinates, determinism over thread counts, and
+// its errors.
+#include "optimize/regression_jacobian.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "optimize/floquet.h"
+#include "optimize/jacobian.h"
+#include "test_maps.h"
+
+namespace hoptune::optimize::testing {
+namespace {
+
+// A contraction with a complex pair 0.8·e^{±0.7i} and reals 0.5 and 0.2, not
+// normal, around x* with unequal scales (the Jacobian in state units is
+// D·S·D⁻¹ of the scaled one).
+struct Spiral4 {
+  ::Eigen::Matrix4d S;  // scaled
+  ::Eigen::Matrix4d A;  // in state units
+  ::Eigen::Vector4d x_star{1.0, -1.0, 0.5, 2.0};
+  ::Eigen::Vector4d scales{0.1, 1.0, 0.01, 0.5};
+  Spiral4() {
+    const double r = 0.8, w = 0.7;
+    ::Eigen::Matrix4d B = ::Eigen::Matrix4d::Zero();
+    B.topLeftCorner<2, 2>() << r * std::cos(w), -r * std::sin(w), r * std::sin(w), r * std::cos(w);
+    B(2, 2) = 0.5;
+    B(3, 3) = 0.2;
+    ::Eigen::Matrix4d T;
+    T << 1, 0.5, 0.2, 0, 0, 1, 0.3, 0.1, 0.1, 0, 1, 0.2, 0, 0.3, 0, 1;
+    S = T * B * T.inverse();
+    A = scales.asDiagonal() * S * scales.cwiseInverse().asDiagonal();
+  }
+  std::vector<std::string> names() const { return {"a", "b", "c", "d"}; }
+};
+
+double maxScaledDistance(const ::Eigen::VectorXd& a, const ::Eigen::VectorXd& b,
+                         const ::Eigen::VectorXd& scales) {
+  return (a - b).cwiseQuotient(scales).cwiseAbs().maxCoeff();
+}
+
+TEST(RegressionJacobianTest, ExactOnAnAffineMap) {
+  const Spiral4 m;
+  MapPool pool(affineFactory(m.A, m.x_star, m.names(), m.scales));
+  // Centred away from the fixed point: the affine fit still finds it.
+  const ::Eigen::Vector4d center = m.x_star + ::Eigen::Vector4d(0.03, -0.2, 0.004, 0.1);
+  RegressionOptions o;
+  o.pairs = 12;
+  const RegressionResult r = regressionJacobian(pool, center, {}, o);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.evaluations, 24);
+  EXPECT_LT((r.scaled - m.S).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((r.jacobian - m.A).cwiseAbs().maxCoeff(), 1e-9);
+  ASSERT_EQ(r.fixed_point.size(), 4);
+  EXPECT_LT(maxScaledDistance(r.fixed_point, m.x_star, m.scales), 1e-10);
+  const ::Eigen::Vector4d image = m.x_star + m.A * (center - m.x_star);
+  EXPECT_LT(maxScaledDistance(r.image_center, image, m.scales), 1e-10);
+  EXPECT_NEAR(r.spectral_radius, 0.8, 1e-10);
+  EXPECT_LT(r.residual_rms.maxCoeff(), 1e-10);
+  // Exact data: every bootstrap resample gives the same fit.
+  EXPECT_GT(r.bootstrap, 300);
+  EXPECT_NEAR(r.radius_lower, 0.8, 1e-9);
+  EXPECT_NEAR(r.radius_upper, 0.8, 1e-9);
+}
+
+// The affine spiral plus a sawtooth of period δ in output b driven by x_a:
+// the map jumps by δ·scale_b every δ·scale_a of x_a, as the stride map of a
+// sampled controller jumps when lift-off moves to the next sample. Averaged
+// over many teeth the sawtooth has zero slope, so the averaged multipliers
+// are those of the spiral.
+MapFactory sawtoothSpiral(const Spiral4& m, double delta) {
+  return functionFactory(m.names(), m.scales, [m, delta](const ::Eigen::VectorXd& x) {
+    ::Eigen::VectorXd y = m.x_star + m.A * (x - m.x_star);
+    const double u = (x[0] - m.x_star[0]) / m.scales[0] / delta + 0.37;
+    y[1] += m.scales[1] * delta * (u - std::floor(u) - 0.5);
+    return MapResult::success(y, 1.0);
+  });
+}
+
+TEST(RegressionJacobianTest, AveragesOverJumpsThatMisleadACentralDifference) {
+  const Spiral4 m;
+  const double delta = 0.01;  // jump size and tooth width, scaled
+  MapPool pool(sawtoothSpiral(m, delta));
+  // The central difference sees the sawtooth's slope (1 per scaled unit) in
+  // ∂b'/∂a, and its radius is off by far more than the jitter.
+  const JacobianResult fd = finiteDifferenceJacobians(pool, m.x_star, {1e-6}).front();
+  ASSERT_TRUE(fd.ok) << fd.failure;
+  EXPECT_NEAR(fd.scaled(1, 0) - m.S(1, 0), 1.0, 1e-6);
+  const double rho_fd = std::abs(sortedEigenvalues(fd.scaled).front());
+  EXPECT_GT(std::abs(rho_fd - 0.8), 0.05);
+
+  RegressionOptions o;  // amplitude 0.2 = 20 teeth
+  o.pairs = 40;
+  const RegressionResult r = regressionJacobian(pool, m.x_star, {}, o);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_NEAR(r.spectral_radius, 0.8, 0.02);
+  EXPECT_LE(r.radius_lower, 0.8);
+  EXPECT_GE(r.radius_upper, 0.8);
+  EXPECT_LT(r.radius_upper - r.radius_lower, 0.05);
+  EXPECT_LT(std::abs(r.scaled(1, 0) - m.S(1, 0)), 0.1);
+  // The unexplained part is the sawtooth (uniform, RMS δ/√12) in b only.
+  EXPECT_NEAR(r.residual_rms[1], delta / std::sqrt(12.0), 0.3 * delta / std::sqrt(12.0));
+  EXPECT_LT(r.residual_rms[0], 1e-10);
+  EXPECT_LT(r.residual_rms[2], 1e-10);
+  EXPECT_GT(r.explained[1], 0.99);
+}
+
+TEST(RegressionJacobianTest, HeldCoordinatesAreNotPerturbedAndAddZeroMultipliers) {
+  // Coordinate d is reset by the "section" to 3 at every stride; a, b, c are
+  // the spiral's first three coordinates, which d drives until it is reset.
+  const Spiral4 m;
+  const ::Eigen::Matrix3d S3 = m.S.topLeftCorner<3, 3>();
+  const ::Eigen::Vector4d scales = m.scales;
+  const ::Eigen::Vector4d x_star(1.0, -1.0, 0.5, 3.0);
+  auto factory = functionFactory(m.names(), scales, [=](const ::Eigen::VectorXd& x) {
+    const ::Eigen::VectorXd z = (x - x_star).cwiseQuotient(scales);
+    ::Eigen::VectorXd y = x_star;
+    y.head<3>() += scales.head<3>().cwiseProduct(S3 * z.head<3>() + ::Eigen::Vector3d(0.4, 0, 0) * z[3]);
+    return MapResult::success(y, 1.0);
+  });
+  MapPool pool(factory);
+  std::vector<::Eigen::VectorXd> orbit{pool.apply(x_star + ::Eigen::Vector4d(0.01, 0.1, 0, 0.2)).next};
+  for (int k = 0; k < 3; ++k) orbit.push_back(pool.apply(orbit.back()).next);
+  const std::vector<bool> held = constantCoordinates(orbit, scales);
+  ASSERT_EQ(held, (std::vector<bool>{false, false, false, true}));
+
+  RegressionOptions o;
+  o.pairs = 8;
+  const RegressionResult r = regressionJacobian(pool, x_star, held, o);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.evaluations, 16);
+  EXPECT_LT((r.scaled.topLeftCorner<3, 3>() - S3).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_EQ(r.scaled.col(3).cwiseAbs().maxCoeff(), 0.0);
+  const auto ev = sortedEigenvalues(r.scaled);
+  const auto ev3 = sortedEigenvalues(S3);
+  ASSERT_EQ(ev.size(), 4u);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(ev[i] - ev3[i]), 1e-10);
+  EXPECT_LT(std::abs(ev[3]), 1e-12);
+  // Without holding d, 4 pairs are too few for 4 free coordinates.
+  o.pairs = 4;
+  EXPECT_THROW(regressionJacobian(pool, x_star, {}, o), std::invalid_argument);
+}
+
+TEST(RegressionJacobianTest, SameResultOnOneAndTwoThreads) {
+  const Spiral4 m;
+  RegressionOptions o;
+  o.pairs = 20;
+  o.seed = 11;
+  RegressionResult r[2];
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    MapPool pool(sawtoothSpiral(m, 0.01));
+    r[t] = regressionJacobian(pool, m.x_star, {}, o);
+    ASSERT_TRUE(r[t].ok) << r[t].failure;
+  }
+  EXPECT_EQ(r[0].scaled, r[1].scaled);
+  EXPECT_EQ(r[0].radius_lower, r[1].radius_lower);
+  EXPECT_EQ(r[0].radius_upper, r[1].radius_upper);
+  // A different seed draws a different cloud.
+  o.seed = 12;
+  MapPool pool(sawtoothSpiral(m, 0.01));
+  EXPECT_NE(regressionJacobian(pool, m.x_star, {}, o).scaled, r[0].scaled);
+}
+
+TEST(RegressionJacobianTest, AFailedStrideFailsTheFitAndNamesIt) {
+  const Spiral4 m;
+  // The map fails where a > x*_a + 0.015 (the cloud reaches 0.02 = 0.2 of 0.1).
+  auto factory = functionFactory(m.names(), m.scales, [m](const ::Eigen::VectorXd& x) {
+    if (x[0] > m.x_star[0] + 0.015) return MapResult::failed("fell");
+    return MapResult::success(m.x_star + m.A * (x - m.x_star), 1.0);
+  });
+  MapPool pool(factory);
+  RegressionOptions o;
+  o.pairs = 10;
+  const RegressionResult r = regressionJacobian(pool, m.x_star, {}, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.failure.find("fell"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("smaller amplitude"), std::string::npos) << r.failure;
+  o.amplitude = 0.1;  // now inside
+  EXPECT_TRUE(regressionJacobian(pool, m.x_star, {}, o).ok);
+}
+
+TEST(RegressionJacobianTest, InvalidOptionsNameTheField) {
+  const Spiral4 m;
+  MapPool pool(affineFactory(m.A, m.x_star, m.names(), m.scales));
+  auto message = [&](RegressionOptions o) {
+    try {
+      regressionJacobian(pool, m.x_star, {}, o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  RegressionOptions o;
+  o.amplitude = 0;
+  EXPECT_NE(message(o).find("'amplitude'"), std::string::npos) << message(o);
+  o = {};
+  o.confidence = 1.5;
+  EXPECT_NE(message(o).find("'confidence'"), std::string::npos) << message(o);
+  o = {};
+  o.pairs = 3;
+  EXPECT_NE(message(o).find("'pairs'"), std::string::npos) << message(o);
+  EXPECT_NE(message(o).find("(5)"), std::string::npos) << message(o);
+}
+
+TEST(RegressionJacobianTest, ConstantCoordinatesOfAnOrbit) {
+  const ::Eigen::Vector3d scales(1.0, 0.01, 1.0);
+  const std::vector<::Eigen::VectorXd> orbit{::Eigen::Vector3d(1.0, 0.0, 2.0),
+                                             ::Eigen::Vector3d(1.1, 0.0, 2.0),
+                                             ::Eigen::Vector3d(0.9, 1e-16, 2.0 + 1e-9)};
+  EXPECT_EQ(constantCoordinates(orbit, scales), (std::vector<bool>{false, true, false}));
+  EXPECT_EQ(constantCoordinates({}, scales), (std::vector<bool>{false, false, false}));
+}
+
+}  // namespace
+}  // namespace hoptune::optimize::testing
