@@ -1,5 +1,6 @@
 // `hoptune poincare`: limit-cycle and Floquet analysis of a gait on the
 // flight-apex Poincaré section.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -33,6 +34,9 @@ struct PoincareArgs {
   double accuracy = 1e-9;
   double epsilon = 1e-5;
   int newton = 3;
+  std::string method = "newton";
+  int orbit = 8;
+  optimize::RegressionOptions regression = optimize::GaitStabilityOptions::kenkenRegressionDefaults();
   std::string sweep;
   int basin = 0;
   int basin_strides = 12;
@@ -49,15 +53,26 @@ optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
   o.newton = a.newton;
   o.step_study = full;
   o.check_decay = full;
+  o.method = a.method;
+  o.orbit = a.orbit;
+  o.regression = a.regression;
   return o;
 }
 
 optimize::GaitStability analyze(const sim::ModelParams& model, const controller::FsmParams& params,
                                 double speed, const PoincareArgs& a, bool full) {
-  std::fprintf(stderr,
-               "poincare: x_d = %.2f m/s: settling (%d apexes), Newton (%d), Jacobians "
-               "(%d threads)\n",
-               speed, a.settle, a.newton, omp_get_max_threads());
+  if (a.method == "regression")
+    std::fprintf(stderr,
+                 "poincare: x_d = %.2f m/s: settling (%d apexes), orbit (%d), regression cloud "
+                 "(%s pairs, amplitude %g, %d threads)\n",
+                 speed, a.settle, a.orbit,
+                 a.regression.pairs > 0 ? std::to_string(a.regression.pairs).c_str() : "auto",
+                 a.regression.amplitude, omp_get_max_threads());
+  else
+    std::fprintf(stderr,
+                 "poincare: x_d = %.2f m/s: settling (%d apexes), Newton (%d), Jacobians "
+                 "(%d threads)\n",
+                 speed, a.settle, a.newton, omp_get_max_threads());
   return optimize::analyzeGait(model, params, speed, options(a, full));
 }
 
@@ -98,7 +113,10 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
               t.points.size(), t.failed);
 }
 
-int runPoincare(const PoincareArgs& a) {
+int runPoincare(PoincareArgs a) {
+  if (std::find(a.regression.states.begin(), a.regression.states.end(), "all") !=
+      a.regression.states.end())
+    a.regression.states.clear();
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
   const controller::FsmParams params = controller::readFsmParams(resolveDataPath(a.params));
   sim::makeDirectories(a.out);
@@ -119,9 +137,11 @@ int runPoincare(const PoincareArgs& a) {
             << (r.ok ? optimize::toString(r.report.floquet.verdict) : "–") << " | "
             << (r.ok ? std::to_string(r.report.fixed_point.period) : "–") << " | "
             << (r.ok ? std::to_string(r.residual()) : "–") << " | "
-            << (r.ok ? (r.residual() > 1e-3 ? "no period-one cycle: residual above 1e-3, the "
-                                              "radius is that of the last settled point"
-                                            : "")
+            << (r.ok ? (r.hasCycle(1e-3) ? ""
+                          : a.method == "regression"
+                              ? "no period-one cycle: the fitted fixed point lies outside the range of its data"
+                              : "no period-one cycle: residual above 1e-3, the radius is that of "
+                                "the last settled point")
                      : r.failure)
             << " |\n";
       if (r.ok) dat << v << " " << rho << "\n";
@@ -149,6 +169,10 @@ int runPoincare(const PoincareArgs& a) {
     std::printf("poincare: %s, spectral radius %.4f, period %.4f s, residual %.2g\n",
                 optimize::toString(r.report.floquet.verdict), r.report.floquet.spectral_radius,
                 r.report.fixed_point.period, r.report.fixed_point.residual);
+    if (r.method == "regression")
+      std::printf("poincare: regression over %d strides: %.0f %% interval of the radius [%.4f, %.4f]\n",
+                  r.regression.evaluations, 100 * r.regression.confidence, r.regression.radius_lower,
+                  r.regression.radius_upper);
     if (a.basin > 0) writeBasin(model, params, speed, r, a);
   } else {
     std::printf("poincare: analysis failed: %s\n", r.failure.c_str());
@@ -175,6 +199,41 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1e-9, 1e-2))->capture_default_str();
   cmd->add_option("--newton", a->newton, "Newton iterations on P(x) - x")
       ->check(CLI::Range(0, 50))->capture_default_str();
+  cmd->add_option("--method", a->method,
+                  "newton: Newton and a central-difference Jacobian; regression: least-squares "
+                  "fit over a cloud of perturbed strides (for a map that jumps by a sample)")
+      ->check(CLI::IsMember({"newton", "regression"}))
+      ->capture_default_str();
+  cmd->add_option("--orbit", a->orbit, "Strides averaged for the regression's centre")
+      ->check(CLI::Range(2, 200))
+      ->capture_default_str();
+  cmd->add_option("--regression-amplitude", a->regression.amplitude,
+                  "Half-width of the regression cloud, in units of each state's scale")
+      ->check(CLI::Range(1e-6, 10.0))
+      ->capture_default_str();
+  cmd->add_option("--regression-pairs", a->regression.pairs,
+                  "Antithetic pairs of starts (0: twice the fitted coordinates)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  cmd->add_option("--regression-seed", a->regression.seed, "Seed of the regression cloud")
+      ->capture_default_str();
+  cmd->add_option("--regression-states", a->regression.states,
+                  "States of the reduced map (default: body apex state and the controller's "
+                  "stride memory; 'all': every state the section does not fix)")
+      ->check(CLI::IsMember([] {
+        auto v = sim::KenkenStrideMap::names();
+        v.push_back("all");
+        return v;
+      }()))
+      ->capture_default_str();
+  cmd->add_option("--regression-lead", a->regression.lead,
+                  "Strides each start runs before its first fitted pair")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  cmd->add_option("--regression-strides", a->regression.strides,
+                  "Fitted stride pairs per start after the lead")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
   cmd->add_option("--sweep", a->sweep, "LO:HI:STEP: spectral radius against desired speed");
   cmd->add_option("--basin", a->basin,
                   "Basin estimate on an N x N x N grid of apex height (±3 cm), speed (±0.3 m/s) "

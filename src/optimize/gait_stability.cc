@@ -21,6 +21,101 @@ double GaitStability::spectral_radius() const {
 }
 double GaitStability::residual() const { return ok ? report.fixed_point.residual : std::nan(""); }
 
+double fittedDistance(const ::Eigen::VectorXd& a, const ::Eigen::VectorXd& b,
+                      const std::vector<int>& fitted, const ::Eigen::VectorXd& scales) {
+  double d = 0;
+  for (int i : fitted) d = std::max(d, std::abs(a[i] - b[i]) / scales[i]);
+  return d;
+}
+
+RegressionOptions GaitStabilityOptions::kenkenRegressionDefaults() {
+  RegressionOptions r;
+  r.states = {"z", "xd", "phi", "phid"};
+  r.lead = 1;
+  r.strides = 2;
+  r.pairs = 24;
+  return r;
+}
+
+bool GaitStability::hasCycle(double residual_max) const {
+  if (!ok) return false;
+  if (method != "regression") return residual() <= residual_max;
+  return regression.fixed_point_inside;
+}
+
+namespace {
+
+// The regression branch of analyzeGait: settle, average an orbit, fit.
+void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
+                         const GaitStabilityOptions& o, GaitStability& out) {
+  if (o.orbit < 2 || o.orbit > 200)
+    throw std::invalid_argument("stability option 'orbit' = " + std::to_string(o.orbit) +
+                                " is out of range; valid: [2, 200]");
+  LimitCycleReport& rep = out.report;
+  rep.names = pool.names();
+  rep.scales = pool.scales();
+  std::vector<::Eigen::VectorXd> points;
+  std::vector<double> periods;
+  ::Eigen::VectorXd x = settled;
+  for (int k = 0; k < o.orbit; ++k) {
+    const MapResult r = pool.apply(x);
+    if (!r.ok) {
+      out.failure = "the settled gait failed on stride " + std::to_string(k + 1) +
+                    " of the averaged orbit: " + r.failure;
+      return;
+    }
+    x = r.next;
+    points.push_back(x);
+    periods.push_back(r.period);
+  }
+  ::Eigen::VectorXd center = ::Eigen::VectorXd::Zero(settled.size());
+  for (const auto& p : points) center += p;
+  center /= static_cast<double>(points.size());
+  double spread = 0, period = 0;
+  for (const auto& p : points)
+    spread = std::max(spread, (p - center).cwiseQuotient(rep.scales).cwiseAbs().maxCoeff());
+  for (double t : periods) period += t;
+  out.orbit_spread = spread;
+  out.orbit_strides = o.orbit;
+
+  out.regression = regressionJacobian(pool, center, constantCoordinates(points, rep.scales),
+                                      o.regression);
+  const RegressionResult& g = out.regression;
+  if (!g.ok) {
+    out.failure = g.failure;
+    return;
+  }
+  // The multipliers and eigenvectors of the fitted block, named after its
+  // states (the other coordinates only add zero multipliers).
+  const int m = static_cast<int>(g.fitted.size());
+  ::Eigen::MatrixXd block(m, m);
+  ::Eigen::VectorXd block_scales(m);
+  std::vector<std::string> block_names;
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b < m; ++b) block(a, b) = g.scaled(g.fitted[a], g.fitted[b]);
+    block_scales[a] = rep.scales[g.fitted[a]];
+    block_names.push_back(rep.names[static_cast<size_t>(g.fitted[a])]);
+  }
+  rep.floquet = floquetAnalysis(block, block_scales, block_names);
+  if (!rep.floquet.ok) {
+    out.failure = rep.floquet.failure;
+    return;
+  }
+  rep.floquet.verdict = g.radius_upper < 1   ? Verdict::kStable
+                        : g.radius_lower > 1 ? Verdict::kUnstable
+                                             : Verdict::kMarginal;
+  rep.fixed_point.x = center;
+  rep.fixed_point.image = g.image_center;
+  rep.fixed_point.residual = fittedDistance(g.image_center, center, g.fitted, rep.scales);
+  rep.fixed_point.period = period / static_cast<double>(periods.size());
+  rep.fixed_point.message = "regression: no Newton iterations; centre = mean of the orbit";
+  rep.threads = pool.lastThreadCount();
+  rep.ok = true;
+  out.ok = true;
+}
+
+}  // namespace
+
 GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams params,
                           double speed, const GaitStabilityOptions& o) {
   GaitStability out;
@@ -36,6 +131,14 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
     out.start = settled.next;
     const double phase = settled.next.clock_phase;
     MapPool pool([map, phase] { return std::make_unique<KenkenReturnMap>(map, phase); });
+    out.method = o.method;
+    if (o.method == "regression") {
+      analyzeByRegression(pool, toEigen(settled.next.x), o, out);
+      return out;
+    }
+    if (o.method != "newton")
+      throw std::invalid_argument("stability method '" + o.method +
+                                  "' is unknown; valid: newton, regression");
     AnalysisOptions opt;
     opt.fixed_point.max_iterations = o.newton;
     opt.fixed_point.fd_epsilon = o.epsilon;
@@ -71,10 +174,162 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
   j["section"] =
       "the first 0.5 ms controller sample after the flight apex (hip vertical velocity falls "
       "through zero, toe off the ground)";
+  j["method"] = g.method;
+  if (g.ok && g.method == "regression") {
+    const RegressionResult& r = g.regression;
+    const auto& names = g.report.names;
+    auto named = [&](const ::Eigen::VectorXd& v) {
+      nlohmann::json o = nlohmann::json::object();
+      for (int i = 0; i < v.size() && i < static_cast<int>(names.size()); ++i)
+        o[names[static_cast<size_t>(i)]] = std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr);
+      return o;
+    };
+    nlohmann::json held = nlohmann::json::array();
+    for (size_t i = 0; i < r.held.size(); ++i)
+      if (r.held[i]) held.push_back(names[i]);
+    nlohmann::json scaled = nlohmann::json::array();
+    for (int i = 0; i < r.scaled.rows(); ++i) {
+      std::vector<double> row;
+      for (int k = 0; k < r.scaled.cols(); ++k) row.push_back(r.scaled(i, k));
+      scaled.push_back(row);
+    }
+    nlohmann::json fitted = nlohmann::json::array();
+    for (int i : r.fitted) fitted.push_back(names[static_cast<size_t>(i)]);
+    j["regression"] = {{"amplitude", r.amplitude},
+                       {"states", fitted},
+                       {"lead", r.lead},
+                       {"strides_per_start", r.strides},
+                       {"rows", r.rows},
+                       {"design_condition", r.design_condition},
+                       {"pairs", r.pairs},
+                       {"seed", r.seed},
+                       {"strides", r.evaluations},
+                       {"orbit_strides", g.orbit_strides},
+                       {"orbit_spread", g.orbit_spread},
+                       {"held", held},
+                       {"spectral_radius", r.spectral_radius},
+                       {"radius_lower", r.radius_lower},
+                       {"radius_upper", r.radius_upper},
+                       {"confidence", r.confidence},
+                       {"bootstrap", r.bootstrap},
+                       {"center", named(r.center)},
+                       {"image_center", named(r.image_center)},
+                       {"fixed_point", r.fixed_point.size() ? named(r.fixed_point) : nlohmann::json(nullptr)},
+                       {"has_cycle", g.hasCycle(0)},
+                       {"residual_rms", named(r.residual_rms)},
+                       {"explained", named(r.explained)},
+                       {"scaled", scaled}};
+  }
   return j;
 }
 
 namespace {
+
+std::string multiplierTable(const FloquetResult& fl) {
+  std::ostringstream md;
+  md.precision(4);
+  md << "| # | Re | Im | modulus | class | largest components |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (size_t k = 0; k < fl.multipliers.size() && k < 8; ++k) {
+    const auto& m = fl.multipliers[k];
+    std::string comps;
+    for (const auto& c : m.largest) comps += (comps.empty() ? "" : ", ") + c.name;
+    md << "| " << k + 1 << " | " << m.value.real() << " | " << m.value.imag() << " | "
+       << m.modulus << " | " << m.label << " | " << comps << " |\n";
+  }
+  return md.str();
+}
+
+std::string rerunLine(const GaitStability& r, const std::string& params_file) {
+  std::ostringstream md;
+  md << "\nRerun from the analysed point: `hoptune simulate --controller fsm --params "
+     << params_file << " --speed " << r.desired_speed
+     << " --initial fixed_point_state.json` (the file holds the plant state, the controller's memory "
+        "and the phase of its sample clock, so the run continues the cycle).\n";
+  return md.str();
+}
+
+std::string regressionMarkdown(const GaitStability& r, const std::string& params_file) {
+  const RegressionResult& g = r.regression;
+  const auto& rep = r.report;
+  std::ostringstream md;
+  md.precision(4);
+  int held = 0;
+  for (bool h : g.held) held += h;
+  std::string fitted;
+  for (int i : g.fitted) fitted += (fitted.empty() ? "" : ", ") + rep.names[static_cast<size_t>(i)];
+  const bool reduced = static_cast<int>(g.fitted.size()) + held < static_cast<int>(g.held.size());
+  md << "Method: **regression** (src/optimize/regression_jacobian.h). The sampled controller "
+        "dates lift-off, touchdown and the end of thrust to its 0.5 ms sample, so the stride map "
+        "jumps by a sample's worth of motion across thin bands of state space and Newton cannot "
+        "certify a fixed point. Instead a linear map z' ≈ c + S (z − z̄) is fitted by least "
+        "squares to stride-to-stride data, in units of each state's scale. "
+     << 2 * g.pairs << " starts (" << g.pairs
+     << " antithetic pairs, uniform in the hypercube, seed " << g.seed << ") at z̄ ± " << g.amplitude
+     << " in the states **" << fitted << "**, around the mean z̄ of " << r.orbit_strides
+     << " strides of the settled orbit";
+  if (g.lead > 0)
+    md << "; each start runs " << g.lead << " stride" << (g.lead > 1 ? "s" : "")
+       << " first, and the fit uses the " << g.strides << " stride pair" << (g.strides > 1 ? "s" : "")
+       << " after that (" << g.rows << " pairs in all)";
+  md << ".";
+  if (reduced)
+    md << " This is a **reduced map** on those states: the others (the leg's joints during the "
+          "swing, the hydraulics, the controller's estimates and stride memory) are taken as "
+          "slaved to them within a stride, which the lead stride lets the dynamics enforce; "
+          "their multipliers are not estimated. The multipliers below are those of the reduced "
+          "map.";
+  else if (held > 0)
+    md << " " << held << " coordinates that the section fixes are not perturbed; they add zero "
+          "multipliers.";
+  md << " The radius interval is a bootstrap over the pairs (" << g.bootstrap
+     << " resamples).\n\n";
+  md << "| quantity | value |\n|---|---|\n"
+     << "| verdict | **" << toString(rep.floquet.verdict) << "** ("
+     << (rep.floquet.verdict == Verdict::kStable     ? "the interval lies below 1"
+         : rep.floquet.verdict == Verdict::kUnstable ? "the interval lies above 1"
+                                                     : "the interval contains 1")
+     << ") |\n"
+     << "| spectral radius of the fit | " << g.spectral_radius << " |\n"
+     << "| " << 100 * g.confidence << " % bootstrap interval | [" << g.radius_lower << ", "
+     << g.radius_upper << "] |\n"
+     << "| mean stride period over the orbit | " << rep.fixed_point.period << " s |\n"
+     << "| orbit spread (largest scaled distance of a stride from the mean, every state) | "
+     << r.orbit_spread << " |\n"
+     << "| fitted one-stride change at the centre, c − z̄ (scaled ∞-norm, fitted states) | "
+     << rep.fixed_point.residual << " |\n";
+  if (g.fixed_point.size() == g.center.size())
+    md << "| fitted fixed point's distance from the centre (scaled ∞-norm, fitted states) | "
+       << fittedDistance(g.fixed_point, g.center, g.fitted, rep.scales)
+       << (r.hasCycle(0) ? " (inside the range of the fitted data: a period-one cycle of the "
+                           "averaged map)"
+                         : " (outside the range of the fitted data: no period-one cycle where "
+                           "the fit holds)")
+       << " |\n";
+  md << "| condition number of the fitted inputs | " << g.design_condition << " |\n"
+     << "| strides simulated | " << g.evaluations << " |\n";
+  // How well the fit predicts each fitted state, and the worst of the rest.
+  md << "\n## What the linear map explains\n\nRMS of the fit's residual per state, in units of "
+        "its scale (the sampled controller's jumps and the map's curvature at this amplitude), "
+        "and the fraction of the state's variance over the data that the fit explains:\n\n"
+        "| state | fitted | residual RMS / scale | explained variance |\n|---|---|---|---|\n";
+  std::vector<int> rest;
+  for (int i = 0; i < g.residual_rms.size(); ++i)
+    if (std::find(g.fitted.begin(), g.fitted.end(), i) == g.fitted.end() &&
+        !g.held[static_cast<size_t>(i)])
+      rest.push_back(i);
+  std::stable_sort(rest.begin(), rest.end(),
+                   [&](int a, int b) { return g.residual_rms[a] > g.residual_rms[b]; });
+  auto line = [&](int i, bool fit) {
+    md << "| " << rep.names[static_cast<size_t>(i)] << " | " << (fit ? "yes" : "no") << " | "
+       << g.residual_rms[i] << " | " << g.explained[i] << " |\n";
+  };
+  for (int i : g.fitted) line(i, true);
+  for (size_t k = 0; k < rest.size() && k < 4; ++k) line(rest[k], false);
+  md << "\n## Multipliers\n\n" << multiplierTable(rep.floquet)
+     << "\n![multipliers](multipliers.png)\n" << rerunLine(r, params_file);
+  return md.str();
+}
 
 std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o,
                            const std::string& params_file, const std::string& model_file) {
@@ -94,6 +349,7 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
     md << "**Analysis failed:** " << r.failure << "\n";
     return md.str();
   }
+  if (r.method == "regression") return md.str() + regressionMarkdown(r, params_file);
   const auto& fl = rep.floquet;
   const auto& fp = rep.fixed_point;
   if (!(fp.residual <= 1e-3)) {
@@ -134,21 +390,9 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
   if (rep.decay_done)
     md << "| decay along the dominant eigenvector: predicted / measured per stride | "
        << rep.decay.predicted << " / " << rep.decay.measured << " |\n";
-  md << "\n## Largest multipliers\n\n| # | Re | Im | modulus | class | largest components |\n"
-     << "|---|---|---|---|---|---|\n";
-  for (size_t k = 0; k < fl.multipliers.size() && k < 8; ++k) {
-    const auto& m = fl.multipliers[k];
-    std::string comps;
-    for (const auto& c : m.largest) comps += (comps.empty() ? "" : ", ") + c.name;
-    md << "| " << k + 1 << " | " << m.value.real() << " | " << m.value.imag() << " | "
-       << m.modulus << " | " << m.label << " | " << comps << " |\n";
-  }
-  md << "\n![multipliers](multipliers.png)\n\n";
+  md << "\n## Largest multipliers\n\n" << multiplierTable(fl) << "\n![multipliers](multipliers.png)\n\n";
   if (rep.decay_done) md << "![decay](decay.png)\n";
-  md << "\nRerun from the fixed point: `hoptune simulate --controller fsm --params "
-     << params_file << " --speed " << r.desired_speed
-     << " --initial fixed_point_state.json` (the file holds the plant state, the controller's memory "
-        "and the phase of its sample clock, so the run continues the cycle).\n";
+  md << rerunLine(r, params_file);
   return md.str();
 }
 
@@ -173,6 +417,7 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
   sim::KenkenStrideMap map(model, params, options.accuracy);
   sim::KenkenModel km(model);
   sim::SectionPoint p = g.start;
+  // Newton's point, or the regression's centre (the mean of the settled orbit).
   p.x = fromEigen(g.report.fixed_point.x);
   SimTK::State s;
   controller::FsmState fsm;

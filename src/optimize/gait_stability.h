@@ -10,12 +10,14 @@
 /// (a cheap variant: no Newton, no step-size study, no decay check) and by
 /// the stability report of a study's best set.
 
+#include <cmath>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "controller/fsm_params.h"
 #include "optimize/poincare.h"
+#include "optimize/regression_jacobian.h"
 #include "sim/kenken_model.h"
 #include "sim/model_params.h"
 #include "sim/stride_map.h"
@@ -30,6 +32,21 @@ struct GaitStabilityOptions {
   bool step_study = true;  ///< Second Jacobian at 10 ε.
   bool check_decay = true;
   sim::InitialCondition initial;  ///< Where the settling run starts.
+  /// "newton": Newton on P(x) − x, then a central-difference Jacobian at the
+  /// point found (poincare.h). "regression": the least-squares linearization
+  /// over a cloud of perturbed strides (regression_jacobian.h), centred on the
+  /// mean of `orbit` strides after settling, for gaits whose sampled
+  /// controller makes the map jump by more than Newton can resolve.
+  std::string method = "newton";
+  int orbit = 8;  ///< Strides averaged for the regression's centre, [2, 200].
+  /// Defaults for Kenken: the reduced map (regression_jacobian.h) on the
+  /// body's apex state and the controller memory that carries over from one
+  /// stride to the next (T_s of eq. (18) and the lift-off values of the swing
+  /// law, eqs. (19)–(20)); the leg's joint states, the hydraulics and the rate
+  /// estimates are slaved to them within a stride. One lead stride, two
+  /// recorded pairs per start, 24 antithetic pairs (144 strides).
+  RegressionOptions regression = kenkenRegressionDefaults();
+  static RegressionOptions kenkenRegressionDefaults();
 };
 
 struct GaitStability {
@@ -37,12 +54,34 @@ struct GaitStability {
   std::string failure;
   double desired_speed = 0;
   sim::SectionPoint start;  ///< The settled apex point the analysis started from.
+  /// With "regression", `report` holds the multipliers of the fit's block on
+  /// the fitted states in `floquet`, named after them
+  /// (their verdict from the bootstrap interval: stable if its upper end is
+  /// below 1, unstable if its lower end is above 1, marginal otherwise) and
+  /// the centre, the fitted image and the mean stride period in
+  /// `fixed_point` (no Newton iterations); no step-size study or decay check.
   LimitCycleReport report;
+  std::string method = "newton";
+  RegressionResult regression;  ///< Filled by "regression".
+  /// Largest scaled distance of a stride of the settled orbit from its mean
+  /// ("regression"): how much the gait still moves from stride to stride.
+  double orbit_spread = std::nan("");
+  int orbit_strides = 0;  ///< Strides of that orbit ("regression").
   /// Spectral radius of the Floquet multipliers (NaN if !ok).
   double spectral_radius() const;
-  /// Scaled ∞-norm of P(x) − x at the analysed point (NaN if !ok).
+  /// Scaled ∞-norm of P(x) − x at the analysed point (NaN if !ok); for
+  /// "regression", of the fitted image minus the centre over the fitted states.
   double residual() const;
+  /// Whether the multipliers describe a period-one cycle. "newton": the
+  /// residual is at most `residual_max`. "regression": the affine fit has a
+  /// fixed point inside the range of its data in every fitted state
+  /// (RegressionResult::fixed_point_inside), so it holds where the cycle is.
+  bool hasCycle(double residual_max) const;
 };
+
+/// Largest |a_i − b_i| / scale_i over the indices `fitted`.
+double fittedDistance(const ::Eigen::VectorXd& a, const ::Eigen::VectorXd& b,
+                      const std::vector<int>& fitted, const ::Eigen::VectorXd& scales);
 
 /// Never throws for a gait that falls or fails to settle: that is in
 /// `failure`. Parallel over the Jacobian columns with OpenMP when called

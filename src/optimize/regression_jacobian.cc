@@ -59,6 +59,8 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   if (!(o.amplitude > 0 && o.amplitude <= 10)) invalid("amplitude", o.amplitude, "(0, 10]");
   if (o.bootstrap < 0 || o.bootstrap > 100000) invalid("bootstrap", o.bootstrap, "[0, 100000]");
   if (!(o.confidence > 0 && o.confidence < 1)) invalid("confidence", o.confidence, "(0, 1)");
+  if (o.lead < 0 || o.lead > 20) invalid("lead", o.lead, "[0, 20]");
+  if (o.strides < 1 || o.strides > 20) invalid("strides", o.strides, "[1, 20]");
   if (!held_in.empty() && static_cast<int>(held_in.size()) != n)
     throw std::invalid_argument("regression: 'held' has " + std::to_string(held_in.size()) +
                                 " entries for a map of dimension " + std::to_string(n));
@@ -67,75 +69,114 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   r.center = center;
   r.held = held_in.empty() ? std::vector<bool>(static_cast<std::size_t>(n), false) : held_in;
   r.amplitude = o.amplitude;
+  r.seed = o.seed;
   r.confidence = o.confidence;
+  r.lead = o.lead;
+  r.strides = o.strides;
   if (center.size() != n || !center.allFinite()) {
     r.failure = "regression: the centre is non-finite or of the wrong size";
     return r;
   }
-  std::vector<int> free;
-  for (int i = 0; i < n; ++i)
-    if (!r.held[static_cast<std::size_t>(i)]) free.push_back(i);
-  const int m = static_cast<int>(free.size());
+  std::vector<int>& fit = r.fitted;
+  if (o.states.empty()) {
+    for (int i = 0; i < n; ++i)
+      if (!r.held[static_cast<std::size_t>(i)]) fit.push_back(i);
+  } else {
+    for (const std::string& name : o.states) {
+      const int i = pool.indexOf(name);  // throws, naming the valid names
+      if (std::find(fit.begin(), fit.end(), i) != fit.end())
+        throw std::invalid_argument("regression option 'states' names '" + name + "' twice");
+      fit.push_back(i);
+    }
+  }
+  const int m = static_cast<int>(fit.size());
   const int pairs = o.pairs > 0 ? o.pairs : 2 * m;
-  if (pairs < m + 1)
-    invalid("pairs", pairs, "at least the free coordinates + 1 (" + std::to_string(m + 1) + ")");
+  if (pairs * o.strides < m + 1)
+    invalid("pairs", pairs,
+            "at least (free coordinates + 1) / strides (" + std::to_string((m + o.strides) / o.strides) + ")");
   r.pairs = pairs;
 
-  // The cloud: pair k is z̄ ± a·d_k in the free coordinates.
+  // The cloud: starts 2k and 2k + 1 are z̄ ± a·d_k in the fitted coordinates.
   std::mt19937_64 gen(o.seed);
   ::Eigen::MatrixXd d(pairs, m);
   for (int k = 0; k < pairs; ++k)
     for (int j = 0; j < m; ++j) d(k, j) = 2 * unitDraw(gen) - 1;
-  std::vector<::Eigen::VectorXd> points;
-  points.reserve(static_cast<std::size_t>(2 * pairs));
-  for (int k = 0; k < pairs; ++k)
-    for (int side = 0; side < 2; ++side) {
-      ::Eigen::VectorXd p = center;
-      for (int j = 0; j < m; ++j)
-        p[free[static_cast<std::size_t>(j)]] +=
-            (side == 0 ? 1 : -1) * o.amplitude * d(k, j) * scales[free[static_cast<std::size_t>(j)]];
-      points.push_back(std::move(p));
+  const int starts = 2 * pairs, length = o.lead + o.strides;
+  std::vector<std::vector<::Eigen::VectorXd>> traj(static_cast<std::size_t>(starts));
+  std::vector<std::string> failure(static_cast<std::size_t>(starts));
+  const std::vector<std::string> errors = pool.parallelFor(starts, [&](ReturnMap& map, int i) {
+    ::Eigen::VectorXd x = center;
+    for (int j = 0; j < m; ++j)
+      x[fit[static_cast<std::size_t>(j)]] +=
+          (i % 2 == 0 ? 1 : -1) * o.amplitude * d(i / 2, j) * scales[fit[static_cast<std::size_t>(j)]];
+    auto& t = traj[static_cast<std::size_t>(i)];
+    t.push_back(x);
+    for (int k = 0; k < length; ++k) {
+      MapResult step = guardedApply(map, t.back());
+      if (!step.ok) {
+        failure[static_cast<std::size_t>(i)] = step.failure;
+        return;
+      }
+      t.push_back(std::move(step.next));
     }
-  const std::vector<MapResult> results = pool.applyAll(points);
-  r.evaluations = static_cast<int>(points.size());
-  for (std::size_t i = 0; i < results.size(); ++i)
-    if (!results[i].ok) {
-      r.failure = "regression: stride " + std::to_string(i / 2 + 1) + (i % 2 ? "−" : "+") + " of " +
-                  std::to_string(pairs) + " pairs failed (" + results[i].failure +
+  });
+  r.evaluations = starts * length;
+  for (int i = 0; i < starts; ++i) {
+    const std::string why = errors[static_cast<std::size_t>(i)].empty()
+                                ? failure[static_cast<std::size_t>(i)]
+                                : "exception: " + errors[static_cast<std::size_t>(i)];
+    if (!why.empty()) {
+      r.failure = "regression: start " + std::to_string(i / 2 + 1) + (i % 2 ? "−" : "+") + " of " +
+                  std::to_string(pairs) + " pairs failed (" + why +
                   "); the cloud leaves the gait's basin, try a smaller amplitude";
       return r;
     }
-
-  // Least squares, scaled: Y ≈ X B with rows [1, ±a d_k] and Y rows D⁻¹P(x).
-  const int rows = 2 * pairs;
-  ::Eigen::MatrixXd X(rows, m + 1), Y(rows, n);
-  for (int i = 0; i < rows; ++i) {
-    const double sign = i % 2 == 0 ? 1 : -1;
-    X(i, 0) = 1;
-    X.row(i).tail(m) = sign * o.amplitude * d.row(i / 2);
-    Y.row(i) = results[static_cast<std::size_t>(i)].next.cwiseQuotient(scales).transpose();
   }
-  auto fit = [&](const ::Eigen::MatrixXd& Xs, const ::Eigen::MatrixXd& Ys, bool* full_rank) {
+
+  // Least squares, scaled: Y ≈ X B with rows [1, z_j − z̄ (fitted)] and
+  // targets z_{j+1} (every coordinate); the rows of pair k are contiguous.
+  const int per_pair = 2 * o.strides;
+  const int rows = pairs * per_pair;
+  r.rows = rows;
+  const ::Eigen::VectorXd z_bar = center.cwiseQuotient(scales);
+  ::Eigen::MatrixXd X(rows, m + 1), Y(rows, n);
+  for (int i = 0; i < starts; ++i)
+    for (int k = 0; k < o.strides; ++k) {
+      const int row = i * o.strides + k;
+      const auto& t = traj[static_cast<std::size_t>(i)];
+      const ::Eigen::VectorXd z_in = t[static_cast<std::size_t>(o.lead + k)].cwiseQuotient(scales) - z_bar;
+      X(row, 0) = 1;
+      for (int j = 0; j < m; ++j) X(row, 1 + j) = z_in[fit[static_cast<std::size_t>(j)]];
+      Y.row(row) = t[static_cast<std::size_t>(o.lead + k + 1)].cwiseQuotient(scales).transpose();
+    }
+  auto solve = [&](const ::Eigen::MatrixXd& Xs, const ::Eigen::MatrixXd& Ys, bool* full_rank) {
     ::Eigen::ColPivHouseholderQR<::Eigen::MatrixXd> qr(Xs);
     *full_rank = qr.rank() == m + 1;
     return ::Eigen::MatrixXd(qr.solve(Ys));
   };
-  auto toS = [&](const ::Eigen::MatrixXd& B) {
-    ::Eigen::MatrixXd S = ::Eigen::MatrixXd::Zero(n, n);
-    for (int j = 0; j < m; ++j) S.col(free[static_cast<std::size_t>(j)]) = B.row(1 + j).transpose();
+  auto block = [&](const ::Eigen::MatrixXd& B) {  // S on the fitted coordinates
+    ::Eigen::MatrixXd S(m, m);
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b) S(a, b) = B(1 + b, fit[static_cast<std::size_t>(a)]);
     return S;
   };
   bool full_rank = false;
-  const ::Eigen::MatrixXd B = fit(X, Y, &full_rank);
+  const ::Eigen::MatrixXd B = solve(X, Y, &full_rank);
   if (!full_rank) {
-    r.failure = "regression: the cloud's design matrix is rank-deficient";
+    r.failure = "regression: the design matrix is rank-deficient (the fitted states do not vary "
+                "independently over the cloud)";
     return r;
   }
-  r.scaled = toS(B);
-  const ::Eigen::VectorXd D = scales;
-  r.jacobian = D.asDiagonal() * r.scaled * D.cwiseInverse().asDiagonal();
+  {
+    const ::Eigen::JacobiSVD<::Eigen::MatrixXd> svd(X.rightCols(m));
+    const auto& sv = svd.singularValues();
+    r.design_condition = sv[m - 1] > 0 ? sv[0] / sv[m - 1] : INFINITY;
+  }
+  r.scaled = ::Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < m; ++j) r.scaled.col(fit[static_cast<std::size_t>(j)]) = B.row(1 + j).transpose();
+  r.jacobian = scales.asDiagonal() * r.scaled * scales.cwiseInverse().asDiagonal();
   const ::Eigen::VectorXd c_scaled = B.row(0).transpose();
-  r.image_center = c_scaled.cwiseProduct(D);
+  r.image_center = c_scaled.cwiseProduct(scales);
 
   const ::Eigen::MatrixXd residual = Y - X * B;
   const int dof = std::max(1, rows - (m + 1));
@@ -147,28 +188,45 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
     r.residual_rms[i] = std::sqrt(ss_res / dof);
     r.explained[i] = ss_tot > 1e-24 * rows ? 1 - ss_res / ss_tot : std::nan("");
   }
-  r.spectral_radius = spectralRadius(r.scaled);
+  const ::Eigen::MatrixXd S_ff = block(B);
+  r.spectral_radius = spectralRadius(S_ff);
 
-  const ::Eigen::VectorXd z_bar = center.cwiseQuotient(D);
-  const ::Eigen::MatrixXd I_S = ::Eigen::MatrixXd::Identity(n, n) - r.scaled;
-  ::Eigen::FullPivLU<::Eigen::MatrixXd> lu(I_S);
-  if (lu.isInvertible()) r.fixed_point = (z_bar + lu.solve(c_scaled - z_bar)).cwiseProduct(D);
+  // The affine fit's fixed point: solve on the fitted block, then the other
+  // coordinates are their fitted image there.
+  ::Eigen::VectorXd c_f(m), zb_f(m);
+  for (int j = 0; j < m; ++j) {
+    c_f[j] = c_scaled[fit[static_cast<std::size_t>(j)]];
+    zb_f[j] = z_bar[fit[static_cast<std::size_t>(j)]];
+  }
+  ::Eigen::FullPivLU<::Eigen::MatrixXd> lu(::Eigen::MatrixXd::Identity(m, m) - S_ff);
+  if (lu.isInvertible()) {
+    const ::Eigen::VectorXd w = lu.solve(c_f - zb_f);  // z*_f − z̄_f
+    ::Eigen::VectorXd z_star = c_scaled;
+    for (int j = 0; j < m; ++j) z_star += B.row(1 + j).transpose() * w[j];
+    r.fixed_point = z_star.cwiseProduct(scales);
+    r.fixed_point_inside = true;
+    for (int j = 0; j < m; ++j) {
+      const double offset = w[j];
+      if (offset < X.col(1 + j).minCoeff() || offset > X.col(1 + j).maxCoeff())
+        r.fixed_point_inside = false;
+    }
+  }
 
-  // Bootstrap over the pairs (a pair's two rows stay together).
+  // Bootstrap over the pairs (a pair's rows stay together).
   std::mt19937_64 boot(o.seed ^ 0x9e3779b97f4a7c15ULL);
   std::vector<double> radii;
   radii.reserve(static_cast<std::size_t>(o.bootstrap));
+  ::Eigen::MatrixXd Xb(rows, m + 1), Yb(rows, n);
   for (int b = 0; b < o.bootstrap; ++b) {
-    ::Eigen::MatrixXd Xb(rows, m + 1), Yb(rows, n);
     for (int k = 0; k < pairs; ++k) {
       const int pick = std::min(pairs - 1, static_cast<int>(unitDraw(boot) * pairs));
-      Xb.middleRows(2 * k, 2) = X.middleRows(2 * pick, 2);
-      Yb.middleRows(2 * k, 2) = Y.middleRows(2 * pick, 2);
+      Xb.middleRows(per_pair * k, per_pair) = X.middleRows(per_pair * pick, per_pair);
+      Yb.middleRows(per_pair * k, per_pair) = Y.middleRows(per_pair * pick, per_pair);
     }
     bool ok_b = false;
-    const ::Eigen::MatrixXd Bb = fit(Xb, Yb, &ok_b);
+    const ::Eigen::MatrixXd Bb = solve(Xb, Yb, &ok_b);
     if (!ok_b) continue;  // too few distinct pairs drawn: no estimate from this resample
-    const double rho = spectralRadius(toS(Bb));
+    const double rho = spectralRadius(block(Bb));
     if (std::isfinite(rho)) radii.push_back(rho);
   }
   r.bootstrap = static_cast<int>(radii.size());

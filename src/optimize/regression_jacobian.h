@@ -36,6 +36,20 @@
 /// perturbed, their rows and columns of S are 0, and the fit has that many
 /// fewer unknowns. `constantCoordinates` finds them on a settled orbit.
 ///
+/// Reduced map. When the map's image carries coordinates that jump at the
+/// scale of any useful amplitude (for Kenken the swinging leg's joint rates
+/// at the section, which the servo loop and the sample dating of lift-off
+/// make jump by about 1 rad/s), their rows of S are noise, and noise rows make
+/// spurious multipliers far outside the unit circle. `states` then names the
+/// coordinates of a reduced map: only they are perturbed, and the
+/// multipliers are those of their block of S. The others are assumed slaved
+/// to them (set afresh each stride by the fast servo and hydraulic
+/// dynamics), which only holds after a stride, so with `lead` = 1 every
+/// start first runs one stride and the fit uses the pairs that follow, where
+/// the other coordinates are what the dynamics made them (the empirical
+/// Floquet analysis of gait data fits exactly such stride-to-stride pairs).
+/// The bootstrap then resamples whole antithetic pairs of starts.
+///
 /// Determinism. The cloud is drawn on the calling thread from a seeded
 /// 64-bit Mersenne Twister (bits turned into doubles here, not by a standard
 /// distribution, whose algorithm is implementation-defined); the strides run
@@ -65,6 +79,16 @@ struct RegressionOptions {
   std::uint64_t seed = 1;
   int bootstrap = 400;      ///< Bootstrap resamples of the pairs, [0, 100000].
   double confidence = 0.9;  ///< Two-sided level of the radius interval, (0, 1).
+  /// Reduced map: the coordinates that are perturbed and fitted (names of
+  /// the map's states). Empty: every coordinate that is not held. See
+  /// "Reduced map" in the file comment.
+  std::vector<std::string> states;
+  /// Strides each start runs before its first recorded pair, [0, 20]. With
+  /// lead > 0 the fitted inputs are the states the map itself produced, not
+  /// the designed cloud.
+  int lead = 0;
+  /// Pairs (x_j, x_{j+1}) recorded per start after the lead, [1, 20].
+  int strides = 1;
 };
 
 struct RegressionResult {
@@ -73,19 +97,32 @@ struct RegressionResult {
   ::Eigen::VectorXd center;          ///< x̄, the cloud's centre [units of x].
   std::vector<bool> held;            ///< Coordinates not perturbed (see file comment).
   double amplitude = 0;
+  std::uint64_t seed = 0;
   int pairs = 0;
   int evaluations = 0;               ///< Strides simulated.
-  ::Eigen::MatrixXd scaled;          ///< S (dimensionless).
+  std::vector<int> fitted;           ///< Indices of the perturbed and fitted coordinates.
+  int lead = 0;
+  int strides = 1;
+  int rows = 0;                      ///< Stride pairs in the fit.
+  /// 2-norm condition number of the fitted inputs (the design without its
+  /// constant column). Large (say > 30) when the fitted states are nearly
+  /// functions of each other over the data: then choose fewer of them.
+  double design_condition = 0;
+  ::Eigen::MatrixXd scaled;          ///< S (dimensionless); zero columns outside `fitted`.
   ::Eigen::MatrixXd jacobian;        ///< D S D⁻¹, in the units of the states.
   ::Eigen::VectorXd image_center;    ///< c: the fitted P(x̄) [units of x].
   ::Eigen::VectorXd fixed_point;     ///< x̂* of the affine fit [units of x]; empty if I − S is singular.
+  /// Whether x̂* lies within the range the fitted inputs cover, in every
+  /// fitted state: the fit then interpolates at the fixed point instead of
+  /// extrapolating to it.
+  bool fixed_point_inside = false;
   /// RMS of the fit's residual per output, scaled: the part of the stride the
   /// linear map does not explain (the sampled controller's jumps, curvature).
   ::Eigen::VectorXd residual_rms;
   /// Fraction of each output's variance the fit explains (1: all); NaN for
   /// an output that does not vary.
   ::Eigen::VectorXd explained;
-  double spectral_radius = 0;        ///< Of S.
+  double spectral_radius = 0;        ///< Of S (= of its block on `fitted`).
   double radius_lower = 0;           ///< Bootstrap percentile interval of the radius.
   double radius_upper = 0;
   double confidence = 0;

@@ -1,7 +1,10 @@
 #include "optimize/study.h"
 
+#include "sim/stride_map.h"
+
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -10,6 +13,7 @@
 #include <sstream>
 
 #include "optimize/search/search.h"
+#include "sim/stride_map.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -339,6 +343,32 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     st.newton = r.integer("newton", st.newton, 0, 20);
     st.no_cycle_radius = r.number("no_cycle_radius", st.no_cycle_radius, 1, 100);
     st.residual_max = r.number("residual_max", st.residual_max, 1e-12, 1);
+    st.method = r.choice("method", st.method, {"newton", "regression"});
+    st.orbit = r.integer("orbit", st.orbit, 2, 200);
+    auto& g = st.regression;
+    g.amplitude = r.number("amplitude", g.amplitude, 1e-6, 10);
+    g.pairs = r.integer("pairs", g.pairs, 0, 100000);
+    g.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<int>(g.seed), 0, 2147483647));
+    g.lead = r.integer("lead", g.lead, 0, 20);
+    g.strides = r.integer("strides", g.strides, 1, 20);
+    if (r.has("states")) {
+      const YAML::Node list = r.child("states");
+      const auto& names = sim::KenkenStrideMap::names();
+      std::string valid;
+      for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+      if (!list.IsSequence() || list.size() == 0)
+        r.fail("stability.states", "must be a non-empty list of section states (valid: " + valid + ")");
+      g.states.clear();
+      for (size_t i = 0; i < list.size(); ++i) {
+        const std::string v = list[i].IsScalar() ? list[i].Scalar() : "<not a scalar>";
+        if (std::find(names.begin(), names.end(), v) == names.end())
+          r.fail("stability.states[" + std::to_string(i) + "]",
+                 "= '" + v + "' is not a section state (valid: " + valid + ")");
+        if (std::find(g.states.begin(), g.states.end(), v) != g.states.end())
+          r.fail("stability.states[" + std::to_string(i) + "]", "= '" + v + "' is given twice");
+        g.states.push_back(v);
+      }
+    }
     r.finish();
   }
   {
@@ -460,6 +490,17 @@ std::string toYaml(const Study& s) {
      << "\n  epsilon: " << num(st.epsilon) << "\n  newton: " << st.newton
      << "\n  no_cycle_radius: " << num(st.no_cycle_radius)
      << "\n  residual_max: " << num(st.residual_max) << "\n";
+  // Written only when not the default, so that the checkpoint hash of a
+  // Newton study is what it was before the regression method existed.
+  if (st.method != "newton") {
+    os << "  method: " << st.method << "\n  orbit: " << st.orbit
+       << "\n  amplitude: " << num(st.regression.amplitude) << "\n  pairs: " << st.regression.pairs
+       << "\n  seed: " << st.regression.seed << "\n  lead: " << st.regression.lead
+       << "\n  strides: " << st.regression.strides << "\n  states: [";
+    for (size_t i = 0; i < st.regression.states.size(); ++i)
+      os << (i ? ", " : "") << st.regression.states[i];
+    os << "]\n";
+  }
   const auto& c = s.constraints;
   os << "constraints:\n  pitch_max: " << num(c.pitch_max) << "\n  pitch_min: " << num(c.pitch_min)
      << "\n  leg_angle_max: " << num(c.leg_angle_max) << "\n  current_max: " << num(c.current_max)

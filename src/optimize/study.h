@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "controller/fsm_params.h"
+#include "optimize/gait_stability.h"
 #include "sim/kenken_model.h"
 #include "sim/model_params.h"
 
@@ -97,6 +98,13 @@ struct StabilitySpec {
   /// settled apex state still moves by more than `residual_max`) [-].
   double no_cycle_radius = 2.0;
   double residual_max = 1e-3;  ///< Scaled ∞-norm of P(x) − x, (0, 1].
+  /// How the best set's report and `hoptune check` get the multipliers:
+  /// "newton" or "regression" (gait_stability.h). With "regression" the
+  /// recorded radius has a bootstrap interval, and acceptance's
+  /// spectral_radius_max is applied to its upper end.
+  std::string method = "newton";
+  int orbit = 8;  ///< Strides averaged for the regression's centre, [2, 200].
+  RegressionOptions regression = GaitStabilityOptions::kenkenRegressionDefaults();
 };
 
 /// Inequality constraints on each scenario's result (a fallen candidate

@@ -220,22 +220,33 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
     if (opt.stability && want_rho) {
       if (opt.progress)
         std::fprintf(stderr, "check %s: spectral radius at %s m/s\n", name.c_str(), it.label.c_str());
-      GaitStabilityOptions go;
-      go.accuracy = study.stability.accuracy;
-      go.settle = study.stability.settle;
-      go.epsilon = study.stability.epsilon;
-      go.newton = study.stability.newton;
-      go.step_study = false;
-      go.check_decay = false;
-      go.initial = study.initial;
-      const GaitStability g = analyzeGait(model, it.params, it.speed, go);
+      const GaitStability g = analyzeGait(model, it.params, it.speed, gaitStabilityOptions(study, false));
       const double rho = g.spectral_radius();
-      if (ac.spectral_radius_max < kInf)
-        crit("spectral radius < " + fmt(ac.spectral_radius_max), rho,
-             g.ok && rho < ac.spectral_radius_max);
+      const bool regression = g.method == "regression";
+      if (ac.spectral_radius_max < kInf) {
+        if (regression) {
+          // The claim is made on the upper end of the bootstrap interval, at
+          // a cycle of the averaged map.
+          add(it.label, "period-one cycle of the averaged map", "-",
+              g.ok ? (g.hasCycle(0) ? "yes" : "no: fitted fixed point outside the range of its data") : g.failure,
+              g.hasCycle(0));
+          crit("spectral radius, " + std::to_string(static_cast<int>(std::lround(100 * g.regression.confidence))) +
+                   " % upper bound < " + fmt(ac.spectral_radius_max),
+               g.ok ? g.regression.radius_upper : NAN,
+               g.ok && g.regression.radius_upper < ac.spectral_radius_max);
+        } else {
+          crit("spectral radius < " + fmt(ac.spectral_radius_max), rho,
+               g.ok && rho < ac.spectral_radius_max);
+        }
+      }
       if (std::isfinite(rho_rec))
         add(it.label, "reproduces: spectral_radius", fmt(rho_rec), g.ok ? fmt(rho) : g.failure,
             g.ok && reproduces(rho_rec, rho));
+      const double upper_rec = num(it.summary, "spectral_radius_upper");
+      if (regression && std::isfinite(upper_rec))
+        add(it.label, "reproduces: spectral_radius_upper", fmt(upper_rec),
+            g.ok ? fmt(g.regression.radius_upper) : g.failure,
+            g.ok && reproduces(upper_rec, g.regression.radius_upper));
     }
   }
   return rep;

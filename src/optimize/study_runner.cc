@@ -398,11 +398,23 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   StudyOutcome outcome;
   json run_info = {{"threads", omp_get_max_threads()}, {"speeds", json::array()}};
   const bool library = study.speeds.size() > 1;
-  std::vector<double> warm = study.parameters.empty() ? std::vector<double>{} : [&] {
-    std::vector<double> v;
-    for (const auto& p : study.parameters) v.push_back(p.initial);
-    return v;
-  }();
+  std::vector<double> initial_values;
+  for (const auto& p : study.parameters) initial_values.push_back(p.initial);
+  // Warm start: each speed starts from the best set of the speed tuned
+  // before it that is nearest to it (the earlier-tuned one on a tie). For an
+  // ascending list that is the previous speed; a list that starts in the
+  // middle ([1.0, 1.25, 0.75, ...]) grows the library outward both ways.
+  std::vector<std::pair<double, std::vector<double>>> tuned_sets;
+  auto warmStart = [&](double speed) -> const std::vector<double>& {
+    const std::vector<double>* nearest = &initial_values;
+    double d_min = INFINITY;
+    for (const auto& [v, values] : tuned_sets)
+      if (std::abs(v - speed) < d_min) {
+        d_min = std::abs(v - speed);
+        nearest = &values;
+      }
+    return *nearest;
+  };
   const double w = study.algorithm.penalty_weight;
 
   for (double speed : study.speeds) {
@@ -411,11 +423,8 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     if (library) sim::writeFileAtomic(dir + "/study_info.json", info.dump(2) + "\n");
     const std::string skey = speedKey(speed);
     CandidateEvaluator evaluator(study, start, makeScenarios(model, study, speed, study.ensemble));
-    const std::vector<double> u0 = toUnit(study, library && study.warm_start ? warm : [&] {
-      std::vector<double> v;
-      for (const auto& p : study.parameters) v.push_back(p.initial);
-      return v;
-    }());
+    const std::vector<double> u0 =
+        toUnit(study, library && study.warm_start ? warmStart(speed) : initial_values);
 
     char label[64];
     std::snprintf(label, sizeof label, "%s v=%.2f", study.name.c_str(), speed);
@@ -503,7 +512,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     sim::writeFileAtomic(dir + "/history.csv",
                          historyCsv(study, history, evaluator.constraintNames()));
     convergencePlot(dir, history, std::string(label) + ": " + study.algorithm.name);
-    if (library && study.warm_start) warm = so.best_values;
+    tuned_sets.emplace_back(speed, so.best_values);
 
     json summary;
     summary["study"] = study.name;
@@ -543,13 +552,9 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       summary["start_run"] = metricsOf(runs[0], study.window);
       double rho[2] = {NAN, NAN};
       std::string rho_note[2];
+      double rho_lo = NAN, rho_hi = NAN;
       if (opt.report_stability) {
-        GaitStabilityOptions go;
-        go.accuracy = study.stability.accuracy;
-        go.settle = study.stability.settle;
-        go.epsilon = study.stability.epsilon;
-        go.newton = study.stability.newton;
-        go.initial = study.initial;
+        const GaitStabilityOptions go = gaitStabilityOptions(study, true);
         for (int k = 1; k >= 0; --k) {
           std::fprintf(stderr, "study %s: stability of the %s set\n", label, k ? "best" : "start");
           // The best set gets the full report (step-size study, decay check);
@@ -559,14 +564,27 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
           const GaitStability g = analyzeGait(model, k ? best_params : start_at, speed, gk);
           // A spectral radius means something only at a fixed point: none is
           // recorded for a gait without a period-one cycle.
-          const bool cycle = g.ok && g.residual() <= study.stability.residual_max;
+          const bool cycle = g.hasCycle(study.stability.residual_max);
           rho[k] = cycle ? g.spectral_radius() : NAN;
-          rho_note[k] = g.ok ? (cycle ? ""
-                                      : "no period-one cycle (residual " + fmt(g.residual()) + ")")
-                             : g.failure;
+          rho_note[k] =
+              g.ok ? (cycle ? ""
+                      : g.method == "regression"
+                          ? "no period-one cycle (the fitted fixed point lies outside the range of its data)"
+                          : "no period-one cycle (residual " + fmt(g.residual()) + ")")
+                   : g.failure;
+          if (k == 1 && cycle && g.method == "regression") {
+            rho_lo = g.regression.radius_lower;
+            rho_hi = g.regression.radius_upper;
+          }
           if (k == 1)
             writeStabilityReport(g, model, best_params, gk, "best_params.yaml", study.model_file,
                                  dir + "/stability");
+        }
+        summary["stability_method"] = study.stability.method;
+        if (study.stability.method == "regression") {
+          summary["spectral_radius_lower"] = nullable(rho_lo);
+          summary["spectral_radius_upper"] = nullable(rho_hi);
+          summary["spectral_radius_confidence"] = study.stability.regression.confidence;
         }
         summary["spectral_radius"] = nullable(rho[1]);
         summary["spectral_radius_note"] = rho_note[1];
@@ -611,8 +629,14 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       add("supply energy per hop [J]",
           m([](const sim::SpeedRun& r) { return r.metrics.supply_energy_per_hop; }, "%.0f"));
       if (opt.report_stability)
-        row("spectral radius", rho_note[0].empty() ? fmt(rho[0]) : "– (" + rho_note[0] + ")",
-            rho_note[1].empty() ? fmt(rho[1]) : "– (" + rho_note[1] + ")");
+        row("spectral radius" + std::string(study.stability.method == "regression"
+                                                ? " (regression; tuned: with its bootstrap interval)"
+                                                : ""),
+            rho_note[0].empty() ? fmt(rho[0]) : "– (" + rho_note[0] + ")",
+            rho_note[1].empty() ? fmt(rho[1]) + (std::isfinite(rho_hi) ? " [" + fmt(rho_lo) + ", " +
+                                                                             fmt(rho_hi) + "]"
+                                                                       : "")
+                                : "– (" + rho_note[1] + ")");
       md << "\n## Tuned values\n\n| parameter | start | tuned | bounds | scale |\n|---|---|---|---|---|\n";
       for (size_t i = 0; i < study.parameters.size(); ++i) {
         const auto& p = study.parameters[i];
@@ -637,15 +661,23 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   }
 
   if (library) {
+    // The table and the reach read the speeds in ascending order, whatever
+    // order they were tuned in.
+    std::vector<const SpeedOutcome*> by_speed;
+    for (const auto& s : outcome.speeds) by_speed.push_back(&s);
+    std::stable_sort(by_speed.begin(), by_speed.end(),
+                     [](const SpeedOutcome* a, const SpeedOutcome* b) { return a->speed < b->speed; });
     std::ostringstream md, dat;
     bool any_rho = false;
     md << "# Gait library: " << study.name << "\n\nOne tuned set per desired speed ("
        << study.algorithm.name << ", " << study.algorithm.max_evaluations
-       << " evaluations each" << (study.warm_start ? ", each speed started from the previous best" : "")
+       << " evaluations each"
+       << (study.warm_start ? ", each speed started from the best set of the nearest speed tuned before it" : "")
        << "). Acceptance runs of " << fmt(study.acceptance.duration, "%.0f") << " s.\n\n"
        << "| ẋ_d [m/s] | outcome | mean speed [m/s] | speed RMS [m/s] | period [s] | pitch [deg] "
           "| CoT | spectral radius | folder |\n|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& s : outcome.speeds) {
+    for (const SpeedOutcome* sp : by_speed) {
+      const SpeedOutcome& s = *sp;
       const json& a = s.summary.contains("acceptance_run") ? s.summary["acceptance_run"] : json();
       auto g = [&](const char* k) { return a.is_object() ? fromNullable(a[k]) : NAN; };
       const bool fell = a.is_object() && a.value("fell", true);
@@ -662,7 +694,8 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     }
     // The reach, stated plainly.
     double reach = NAN, fastest = -INFINITY, fastest_at = NAN, fastest_rms = NAN;
-    for (const auto& s : outcome.speeds) {
+    for (const SpeedOutcome* sp : by_speed) {
+      const SpeedOutcome& s = *sp;
       const json& a = s.summary.contains("acceptance_run") ? s.summary["acceptance_run"] : json();
       if (!a.is_object()) break;
       if (a.value("fell", true)) break;
@@ -709,6 +742,20 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   checkpoint.save();
   sim::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
   return outcome;
+}
+
+GaitStabilityOptions gaitStabilityOptions(const Study& study, bool report) {
+  GaitStabilityOptions go;
+  go.accuracy = study.stability.accuracy;
+  go.settle = study.stability.settle;
+  go.epsilon = study.stability.epsilon;
+  go.newton = study.stability.newton;
+  go.step_study = go.check_decay = report;
+  go.initial = study.initial;
+  go.method = study.stability.method;
+  go.orbit = study.stability.orbit;
+  go.regression = study.stability.regression;
+  return go;
 }
 
 }  // namespace hoptune::optimize

@@ -83,4 +83,9 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& options);
 /// or "unknown".
 std::string gitRevision(const std::string& dir);
 
+/// The analysis options of a study's stability section for its best sets'
+/// reports (`report`: with the step-size study and decay check) and for
+/// `hoptune check` (without).
+GaitStabilityOptions gaitStabilityOptions(const Study& study, bool report);
+
 }  // namespace hoptune::optimize

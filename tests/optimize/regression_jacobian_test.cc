@@ -60,6 +60,11 @@ TEST(RegressionJacobianTest, ExactOnAnAffineMap) {
   EXPECT_LT((r.jacobian - m.A).cwiseAbs().maxCoeff(), 1e-9);
   ASSERT_EQ(r.fixed_point.size(), 4);
   EXPECT_LT(maxScaledDistance(r.fixed_point, m.x_star, m.scales), 1e-10);
+  // x* − centre is (−0.3, 0.2, −0.4, −0.2) scaled, outside the ±0.2 cloud.
+  EXPECT_FALSE(r.fixed_point_inside);
+  o.amplitude = 0.5;
+  EXPECT_TRUE(regressionJacobian(pool, center, {}, o).fixed_point_inside);
+  o.amplitude = 0.2;
   const ::Eigen::Vector4d image = m.x_star + m.A * (center - m.x_star);
   EXPECT_LT(maxScaledDistance(r.image_center, image, m.scales), 1e-10);
   EXPECT_NEAR(r.spectral_radius, 0.8, 1e-10);
@@ -146,6 +151,53 @@ TEST(RegressionJacobianTest, HeldCoordinatesAreNotPerturbedAndAddZeroMultipliers
   // Without holding d, 4 pairs are too few for 4 free coordinates.
   o.pairs = 4;
   EXPECT_THROW(regressionJacobian(pool, x_star, {}, o), std::invalid_argument);
+}
+
+// Slow states (a, b) with the spiral's contraction 0.8·e^{±0.7i}, and a fast
+// state f that they drive but that does not feed back, plus a jump of up to
+// ±1 scaled unit that changes every 1e-4 of a (a servo's sample-dated
+// transient). f's row is noise at any useful amplitude.
+MapFactory slowWithNoisyFast(::Eigen::Matrix2d S2) {
+  return functionFactory({"a", "b", "f"}, ::Eigen::Vector3d(1, 1, 1), [S2](const ::Eigen::VectorXd& x) {
+    ::Eigen::VectorXd y(3);
+    y.head<2>() = S2 * x.head<2>();
+    const double u = x[0] / 1e-4;
+    y[2] = 0.5 * x[0] + 2 * (u - std::floor(u) - 0.5);
+    return MapResult::success(y, 1.0);
+  });
+}
+
+TEST(RegressionJacobianTest, ReducedMapIgnoresTheNoiseRowsOfSlavedStates) {
+  ::Eigen::Matrix2d S2;
+  S2 << 0.8 * std::cos(0.7), -0.8 * std::sin(0.7), 0.8 * std::sin(0.7), 0.8 * std::cos(0.7);
+  MapPool pool(slowWithNoisyFast(S2));
+  RegressionOptions o;
+  o.amplitude = 0.05;
+  o.pairs = 12;
+  // Every coordinate: f's row is noise, and its estimate ∂f'/∂f makes a
+  // spurious multiplier.
+  const RegressionResult full = regressionJacobian(pool, ::Eigen::Vector3d::Zero(), {}, o);
+  ASSERT_TRUE(full.ok) << full.failure;
+  EXPECT_GT(full.radius_upper, 1.0);
+  // The reduced map on (a, b), after one stride that slaves f.
+  o.states = {"a", "b"};
+  o.lead = 1;
+  o.strides = 2;
+  const RegressionResult red = regressionJacobian(pool, ::Eigen::Vector3d::Zero(), {}, o);
+  ASSERT_TRUE(red.ok) << red.failure;
+  EXPECT_EQ(red.fitted, (std::vector<int>{0, 1}));
+  EXPECT_EQ(red.evaluations, 2 * 12 * 3);
+  EXPECT_EQ(red.rows, 2 * 12 * 2);
+  EXPECT_LT((red.scaled.topLeftCorner<2, 2>() - S2).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_EQ(red.scaled.col(2).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_NEAR(red.spectral_radius, 0.8, 1e-10);
+  EXPECT_NEAR(red.radius_upper, 0.8, 1e-9);
+  EXPECT_GT(red.residual_rms[2], 0.3);  // f's jumps stay visible in the report
+  // Unknown and repeated names are refused.
+  o.states = {"a", "g"};
+  EXPECT_THROW(regressionJacobian(pool, ::Eigen::Vector3d::Zero(), {}, o), std::invalid_argument);
+  o.states = {"a", "a"};
+  EXPECT_THROW(regressionJacobian(pool, ::Eigen::Vector3d::Zero(), {}, o), std::invalid_argument);
 }
 
 TEST(RegressionJacobianTest, SameResultOnOneAndTwoThreads) {
