@@ -225,6 +225,11 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
         v.push_back("all");
         return v;
       }()))
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--regression-min-explained", a->regression.min_explained,
+                  "Fraction of each fitted state's variance the fit must explain for a verdict")
+      ->check(CLI::Range(0.0, 0.999))
       ->capture_default_str();
   cmd->add_option("--regression-lead", a->regression.lead,
                   "Strides each start runs before its first fitted pair")

@@ -40,7 +40,7 @@ RegressionOptions GaitStabilityOptions::kenkenRegressionDefaults() {
 bool GaitStability::hasCycle(double residual_max) const {
   if (!ok) return false;
   if (method != "regression") return residual() <= residual_max;
-  return regression.fixed_point_inside;
+  return regression.fit_adequate && regression.fixed_point_inside;
 }
 
 namespace {
@@ -101,7 +101,8 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
     out.failure = rep.floquet.failure;
     return;
   }
-  rep.floquet.verdict = g.radius_upper < 1   ? Verdict::kStable
+  rep.floquet.verdict = !g.fit_adequate      ? Verdict::kMarginal
+                        : g.radius_upper < 1 ? Verdict::kStable
                         : g.radius_lower > 1 ? Verdict::kUnstable
                                              : Verdict::kMarginal;
   rep.fixed_point.x = center;
@@ -201,6 +202,8 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
                        {"strides_per_start", r.strides},
                        {"rows", r.rows},
                        {"design_condition", r.design_condition},
+                       {"fit_adequate", r.fit_adequate},
+                       {"min_explained", r.min_explained},
                        {"pairs", r.pairs},
                        {"seed", r.seed},
                        {"strides", r.evaluations},
@@ -249,6 +252,12 @@ std::string rerunLine(const GaitStability& r, const std::string& params_file) {
   return md.str();
 }
 
+std::string fmtPercent(double f) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f %%", 100 * f);
+  return b;
+}
+
 std::string regressionMarkdown(const GaitStability& r, const std::string& params_file) {
   const RegressionResult& g = r.regression;
   const auto& rep = r.report;
@@ -286,9 +295,13 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
      << " resamples).\n\n";
   md << "| quantity | value |\n|---|---|\n"
      << "| verdict | **" << toString(rep.floquet.verdict) << "** ("
-     << (rep.floquet.verdict == Verdict::kStable     ? "the interval lies below 1"
-         : rep.floquet.verdict == Verdict::kUnstable ? "the interval lies above 1"
-                                                     : "the interval contains 1")
+     << (!g.fit_adequate ? "undecided: the linear map explains less than " +
+                                fmtPercent(g.min_explained) +
+                                " of some fitted state's variance, so the map is dominated by "
+                                "its jumps at this amplitude"
+         : rep.floquet.verdict == Verdict::kStable   ? std::string("the interval lies below 1")
+         : rep.floquet.verdict == Verdict::kUnstable ? std::string("the interval lies above 1")
+                                                     : std::string("the interval contains 1"))
      << ") |\n"
      << "| spectral radius of the fit | " << g.spectral_radius << " |\n"
      << "| " << 100 * g.confidence << " % bootstrap interval | [" << g.radius_lower << ", "

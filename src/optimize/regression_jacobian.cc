@@ -60,6 +60,8 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   if (o.bootstrap < 0 || o.bootstrap > 100000) invalid("bootstrap", o.bootstrap, "[0, 100000]");
   if (!(o.confidence > 0 && o.confidence < 1)) invalid("confidence", o.confidence, "(0, 1)");
   if (o.lead < 0 || o.lead > 20) invalid("lead", o.lead, "[0, 20]");
+  if (!(o.min_explained >= 0 && o.min_explained < 1))
+    invalid("min_explained", o.min_explained, "[0, 1)");
   if (o.strides < 1 || o.strides > 20) invalid("strides", o.strides, "[1, 20]");
   if (!held_in.empty() && static_cast<int>(held_in.size()) != n)
     throw std::invalid_argument("regression: 'held' has " + std::to_string(held_in.size()) +
@@ -188,6 +190,10 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
     r.residual_rms[i] = std::sqrt(ss_res / dof);
     r.explained[i] = ss_tot > 1e-24 * rows ? 1 - ss_res / ss_tot : std::nan("");
   }
+  r.min_explained = o.min_explained;
+  r.fit_adequate = true;
+  for (int i : fit)
+    if (!(r.explained[i] >= o.min_explained)) r.fit_adequate = false;
   const ::Eigen::MatrixXd S_ff = block(B);
   r.spectral_radius = spectralRadius(S_ff);
 

@@ -89,6 +89,11 @@ struct RegressionOptions {
   int lead = 0;
   /// Pairs (x_j, x_{j+1}) recorded per start after the lead, [1, 20].
   int strides = 1;
+  /// The fit describes the map only if it explains at least this fraction
+  /// of the variance of every fitted state over the data, [0, 1). Chosen:
+  /// 0.5, more signal than jumps; below it the map is dominated by its
+  /// discontinuities at this amplitude and the multipliers say little.
+  double min_explained = 0.5;
 };
 
 struct RegressionResult {
@@ -122,6 +127,9 @@ struct RegressionResult {
   /// Fraction of each output's variance the fit explains (1: all); NaN for
   /// an output that does not vary.
   ::Eigen::VectorXd explained;
+  /// Every fitted state's explained variance is at least min_explained.
+  bool fit_adequate = false;
+  double min_explained = 0;          ///< The threshold used.
   double spectral_radius = 0;        ///< Of S (= of its block on `fitted`).
   double radius_lower = 0;           ///< Bootstrap percentile interval of the radius.
   double radius_upper = 0;

@@ -347,6 +347,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     st.orbit = r.integer("orbit", st.orbit, 2, 200);
     auto& g = st.regression;
     g.amplitude = r.number("amplitude", g.amplitude, 1e-6, 10);
+    g.min_explained = r.number("min_explained", g.min_explained, 0, 0.999);
     g.pairs = r.integer("pairs", g.pairs, 0, 100000);
     g.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<int>(g.seed), 0, 2147483647));
     g.lead = r.integer("lead", g.lead, 0, 20);
@@ -494,7 +495,9 @@ std::string toYaml(const Study& s) {
   // Newton study is what it was before the regression method existed.
   if (st.method != "newton") {
     os << "  method: " << st.method << "\n  orbit: " << st.orbit
-       << "\n  amplitude: " << num(st.regression.amplitude) << "\n  pairs: " << st.regression.pairs
+       << "\n  amplitude: " << num(st.regression.amplitude)
+       << "\n  min_explained: " << num(st.regression.min_explained)
+       << "\n  pairs: " << st.regression.pairs
        << "\n  seed: " << st.regression.seed << "\n  lead: " << st.regression.lead
        << "\n  strides: " << st.regression.strides << "\n  states: [";
     for (size_t i = 0; i < st.regression.states.size(); ++i)

@@ -366,11 +366,18 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   const controller::FsmParams start = controller::readFsmParams(resolve(study.start_file));
   sim::makeDirectories(opt.out);
 
-  const std::string resolved = toYaml(study);
   // The checkpoint belongs to what decides the evaluations: the resolved
   // study without its description and acceptance criteria, which only
-  // `hoptune check` reads (acceptance is the last section of toYaml).
-  std::string evaluated = resolved.substr(0, resolved.find("\nacceptance:\n"));
+  // `hoptune check` reads (acceptance is the last section of toYaml), and
+  // without the report's stability method when the search itself does not
+  // use the spectral radius (the objective's term and the constraint always
+  // use the cheap Newton-free variant).
+  Study for_hash = study;
+  if (study.objective.stability == 0 && !(study.constraints.spectral_radius_max < 1e300))
+    for_hash.stability.method = "newton";
+  const std::string resolved = toYaml(study);
+  const std::string hashed = toYaml(for_hash);
+  std::string evaluated = hashed.substr(0, hashed.find("\nacceptance:\n"));
   evaluated.erase(evaluated.find("\ndescription: "),
                   evaluated.find('\n', evaluated.find("\ndescription: ") + 1) -
                       evaluated.find("\ndescription: "));

@@ -34,3 +34,10 @@ hoptune_add_test(apps_state_file_cli_test
   LIBS hoptune_sim)
 target_compile_definitions(apps_state_file_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_state_file_cli_test hoptune)
+
+# poincare --method regression: the reduced stride map's report.
+hoptune_add_test(apps_poincare_regression_cli_test
+  SOURCES poincare_regression_cli_test.cc
+  LIBS hoptune_sim)
+target_compile_definitions(apps_poincare_regression_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_poincare_regression_cli_test hoptune)

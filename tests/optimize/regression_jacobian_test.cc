@@ -115,6 +115,7 @@ TEST(RegressionJacobianTest, AveragesOverJumpsThatMisleadACentralDifference) {
   EXPECT_LT(r.residual_rms[0], 1e-10);
   EXPECT_LT(r.residual_rms[2], 1e-10);
   EXPECT_GT(r.explained[1], 0.99);
+  EXPECT_TRUE(r.fit_adequate);
 }
 
 TEST(RegressionJacobianTest, HeldCoordinatesAreNotPerturbedAndAddZeroMultipliers) {
@@ -179,6 +180,8 @@ TEST(RegressionJacobianTest, ReducedMapIgnoresTheNoiseRowsOfSlavedStates) {
   const RegressionResult full = regressionJacobian(pool, ::Eigen::Vector3d::Zero(), {}, o);
   ASSERT_TRUE(full.ok) << full.failure;
   EXPECT_GT(full.radius_upper, 1.0);
+  EXPECT_LT(full.explained[2], 0.5);
+  EXPECT_FALSE(full.fit_adequate);
   // The reduced map on (a, b), after one stride that slaves f.
   o.states = {"a", "b"};
   o.lead = 1;
@@ -192,6 +195,7 @@ TEST(RegressionJacobianTest, ReducedMapIgnoresTheNoiseRowsOfSlavedStates) {
   EXPECT_EQ(red.scaled.col(2).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_NEAR(red.spectral_radius, 0.8, 1e-10);
   EXPECT_NEAR(red.radius_upper, 0.8, 1e-9);
+  EXPECT_TRUE(red.fit_adequate);
   EXPECT_GT(red.residual_rms[2], 0.3);  // f's jumps stay visible in the report
   // Unknown and repeated names are refused.
   o.states = {"a", "g"};
