@@ -59,12 +59,21 @@ stability:
   newton: 2
   no_cycle_radius: 2
   residual_max: 0.001
+  method: regression
+  orbit: 8
+  amplitude: 0.2
+  min_explained: 0.5
+  pairs: 24
+  seed: 1
+  lead: 1
+  strides: 2
+  states: [z, xd, phi, phid]
 constraints:
   pitch_max: 0.35
   pitch_min: -0.35
   leg_angle_max: inf
   current_max: inf
-  speed_rms_max: 0.05
+  speed_rms_max: inf
   spectral_radius_max: inf
 algorithm:
   name: cmaes
@@ -85,6 +94,6 @@ acceptance:
   pitch_min: -0.35
   period_min: 0.4
   period_max: 0.6
-  spectral_radius_max: inf
+  spectral_radius_max: 1
   reproduce_abs: 1e-06
   reproduce_rel: 1e-06

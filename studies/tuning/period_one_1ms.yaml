@@ -49,6 +49,12 @@ algorithm:
 stability:
   settle: 20
   newton: 2
+  # The report's multipliers: the reduced stride map on the body's apex
+  # state (z, xd, phi, phid), fitted over 48 starts after a lead stride
+  # (src/optimize/regression_jacobian.h). Newton cannot certify a fixed point
+  # of this gait: the sampled controller makes the map jump by a sample's
+  # worth of motion (results/period_one_1ms/stability/stability.md).
+  method: regression
 acceptance:
   duration: 20
   speed_error_max: 0.1       # [m/s] the issue's band
@@ -57,5 +63,6 @@ acceptance:
   pitch_min: -0.35           # [rad] -20 deg, the lower end of the issue's band
   period_min: 0.4            # [s]
   period_max: 0.6
+  spectral_radius_max: 1.0   # on the 90 % bootstrap upper bound of the reduced map's radius
   reproduce_abs: 1.0e-6
   reproduce_rel: 1.0e-6

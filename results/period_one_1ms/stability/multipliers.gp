@@ -1,12 +1,12 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 8.236693, unstable)'
+set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 0.625982, stable)'
 set size square
 set grid
 set parametric
 set trange [0:2*pi]
-set xrange [-9.06036:9.06036]
-set yrange [-9.06036:9.06036]
+set xrange [-1.2:1.2]
+set yrange [-1.2:1.2]
 set xlabel 'Re {/Symbol l}'
 set ylabel 'Im {/Symbol l}'
 set key outside bottom center horizontal
