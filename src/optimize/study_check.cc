@@ -217,7 +217,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
     }
     const double rho_rec = num(it.summary, "spectral_radius");
     const bool want_rho = ac.spectral_radius_max < kInf || std::isfinite(rho_rec);
-    if (opt.stability && want_rho) {
+    if (opt.stability && want_rho && (required || !m.fell)) {
       if (opt.progress)
         std::fprintf(stderr, "check %s: spectral radius at %s m/s\n", name.c_str(), it.label.c_str());
       const GaitStability g = analyzeGait(model, it.params, it.speed, gaitStabilityOptions(study, false));

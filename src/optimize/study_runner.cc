@@ -563,6 +563,13 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       if (opt.report_stability) {
         const GaitStabilityOptions go = gaitStabilityOptions(study, true);
         for (int k = 1; k >= 0; --k) {
+          // In a library the start set of a speed is the warm start (another
+          // speed's tuned set), whose radius at this speed tells little: only
+          // the best set is analysed.
+          if (k == 0 && library) {
+            rho_note[0] = "not analysed in a library";
+            continue;
+          }
           std::fprintf(stderr, "study %s: stability of the %s set\n", label, k ? "best" : "start");
           // The best set gets the full report (step-size study, decay check);
           // the start set only its spectral radius.
@@ -682,7 +689,12 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
        << (study.warm_start ? ", each speed started from the best set of the nearest speed tuned before it" : "")
        << "). Acceptance runs of " << fmt(study.acceptance.duration, "%.0f") << " s.\n\n"
        << "| ẋ_d [m/s] | outcome | mean speed [m/s] | speed RMS [m/s] | period [s] | pitch [deg] "
-          "| CoT | spectral radius | folder |\n|---|---|---|---|---|---|---|---|---|\n";
+          "| CoT | "
+       << (study.stability.method == "regression"
+               ? "spectral radius [" + fmt(100 * study.stability.regression.confidence, "%.0f") +
+                     " % interval], reduced map"
+               : std::string("spectral radius"))
+       << " | folder |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const SpeedOutcome* sp : by_speed) {
       const SpeedOutcome& s = *sp;
       const json& a = s.summary.contains("acceptance_run") ? s.summary["acceptance_run"] : json();
@@ -693,7 +705,12 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
          << " | " << fmt(g("mean_speed"), "%.3f") << " | " << fmt(g("speed_rms"), "%.3f") << " | "
          << fmt(g("mean_period"), "%.3f") << " | " << fmt(g("pitch_min") * 180 / M_PI, "%.1f")
          << " … " << fmt(g("pitch_max") * 180 / M_PI, "%.1f") << " | "
-         << fmt(g("cost_of_transport"), "%.2f") << " | " << fmt(rho, "%.3f") << " | ["
+         << fmt(g("cost_of_transport"), "%.2f") << " | " << fmt(rho, "%.3f")
+         << (s.summary.contains("spectral_radius_upper") && std::isfinite(rho)
+                 ? " [" + fmt(fromNullable(s.summary["spectral_radius_lower"]), "%.2f") + ", " +
+                       fmt(fromNullable(s.summary["spectral_radius_upper"]), "%.2f") + "]"
+                 : std::string())
+         << " | ["
          << speedDirName(s.speed) << "](" << speedDirName(s.speed) << "/comparison.md) |\n";
       dat << s.speed << " " << g("mean_speed") << " " << g("speed_rms") << " " << (fell ? 1 : 0)
           << " " << (std::isfinite(rho) ? rho : NAN) << "\n";

@@ -1,0 +1,53 @@
+# Study 2 of issue 5, second library: one tuned set per desired speed from 0
+# to 2.5 m/s in 0.25 m/s steps, grown outward in both directions from the
+# repeating 1.0 m/s gait of study period_one_1ms (start
+# studies/tuning/starts/period_one_1ms.yaml). The speeds are tuned in the
+# order listed, and each starts from the best set of the nearest speed tuned
+# before it, so 1.25 starts from 1.0, 0.75 from 1.0, 1.5 from 1.25, and so on.
+# The first library (gait_library.yaml) climbed from 0 m/s with the
+# hand-tuned baseline's stance law and six gains; its gaits above 1.25 m/s
+# lagged the desired speed by up to 0.8 m/s. This one keeps the continuous
+# stance law (hold_attitude = 1) and weights hop-to-hop variation as
+# period_one_1ms does, over the six gains that set thrust, attitude and foot
+# placement. CMA-ES with a small step (0.08): each start is already a gait.
+name: gait_library_period_one
+description: "Gait library 0-2.5 m/s grown both ways from the period-one 1.0 m/s gait"
+model: studies/models/kenken.yaml
+start: studies/tuning/starts/period_one_1ms.yaml
+parameters:
+  k_p: {lower: 0.002, upper: 0.04, scale: log}    # [A/rad]
+  phi_d: {lower: -0.35, upper: 0.05}               # [rad]
+  i_c: {lower: 0.0003, upper: 0.002}               # [A]
+  k_f: {lower: 0.0, upper: 0.2}                    # [rad/(m/s)]
+  theta_b: {lower: 0.0, upper: 0.4}                # [rad]
+  k_neutral: {lower: 0.2, upper: 1.2}              # [1]
+scenario:
+  speeds: [1.0, 1.25, 0.75, 1.5, 0.5, 1.75, 0.25, 2.0, 0.0, 2.25, 2.5]
+  warm_start: true
+  duration: 10        # [s] about 20 hops
+  window: 12          # scored hops: the last 12
+objective:
+  speed_error: 20     # RMS of per-hop speed error [m/s]
+  pitch: 1            # pitch excursion over the scored hops [rad]
+  hop_variation: 40   # hop-to-hop RMS change of speed [m/s] + pitch peak [rad]
+constraints:
+  pitch_max: 0.35     # [rad]
+  pitch_min: -0.35    # [rad]
+algorithm:
+  name: cmaes
+  max_evaluations: 64
+  population: 8
+  initial_step: 0.08
+  seed: 3
+  penalty_weight: 10
+stability:
+  settle: 20
+  newton: 2
+  # Each speed's multipliers: the reduced stride map on the body's apex
+  # state, fitted over 24 starts (12 antithetic pairs) after a lead stride,
+  # two pairs each (src/optimize/regression_jacobian.h); half the cloud of
+  # period_one_1ms, so that `hoptune check` can recompute eleven of them.
+  method: regression
+  pairs: 12
+acceptance:
+  duration: 20
