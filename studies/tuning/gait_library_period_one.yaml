@@ -51,3 +51,7 @@ stability:
   pairs: 12
 acceptance:
   duration: 20
+  # Every desired speed must hop 20 s without falling (no bound above which
+  # a fall is accepted). No radius bound: the reduced map's 90 % upper bound
+  # is below 1 only at some speeds (library.md); the recorded radii must
+  # reproduce.
