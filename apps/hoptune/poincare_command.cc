@@ -137,12 +137,9 @@ int runPoincare(PoincareArgs a) {
             << (r.ok ? optimize::toString(r.report.floquet.verdict) : "–") << " | "
             << (r.ok ? std::to_string(r.report.fixed_point.period) : "–") << " | "
             << (r.ok ? std::to_string(r.residual()) : "–") << " | "
-            << (r.ok ? (r.hasCycle(1e-3) ? ""
-                          : a.method == "regression"
-                              ? "no period-one cycle: the fitted fixed point lies outside the range of its data"
-                              : "no period-one cycle: residual above 1e-3, the radius is that of "
-                                "the last settled point")
-                     : r.failure)
+            << (r.ok && !r.hasCycle(1e-3) && r.method != "regression"
+                    ? r.noCycleReason(1e-3) + ": the radius is that of the last settled point"
+                    : r.noCycleReason(1e-3))
             << " |\n";
       if (r.ok) dat << v << " " << rho << "\n";
       rows.push_back({{"speed", v}, {"ok", r.ok}, {"failure", r.failure},

@@ -21,13 +21,6 @@ double GaitStability::spectral_radius() const {
 }
 double GaitStability::residual() const { return ok ? report.fixed_point.residual : std::nan(""); }
 
-double fittedDistance(const ::Eigen::VectorXd& a, const ::Eigen::VectorXd& b,
-                      const std::vector<int>& fitted, const ::Eigen::VectorXd& scales) {
-  double d = 0;
-  for (int i : fitted) d = std::max(d, std::abs(a[i] - b[i]) / scales[i]);
-  return d;
-}
-
 RegressionOptions GaitStabilityOptions::kenkenRegressionDefaults() {
   RegressionOptions r;
   r.states = {"z", "xd", "phi", "phid"};
@@ -43,7 +36,38 @@ bool GaitStability::hasCycle(double residual_max) const {
   return regression.fit_adequate && regression.fixed_point_inside;
 }
 
+std::string GaitStability::noCycleReason(double residual_max) const {
+  if (!ok) return failure;
+  if (hasCycle(residual_max)) return "";
+  if (method != "regression") {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.4g", residual());
+    return std::string("no period-one cycle (residual ") + b + ")";
+  }
+  if (!regression.fit_adequate) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.0f %%", 100 * regression.min_explained);
+    return std::string("no verdict (the linear map explains less than ") + b +
+           " of a fitted state's variance)";
+  }
+  return "no period-one cycle (the fitted fixed point lies outside the range of its data)";
+}
+
 namespace {
+
+// Largest |a_i − b_i| / scale_i over the indices `fitted`.
+double fittedDistance(const ::Eigen::VectorXd& a, const ::Eigen::VectorXd& b,
+                      const std::vector<int>& fitted, const ::Eigen::VectorXd& scales) {
+  double d = 0;
+  for (int i : fitted) d = std::max(d, std::abs(a[i] - b[i]) / scales[i]);
+  return d;
+}
+
+nlohmann::json namesOf(const std::vector<int>& indices, const std::vector<std::string>& names) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i : indices) a.push_back(names[static_cast<size_t>(i)]);
+  return a;
+}
 
 // The regression branch of analyzeGait: settle, average an orbit, fit.
 void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
@@ -179,23 +203,12 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
   if (g.ok && g.method == "regression") {
     const RegressionResult& r = g.regression;
     const auto& names = g.report.names;
-    auto named = [&](const ::Eigen::VectorXd& v) {
-      nlohmann::json o = nlohmann::json::object();
-      for (int i = 0; i < v.size() && i < static_cast<int>(names.size()); ++i)
-        o[names[static_cast<size_t>(i)]] = std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr);
-      return o;
-    };
-    nlohmann::json held = nlohmann::json::array();
-    for (size_t i = 0; i < r.held.size(); ++i)
-      if (r.held[i]) held.push_back(names[i]);
-    nlohmann::json scaled = nlohmann::json::array();
-    for (int i = 0; i < r.scaled.rows(); ++i) {
-      std::vector<double> row;
-      for (int k = 0; k < r.scaled.cols(); ++k) row.push_back(r.scaled(i, k));
-      scaled.push_back(row);
-    }
-    nlohmann::json fitted = nlohmann::json::array();
-    for (int i : r.fitted) fitted.push_back(names[static_cast<size_t>(i)]);
+    auto named = [&](const ::Eigen::VectorXd& v) { return namedJson(v, names); };
+    std::vector<int> held_indices;
+    for (int i = 0; i < static_cast<int>(r.held.size()); ++i)
+      if (r.held[static_cast<size_t>(i)]) held_indices.push_back(i);
+    const nlohmann::json held = namesOf(held_indices, names);
+    const nlohmann::json fitted = namesOf(r.fitted, names);
     j["regression"] = {{"amplitude", r.amplitude},
                        {"states", fitted},
                        {"lead", r.lead},
@@ -221,7 +234,7 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
                        {"has_cycle", g.hasCycle(0)},
                        {"residual_rms", named(r.residual_rms)},
                        {"explained", named(r.explained)},
-                       {"scaled", scaled}};
+                       {"scaled", matrixJson(r.scaled)}};
   }
   return j;
 }

@@ -40,11 +40,12 @@ struct GaitStabilityOptions {
   std::string method = "newton";
   int orbit = 8;  ///< Strides averaged for the regression's centre, [2, 200].
   /// Defaults for Kenken: the reduced map (regression_jacobian.h) on the
-  /// body's apex state and the controller memory that carries over from one
-  /// stride to the next (T_s of eq. (18) and the lift-off values of the swing
-  /// law, eqs. (19)–(20)); the leg's joint states, the hydraulics and the rate
-  /// estimates are slaved to them within a stride. One lead stride, two
-  /// recorded pairs per start, 24 antithetic pairs (144 strides).
+  /// body's apex state z, ẋ, φ, φ̇; the leg's joint states, the hydraulics,
+  /// the rate estimates and the controller's stride memory (T_s, the
+  /// lift-off values) are taken as slaved to it after one lead stride. (With
+  /// T_s and the lift-off values fitted as well, the data made them nearly
+  /// functions of the body state: condition number ≫ 30.) Two recorded pairs
+  /// per start, 24 antithetic pairs (144 strides).
   RegressionOptions regression = kenkenRegressionDefaults();
   static RegressionOptions kenkenRegressionDefaults();
 };
@@ -77,11 +78,11 @@ struct GaitStability {
   /// fixed point inside the range of its data in every fitted state
   /// (RegressionResult::fixed_point_inside), so it holds where the cycle is.
   bool hasCycle(double residual_max) const;
+  /// Empty when hasCycle(residual_max); else why there is no radius to
+  /// claim: the failure, the residual ("newton"), or which of the
+  /// regression's two conditions failed.
+  std::string noCycleReason(double residual_max) const;
 };
-
-/// Largest |a_i − b_i| / scale_i over the indices `fitted`.
-double fittedDistance(const ::Eigen::VectorXd& a, const ::Eigen::VectorXd& b,
-                      const std::vector<int>& fitted, const ::Eigen::VectorXd& scales);
 
 /// Never throws for a gait that falls or fails to settle: that is in
 /// `failure`. Parallel over the Jacobian columns with OpenMP when called

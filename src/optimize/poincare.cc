@@ -21,19 +21,6 @@ json vectorJson(const ::Eigen::VectorXd& v) {
   return a;
 }
 
-json namedJson(const ::Eigen::VectorXd& v, const std::vector<std::string>& names) {
-  json o = json::object();
-  for (int i = 0; i < v.size() && i < static_cast<int>(names.size()); ++i)
-    o[names[static_cast<std::size_t>(i)]] = number(v[i]);
-  return o;
-}
-
-json matrixJson(const ::Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (int i = 0; i < m.rows(); ++i) rows.push_back(vectorJson(m.row(i).transpose()));
-  return rows;
-}
-
 json doublesJson(const std::vector<double>& v) {
   json a = json::array();
   for (double d : v) a.push_back(number(d));
@@ -61,6 +48,20 @@ json multiplierJson(const Multiplier& m, const std::vector<std::string>& names) 
 }
 
 }  // namespace
+
+json namedJson(const ::Eigen::VectorXd& v, const std::vector<std::string>& names) {
+  json o = json::object();
+  for (int i = 0; i < v.size() && i < static_cast<int>(names.size()); ++i)
+    o[names[static_cast<std::size_t>(i)]] = number(v[i]);
+  return o;
+}
+
+json matrixJson(const ::Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (int i = 0; i < m.rows(); ++i) rows.push_back(vectorJson(m.row(i).transpose()));
+  return rows;
+}
+
 
 LimitCycleReport analyzeLimitCycle(MapPool& pool, const ::Eigen::VectorXd& guess,
                                    const AnalysisOptions& options) {

@@ -78,6 +78,11 @@ LimitCycleReport analyzeLimitCycle(MapPool& pool, const ::Eigen::VectorXd& guess
 /// are written as null.
 nlohmann::json toJson(const LimitCycleReport& report);
 
+/// {name: value} for a state vector (non-finite values as null).
+nlohmann::json namedJson(const ::Eigen::VectorXd& v, const std::vector<std::string>& names);
+/// A matrix as an array of rows (non-finite values as null).
+nlohmann::json matrixJson(const ::Eigen::MatrixXd& m);
+
 /// The basin table as JSON (axes, fixed point, counts, one entry per start).
 nlohmann::json toJson(const BasinTable& table, const std::vector<std::string>& names);
 

@@ -1,7 +1,5 @@
 #include "optimize/study.h"
 
-#include "sim/stride_map.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>

@@ -228,7 +228,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
           // The claim is made on the upper end of the bootstrap interval, at
           // a cycle of the averaged map.
           add(it.label, "period-one cycle of the averaged map", "-",
-              g.ok ? (g.hasCycle(0) ? "yes" : "no: fitted fixed point outside the range of its data") : g.failure,
+              g.hasCycle(0) ? "yes" : g.noCycleReason(0),
               g.hasCycle(0));
           crit("spectral radius, " + std::to_string(static_cast<int>(std::lround(100 * g.regression.confidence))) +
                    " % upper bound < " + fmt(ac.spectral_radius_max),

@@ -369,12 +369,11 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   // The checkpoint belongs to what decides the evaluations: the resolved
   // study without its description and acceptance criteria, which only
   // `hoptune check` reads (acceptance is the last section of toYaml), and
-  // without the report's stability method when the search itself does not
-  // use the spectral radius (the objective's term and the constraint always
-  // use the cheap Newton-free variant).
+  // without the report's stability method: the candidate evaluator's
+  // stability term and constraint never use it (they always take the
+  // Newton-free central-difference radius).
   Study for_hash = study;
-  if (study.objective.stability == 0 && !(study.constraints.spectral_radius_max < 1e300))
-    for_hash.stability.method = "newton";
+  for_hash.stability.method = "newton";
   const std::string resolved = toYaml(study);
   const std::string hashed = toYaml(for_hash);
   std::string evaluated = hashed.substr(0, hashed.find("\nacceptance:\n"));
@@ -580,12 +579,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
           // recorded for a gait without a period-one cycle.
           const bool cycle = g.hasCycle(study.stability.residual_max);
           rho[k] = cycle ? g.spectral_radius() : NAN;
-          rho_note[k] =
-              g.ok ? (cycle ? ""
-                      : g.method == "regression"
-                          ? "no period-one cycle (the fitted fixed point lies outside the range of its data)"
-                          : "no period-one cycle (residual " + fmt(g.residual()) + ")")
-                   : g.failure;
+          rho_note[k] = g.noCycleReason(study.stability.residual_max);
           if (k == 1 && cycle && g.method == "regression") {
             rho_lo = g.regression.radius_lower;
             rho_hi = g.regression.radius_upper;

@@ -52,9 +52,11 @@ TEST(poincare_regression_cli, ReducedMapReportOfARepeatingGait) {
   EXPECT_GT(rho, 0.0);
   EXPECT_NEAR(j.at("spectral_radius").get<double>(), rho, 1e-12);
   EXPECT_LE(g.at("radius_lower").get<double>(), g.at("radius_upper").get<double>());
-  // The fitted states' residuals are finite and their explained variance a fraction.
+  // Least squares with an intercept explains a fraction in [0, 1] of each
+  // state's variance, and leaves a finite residual.
   for (const char* s : {"z", "xd", "phi", "phid"}) {
     EXPECT_TRUE(std::isfinite(g.at("residual_rms").at(s).get<double>())) << s;
+    EXPECT_GE(g.at("explained").at(s).get<double>(), 0.0) << s;
     EXPECT_LE(g.at("explained").at(s).get<double>(), 1.0) << s;
   }
   const std::string md = slurp(out + "/stability.md");
