@@ -236,6 +236,11 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
                   "Fitted stride pairs per start after the lead")
       ->check(CLI::Range(1, 20))
       ->capture_default_str();
+  cmd->add_option("--regression-horizon", a->regression.horizon,
+                  "Strides h each fitted pair spans: the fit is of the h-stride map, and the "
+                  "radius reported is its h-th root (per stride)")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
   cmd->add_option("--sweep", a->sweep, "LO:HI:STEP: spectral radius against desired speed");
   cmd->add_option("--basin", a->basin,
                   "Basin estimate on an N x N x N grid of apex height (±3 cm), speed (±0.3 m/s) "

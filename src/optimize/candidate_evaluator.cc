@@ -204,8 +204,7 @@ ScenarioScore CandidateEvaluator::scoreScenario(const controller::FsmParams& par
     t.hop_variation = hopVariation(run.summary, study_.window);
     t.cost_of_transport = std::isfinite(m.cost_of_transport) ? m.cost_of_transport : 1e3;
     t.energy_per_hop = m.supply_energy_per_hop / 1000.0;
-    const bool need_rho = o.stability > 0 || study_.constraints.spectral_radius_max < kInf;
-    if (need_rho && sc.member == 0) {
+    if (study_.evaluatorUsesStability() && sc.member == 0) {
       GaitStabilityOptions so;
       so.accuracy = study_.stability.accuracy;
       so.settle = study_.stability.settle;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -125,6 +126,20 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
     out.failure = rep.floquet.failure;
     return;
   }
+  if (g.horizon > 1) {
+    // The fit is of Pʰ, whose multipliers are λʰ with the eigenvectors of
+    // the one-stride map: report per-stride values, the principal h-th
+    // roots (moduli exact; arguments only modulo 2π/h). Each multiplier's
+    // class is unchanged, since |λ| < 1 exactly when |λʰ| < 1.
+    const double inv_h = 1.0 / g.horizon;
+    for (Multiplier& mu : rep.floquet.multipliers) {
+      mu.value = std::pow(mu.value, inv_h);
+      mu.modulus = std::abs(mu.value);
+    }
+    rep.floquet.spectral_radius = std::pow(rep.floquet.spectral_radius, inv_h);
+    rep.floquet.spectral_radius_excluding_neutral =
+        std::pow(rep.floquet.spectral_radius_excluding_neutral, inv_h);
+  }
   rep.floquet.verdict = !g.fit_adequate      ? Verdict::kMarginal
                         : g.radius_upper < 1 ? Verdict::kStable
                         : g.radius_lower > 1 ? Verdict::kUnstable
@@ -223,6 +238,7 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
                        {"orbit_strides", g.orbit_strides},
                        {"orbit_spread", g.orbit_spread},
                        {"held", held},
+                       {"horizon", r.horizon},
                        {"spectral_radius", r.spectral_radius},
                        {"radius_lower", r.radius_lower},
                        {"radius_upper", r.radius_upper},
@@ -295,6 +311,14 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
        << " first, and the fit uses the " << g.strides << " stride pair" << (g.strides > 1 ? "s" : "")
        << " after that (" << g.rows << " pairs in all)";
   md << ".";
+  if (g.horizon > 1)
+    md << " Each pair spans **" << g.horizon << " strides**: the fit is of the " << g.horizon
+       << "-stride map, whose multipliers are the " << g.horizon
+       << "th powers of the stride map's (a contracting perturbation has shrunk to ρʰ of the "
+          "amplitude, so the verdict is taken farther from 1). The radius, "
+          "its interval and the multipliers below are per stride: the "
+       << g.horizon << "th roots of the fitted map's (arguments only modulo 2π/" << g.horizon
+       << ").";
   if (reduced)
     md << " This is a **reduced map** on those states: the others (the leg's joints during the "
           "swing, the hydraulics, the controller's estimates and stride memory) are taken as "

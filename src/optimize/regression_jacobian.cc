@@ -63,6 +63,7 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   if (!(o.min_explained >= 0 && o.min_explained < 1))
     invalid("min_explained", o.min_explained, "[0, 1)");
   if (o.strides < 1 || o.strides > 20) invalid("strides", o.strides, "[1, 20]");
+  if (o.horizon < 1 || o.horizon > 20) invalid("horizon", o.horizon, "[1, 20]");
   if (!held_in.empty() && static_cast<int>(held_in.size()) != n)
     throw std::invalid_argument("regression: 'held' has " + std::to_string(held_in.size()) +
                                 " entries for a map of dimension " + std::to_string(n));
@@ -75,6 +76,7 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   r.confidence = o.confidence;
   r.lead = o.lead;
   r.strides = o.strides;
+  r.horizon = o.horizon;
   if (center.size() != n || !center.allFinite()) {
     r.failure = "regression: the centre is non-finite or of the wrong size";
     return r;
@@ -103,7 +105,8 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   ::Eigen::MatrixXd d(pairs, m);
   for (int k = 0; k < pairs; ++k)
     for (int j = 0; j < m; ++j) d(k, j) = 2 * unitDraw(gen) - 1;
-  const int starts = 2 * pairs, length = o.lead + o.strides;
+  const int h = o.horizon;
+  const int starts = 2 * pairs, length = o.lead + o.strides - 1 + h;
   std::vector<std::vector<::Eigen::VectorXd>> traj(static_cast<std::size_t>(starts));
   std::vector<std::string> failure(static_cast<std::size_t>(starts));
   const std::vector<std::string> errors = pool.parallelFor(starts, [&](ReturnMap& map, int i) {
@@ -136,7 +139,7 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   }
 
   // Least squares, scaled: Y ≈ X B with rows [1, z_j − z̄ (fitted)] and
-  // targets z_{j+1} (every coordinate); the rows of pair k are contiguous.
+  // targets z_{j+h} (every coordinate); the rows of pair k are contiguous.
   const int per_pair = 2 * o.strides;
   const int rows = pairs * per_pair;
   r.rows = rows;
@@ -149,7 +152,7 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
       const ::Eigen::VectorXd z_in = t[static_cast<std::size_t>(o.lead + k)].cwiseQuotient(scales) - z_bar;
       X(row, 0) = 1;
       for (int j = 0; j < m; ++j) X(row, 1 + j) = z_in[fit[static_cast<std::size_t>(j)]];
-      Y.row(row) = t[static_cast<std::size_t>(o.lead + k + 1)].cwiseQuotient(scales).transpose();
+      Y.row(row) = t[static_cast<std::size_t>(o.lead + k + h)].cwiseQuotient(scales).transpose();
     }
   auto solve = [&](const ::Eigen::MatrixXd& Xs, const ::Eigen::MatrixXd& Ys, bool* full_rank) {
     ::Eigen::ColPivHouseholderQR<::Eigen::MatrixXd> qr(Xs);
@@ -195,7 +198,10 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   for (int i : fit)
     if (!(r.explained[i] >= o.min_explained)) r.fit_adequate = false;
   const ::Eigen::MatrixXd S_ff = block(B);
-  r.spectral_radius = spectralRadius(S_ff);
+  // The per-stride radius of the h-stride fit (a monotone map, so the
+  // bootstrap's percentiles transform the same way).
+  auto perStride = [h](double rho) { return h == 1 ? rho : std::pow(rho, 1.0 / h); };
+  r.spectral_radius = perStride(spectralRadius(S_ff));
 
   // The affine fit's fixed point: solve on the fitted block, then the other
   // coordinates are their fitted image there.
@@ -232,7 +238,7 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
     bool ok_b = false;
     const ::Eigen::MatrixXd Bb = solve(Xb, Yb, &ok_b);
     if (!ok_b) continue;  // too few distinct pairs drawn: no estimate from this resample
-    const double rho = spectralRadius(block(Bb));
+    const double rho = perStride(spectralRadius(block(Bb)));
     if (std::isfinite(rho)) radii.push_back(rho);
   }
   r.bootstrap = static_cast<int>(radii.size());

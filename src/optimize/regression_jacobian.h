@@ -87,8 +87,18 @@ struct RegressionOptions {
   /// lead > 0 the fitted inputs are the states the map itself produced, not
   /// the designed cloud.
   int lead = 0;
-  /// Pairs (x_j, x_{j+1}) recorded per start after the lead, [1, 20].
+  /// Pairs (x_j, x_{j+h}) recorded per start after the lead, [1, 20].
   int strides = 1;
+  /// Horizon h of the fitted map, [1, 20]: the fit is of the h-stride map
+  /// Pʰ, whose Jacobian is Jʰ, and the radius reported is ρ(Sₕ)^(1/h), the
+  /// per-stride radius. A contracting perturbation shrinks to ρʰ of the
+  /// amplitude, so the verdict "ρ(Sₕ) < 1" is taken 1 − ρʰ from its
+  /// threshold instead of 1 − ρ; the map's jitter accumulates over the h
+  /// strides (up to the orbit's own spread), so which horizon estimates best
+  /// is a matter of data, not of construction. The explained variance of a
+  /// contracting state falls with h (its image is mostly jitter), so
+  /// min_explained is usually 0 with h > 1.
+  int horizon = 1;
   /// The fit describes the map only if it explains at least this fraction
   /// of the variance of every fitted state over the data, [0, 1). Chosen:
   /// 0.5, more signal than jumps; below it the map is dominated by its
@@ -108,15 +118,18 @@ struct RegressionResult {
   std::vector<int> fitted;           ///< Indices of the perturbed and fitted coordinates.
   int lead = 0;
   int strides = 1;
+  int horizon = 1;                   ///< h: `scaled` and `jacobian` are of Pʰ.
   int rows = 0;                      ///< Stride pairs in the fit.
   /// 2-norm condition number of the fitted inputs (the design without its
   /// constant column). Large (say > 30) when the fitted states are nearly
   /// functions of each other over the data: then choose fewer of them.
   double design_condition = 0;
-  ::Eigen::MatrixXd scaled;          ///< S (dimensionless); zero columns outside `fitted`.
-  ::Eigen::MatrixXd jacobian;        ///< D S D⁻¹, in the units of the states.
-  ::Eigen::VectorXd image_center;    ///< c: the fitted P(x̄) [units of x].
-  ::Eigen::VectorXd fixed_point;     ///< x̂* of the affine fit [units of x]; empty if I − S is singular.
+  ::Eigen::MatrixXd scaled;          ///< S of Pʰ (dimensionless); zero columns outside `fitted`.
+  ::Eigen::MatrixXd jacobian;        ///< D S D⁻¹ of Pʰ, in the units of the states.
+  ::Eigen::VectorXd image_center;    ///< c: the fitted Pʰ(x̄) [units of x].
+  /// x̂* of the affine fit [units of x] (a fixed point of Pʰ, as a period-one
+  /// cycle is); empty if I − S is singular.
+  ::Eigen::VectorXd fixed_point;
   /// Whether x̂* lies within the range the fitted inputs cover, in every
   /// fitted state: the fit then interpolates at the fixed point instead of
   /// extrapolating to it.
@@ -130,8 +143,9 @@ struct RegressionResult {
   /// Every fitted state's explained variance is at least min_explained.
   bool fit_adequate = false;
   double min_explained = 0;          ///< The threshold used.
-  double spectral_radius = 0;        ///< Of S (= of its block on `fitted`).
-  double radius_lower = 0;           ///< Bootstrap percentile interval of the radius.
+  /// Per stride: ρ(S)^(1/h), S's block on `fitted` (ρ(S) itself for h = 1).
+  double spectral_radius = 0;
+  double radius_lower = 0;           ///< Bootstrap percentile interval of the radius (per stride).
   double radius_upper = 0;
   double confidence = 0;
   int bootstrap = 0;

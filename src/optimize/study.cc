@@ -193,6 +193,10 @@ void readEnsemble(MapReader& parent, const std::string& key, const std::string& 
 
 }  // namespace
 
+bool Study::evaluatorUsesStability() const {
+  return objective.stability > 0 || constraints.spectral_radius_max < kInf;
+}
+
 int ConstraintSpec::count() const {
   int n = 0;
   n += pitch_max < kInf;
@@ -350,6 +354,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     g.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<int>(g.seed), 0, 2147483647));
     g.lead = r.integer("lead", g.lead, 0, 20);
     g.strides = r.integer("strides", g.strides, 1, 20);
+    g.horizon = r.integer("horizon", g.horizon, 1, 20);
     if (r.has("states")) {
       const YAML::Node list = r.child("states");
       const auto& names = sim::KenkenStrideMap::names();
@@ -497,7 +502,8 @@ std::string toYaml(const Study& s) {
        << "\n  min_explained: " << num(st.regression.min_explained)
        << "\n  pairs: " << st.regression.pairs
        << "\n  seed: " << st.regression.seed << "\n  lead: " << st.regression.lead
-       << "\n  strides: " << st.regression.strides << "\n  states: [";
+       << "\n  strides: " << st.regression.strides
+       << "\n  horizon: " << st.regression.horizon << "\n  states: [";
     for (size_t i = 0; i < st.regression.states.size(); ++i)
       os << (i ? ", " : "") << st.regression.states[i];
     os << "]\n";

@@ -172,6 +172,11 @@ struct Study {
   AcceptanceSpec acceptance;
   /// Ensemble used only by the robustness comparison (held-out models).
   EnsembleSpec held_out;
+
+  /// Whether the candidate evaluator computes a spectral radius: a stability
+  /// weight or a radius constraint. Otherwise `stability` only shapes the
+  /// best set's report and `hoptune check`.
+  bool evaluatorUsesStability() const;
 };
 
 /// Reads and validates a study file (the start set and model must load too;

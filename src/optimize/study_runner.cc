@@ -371,8 +371,13 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   // `hoptune check` reads (acceptance is the last section of toYaml), and
   // without the report's stability method: the candidate evaluator's
   // stability term and constraint never use it (they always take the
-  // Newton-free central-difference radius).
+  // Newton-free central-difference radius). When the evaluator computes no
+  // radius at all (no stability weight, no radius constraint), the whole
+  // stability section only shapes the best set's report, and the hash takes
+  // its defaults instead, so a finished search can be re-reported with other
+  // analysis settings (`--resume`).
   Study for_hash = study;
+  if (!study.evaluatorUsesStability()) for_hash.stability = StabilitySpec{};
   for_hash.stability.method = "newton";
   const std::string resolved = toYaml(study);
   const std::string hashed = toYaml(for_hash);

@@ -118,6 +118,48 @@ TEST(RegressionJacobianTest, AveragesOverJumpsThatMisleadACentralDifference) {
   EXPECT_TRUE(r.fit_adequate);
 }
 
+TEST(RegressionJacobianTest, AHorizonFitsTheMultiStrideMapAndReportsPerStrideRadii) {
+  const Spiral4 m;
+  MapPool pool(affineFactory(m.A, m.x_star, m.names(), m.scales));
+  RegressionOptions o;
+  o.pairs = 12;
+  o.horizon = 3;
+  const RegressionResult r = regressionJacobian(pool, m.x_star, {}, o);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.horizon, 3);
+  EXPECT_EQ(r.evaluations, 24 * 3);  // each start runs h strides for its one pair
+  const ::Eigen::Matrix4d S3 = m.S * m.S * m.S;
+  EXPECT_LT((r.scaled - S3).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_NEAR(r.spectral_radius, 0.8, 1e-9) << "the per-stride radius is ρ(S³)^(1/3)";
+  EXPECT_NEAR(r.radius_upper, 0.8, 1e-9);
+  ASSERT_EQ(r.fixed_point.size(), 4);
+  EXPECT_LT(maxScaledDistance(r.fixed_point, m.x_star, m.scales), 1e-10);
+
+  // Jitter of a sample's size in b: the per-stride radius of the 3-stride
+  // fit is still the spiral's, within its interval, as is the 1-stride one
+  // on the same cloud. (The jitter accumulates over the horizon while the
+  // root compresses its effect on the radius; neither wins by construction.)
+  MapPool jittery(sawtoothSpiral(m, 0.05));
+  o.pairs = 24;
+  o.amplitude = 0.1;
+  o.horizon = 1;
+  const RegressionResult one = regressionJacobian(jittery, m.x_star, {}, o);
+  o.horizon = 3;
+  const RegressionResult three = regressionJacobian(jittery, m.x_star, {}, o);
+  ASSERT_TRUE(one.ok && three.ok) << one.failure << three.failure;
+  for (const RegressionResult* q : {&one, &three}) {
+    EXPECT_LE(q->radius_lower, 0.8) << "horizon " << q->horizon;
+    EXPECT_GE(q->radius_upper, 0.8) << "horizon " << q->horizon;
+    EXPECT_NEAR(q->spectral_radius, 0.8, 0.05) << "horizon " << q->horizon;
+    EXPECT_LT(q->radius_upper - q->radius_lower, 0.15) << "horizon " << q->horizon;
+  }
+
+  o.horizon = 0;
+  EXPECT_THROW(regressionJacobian(pool, m.x_star, {}, o), std::invalid_argument);
+  o.horizon = 21;
+  EXPECT_THROW(regressionJacobian(pool, m.x_star, {}, o), std::invalid_argument);
+}
+
 TEST(RegressionJacobianTest, HeldCoordinatesAreNotPerturbedAndAddZeroMultipliers) {
   // Coordinate d is reset by the "section" to 3 at every stride; a, b, c are
   // the spiral's first three coordinates, which d drives until it is reset.

@@ -239,6 +239,35 @@ TEST(StudyRunnerTest, ResumingAFinishedRunAnswersEverythingFromTheCheckpoint) {
 
 /// Runs `f`, which must throw StudyError; returns its message.
 template <class F>
+std::string studyErrorOf(F&& f);
+
+TEST(StudyRunnerTest, ReportOnlyStabilitySettingsDoNotInvalidateTheCheckpoint) {
+  // kSmallStudy has no stability weight and no radius constraint: the
+  // evaluator computes no radius, so the stability section only shapes the
+  // report, and a finished search resumes under other analysis settings.
+  ScratchDir dir("study-report-only");
+  const std::string out = dir / "run";
+  runStudy(parseStudy(kSmallStudy, "replay.yaml", sourceResolver()), quietOptions(out));
+  ASSERT_EQ(simulatedEvaluations(out), 2);
+  StudyRunOptions o = quietOptions(out);
+  o.resume = true;
+  const std::string reanalysed = std::string(kSmallStudy) +
+      "stability: {accuracy: 1.0e-6, settle: 5, method: regression, amplitude: 0.05}\n";
+  const StudyOutcome again = runStudy(parseStudy(reanalysed, "replay.yaml", sourceResolver()), o);
+  EXPECT_EQ(simulatedEvaluations(out), 0) << "report-only settings must not re-run the search";
+  EXPECT_EQ(again.speeds.at(0).evaluations, 2);
+
+  // With a stability weight the evaluator does use the section: a different
+  // study, whose checkpoint is refused.
+  const std::string weighted = std::string(kSmallStudy) +
+      "objective: {stability: 1}\n";
+  const std::string msg = studyErrorOf(
+      [&] { runStudy(parseStudy(weighted, "replay.yaml", sourceResolver()), o); });
+  EXPECT_NE(msg.find("different version of the study"), std::string::npos) << msg;
+}
+
+/// Runs `f`, which must throw StudyError; returns its message.
+template <class F>
 std::string studyErrorOf(F&& f) {
   try {
     f();

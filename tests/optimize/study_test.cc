@@ -119,6 +119,8 @@ std::vector<BadStudy> badStudies() {
        {"'stability.states[2]'", "'z'", "given twice"}},
       {"regression amplitude out of range", valid("stability: {amplitude: 20}\n"),
        {"'stability.amplitude'", "= 20", "[1e-06, 10]"}},
+      {"regression horizon out of range", valid("stability: {horizon: 0}\n"),
+       {"'stability.horizon'", "= 0", "[1, 20]"}},
       {"section that is not a map", valid("objective: 3\n"), {"'objective'", "must be a map"}},
       {"name with capitals and a blank", std::string("name: My Study\n") + kParameters,
        {"'name'", "'My Study'", "a-z, 0-9"}},
@@ -269,6 +271,22 @@ void expectExactRoundTrip(const Study& s) {
   EXPECT_EQ(back.algorithm.seed, s.algorithm.seed);
   EXPECT_EQ(back.constraints.pitch_max, s.constraints.pitch_max);
   EXPECT_EQ(back.acceptance.pitch_min, s.acceptance.pitch_min);
+}
+
+TEST(StudyTest, ToYamlRoundTripsTheRegressionSettings) {
+  const Study s = parseStudy(
+      valid("stability: {method: regression, amplitude: 0.05, pairs: 7, seed: 9, lead: 2, "
+            "strides: 3, horizon: 4, min_explained: 0, orbit: 5, states: [xd, phi]}\n"),
+      kOrigin, sourceResolver());
+  const RegressionOptions& g = s.stability.regression;
+  EXPECT_EQ(g.amplitude, 0.05);
+  EXPECT_EQ(g.pairs, 7);
+  EXPECT_EQ(g.lead, 2);
+  EXPECT_EQ(g.strides, 3);
+  EXPECT_EQ(g.horizon, 4);
+  EXPECT_EQ(g.min_explained, 0.0);
+  EXPECT_EQ(g.states, (std::vector<std::string>{"xd", "phi"}));
+  expectExactRoundTrip(s);
 }
 
 TEST(StudyTest, ToYamlRoundTripsAMinimalStudy) {
