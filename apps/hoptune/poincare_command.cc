@@ -37,6 +37,7 @@ struct PoincareArgs {
   std::string method = "newton";
   int orbit = 8;
   optimize::RegressionOptions regression = optimize::GaitStabilityOptions::kenkenRegressionDefaults();
+  std::vector<double> amplitudes{0.2};  ///< --regression-amplitude: one, or a ladder
   std::string sweep;
   int basin = 0;
   int basin_strides = 12;
@@ -56,6 +57,8 @@ optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
   o.method = a.method;
   o.orbit = a.orbit;
   o.regression = a.regression;
+  o.regression.amplitude = a.amplitudes.front();
+  if (a.amplitudes.size() > 1) o.amplitudes = a.amplitudes;
   return o;
 }
 
@@ -64,10 +67,11 @@ optimize::GaitStability analyze(const sim::ModelParams& model, const controller:
   if (a.method == "regression")
     std::fprintf(stderr,
                  "poincare: x_d = %.2f m/s: settling (%d apexes), orbit (%d), regression cloud "
-                 "(%s pairs, amplitude %g, %d threads)\n",
+                 "(%s pairs, amplitude %g%s, %d threads)\n",
                  speed, a.settle, a.orbit,
                  a.regression.pairs > 0 ? std::to_string(a.regression.pairs).c_str() : "auto",
-                 a.regression.amplitude, omp_get_max_threads());
+                 a.amplitudes.front(), a.amplitudes.size() > 1 ? " and up the ladder" : "",
+                 omp_get_max_threads());
   else
     std::fprintf(stderr,
                  "poincare: x_d = %.2f m/s: settling (%d apexes), Newton (%d), Jacobians "
@@ -204,8 +208,9 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--orbit", a->orbit, "Strides averaged for the regression's centre")
       ->check(CLI::Range(2, 200))
       ->capture_default_str();
-  cmd->add_option("--regression-amplitude", a->regression.amplitude,
-                  "Half-width of the regression cloud, in units of each state's scale")
+  cmd->add_option("--regression-amplitude", a->amplitudes,
+                  "Half-width of the regression cloud, in units of each state's scale; several "
+                  "(ascending): the first whose fit is adequate is used")
       ->check(CLI::Range(1e-6, 10.0))
       ->capture_default_str();
   cmd->add_option("--regression-pairs", a->regression.pairs,

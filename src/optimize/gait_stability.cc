@@ -103,8 +103,24 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   out.orbit_spread = spread;
   out.orbit_strides = o.orbit;
 
-  out.regression = regressionJacobian(pool, center, constantCoordinates(points, rep.scales),
-                                      o.regression);
+  const std::vector<bool> held = constantCoordinates(points, rep.scales);
+  const std::vector<double> ladder =
+      o.amplitudes.empty() ? std::vector<double>{o.regression.amplitude} : o.amplitudes;
+  for (size_t k = 1; k < ladder.size(); ++k)
+    if (!(ladder[k] > ladder[k - 1]))
+      throw std::invalid_argument("stability option 'amplitudes' must be ascending (entry " +
+                                  std::to_string(k) + " = " + std::to_string(ladder[k]) + ")");
+  for (double a : ladder) {
+    RegressionOptions ro = o.regression;
+    ro.amplitude = a;
+    out.regression = regressionJacobian(pool, center, held, ro);
+    const RegressionResult& t = out.regression;
+    double least = std::nan("");
+    for (int i : t.fitted)
+      if (t.ok && !(t.explained[i] >= least)) least = t.explained[i];
+    out.amplitude_trials.emplace_back(a, least);
+    if (!t.ok || t.fit_adequate) break;  // a failed start: a larger cloud fails too
+  }
   const RegressionResult& g = out.regression;
   if (!g.ok) {
     out.failure = g.failure;
@@ -155,6 +171,14 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
 }
 
 }  // namespace
+
+GaitStability analyzeOrbitByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
+                                       const GaitStabilityOptions& options) {
+  GaitStability out;
+  out.method = "regression";
+  analyzeByRegression(pool, settled, options, out);
+  return out;
+}
 
 GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams params,
                           double speed, const GaitStabilityOptions& o) {
@@ -251,6 +275,12 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
                        {"residual_rms", named(r.residual_rms)},
                        {"explained", named(r.explained)},
                        {"scaled", matrixJson(r.scaled)}};
+    nlohmann::json trials = nlohmann::json::array();
+    for (const auto& [a, least] : g.amplitude_trials)
+      trials.push_back({{"amplitude", a},
+                        {"explained_min", std::isfinite(least) ? nlohmann::json(least)
+                                                               : nlohmann::json(nullptr)}});
+    j["regression"]["amplitude_trials"] = trials;
   }
   return j;
 }
@@ -329,7 +359,19 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
     md << " " << held << " coordinates that the section fixes are not perturbed; they add zero "
           "multipliers.";
   md << " The radius interval is a bootstrap over the pairs (" << g.bootstrap
-     << " resamples).\n\n";
+     << " resamples).";
+  if (r.amplitude_trials.size() > 1) {
+    md << " Amplitude ladder (the first whose fit explains at least " << fmtPercent(g.min_explained)
+       << " of every fitted state's variance is kept):";
+    for (size_t k = 0; k < r.amplitude_trials.size(); ++k)
+      md << (k ? "," : "") << " " << r.amplitude_trials[k].first << " ("
+         << (std::isfinite(r.amplitude_trials[k].second)
+                 ? fmtPercent(r.amplitude_trials[k].second) + " at least"
+                 : std::string("failed"))
+         << (k + 1 == r.amplitude_trials.size() ? ", used)" : ")");
+    md << ".";
+  }
+  md << "\n\n";
   md << "| quantity | value |\n|---|---|\n"
      << "| verdict | **" << toString(rep.floquet.verdict) << "** ("
      << (!g.fit_adequate ? "undecided: the linear map explains less than " +

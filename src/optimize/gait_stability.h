@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -48,6 +50,13 @@ struct GaitStabilityOptions {
   /// per start, 24 antithetic pairs (144 strides).
   RegressionOptions regression = kenkenRegressionDefaults();
   static RegressionOptions kenkenRegressionDefaults();
+  /// Amplitude ladder of the regression (ascending; empty: only
+  /// regression.amplitude). The fit is made at each amplitude in turn and the
+  /// first whose fit is adequate (RegressionResult::fit_adequate) is kept, or
+  /// the last. Why: the smallest cloud that rises above the gait's own jitter
+  /// has the least curvature in it, and a gait that repeats to a few mm/s
+  /// needs a smaller cloud than one whose strides vary by 0.1 m/s.
+  std::vector<double> amplitudes;
 };
 
 struct GaitStability {
@@ -64,6 +73,9 @@ struct GaitStability {
   LimitCycleReport report;
   std::string method = "newton";
   RegressionResult regression;  ///< Filled by "regression".
+  /// Each amplitude of the ladder tried, with the smallest explained
+  /// variance over the fitted states of its fit (the last one is `regression`).
+  std::vector<std::pair<double, double>> amplitude_trials;
   /// Largest scaled distance of a stride of the settled orbit from its mean
   /// ("regression"): how much the gait still moves from stride to stride.
   double orbit_spread = std::nan("");
@@ -89,6 +101,14 @@ struct GaitStability {
 /// outside a parallel region; serial inside one.
 GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams params,
                           double speed, const GaitStabilityOptions& options);
+
+/// The regression branch of analyzeGait on any return map: from the settled
+/// point `settled`, average an orbit of `options.orbit` strides and fit the
+/// map around its mean (up the amplitude ladder, if one is given). Throws
+/// std::invalid_argument for invalid options; a failed stride is in
+/// `failure`.
+GaitStability analyzeOrbitByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
+                                       const GaitStabilityOptions& options);
 
 /// Writes stability.json, stability.md, multipliers.png, decay.png and
 /// fixed_point_state.json into `dir` (created). `params_file` and

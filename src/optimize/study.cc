@@ -348,7 +348,30 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     st.method = r.choice("method", st.method, {"newton", "regression"});
     st.orbit = r.integer("orbit", st.orbit, 2, 200);
     auto& g = st.regression;
-    g.amplitude = r.number("amplitude", g.amplitude, 1e-6, 10);
+    // One amplitude, or an ascending ladder (GaitStabilityOptions::amplitudes).
+    if (r.has("amplitude") && r.child("amplitude").IsSequence()) {
+      const YAML::Node list = r.child("amplitude");
+      const std::string range = "an ascending list of numbers in [1e-06, 10]";
+      if (list.size() == 0) r.fail("stability.amplitude", "must be a number or " + range);
+      st.amplitudes.clear();
+      for (size_t i = 0; i < list.size(); ++i) {
+        const std::string key = "stability.amplitude[" + std::to_string(i) + "]";
+        const std::string text = list[i].IsScalar() ? list[i].Scalar() : "<not a scalar>";
+        double v = 0;
+        try {
+          v = list[i].as<double>();
+        } catch (const std::exception&) {
+          r.fail(key, "= '" + text + "' is not a number (valid: " + range + ")");
+        }
+        if (!(v >= 1e-6 && v <= 10) || (i > 0 && !(v > st.amplitudes.back())))
+          r.fail(key, "= " + text + " is out of place (valid: " + range + ")");
+        st.amplitudes.push_back(v);
+      }
+      g.amplitude = st.amplitudes.front();
+      if (st.amplitudes.size() == 1) st.amplitudes.clear();
+    } else {
+      g.amplitude = r.number("amplitude", g.amplitude, 1e-6, 10);
+    }
     g.min_explained = r.number("min_explained", g.min_explained, 0, 0.999);
     g.pairs = r.integer("pairs", g.pairs, 0, 100000);
     g.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<int>(g.seed), 0, 2147483647));
@@ -498,7 +521,15 @@ std::string toYaml(const Study& s) {
   // Newton study is what it was before the regression method existed.
   if (st.method != "newton") {
     os << "  method: " << st.method << "\n  orbit: " << st.orbit
-       << "\n  amplitude: " << num(st.regression.amplitude)
+       << "\n  amplitude: ";
+    if (st.amplitudes.empty()) {
+      os << num(st.regression.amplitude);
+    } else {
+      os << "[";
+      for (size_t i = 0; i < st.amplitudes.size(); ++i) os << (i ? ", " : "") << num(st.amplitudes[i]);
+      os << "]";
+    }
+    os
        << "\n  min_explained: " << num(st.regression.min_explained)
        << "\n  pairs: " << st.regression.pairs
        << "\n  seed: " << st.regression.seed << "\n  lead: " << st.regression.lead

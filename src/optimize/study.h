@@ -105,6 +105,9 @@ struct StabilitySpec {
   std::string method = "newton";
   int orbit = 8;  ///< Strides averaged for the regression's centre, [2, 200].
   RegressionOptions regression = GaitStabilityOptions::kenkenRegressionDefaults();
+  /// `amplitude` given as an ascending list: the ladder of
+  /// GaitStabilityOptions::amplitudes (empty: regression.amplitude alone).
+  std::vector<double> amplitudes;
 };
 
 /// Inequality constraints on each scenario's result (a fallen candidate

@@ -778,6 +778,7 @@ GaitStabilityOptions gaitStabilityOptions(const Study& study, bool report) {
   go.method = study.stability.method;
   go.orbit = study.stability.orbit;
   go.regression = study.stability.regression;
+  go.amplitudes = study.stability.amplitudes;
   return go;
 }
 

@@ -28,7 +28,7 @@ hoptune_add_test(optimize_poincare_test
   LIBS hoptune_optimize_validation)
 hoptune_add_test(optimize_gait_stability_test
   SOURCES gait_stability_test.cc
-  LIBS hoptune_optimize)
+  LIBS hoptune_optimize_validation)
 hoptune_add_test(optimize_regression_jacobian_test
   SOURCES regression_jacobian_test.cc
   LIBS hoptune_optimize_validation)

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "controller/fsm_params.h"
+#include "optimize/study_runner.h"
 #include "study_test_support.h"
 
 namespace hoptune::optimize {
@@ -121,6 +122,12 @@ std::vector<BadStudy> badStudies() {
        {"'stability.amplitude'", "= 20", "[1e-06, 10]"}},
       {"regression horizon out of range", valid("stability: {horizon: 0}\n"),
        {"'stability.horizon'", "= 0", "[1, 20]"}},
+      {"amplitude ladder that does not ascend", valid("stability: {amplitude: [0.1, 0.05]}\n"),
+       {"'stability.amplitude[1]'", "= 0.05", "ascending list", "[1e-06, 10]"}},
+      {"amplitude ladder with a word", valid("stability: {amplitude: [0.05, big]}\n"),
+       {"'stability.amplitude[1]'", "'big'", "not a number"}},
+      {"empty amplitude ladder", valid("stability: {amplitude: []}\n"),
+       {"'stability.amplitude'", "must be a number or an ascending list"}},
       {"section that is not a map", valid("objective: 3\n"), {"'objective'", "must be a map"}},
       {"name with capitals and a blank", std::string("name: My Study\n") + kParameters,
        {"'name'", "'My Study'", "a-z, 0-9"}},
@@ -287,6 +294,20 @@ TEST(StudyTest, ToYamlRoundTripsTheRegressionSettings) {
   EXPECT_EQ(g.min_explained, 0.0);
   EXPECT_EQ(g.states, (std::vector<std::string>{"xd", "phi"}));
   expectExactRoundTrip(s);
+}
+
+TEST(StudyTest, AnAmplitudeLadderRoundTrips) {
+  const Study s = parseStudy(valid("stability: {method: regression, amplitude: [0.05, 0.1, 0.2]}\n"),
+                             kOrigin, sourceResolver());
+  EXPECT_EQ(s.stability.amplitudes, (std::vector<double>{0.05, 0.1, 0.2}));
+  EXPECT_EQ(s.stability.regression.amplitude, 0.05);
+  expectExactRoundTrip(s);
+  EXPECT_EQ(gaitStabilityOptions(s, false).amplitudes, s.stability.amplitudes);
+  // A one-entry list is the plain amplitude.
+  const Study one = parseStudy(valid("stability: {method: regression, amplitude: [0.05]}\n"),
+                               kOrigin, sourceResolver());
+  EXPECT_TRUE(one.stability.amplitudes.empty());
+  EXPECT_EQ(one.stability.regression.amplitude, 0.05);
 }
 
 TEST(StudyTest, ToYamlRoundTripsAMinimalStudy) {
