@@ -711,8 +711,14 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
                  : std::string())
          << " | ["
          << speedDirName(s.speed) << "](" << speedDirName(s.speed) << "/comparison.md) |\n";
+      // Columns: speed, mean, RMS, fell, ρ, and the interval's ends (NaN
+      // without a cycle or without an interval).
+      auto summaryValue = [&](const char* k) {
+        return std::isfinite(rho) && s.summary.contains(k) ? fromNullable(s.summary[k]) : NAN;
+      };
       dat << s.speed << " " << g("mean_speed") << " " << g("speed_rms") << " " << (fell ? 1 : 0)
-          << " " << (std::isfinite(rho) ? rho : NAN) << "\n";
+          << " " << (std::isfinite(rho) ? rho : NAN) << " " << summaryValue("spectral_radius_lower")
+          << " " << summaryValue("spectral_radius_upper") << "\n";
       any_rho = any_rho || std::isfinite(rho);
     }
     // The reach, stated plainly.
@@ -744,19 +750,23 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     sim::writeFileAtomic(opt.out + "/library.dat", dat.str());
     // Achieved against desired speed (the diagonal is perfect tracking), the
     // per-hop RMS error as bars, falls marked; the spectral radius on the
-    // right axis where a speed has a period-one cycle.
+    // right axis where a speed has a period-one cycle, with its interval as
+    // bars when it has one, against the line ρ = 1. The key goes below the
+    // plot, clear of the points.
     const std::string d = "'" + opt.out + "/library.dat'";
     std::string gp =
         "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" + opt.out +
-        "/library.png'\nset grid\nset key top left noenhanced\nset xlabel 'desired speed [m/s]'\n"
+        "/library.png'\nset grid\nset key below horizontal noenhanced\nset xlabel 'desired speed [m/s]'\n"
         "set ylabel 'achieved mean speed [m/s]'\nset xrange [-0.1:*]\nset yrange [*:*]\n";
     std::string plot = "plot x w l dt 2 lc rgb '#7f7f7f' t 'achieved = desired', " + d +
                        " u 1:($4==0?$2:1/0):3 w yerrorbars pt 7 lc rgb '#1f77b4' "
                        "t 'mean speed, bar = per-hop RMS error', " +
                        d + " u 1:($4==1?$2:1/0) w p pt 2 ps 2 lc rgb '#d62728' t 'fell within 20 s'";
     if (any_rho) {
-      gp += "set y2label 'spectral radius'\nset y2tics\nset ytics nomirror\n";
-      plot += ", " + d + " u 1:5 axes x1y2 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius'";
+      gp += "set y2label 'spectral radius'\nset y2tics\nset ytics nomirror\nset y2range [0:*]\n";
+      plot += ", " + d + " u 1:5 axes x1y2 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius', " + d +
+              " u 1:5:6:7 axes x1y2 w yerrorbars pt 5 lc rgb '#2ca02c' t 'its interval', 1 axes "
+              "x1y2 w l dt 3 lc rgb '#2ca02c' t 'radius 1'";
     }
     std::string err;
     if (!sim::runGnuplot(gp + plot + "\n", opt.out + "/library.gp", &err))
