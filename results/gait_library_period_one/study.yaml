@@ -45,7 +45,7 @@ objective:
   stability: 0
   fall_penalty: 100
 stability:
-  accuracy: 1e-09
+  accuracy: 1e-06
   settle: 20
   epsilon: 1e-05
   newton: 2
@@ -53,12 +53,13 @@ stability:
   residual_max: 0.001
   method: regression
   orbit: 8
-  amplitude: 0.2
+  amplitude: [0.05, 0.1, 0.2]
   min_explained: 0.5
   pairs: 12
   seed: 1
   lead: 1
   strides: 2
+  horizon: 1
   states: [z, xd, phi, phid]
 constraints:
   pitch_max: 0.35

@@ -49,9 +49,24 @@ stability:
   # period_one_1ms, so that `hoptune check` can recompute eleven of them.
   method: regression
   pairs: 12
+  # Cloud half-width: the first of 0.05, 0.1 and 0.2 of each state's scale
+  # (0.05: 5 mm of apex height, 0.05 m/s, 0.005 rad, 0.05 rad/s) at which the
+  # fit explains at least half of each fitted state's variance. The smallest
+  # cloud above the gait's own jitter has the least curvature in it: at 0.2
+  # curvature dominated the steady slow gaits (0.75 m/s: radius 1.12 at 0.2,
+  # 0.90 at 0.05, the residual 7 times smaller), while the gaits whose hop
+  # speeds vary by 0.05-0.1 m/s (1.0, 1.25 m/s) need more than 0.05 to rise
+  # above that variation. The amplitude study is
+  # results/gait_library_period_one/amplitude.md.
+  amplitude: [0.05, 0.1, 0.2]
+  # 1e-6 instead of 1e-9: the map's jitter from the 0.5 ms sampling is far
+  # above the integrator's error at either (0.75 m/s, amplitude 0.1: radius
+  # 0.854 at 1e-6, 0.865 at 1e-9, inside each other's intervals), and the
+  # strides run twice as fast, which `hoptune check` pays for in CI.
+  accuracy: 1.0e-6
 acceptance:
   duration: 20
   # Every desired speed must hop 20 s without falling (no bound above which
   # a fall is accepted). No radius bound: the reduced map's 90 % upper bound
-  # is below 1 only at some speeds (library.md); the recorded radii must
-  # reproduce.
+  # is below 1 at 9 of the 11 speeds, and at 0.25 and 1.0 m/s the interval
+  # contains 1 (library.md); the recorded radii and bounds must reproduce.

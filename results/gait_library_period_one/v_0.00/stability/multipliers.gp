@@ -1,6 +1,6 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 0.00 m/s (spectral radius excl. neutral 1.023070, marginal)'
+set title 'Floquet multipliers, x_d = 0.00 m/s (spectral radius excl. neutral 0.424388, stable)'
 set size square
 set grid
 set parametric

@@ -1,12 +1,12 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 0.75 m/s (spectral radius excl. neutral 1.119569, marginal)'
+set title 'Floquet multipliers, x_d = 0.75 m/s (spectral radius excl. neutral 0.905049, stable)'
 set size square
 set grid
 set parametric
 set trange [0:2*pi]
-set xrange [-1.23153:1.23153]
-set yrange [-1.23153:1.23153]
+set xrange [-1.2:1.2]
+set yrange [-1.2:1.2]
 set xlabel 'Re {/Symbol l}'
 set ylabel 'Im {/Symbol l}'
 set key outside bottom center horizontal
