@@ -1,9 +1,13 @@
-// `hoptune sweep`: one FSM parameter set at several desired speeds.
+// `hoptune sweep`: one FSM parameter set at several desired speeds, or a
+// gait library's set for each speed (a speed-scheduled controller).
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "controller/fsm_params.h"
 #include "hoptune/commands.h"
@@ -17,6 +21,7 @@ namespace {
 struct SweepArgs {
   std::string model = kDefaultModel;
   std::string params = "studies/fsm_baseline.yaml";
+  std::string library;  ///< A gait library's results folder: v_<speed>/best_params.yaml per speed.
   std::vector<double> speeds{0.0, 0.5, 1.0, 1.5};
   double duration = 20.0;
   double drop_height = 0.1;
@@ -25,9 +30,39 @@ struct SweepArgs {
   std::vector<double> snapshots;
 };
 
+/// The parameter file of the run at `speed`: --params, or with --library the
+/// library's tuned set for exactly that speed (its folder v_<speed with two
+/// decimals>, as `hoptune study` writes it). Throws, naming the folders the
+/// library has, if it has none for the speed.
+std::string paramsFileFor(const SweepArgs& a, double speed) {
+  if (a.library.empty()) return a.params;
+  char name[32];
+  std::snprintf(name, sizeof name, "v_%.2f", speed);
+  const std::string path = a.library + "/" + name + "/best_params.yaml";
+  if (std::filesystem::exists(resolveDataPath(path))) return path;
+  std::vector<std::string> have;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(resolveDataPath(a.library), ec))
+    if (e.is_directory() && std::filesystem::exists(e.path() / "best_params.yaml"))
+      have.push_back(e.path().filename().string());
+  std::sort(have.begin(), have.end());
+  std::string list;
+  for (const auto& h : have) list += (list.empty() ? "" : ", ") + h;
+  throw std::runtime_error("--library " + a.library + " has no tuned set for --speeds " + std::string(name + 2) +
+                           " m/s (" + path + " is missing); its speeds: " +
+                           (list.empty() ? std::string("none (not a gait library's results folder)")
+                                         : list));
+}
+
 int runSweep(const SweepArgs& a) {
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
-  const controller::FsmParams params = controller::readFsmParams(resolveDataPath(a.params));
+  // Every file is read (and validated) before anything is simulated.
+  std::vector<std::string> files;
+  std::vector<controller::FsmParams> sets;
+  for (double v : a.speeds) {
+    files.push_back(paramsFileFor(a, v));
+    sets.push_back(controller::readFsmParams(resolveDataPath(files.back())));
+  }
   sim::InitialCondition ic;
   ic.drop_height = a.drop_height;
   std::vector<sim::SpeedRun> runs(a.speeds.size());
@@ -37,20 +72,21 @@ int runSweep(const SweepArgs& a) {
                omp_get_max_threads());
 #pragma omp parallel for schedule(dynamic)
   for (int i = 0; i < n; ++i) {
-    runs[i] = sim::runAtSpeed(model, params, a.speeds[i], a.duration, ic, a.plot);
+    runs[i] = sim::runAtSpeed(model, sets[i], a.speeds[i], a.duration, ic, a.plot);
 #pragma omp critical
     std::fprintf(stderr, "sweep: %d/%d done (x_d = %.2f m/s: %s)\n", ++done, n, a.speeds[i],
                  runs[i].metrics.fell ? "fell" : "no fall");
   }
   sim::makeDirectories(a.out);
   nlohmann::json all = nlohmann::json::array();
-  for (const auto& r : runs) {
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const sim::SpeedRun& r = runs[i];
     char name[32];
     std::snprintf(name, sizeof name, "speed_%.2f", r.desired_speed);
     const std::string dir = a.out + "/" + name;
     nlohmann::json extra;
     extra["desired_speed"] = r.desired_speed;
-    extra["params_file"] = a.params;
+    extra["params_file"] = files[i];
     extra["model_hash"] = sim::modelHash(model);
     extra["metrics"] = sim::metricsJson(r.metrics);
     sim::writeRunOutputs(dir, r.result, extra);
@@ -63,7 +99,9 @@ int runSweep(const SweepArgs& a) {
                                   a.snapshots, "FSM stride, desired speed " + std::string(name).substr(6) + " m/s", &err))
         std::cerr << "sweep: stick figures skipped: " << err << "\n";
     }
-    all.push_back({{"desired_speed", r.desired_speed}, {"metrics", sim::metricsJson(r.metrics)}});
+    all.push_back({{"desired_speed", r.desired_speed},
+                   {"params_file", files[i]},
+                   {"metrics", sim::metricsJson(r.metrics)}});
   }
   const std::string table = sim::speedTable(runs);
   sim::writeFileAtomic(a.out + "/table.md", table);
@@ -77,9 +115,15 @@ int runSweep(const SweepArgs& a) {
 
 void addSweepCommand(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<SweepArgs>();
-  CLI::App* cmd = app.add_subcommand("sweep", "Run one FSM parameter set at several speeds");
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run one FSM parameter set, or a gait library's set per speed, at several speeds");
   cmd->add_option("--model", a->model, "Model YAML file")->capture_default_str();
-  cmd->add_option("--params", a->params, "FSM parameter YAML")->capture_default_str();
+  CLI::Option* params =
+      cmd->add_option("--params", a->params, "FSM parameter YAML")->capture_default_str();
+  cmd->add_option("--library", a->library,
+                  "A gait library's results folder (hoptune study with several speeds): each "
+                  "speed runs the library's tuned set for it, DIR/v_<speed>/best_params.yaml")
+      ->excludes(params);
   cmd->add_option("--speeds", a->speeds, "Desired speeds [m/s]")->expected(1, 100);
   cmd->add_option("--duration", a->duration, "Simulated time per speed [s]")
       ->check(CLI::Range(0.1, 3600.0))->capture_default_str();

@@ -567,9 +567,10 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       if (opt.report_stability) {
         const GaitStabilityOptions go = gaitStabilityOptions(study, true);
         for (int k = 1; k >= 0; --k) {
-          // In a library the start set of a speed is the warm start (another
-          // speed's tuned set), whose radius at this speed tells little: only
-          // the best set is analysed.
+          // In a library only the best set is analysed: the start set (the
+          // study's start file, not the speed's warm start) was tuned for
+          // another speed, so its radius here tells little, and each radius
+          // costs tens of strides per speed.
           if (k == 0 && library) {
             rho_note[0] = "not analysed in a library";
             continue;

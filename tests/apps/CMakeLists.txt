@@ -41,3 +41,10 @@ hoptune_add_test(apps_poincare_regression_cli_test
   LIBS hoptune_sim)
 target_compile_definitions(apps_poincare_regression_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_poincare_regression_cli_test hoptune)
+
+# sweep --library: a gait library's set per speed.
+hoptune_add_test(apps_sweep_library_cli_test
+  SOURCES sweep_library_cli_test.cc
+  LIBS hoptune_controller nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_sweep_library_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_sweep_library_cli_test hoptune)
