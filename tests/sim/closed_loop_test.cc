@@ -1,12 +1,13 @@
 // Closed-loop hopping of the committed baseline (studies/fsm_baseline.yaml)
-// against the section-5 bands of the paper: a behaviour test with
-// assertions on the gait, not a timing test.
+// and of the gait library's tuned 1.0 m/s set against the section-5 bands of
+// the paper: behaviour tests with assertions on the gait, not timing tests.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "controller/fsm_params.h"
 #include "sim/fsm_source.h"
@@ -24,8 +25,8 @@ std::string sourcePath(const std::string& relative) {
   return (root ? std::string(root) + "/" : std::string()) + relative;
 }
 
-RunResult runBaseline(double speed, double duration, bool record) {
-  controller::FsmParams p = controller::readFsmParams(sourcePath("studies/fsm_baseline.yaml"));
+RunResult runSet(const std::string& params_file, double speed, double duration, bool record) {
+  controller::FsmParams p = controller::readFsmParams(sourcePath(params_file));
   p.xdot_d = speed;
   KenkenModel model(loadModelParams(sourcePath("studies/models/kenken.yaml")));
   FsmSource source(p);
@@ -33,6 +34,10 @@ RunResult runBaseline(double speed, double duration, bool record) {
   opt.duration = duration;
   opt.record = record;
   return runSimulation(model, &source, opt);  // default: the paper's 0.1 m drop
+}
+
+RunResult runBaseline(double speed, double duration, bool record) {
+  return runSet("studies/fsm_baseline.yaml", speed, duration, record);
 }
 
 // What the committed baseline achieves today at ẋ_d = 1.0 m/s, from the
@@ -68,6 +73,30 @@ TEST(ClosedLoopTest, BaselineAtOneMetrePerSecondHopsTenSecondsInThePeriodBand) {
   for (const HopRecord& h : r.summary.hops) {
     EXPECT_GT(h.pitch_min, -45.0 * kDeg);
     EXPECT_LT(h.pitch_max, 45.0 * kDeg);
+  }
+}
+
+// The gait library's tuned set for 1.0 m/s (issue 5, a speed-scheduled
+// controller; results/section5/library) meets the section-5 bands that the
+// hand-tuned baseline misses: the speed within 1.0 ± 0.1 m/s from the 6th hop
+// on, every period in 0.4–0.6 s, and the pitch inside "about −20° … +5°",
+// taken here as −22° … +7° (it reaches −21.5° and +6.0°, in the first hops
+// after the drop), over 10 s without a fall.
+TEST(ClosedLoopTest, TheLibrarysOneMetrePerSecondSetMeetsTheSection5Bands) {
+  const RunResult r = runSet("results/gait_library_period_one/v_1.00/best_params.yaml", 1.0, 10.0, false);
+  ASSERT_EQ(r.summary.end, EndReason::kCompleted) << r.summary.detail;
+  const std::vector<HopRecord>& hops = r.summary.hops;
+  ASSERT_GE(hops.size(), 20u);
+  for (size_t k = 0; k < hops.size(); ++k) {
+    const HopRecord& h = hops[k];
+    if (!std::isfinite(h.period())) continue;  // the hop the run's end cuts short
+    if (k >= 5) {
+      EXPECT_NEAR(h.forward_speed, 1.0, 0.1) << "hop " << k + 1;
+    }
+    EXPECT_GE(h.period(), 0.4) << "hop " << k + 1;
+    EXPECT_LE(h.period(), 0.6) << "hop " << k + 1;
+    EXPECT_GT(h.pitch_min, -22.0 * kDeg) << "hop " << k + 1;
+    EXPECT_LT(h.pitch_max, 7.0 * kDeg) << "hop " << k + 1;
   }
 }
 
