@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -54,7 +55,27 @@ std::string paramsFileFor(const SweepArgs& a, double speed) {
                                          : list));
 }
 
+/// The `model:` of a library's resolved study.yaml, or "" if it has none.
+std::string libraryModel(const std::string& library) {
+  std::ifstream in(resolveDataPath(library + "/study.yaml"));
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model: ", 0) == 0) {
+      std::string m = line.substr(7);
+      if (m.size() >= 2 && m.front() == '"' && m.back() == '"') m = m.substr(1, m.size() - 2);
+      return m;
+    }
+  return "";
+}
+
 int runSweep(const SweepArgs& a) {
+  if (!a.library.empty()) {
+    const std::string tuned_on = libraryModel(a.library);
+    if (!tuned_on.empty() && tuned_on != a.model)
+      std::fprintf(stderr,
+                   "sweep: warning: the library was tuned on %s, and these runs use --model %s\n",
+                   tuned_on.c_str(), a.model.c_str());
+  }
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
   // Every file is read (and validated) before anything is simulated.
   std::vector<std::string> files;

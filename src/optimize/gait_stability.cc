@@ -113,13 +113,19 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   for (double a : ladder) {
     RegressionOptions ro = o.regression;
     ro.amplitude = a;
-    out.regression = regressionJacobian(pool, center, held, ro);
-    const RegressionResult& t = out.regression;
+    RegressionResult t = regressionJacobian(pool, center, held, ro);
+    // The least explained variance over the fitted states (a state that
+    // does not vary has none and is skipped); NaN for a failed fit.
     double least = std::nan("");
-    for (int i : t.fitted)
-      if (t.ok && !(t.explained[i] >= least)) least = t.explained[i];
+    if (t.ok)
+      for (int i : t.fitted)
+        if (std::isfinite(t.explained[i]) && !(t.explained[i] >= least)) least = t.explained[i];
     out.amplitude_trials.emplace_back(a, least);
-    if (!t.ok || t.fit_adequate) break;  // a failed start: a larger cloud fails too
+    // A rung whose cloud leaves the basin ends the ladder (a larger cloud
+    // would too); the fit of the rung before it, if any, stands.
+    if (!t.ok && out.amplitude_trials.size() > 1) break;
+    out.regression = std::move(t);
+    if (!out.regression.ok || out.regression.fit_adequate) break;
   }
   const RegressionResult& g = out.regression;
   if (!g.ok) {
@@ -144,12 +150,21 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   }
   if (g.horizon > 1) {
     // The fit is of Pʰ, whose multipliers are λʰ with the eigenvectors of
-    // the one-stride map: report per-stride values, the principal h-th
-    // roots (moduli exact; arguments only modulo 2π/h). Each multiplier's
-    // class is unchanged, since |λ| < 1 exactly when |λʰ| < 1.
+    // the one-stride map: report per-stride values, the h-th roots. A real
+    // μ = λʰ gets the real root for odd h (sign kept) and the positive one
+    // for even h (the sign of λ is lost); a complex pair gets its principal
+    // roots (arguments only modulo 2π/h). Each multiplier's class is
+    // unchanged, since |λ| < 1 exactly when |λʰ| < 1.
     const double inv_h = 1.0 / g.horizon;
     for (Multiplier& mu : rep.floquet.multipliers) {
-      mu.value = std::pow(mu.value, inv_h);
+      const bool real = std::abs(mu.value.imag()) <= 1e-12 * std::abs(mu.value);
+      if (real) {
+        const double x = mu.value.real();
+        const double root = std::pow(std::abs(x), inv_h);
+        mu.value = {g.horizon % 2 == 1 && x < 0 ? -root : root, 0.0};
+      } else {
+        mu.value = std::pow(mu.value, inv_h);
+      }
       mu.modulus = std::abs(mu.value);
     }
     rep.floquet.spectral_radius = std::pow(rep.floquet.spectral_radius, inv_h);
@@ -368,7 +383,7 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
          << (std::isfinite(r.amplitude_trials[k].second)
                  ? fmtPercent(r.amplitude_trials[k].second) + " at least"
                  : std::string("failed"))
-         << (k + 1 == r.amplitude_trials.size() ? ", used)" : ")");
+         << (r.amplitude_trials[k].first == g.amplitude ? ", used)" : ")");
     md << ".";
   }
   md << "\n\n";
@@ -382,19 +397,28 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
          : rep.floquet.verdict == Verdict::kUnstable ? std::string("the interval lies above 1")
                                                      : std::string("the interval contains 1"))
      << ") |\n"
-     << "| spectral radius of the fit | " << g.spectral_radius << " |\n"
+     << (g.horizon > 1 ? "| spectral radius per stride (the " + std::to_string(g.horizon) +
+                             "th root of the fit's) | "
+                       : std::string("| spectral radius of the fit | "))
+     << g.spectral_radius << " |\n"
      << "| " << 100 * g.confidence << " % bootstrap interval | [" << g.radius_lower << ", "
      << g.radius_upper << "] |\n"
      << "| mean stride period over the orbit | " << rep.fixed_point.period << " s |\n"
      << "| orbit spread (largest scaled distance of a stride from the mean, every state) | "
      << r.orbit_spread << " |\n"
-     << "| fitted one-stride change at the centre, c − z̄ (scaled ∞-norm, fitted states) | "
+     << "| fitted " << (g.horizon > 1 ? std::to_string(g.horizon) + "-stride" : std::string("one-stride"))
+     << " change at the centre, c − z̄ (scaled ∞-norm, fitted states) | "
      << rep.fixed_point.residual << " |\n";
   if (g.fixed_point.size() == g.center.size())
     md << "| fitted fixed point's distance from the centre (scaled ∞-norm, fitted states) | "
        << fittedDistance(g.fixed_point, g.center, g.fitted, rep.scales)
-       << (r.hasCycle(0) ? " (inside the range of the fitted data: a period-one cycle of the "
-                           "averaged map)"
+       << (r.hasCycle(0) ? (g.horizon > 1
+                                ? " (inside the range of the fitted data: a fixed point of the "
+                                  "averaged " + std::to_string(g.horizon) +
+                                      "-stride map, a cycle of period one or a divisor of " +
+                                      std::to_string(g.horizon) + ")"
+                                : std::string(" (inside the range of the fitted data: a "
+                                              "period-one cycle of the averaged map)"))
                          : " (outside the range of the fitted data: no period-one cycle where "
                            "the fit holds)")
        << " |\n";

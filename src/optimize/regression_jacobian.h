@@ -97,7 +97,8 @@ struct RegressionOptions {
   /// strides (up to the orbit's own spread), so which horizon estimates best
   /// is a matter of data, not of construction. The explained variance of a
   /// contracting state falls with h (its image is mostly jitter), so
-  /// min_explained is usually 0 with h > 1.
+  /// min_explained is usually 0 with h > 1; every fit is then adequate, so
+  /// an amplitude ladder (gait_stability.h) stops at its first rung.
   int horizon = 1;
   /// The fit describes the map only if it explains at least this fraction
   /// of the variance of every fitted state over the data, [0, 1). Chosen:

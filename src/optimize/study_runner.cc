@@ -366,27 +366,8 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   const controller::FsmParams start = controller::readFsmParams(resolve(study.start_file));
   sim::makeDirectories(opt.out);
 
-  // The checkpoint belongs to what decides the evaluations: the resolved
-  // study without its description and acceptance criteria, which only
-  // `hoptune check` reads (acceptance is the last section of toYaml), and
-  // without the report's stability method: the candidate evaluator's
-  // stability term and constraint never use it (they always take the
-  // Newton-free central-difference radius). When the evaluator computes no
-  // radius at all (no stability weight, no radius constraint), the whole
-  // stability section only shapes the best set's report, and the hash takes
-  // its defaults instead, so a finished search can be re-reported with other
-  // analysis settings (`--resume`).
-  Study for_hash = study;
-  if (!study.evaluatorUsesStability()) for_hash.stability = StabilitySpec{};
-  for_hash.stability.method = "newton";
   const std::string resolved = toYaml(study);
-  const std::string hashed = toYaml(for_hash);
-  std::string evaluated = hashed.substr(0, hashed.find("\nacceptance:\n"));
-  evaluated.erase(evaluated.find("\ndescription: "),
-                  evaluated.find('\n', evaluated.find("\ndescription: ") + 1) -
-                      evaluated.find("\ndescription: "));
-  Checkpoint checkpoint(opt.out + "/checkpoint.json",
-                        controller::toHex64(controller::fnv1a64(evaluated)));
+  Checkpoint checkpoint(opt.out + "/checkpoint.json", checkpointHash(study));
   if (opt.resume) {
     checkpoint.load();
     std::fprintf(stderr, "study %s: resuming with %d checkpointed evaluations\n",
@@ -682,7 +663,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     std::stable_sort(by_speed.begin(), by_speed.end(),
                      [](const SpeedOutcome* a, const SpeedOutcome* b) { return a->speed < b->speed; });
     std::ostringstream md, dat;
-    bool any_rho = false;
+    bool any_rho = false, any_interval = false;
     md << "# Gait library: " << study.name << "\n\nOne tuned set per desired speed ("
        << study.algorithm.name << ", " << study.algorithm.max_evaluations
        << " evaluations each"
@@ -721,6 +702,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
           << " " << (std::isfinite(rho) ? rho : NAN) << " " << summaryValue("spectral_radius_lower")
           << " " << summaryValue("spectral_radius_upper") << "\n";
       any_rho = any_rho || std::isfinite(rho);
+      any_interval = any_interval || std::isfinite(summaryValue("spectral_radius_upper"));
     }
     // The reach, stated plainly.
     double reach = NAN, fastest = -INFINITY, fastest_at = NAN, fastest_rms = NAN;
@@ -765,9 +747,10 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
                        d + " u 1:($4==1?$2:1/0) w p pt 2 ps 2 lc rgb '#d62728' t 'fell within 20 s'";
     if (any_rho) {
       gp += "set y2label 'spectral radius'\nset y2tics\nset ytics nomirror\nset y2range [0:*]\n";
-      plot += ", " + d + " u 1:5 axes x1y2 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius', " + d +
-              " u 1:5:6:7 axes x1y2 w yerrorbars pt 5 lc rgb '#2ca02c' t 'its interval', 1 axes "
-              "x1y2 w l dt 3 lc rgb '#2ca02c' t 'radius 1'";
+      plot += ", " + d + " u 1:5 axes x1y2 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius'";
+      if (any_interval)
+        plot += ", " + d + " u 1:5:6:7 axes x1y2 w yerrorbars pt 5 lc rgb '#2ca02c' t 'its interval'";
+      plot += ", 1 axes x1y2 w l dt 3 lc rgb '#2ca02c' t 'radius 1'";
     }
     std::string err;
     if (!sim::runGnuplot(gp + plot + "\n", opt.out + "/library.gp", &err))
@@ -776,6 +759,28 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   checkpoint.save();
   sim::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
   return outcome;
+}
+
+std::string checkpointHash(const Study& study) {
+  // The checkpoint belongs to what decides the evaluations: the resolved
+  // study without its description and acceptance criteria, which only
+  // `hoptune check` reads (acceptance is the last section of toYaml), and
+  // without the report's stability method: the candidate evaluator's
+  // stability term and constraint never use it (they always take the
+  // Newton-free central-difference radius). When the evaluator computes no
+  // radius at all (no stability weight, no radius constraint), the whole
+  // stability section only shapes the best set's report, and the hash takes
+  // its defaults instead, so a finished search can be re-reported with other
+  // analysis settings (`--resume`).
+  Study for_hash = study;
+  if (!study.evaluatorUsesStability()) for_hash.stability = StabilitySpec{};
+  for_hash.stability.method = "newton";
+  const std::string hashed = toYaml(for_hash);
+  std::string evaluated = hashed.substr(0, hashed.find("\nacceptance:\n"));
+  evaluated.erase(evaluated.find("\ndescription: "),
+                  evaluated.find('\n', evaluated.find("\ndescription: ") + 1) -
+                      evaluated.find("\ndescription: "));
+  return controller::toHex64(controller::fnv1a64(evaluated));
 }
 
 GaitStabilityOptions gaitStabilityOptions(const Study& study, bool report) {

@@ -83,6 +83,13 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& options);
 /// or "unknown".
 std::string gitRevision(const std::string& dir);
 
+/// The hash a study's checkpoint carries (16 hex digits): of what decides
+/// its evaluations, so that a resume refuses another study's checkpoint but
+/// not one whose description, acceptance or report-only settings changed
+/// (the stability method always; the whole stability section when
+/// !study.evaluatorUsesStability()).
+std::string checkpointHash(const Study& study);
+
 /// The analysis options of a study's stability section for its best sets'
 /// reports (`report`: with the step-size study and decay check) and for
 /// `hoptune check` (without).

@@ -36,14 +36,38 @@ TEST(sweep_library_cli, EachSpeedRunsTheLibrarysSetForIt) {
   const std::string lib = makeLibrary("cli_library");
   const std::string out = tempPath("cli_library_sweep");
   const ProcessResult r = runProcess({HOPTUNE_BINARY, "sweep", "--library", lib, "--speeds", "0",
-                                      "0.5", "--duration", "0.6", "--no-plot", "--out", out});
+                                      "0.5", "--duration", "1.2", "--no-plot", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  // The same speeds with the baseline for both: the 0 m/s run (the library's
+  // set there is the baseline) is the same hop for hop, the 0.5 m/s run
+  // (another K_f) is not, so each speed ran its own set.
+  const std::string base = tempPath("cli_library_sweep_baseline");
+  const ProcessResult b = runProcess({HOPTUNE_BINARY, "sweep", "--params",
+                                      inTree("studies/fsm_baseline.yaml"), "--speeds", "0", "0.5",
+                                      "--duration", "1.2", "--no-plot", "--out", base});
+  ASSERT_EQ(b.exit_code, 0) << b.out << b.err;
+  auto hops = [](const std::string& dir) {
+    return nlohmann::json::parse(readFile(dir + "/summary.json"))["per_hop"].dump();
+  };
+  EXPECT_EQ(hops(out + "/speed_0.00"), hops(base + "/speed_0.00"));
+  EXPECT_NE(hops(out + "/speed_0.50"), hops(base + "/speed_0.50"));
+  fs::remove_all(base);
   const nlohmann::json all = nlohmann::json::parse(readFile(out + "/sweep.json"));
   ASSERT_EQ(all.size(), 2u);
   EXPECT_EQ(all[0]["params_file"], lib + "/v_0.00/best_params.yaml");
   EXPECT_EQ(all[1]["params_file"], lib + "/v_0.50/best_params.yaml");
   const nlohmann::json s = nlohmann::json::parse(readFile(out + "/speed_0.50/summary.json"));
   EXPECT_EQ(s["params_file"], lib + "/v_0.50/best_params.yaml");
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  // A library tuned on another model: the runs go ahead on --model, with a
+  // warning that names both.
+  std::ofstream(lib + "/study.yaml") << "name: lib\nmodel: \"studies/models/other.yaml\"\n";
+  const ProcessResult w = runProcess({HOPTUNE_BINARY, "sweep", "--library", lib, "--speeds", "0",
+                                      "--duration", "0.3", "--no-plot", "--out", out});
+  EXPECT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_NE(w.err.find("warning: the library was tuned on studies/models/other.yaml"),
+            std::string::npos)
+      << w.err;
   fs::remove_all(lib);
   fs::remove_all(out);
 }

@@ -5,6 +5,7 @@
 #include "optimize/gait_stability.h"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -62,9 +63,54 @@ TEST(GaitStabilityTest, TheAmplitudeLadderKeepsTheFirstAdequateFit) {
   ASSERT_EQ(one.amplitude_trials.size(), 1u);
   EXPECT_FALSE(one.regression.fit_adequate);
   EXPECT_FALSE(one.hasCycle(1e-3));
+  // A rung whose cloud leaves the basin (here: any start beyond 0.3 falls)
+  // ends the ladder, and the fit of the rung before it stands.
+  MapPool fragile(testing::functionFactory(
+      {"a", "b"}, ::Eigen::Vector2d(1, 1),
+      [jittery = std::shared_ptr<ReturnMap>(jitteryContraction()())](const ::Eigen::VectorXd& x) {
+        if (x.cwiseAbs().maxCoeff() > 0.3) return MapResult::failed("fell");
+        return jittery->apply(x);
+      }));
+  o.amplitudes = {0.005, 0.5};
+  const GaitStability kept = analyzeOrbitByRegression(fragile, ::Eigen::Vector2d(0, 0), o);
+  ASSERT_TRUE(kept.ok) << kept.failure;
+  ASSERT_EQ(kept.amplitude_trials.size(), 2u);
+  EXPECT_TRUE(std::isnan(kept.amplitude_trials[1].second));
+  EXPECT_EQ(kept.regression.amplitude, 0.005);
   // A ladder must ascend.
   o.amplitudes = {0.2, 0.1};
   EXPECT_THROW(analyzeOrbitByRegression(pool, ::Eigen::Vector2d(0, 0), o), std::invalid_argument);
+}
+
+TEST(GaitStabilityTest, AHorizonReportsPerStrideMultipliers) {
+  // A linear map with real multipliers −0.6 and 0.3 and a pair 0.5·e^{±0.4i}
+  // (block diagonal, so the multipliers are exact): fitted over 3 strides,
+  // the report gives the per-stride values, the negative one real and
+  // negative, not a principal complex root of −0.216.
+  ::Eigen::Matrix4d S = ::Eigen::Matrix4d::Zero();
+  S(0, 0) = -0.6;
+  S(1, 1) = 0.3;
+  S.bottomRightCorner<2, 2>() << 0.5 * std::cos(0.4), -0.5 * std::sin(0.4), 0.5 * std::sin(0.4),
+      0.5 * std::cos(0.4);
+  MapPool pool(testing::affineFactory(S, ::Eigen::Vector4d::Zero(), {"a", "b", "c", "d"},
+                                      ::Eigen::Vector4d::Ones()));
+  GaitStabilityOptions o;
+  o.method = "regression";
+  o.regression = RegressionOptions{};
+  o.regression.pairs = 8;
+  o.regression.horizon = 3;
+  const GaitStability g = analyzeOrbitByRegression(pool, ::Eigen::Vector4d(0.01, 0.02, 0.03, -0.01), o);
+  ASSERT_TRUE(g.ok) << g.failure;
+  EXPECT_NEAR(g.spectral_radius(), 0.6, 1e-9);
+  EXPECT_NEAR(g.regression.spectral_radius, 0.6, 1e-9);
+  const auto& mu = g.report.floquet.multipliers;
+  ASSERT_EQ(mu.size(), 4u);
+  EXPECT_NEAR(mu[0].value.real(), -0.6, 1e-9);
+  EXPECT_EQ(mu[0].value.imag(), 0.0);
+  EXPECT_NEAR(mu[1].modulus, 0.5, 1e-9);
+  EXPECT_NEAR(std::abs(mu[1].value.imag()), 0.5 * std::sin(0.4), 1e-9);
+  EXPECT_NEAR(mu[3].value.real(), 0.3, 1e-9);
+  EXPECT_EQ(g.report.floquet.verdict, Verdict::kStable);
 }
 
 TEST(GaitStabilityTest, NewtonCycleIsDecidedByTheResidual) {

@@ -241,6 +241,33 @@ TEST(StudyRunnerTest, ResumingAFinishedRunAnswersEverythingFromTheCheckpoint) {
 template <class F>
 std::string studyErrorOf(F&& f);
 
+TEST(StudyRunnerTest, TheCheckpointHashKeepsWhatDecidesTheEvaluations) {
+  auto hashOf = [](const std::string& extra) {
+    return checkpointHash(parseStudy(std::string(kSmallStudy) + extra, "h.yaml", sourceResolver()));
+  };
+  const std::string plain = hashOf("");
+  ASSERT_EQ(plain.size(), 16u);
+  // Report-only: the description, the acceptance criteria, and (with no
+  // stability weight or radius constraint) the whole stability section.
+  EXPECT_EQ(hashOf("description: another\n"), plain);
+  EXPECT_EQ(hashOf("acceptance: {speed_error_max: 0.05}\n"), plain);
+  EXPECT_EQ(hashOf("stability: {accuracy: 1.0e-6, settle: 5, method: regression}\n"), plain);
+  // What the evaluator reads changes it.
+  EXPECT_NE(hashOf("ensemble: {members: 2}\n"), plain);
+  EXPECT_NE(hashOf("objective: {pitch: 2}\n"), plain);
+  // With a stability weight (or a radius constraint) the section's accuracy
+  // and settling decide the radius term, so they change the hash; the
+  // report's method still does not.
+  const std::string weighted = hashOf("objective: {stability: 1}\n");
+  EXPECT_NE(weighted, plain);
+  EXPECT_NE(hashOf("objective: {stability: 1}\nstability: {accuracy: 1.0e-6}\n"), weighted);
+  EXPECT_NE(hashOf("objective: {stability: 1}\nstability: {settle: 5}\n"), weighted);
+  EXPECT_EQ(hashOf("objective: {stability: 1}\nstability: {method: regression}\n"), weighted);
+  const std::string constrained = hashOf("constraints: {spectral_radius_max: 0.9}\n");
+  EXPECT_NE(hashOf("constraints: {spectral_radius_max: 0.9}\nstability: {accuracy: 1.0e-6}\n"),
+            constrained);
+}
+
 TEST(StudyRunnerTest, ReportOnlyStabilitySettingsDoNotInvalidateTheCheckpoint) {
   // kSmallStudy has no stability weight and no radius constraint: the
   // evaluator computes no radius, so the stability section only shapes the
@@ -256,14 +283,6 @@ TEST(StudyRunnerTest, ReportOnlyStabilitySettingsDoNotInvalidateTheCheckpoint) {
   const StudyOutcome again = runStudy(parseStudy(reanalysed, "replay.yaml", sourceResolver()), o);
   EXPECT_EQ(simulatedEvaluations(out), 0) << "report-only settings must not re-run the search";
   EXPECT_EQ(again.speeds.at(0).evaluations, 2);
-
-  // With a stability weight the evaluator does use the section: a different
-  // study, whose checkpoint is refused.
-  const std::string weighted = std::string(kSmallStudy) +
-      "objective: {stability: 1}\n";
-  const std::string msg = studyErrorOf(
-      [&] { runStudy(parseStudy(weighted, "replay.yaml", sourceResolver()), o); });
-  EXPECT_NE(msg.find("different version of the study"), std::string::npos) << msg;
 }
 
 /// Runs `f`, which must throw StudyError; returns its message.
