@@ -6,7 +6,6 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -123,11 +122,7 @@ int runPoincare(PoincareArgs a) {
       a.regression.states.end())
     a.regression.states.clear();
   // A ladder must ascend; refused here, before anything is simulated.
-  for (size_t k = 1; k < a.amplitudes.size(); ++k)
-    if (!(a.amplitudes[k] > a.amplitudes[k - 1]))
-      throw std::invalid_argument("--regression-amplitude: a ladder must ascend, but entry " +
-                                  std::to_string(k + 1) + " (" + std::to_string(a.amplitudes[k]) +
-                                  ") is not above the one before it");
+  optimize::checkAmplitudeLadder(a.amplitudes, "--regression-amplitude");
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
   const controller::FsmParams params = controller::readFsmParams(resolveDataPath(a.params));
   sim::makeDirectories(a.out);

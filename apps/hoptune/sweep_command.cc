@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -13,6 +12,7 @@
 #include "controller/fsm_params.h"
 #include "hoptune/commands.h"
 #include "sim/atomic_file.h"
+#include "sim/hardware_export.h"
 #include "sim/run_output.h"
 #include "sim/speed_sweep.h"
 
@@ -55,28 +55,20 @@ std::string paramsFileFor(const SweepArgs& a, double speed) {
                                          : list));
 }
 
-/// The `model:` of a library's resolved study.yaml, or "" if it has none.
-std::string libraryModel(const std::string& library) {
-  std::ifstream in(resolveDataPath(library + "/study.yaml"));
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model: ", 0) == 0) {
-      std::string m = line.substr(7);
-      if (m.size() >= 2 && m.front() == '"' && m.back() == '"') m = m.substr(1, m.size() - 2);
-      return m;
-    }
-  return "";
-}
-
 int runSweep(const SweepArgs& a) {
-  if (!a.library.empty()) {
-    const std::string tuned_on = libraryModel(a.library);
-    if (!tuned_on.empty() && tuned_on != a.model)
-      std::fprintf(stderr,
-                   "sweep: warning: the library was tuned on %s, and these runs use --model %s\n",
-                   tuned_on.c_str(), a.model.c_str());
-  }
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
+  // The model the library was tuned on, by the hash its study_info.json
+  // records (as `hoptune export --study` checks it).
+  const std::string info = a.library + "/study_info.json";
+  if (!a.library.empty() && std::filesystem::exists(resolveDataPath(info))) {
+    const sim::StudyInfo tuned = sim::readStudyInfo(resolveDataPath(info));
+    if (tuned.model_hash != sim::modelHash(model))
+      std::fprintf(stderr,
+                   "sweep: warning: the library was tuned on %s (model hash %s), and these runs "
+                   "use --model %s (hash %s)\n",
+                   tuned.model_file.c_str(), tuned.model_hash.c_str(), a.model.c_str(),
+                   sim::modelHash(model).c_str());
+  }
   // Every file is read (and validated) before anything is simulated.
   std::vector<std::string> files;
   std::vector<controller::FsmParams> sets;

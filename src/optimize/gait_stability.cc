@@ -106,10 +106,7 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   const std::vector<bool> held = constantCoordinates(points, rep.scales);
   const std::vector<double> ladder =
       o.amplitudes.empty() ? std::vector<double>{o.regression.amplitude} : o.amplitudes;
-  for (size_t k = 1; k < ladder.size(); ++k)
-    if (!(ladder[k] > ladder[k - 1]))
-      throw std::invalid_argument("stability option 'amplitudes' must be ascending (entry " +
-                                  std::to_string(k) + " = " + std::to_string(ladder[k]) + ")");
+  checkAmplitudeLadder(ladder, "stability option 'amplitudes'");
   for (double a : ladder) {
     RegressionOptions ro = o.regression;
     ro.amplitude = a;
@@ -186,6 +183,14 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
 }
 
 }  // namespace
+
+void checkAmplitudeLadder(const std::vector<double>& amplitudes, const std::string& what) {
+  for (size_t k = 1; k < amplitudes.size(); ++k)
+    if (!(amplitudes[k] > amplitudes[k - 1]))
+      throw std::invalid_argument(what + ": a ladder must ascend, but entry " +
+                                  std::to_string(k + 1) + " (" + std::to_string(amplitudes[k]) +
+                                  ") is not above the one before it");
+}
 
 GaitStability analyzeOrbitByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
                                        const GaitStabilityOptions& options) {

@@ -102,6 +102,10 @@ struct GaitStability {
 GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams params,
                           double speed, const GaitStabilityOptions& options);
 
+/// Throws std::invalid_argument, naming `what` and the entry, unless each
+/// amplitude of a ladder is above the one before it.
+void checkAmplitudeLadder(const std::vector<double>& amplitudes, const std::string& what);
+
 /// The regression branch of analyzeGait on any return map: from the settled
 /// point `settled`, average an orbit of `options.orbit` strides and fit the
 /// map around its mean (up the amplitude ladder, if one is given). Throws

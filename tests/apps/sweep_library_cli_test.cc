@@ -61,11 +61,14 @@ TEST(sweep_library_cli, EachSpeedRunsTheLibrarysSetForIt) {
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   // A library tuned on another model: the runs go ahead on --model, with a
   // warning that names both.
-  std::ofstream(lib + "/study.yaml") << "name: lib\nmodel: \"studies/models/other.yaml\"\n";
+  std::ofstream(lib + "/study_info.json")
+      << R"({"study": "lib", "git_revision": "x", "model_file": "studies/models/other.yaml",
+             "model_hash": "0123456789abcdef"})";
   const ProcessResult w = runProcess({HOPTUNE_BINARY, "sweep", "--library", lib, "--speeds", "0",
                                       "--duration", "0.3", "--no-plot", "--out", out});
   EXPECT_EQ(w.exit_code, 0) << w.err;
-  EXPECT_NE(w.err.find("warning: the library was tuned on studies/models/other.yaml"),
+  EXPECT_NE(w.err.find("warning: the library was tuned on studies/models/other.yaml (model hash "
+                       "0123456789abcdef)"),
             std::string::npos)
       << w.err;
   fs::remove_all(lib);
