@@ -111,6 +111,7 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
     RegressionOptions ro = o.regression;
     ro.amplitude = a;
     RegressionResult t = regressionJacobian(pool, center, held, ro);
+    out.ladder_strides += t.evaluations;
     // The least explained variance over the fitted states (a state that
     // does not vary has none and is skipped); NaN for a failed fit.
     double least = std::nan("");
@@ -301,6 +302,7 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
                         {"explained_min", std::isfinite(least) ? nlohmann::json(least)
                                                                : nlohmann::json(nullptr)}});
     j["regression"]["amplitude_trials"] = trials;
+    j["regression"]["ladder_strides"] = g.ladder_strides;
   }
   return j;
 }
@@ -428,7 +430,12 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
                            "the fit holds)")
        << " |\n";
   md << "| condition number of the fitted inputs | " << g.design_condition << " |\n"
-     << "| strides simulated | " << g.evaluations << " |\n";
+     << "| strides simulated | " << g.evaluations
+     << (r.amplitude_trials.size() > 1
+             ? " in the kept fit; " + std::to_string(r.ladder_strides) + " over the ladder's " +
+                   std::to_string(r.amplitude_trials.size()) + " rungs"
+             : std::string())
+     << " |\n";
   // How well the fit predicts each fitted state, and the worst of the rest.
   md << "\n## What the linear map explains\n\nRMS of the fit's residual per state, in units of "
         "its scale (the sampled controller's jumps and the map's curvature at this amplitude), "

@@ -76,6 +76,10 @@ struct GaitStability {
   /// Each amplitude of the ladder tried, with the smallest explained
   /// variance over the fitted states of its fit (the last one is `regression`).
   std::vector<std::pair<double, double>> amplitude_trials;
+  /// Strides the regression's clouds cost over every rung of the ladder
+  /// (`regression.evaluations` counts the kept rung's only; a rung whose
+  /// cloud failed counts as if each of its starts had run to the end).
+  int ladder_strides = 0;
   /// Largest scaled distance of a stride of the settled orbit from its mean
   /// ("regression"): how much the gait still moves from stride to stride.
   double orbit_spread = std::nan("");

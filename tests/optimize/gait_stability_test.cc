@@ -52,6 +52,9 @@ TEST(GaitStabilityTest, TheAmplitudeLadderKeepsTheFirstAdequateFit) {
   EXPECT_EQ(g.regression.amplitude, 0.2);
   EXPECT_TRUE(g.regression.fit_adequate);
   EXPECT_NEAR(g.spectral_radius(), 0.7, 0.05);
+  // Both rungs ran the same cloud size, and the count covers both.
+  EXPECT_GT(g.regression.evaluations, 0);
+  EXPECT_EQ(g.ladder_strides, 2 * g.regression.evaluations);
 
   // A first rung that is adequate ends the ladder there.
   o.amplitudes = {0.2, 0.5};
@@ -61,6 +64,7 @@ TEST(GaitStabilityTest, TheAmplitudeLadderKeepsTheFirstAdequateFit) {
   o.regression.amplitude = 0.005;
   const GaitStability one = analyzeOrbitByRegression(pool, ::Eigen::Vector2d(0, 0), o);
   ASSERT_EQ(one.amplitude_trials.size(), 1u);
+  EXPECT_EQ(one.ladder_strides, one.regression.evaluations);
   EXPECT_FALSE(one.regression.fit_adequate);
   EXPECT_FALSE(one.hasCycle(1e-3));
   // A rung whose cloud leaves the basin (here: any start beyond 0.3 falls)
