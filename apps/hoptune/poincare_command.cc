@@ -38,6 +38,7 @@ struct PoincareArgs {
   int orbit = 8;
   optimize::RegressionOptions regression = optimize::GaitStabilityOptions::kenkenRegressionDefaults();
   std::vector<double> amplitudes{0.2};  ///< --regression-amplitude: one, or a ladder
+  int pairs_undecided = 0;              ///< --regression-pairs-undecided
   std::string sweep;
   int basin = 0;
   int basin_strides = 12;
@@ -59,6 +60,7 @@ optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
   o.regression = a.regression;
   o.regression.amplitude = a.amplitudes.front();
   if (a.amplitudes.size() > 1) o.amplitudes = a.amplitudes;
+  o.pairs_undecided = a.pairs_undecided;
   return o;
 }
 
@@ -123,6 +125,10 @@ int runPoincare(PoincareArgs a) {
     a.regression.states.clear();
   // A ladder must ascend; refused here, before anything is simulated.
   optimize::checkAmplitudeLadder(a.amplitudes, "--regression-amplitude");
+  if (a.pairs_undecided > 0 && a.regression.pairs > 0 && a.pairs_undecided <= a.regression.pairs)
+    throw std::invalid_argument("--regression-pairs-undecided = " + std::to_string(a.pairs_undecided) +
+                                " must be above --regression-pairs = " +
+                                std::to_string(a.regression.pairs) + " (or 0: off)");
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
   const controller::FsmParams params = controller::readFsmParams(resolveDataPath(a.params));
   sim::makeDirectories(a.out);
@@ -176,6 +182,10 @@ int runPoincare(PoincareArgs a) {
       std::printf("poincare: regression over %d strides: %.0f %% interval of the radius [%.4f, %.4f]\n",
                   r.regression.evaluations, 100 * r.regression.confidence, r.regression.radius_lower,
                   r.regression.radius_upper);
+    if (r.first_pairs > 0)
+      std::printf("poincare: (the first cloud of %d pairs was undecided: [%.4f, %.4f]; these are "
+                  "the %d-pair cloud's)\n",
+                  r.first_pairs, r.first_lower, r.first_upper, r.regression.pairs);
     if (a.basin > 0) writeBasin(model, params, speed, r, a);
   } else {
     std::printf("poincare: analysis failed: %s\n", r.failure.c_str());
@@ -217,6 +227,11 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--regression-pairs", a->regression.pairs,
                   "Antithetic pairs of starts (0: twice the fitted coordinates)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  cmd->add_option("--regression-pairs-undecided", a->pairs_undecided,
+                  "Pairs of a second cloud when the first one's radius interval contains 1 "
+                  "(0: off; else more than --regression-pairs)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--regression-seed", a->regression.seed, "Seed of the regression cloud")

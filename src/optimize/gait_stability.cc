@@ -107,23 +107,46 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   const std::vector<double> ladder =
       o.amplitudes.empty() ? std::vector<double>{o.regression.amplitude} : o.amplitudes;
   checkAmplitudeLadder(ladder, "stability option 'amplitudes'");
-  for (double a : ladder) {
-    RegressionOptions ro = o.regression;
-    ro.amplitude = a;
-    RegressionResult t = regressionJacobian(pool, center, held, ro);
-    out.ladder_strides += t.evaluations;
-    // The least explained variance over the fitted states (a state that
-    // does not vary has none and is skipped); NaN for a failed fit.
-    double least = std::nan("");
-    if (t.ok)
-      for (int i : t.fitted)
-        if (std::isfinite(t.explained[i]) && !(t.explained[i] >= least)) least = t.explained[i];
-    out.amplitude_trials.emplace_back(a, least);
-    // A rung whose cloud leaves the basin ends the ladder (a larger cloud
-    // would too); the fit of the rung before it, if any, stands.
-    if (!t.ok && out.amplitude_trials.size() > 1) break;
-    out.regression = std::move(t);
-    if (!out.regression.ok || out.regression.fit_adequate) break;
+  if (o.pairs_undecided < 0)
+    throw std::invalid_argument("stability option 'pairs_undecided' = " +
+                                std::to_string(o.pairs_undecided) + " is out of range; valid: 0 (off) or more pairs than 'pairs'");
+  auto runLadder = [&](int pairs) {
+    out.amplitude_trials.clear();
+    out.ladder_strides = 0;
+    for (double a : ladder) {
+      RegressionOptions ro = o.regression;
+      ro.amplitude = a;
+      ro.pairs = pairs;
+      RegressionResult t = regressionJacobian(pool, center, held, ro);
+      out.ladder_strides += t.evaluations;
+      // The least explained variance over the fitted states (a state that
+      // does not vary has none and is skipped); NaN for a failed fit.
+      double least = std::nan("");
+      if (t.ok)
+        for (int i : t.fitted)
+          if (std::isfinite(t.explained[i]) && !(t.explained[i] >= least)) least = t.explained[i];
+      out.amplitude_trials.emplace_back(a, least);
+      // A rung whose cloud leaves the basin ends the ladder (a larger cloud
+      // would too); the fit of the rung before it, if any, stands.
+      if (!t.ok && out.amplitude_trials.size() > 1) break;
+      out.regression = std::move(t);
+      if (!out.regression.ok || out.regression.fit_adequate) break;
+    }
+  };
+  runLadder(o.regression.pairs);
+  {
+    const RegressionResult& first = out.regression;
+    // Pairs 0 means "twice the fitted coordinates" (RegressionOptions).
+    const int used = o.regression.pairs > 0 ? o.regression.pairs
+                                            : 2 * static_cast<int>(first.fitted.size());
+    if (o.pairs_undecided > used && first.ok && first.fit_adequate && first.radius_lower <= 1 &&
+        first.radius_upper >= 1) {
+      out.first_pairs = used;
+      out.first_radius = first.spectral_radius;
+      out.first_lower = first.radius_lower;
+      out.first_upper = first.radius_upper;
+      runLadder(o.pairs_undecided);
+    }
   }
   const RegressionResult& g = out.regression;
   if (!g.ok) {
@@ -303,6 +326,11 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
                                                                : nlohmann::json(nullptr)}});
     j["regression"]["amplitude_trials"] = trials;
     j["regression"]["ladder_strides"] = g.ladder_strides;
+    if (g.first_pairs > 0)
+      j["regression"]["first_cloud"] = {{"pairs", g.first_pairs},
+                                        {"spectral_radius", g.first_radius},
+                                        {"radius_lower", g.first_lower},
+                                        {"radius_upper", g.first_upper}};
   }
   return j;
 }
@@ -393,6 +421,11 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
          << (r.amplitude_trials[k].first == g.amplitude ? ", used)" : ")");
     md << ".";
   }
+  if (r.first_pairs > 0)
+    md << " A first cloud of " << r.first_pairs << " pairs left the verdict undecided (radius "
+       << r.first_radius << ", interval [" << r.first_lower << ", " << r.first_upper
+       << "] contains 1), so the ladder was run again with the larger cloud above; every value "
+          "below is the larger cloud's.";
   md << "\n\n";
   md << "| quantity | value |\n|---|---|\n"
      << "| verdict | **" << toString(rep.floquet.verdict) << "** ("

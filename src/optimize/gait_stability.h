@@ -57,6 +57,15 @@ struct GaitStabilityOptions {
   /// has the least curvature in it, and a gait that repeats to a few mm/s
   /// needs a smaller cloud than one whose strides vary by 0.1 m/s.
   std::vector<double> amplitudes;
+  /// A second, larger cloud for an undecided verdict (0: off). When the kept
+  /// fit is adequate but its bootstrap interval of the radius contains 1 and
+  /// this is above regression.pairs, the whole ladder is run again with this
+  /// many pairs and its result replaces the first. Why: the interval's width
+  /// falls as 1/sqrt(pairs), so a gait near the boundary needs more data,
+  /// and every other gait keeps the cheaper cloud. The price is a second
+  /// look at the data: the chance of a wrong "stable" from two looks is
+  /// somewhat above that of one 90 % interval.
+  int pairs_undecided = 0;
 };
 
 struct GaitStability {
@@ -80,6 +89,14 @@ struct GaitStability {
   /// (`regression.evaluations` counts the kept rung's only; a rung whose
   /// cloud failed counts as if each of its starts had run to the end).
   int ladder_strides = 0;
+  /// The first cloud's pairs and radius interval when it was undecided and
+  /// GaitStabilityOptions::pairs_undecided re-ran the ladder (first_pairs =
+  /// 0: no second cloud). `ladder_strides` and `amplitude_trials` are those
+  /// of the second cloud.
+  int first_pairs = 0;
+  double first_radius = std::nan("");
+  double first_lower = std::nan("");
+  double first_upper = std::nan("");
   /// Largest scaled distance of a stride of the settled orbit from its mean
   /// ("regression"): how much the gait still moves from stride to stride.
   double orbit_spread = std::nan("");

@@ -374,6 +374,11 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     }
     g.min_explained = r.number("min_explained", g.min_explained, 0, 0.999);
     g.pairs = r.integer("pairs", g.pairs, 0, 100000);
+    st.pairs_undecided = r.integer("pairs_undecided", st.pairs_undecided, 0, 100000);
+    if (st.pairs_undecided > 0 && g.pairs > 0 && st.pairs_undecided <= g.pairs)
+      r.fail("stability.pairs_undecided", "= " + std::to_string(st.pairs_undecided) +
+                                              " must be above stability.pairs = " +
+                                              std::to_string(g.pairs) + " (or 0: off)");
     g.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<int>(g.seed), 0, 2147483647));
     g.lead = r.integer("lead", g.lead, 0, 20);
     g.strides = r.integer("strides", g.strides, 1, 20);
@@ -531,7 +536,10 @@ std::string toYaml(const Study& s) {
     }
     os
        << "\n  min_explained: " << num(st.regression.min_explained)
-       << "\n  pairs: " << st.regression.pairs
+       << "\n  pairs: " << st.regression.pairs;
+    // Only when set, so that a study written before it keeps its hash.
+    if (st.pairs_undecided > 0) os << "\n  pairs_undecided: " << st.pairs_undecided;
+    os
        << "\n  seed: " << st.regression.seed << "\n  lead: " << st.regression.lead
        << "\n  strides: " << st.regression.strides
        << "\n  horizon: " << st.regression.horizon << "\n  states: [";

@@ -108,6 +108,9 @@ struct StabilitySpec {
   /// `amplitude` given as an ascending list: the ladder of
   /// GaitStabilityOptions::amplitudes (empty: regression.amplitude alone).
   std::vector<double> amplitudes;
+  /// GaitStabilityOptions::pairs_undecided: pairs of a second cloud when the
+  /// first leaves the interval around 1 (0: off; else above `pairs`).
+  int pairs_undecided = 0;
 };
 
 /// Inequality constraints on each scenario's result (a fallen candidate

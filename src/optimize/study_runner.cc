@@ -795,6 +795,7 @@ GaitStabilityOptions gaitStabilityOptions(const Study& study, bool report) {
   go.orbit = study.stability.orbit;
   go.regression = study.stability.regression;
   go.amplitudes = study.stability.amplitudes;
+  go.pairs_undecided = study.stability.pairs_undecided;
   return go;
 }
 

@@ -86,6 +86,64 @@ TEST(GaitStabilityTest, TheAmplitudeLadderKeepsTheFirstAdequateFit) {
   EXPECT_THROW(analyzeOrbitByRegression(pool, ::Eigen::Vector2d(0, 0), o), std::invalid_argument);
 }
 
+// A contraction of 0.9 (and 0.5) plus a pseudo-random jitter of up to
+// ±0.06 scaled units, a deterministic hash of the start: a small cloud
+// cannot tell the radius from 1, a large one can.
+MapFactory noisyNearBoundary() {
+  return testing::functionFactory({"a", "b"}, ::Eigen::Vector2d(1, 1), [](const ::Eigen::VectorXd& x) {
+    ::Eigen::Matrix2d S;
+    S << 0.9, 0.0, 0.0, 0.5;
+    ::Eigen::VectorXd y = S * x;
+    for (int i = 0; i < 2; ++i) {
+      const double h = std::sin(x[0] * 12.9898 + x[1] * 78.233 + 37.719 * i) * 43758.5453;
+      y[i] += 0.12 * (h - std::floor(h) - 0.5);
+    }
+    return MapResult::success(y, 1.0);
+  });
+}
+
+TEST(GaitStabilityTest, AnUndecidedVerdictIsRefittedWithTheLargerCloud) {
+  constexpr int kSmall = 4, kLarge = 100;
+  MapPool pool(noisyNearBoundary());
+  GaitStabilityOptions o;
+  o.method = "regression";
+  o.regression = RegressionOptions{};
+  o.regression.amplitude = 0.2;
+  o.regression.pairs = kSmall;
+  o.regression.lead = 1;
+  o.regression.strides = 2;
+  o.regression.min_explained = 0.3;
+  // Without a second cloud the small one is undecided: its interval holds 1.
+  const GaitStability small = analyzeOrbitByRegression(pool, ::Eigen::Vector2d(0, 0), o);
+  ASSERT_TRUE(small.ok) << small.failure;
+  ASSERT_TRUE(small.regression.fit_adequate);
+  EXPECT_LE(small.regression.radius_lower, 1.0);
+  EXPECT_GE(small.regression.radius_upper, 1.0);
+  EXPECT_EQ(small.first_pairs, 0);
+  // With one, the ladder runs again at kLarge pairs and decides.
+  o.pairs_undecided = kLarge;
+  const GaitStability big = analyzeOrbitByRegression(pool, ::Eigen::Vector2d(0, 0), o);
+  ASSERT_TRUE(big.ok) << big.failure;
+  EXPECT_EQ(big.first_pairs, kSmall);
+  EXPECT_EQ(big.first_lower, small.regression.radius_lower);
+  EXPECT_EQ(big.first_upper, small.regression.radius_upper);
+  EXPECT_EQ(big.regression.pairs, kLarge);
+  EXPECT_LT(big.regression.radius_upper, 1.0);
+  EXPECT_NEAR(big.spectral_radius(), 0.9, 0.05);
+  EXPECT_EQ(big.report.floquet.verdict, Verdict::kStable);
+  // A decided first cloud is kept: the contraction of 0.7 with little jitter.
+  MapPool clear(jitteryContraction());
+  o.regression.pairs = 40;
+  const GaitStability kept = analyzeOrbitByRegression(clear, ::Eigen::Vector2d(0, 0), o);
+  ASSERT_TRUE(kept.ok) << kept.failure;
+  EXPECT_LT(kept.regression.radius_upper, 1.0);
+  EXPECT_EQ(kept.first_pairs, 0);
+  EXPECT_EQ(kept.regression.pairs, 40);
+  // The option cannot be negative.
+  o.pairs_undecided = -1;
+  EXPECT_THROW(analyzeOrbitByRegression(clear, ::Eigen::Vector2d(0, 0), o), std::invalid_argument);
+}
+
 TEST(GaitStabilityTest, AHorizonReportsPerStrideMultipliers) {
   // A linear map with real multipliers −0.6 and 0.3 and a pair 0.5·e^{±0.4i}
   // (block diagonal, so the multipliers are exact): fitted over 3 strides,

@@ -128,6 +128,10 @@ std::vector<BadStudy> badStudies() {
        {"'stability.amplitude[1]'", "'big'", "not a number"}},
       {"empty amplitude ladder", valid("stability: {amplitude: []}\n"),
        {"'stability.amplitude'", "must be a number or an ascending list"}},
+      {"second cloud not larger", valid("stability: {method: regression, pairs: 12, pairs_undecided: 12}\n"),
+       {"'stability.pairs_undecided'", "= 12", "above stability.pairs = 12", "0: off"}},
+      {"second cloud negative", valid("stability: {method: regression, pairs_undecided: -3}\n"),
+       {"'stability.pairs_undecided'", "-3"}},
       {"section that is not a map", valid("objective: 3\n"), {"'objective'", "must be a map"}},
       {"name with capitals and a blank", std::string("name: My Study\n") + kParameters,
        {"'name'", "'My Study'", "a-z, 0-9"}},
@@ -308,6 +312,20 @@ TEST(StudyTest, AnAmplitudeLadderRoundTrips) {
                                kOrigin, sourceResolver());
   EXPECT_TRUE(one.stability.amplitudes.empty());
   EXPECT_EQ(one.stability.regression.amplitude, 0.05);
+}
+
+TEST(StudyTest, ASecondCloudForUndecidedVerdictsRoundTrips) {
+  const Study s = parseStudy(valid("stability: {method: regression, pairs: 12, pairs_undecided: 24}\n"),
+                             kOrigin, sourceResolver());
+  EXPECT_EQ(s.stability.pairs_undecided, 24);
+  EXPECT_EQ(gaitStabilityOptions(s, false).pairs_undecided, 24);
+  EXPECT_NE(toYaml(s).find("pairs_undecided: 24"), std::string::npos);
+  expectExactRoundTrip(s);
+  // Off by default, and then not written (a study's hash is what it was).
+  const Study off = parseStudy(valid("stability: {method: regression, pairs: 12}\n"), kOrigin,
+                               sourceResolver());
+  EXPECT_EQ(off.stability.pairs_undecided, 0);
+  EXPECT_EQ(toYaml(off).find("pairs_undecided"), std::string::npos);
 }
 
 TEST(StudyTest, ToYamlRoundTripsAMinimalStudy) {
