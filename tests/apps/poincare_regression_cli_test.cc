@@ -1,6 +1,7 @@
 // `hoptune poincare --method regression` on the repeating 1.0 m/s gait: the
 // reduced stride map's report, its invariants, and the refusal of a bad
-// state name. A small cloud keeps it to about 40 strides.
+// state name or of a second cloud that is not larger. A small cloud keeps
+// it to about 40 strides.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,6 +75,17 @@ TEST(poincare_regression_cli, UnknownRegressionStateIsRefusedBeforeAnyWork) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("--regression-states"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(poincare_regression_cli, ASecondCloudNoLargerThanTheFirstIsRefusedBeforeAnyWork) {
+  const std::string out = tempPath("cli_regression_pairs");
+  const ProcessResult r =
+      runProcess({HOPTUNE_BINARY, "poincare", "--method", "regression", "--regression-pairs", "12",
+                  "--regression-pairs-undecided", "8", "--out", out});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--regression-pairs-undecided = 8"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--regression-pairs = 12"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 
