@@ -2,8 +2,9 @@
 # baseline. The library's 0.5 m/s set (results/gait_library_period_one/v_0.50)
 # with its foot placement and pitch target re-tuned by hand so that one set
 # serves every xdot_d. 20 s from the 0.1 m drop: 0 -> 0.30 m/s, 0.5 -> 0.81,
-# 1.0 -> 1.03 (within +-0.1 from the 7th hop, periods 0.385-0.455 s, pitch
-# -22.7..+0.4 deg), 1.5 -> 1.14 m/s with +-0.24 m/s hop to hop. Four keys
+# 1.0 -> 1.03 (within +-0.1 from the 7th hop on, periods 0.385-0.455 s,
+# pitch -22.7..+0.4 deg), 1.5 -> 1.14 m/s with +-0.24 m/s hop to hop
+# (results/section5/one_set). Four keys
 # differ from the library's set; they are marked 'hand'.
 # hoptune FsmParams (src/controller/fsm_params.h). SI units; the
 # comment after each value gives its unit and valid range.
