@@ -125,10 +125,8 @@ int runPoincare(PoincareArgs a) {
     a.regression.states.clear();
   // A ladder must ascend; refused here, before anything is simulated.
   optimize::checkAmplitudeLadder(a.amplitudes, "--regression-amplitude");
-  if (a.pairs_undecided > 0 && a.regression.pairs > 0 && a.pairs_undecided <= a.regression.pairs)
-    throw std::invalid_argument("--regression-pairs-undecided = " + std::to_string(a.pairs_undecided) +
-                                " must be above --regression-pairs = " +
-                                std::to_string(a.regression.pairs) + " (or 0: off)");
+  optimize::checkSecondCloud(a.regression.pairs, a.pairs_undecided, "--regression-pairs",
+                             "--regression-pairs-undecided");
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
   const controller::FsmParams params = controller::readFsmParams(resolveDataPath(a.params));
   sim::makeDirectories(a.out);

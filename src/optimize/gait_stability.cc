@@ -107,9 +107,8 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   const std::vector<double> ladder =
       o.amplitudes.empty() ? std::vector<double>{o.regression.amplitude} : o.amplitudes;
   checkAmplitudeLadder(ladder, "stability option 'amplitudes'");
-  if (o.pairs_undecided < 0)
-    throw std::invalid_argument("stability option 'pairs_undecided' = " +
-                                std::to_string(o.pairs_undecided) + " is out of range; valid: 0 (off) or more pairs than 'pairs'");
+  checkSecondCloud(o.regression.pairs, o.pairs_undecided, "stability option 'pairs'",
+                   "stability option 'pairs_undecided'");
   auto runLadder = [&](int pairs) {
     out.amplitude_trials.clear();
     out.ladder_strides = 0;
@@ -207,6 +206,13 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
 }
 
 }  // namespace
+
+void checkSecondCloud(int pairs, int pairs_undecided, const std::string& first,
+                      const std::string& second) {
+  if (pairs_undecided < 0 || (pairs_undecided > 0 && pairs > 0 && pairs_undecided <= pairs))
+    throw std::invalid_argument(second + " = " + std::to_string(pairs_undecided) + " must be above " +
+                                first + " = " + std::to_string(pairs) + " (or 0: off)");
+}
 
 void checkAmplitudeLadder(const std::vector<double>& amplitudes, const std::string& what) {
   for (size_t k = 1; k < amplitudes.size(); ++k)

@@ -127,6 +127,12 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
 /// amplitude of a ladder is above the one before it.
 void checkAmplitudeLadder(const std::vector<double>& amplitudes, const std::string& what);
 
+/// Throws std::invalid_argument, naming `second` and `first`, unless
+/// `pairs_undecided` is 0 (off) or above `pairs` (a positive `pairs`; 0 means
+/// "twice the fitted coordinates" and is checked when the fit is made).
+void checkSecondCloud(int pairs, int pairs_undecided, const std::string& first,
+                      const std::string& second);
+
 /// The regression branch of analyzeGait on any return map: from the settled
 /// point `settled`, average an orbit of `options.orbit` strides and fit the
 /// map around its mean (up the amplitude ladder, if one is given). Throws
