@@ -1,5 +1,6 @@
 // `hoptune check`: re-simulate committed study results and verify their
 // acceptance criteria and recorded numbers.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -14,7 +15,20 @@ struct CheckArgs {
   std::vector<std::string> dirs;
   bool no_stability = false;
   std::string report;
+  std::vector<double> speeds;
+  std::string shard;  ///< "K/N", 1-based.
 };
+
+// Parses "K/N" (1 <= K <= N) into a 0-based index and a count.
+bool parseShard(const std::string& s, int& index, int& count) {
+  int k = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
+    return false;
+  index = k - 1;
+  count = n;
+  return true;
+}
 
 int runCheck(const CheckArgs& a) {
   std::vector<std::string> dirs;
@@ -28,11 +42,32 @@ int runCheck(const CheckArgs& a) {
     }
     dirs.insert(dirs.end(), found.begin(), found.end());
   }
-  optimize::CheckReport all;
   optimize::CheckOptions opt;
   opt.stability = !a.no_stability;
   opt.resolve = resolveDataPath;
-  for (const auto& d : dirs) {
+  // A shard checks its share of the (folder, speed) items: per folder, the
+  // speeds assigned to it; a folder none of whose items it holds is skipped.
+  std::vector<std::pair<std::string, std::vector<double>>> work;
+  if (!a.shard.empty()) {
+    int index = 0, count = 1;
+    if (!parseShard(a.shard, index, count)) {
+      std::fprintf(stderr, "check: --shard '%s': expected K/N with 1 <= K <= N, e.g. 2/4\n",
+                   a.shard.c_str());
+      return 2;
+    }
+    const auto items = optimize::checkShard(dirs, index, count, resolveDataPath);
+    for (const auto& it : items) {
+      if (work.empty() || work.back().first != it.dir) work.push_back({it.dir, {}});
+      if (!std::isnan(it.speed)) work.back().second.push_back(it.speed);
+    }
+    std::fprintf(stderr, "check: shard %s holds %zu of the items (folder, speed) in %zu folder(s)\n",
+                 a.shard.c_str(), items.size(), work.size());
+  } else {
+    for (const auto& d : dirs) work.push_back({d, a.speeds});
+  }
+  optimize::CheckReport all;
+  for (const auto& [d, speeds] : work) {
+    opt.speeds = speeds;
     const optimize::CheckReport r = optimize::checkStudyResults(d, opt);
     all.rows.insert(all.rows.end(), r.rows.begin(), r.rows.end());
     std::fprintf(stderr, "check %s: %s\n", d.c_str(),
@@ -41,7 +76,7 @@ int runCheck(const CheckArgs& a) {
   const std::string table = all.table();
   std::printf("%s", table.c_str());
   if (!a.report.empty()) sim::writeFileAtomic(a.report, table);
-  std::printf("check: %zu study folder(s), %zu checks, %d failed\n", dirs.size(), all.rows.size(),
+  std::printf("check: %zu study folder(s), %zu checks, %d failed\n", work.size(), all.rows.size(),
               all.failures());
   return all.pass() ? 0 : 1;
 }
@@ -55,6 +90,12 @@ void addCheckCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("dirs", a->dirs, "Results folders or roots to search (default: results)");
   cmd->add_flag("--no-stability", a->no_stability, "Skip the spectral-radius checks");
   cmd->add_option("--report", a->report, "Also write the table to this Markdown file");
+  CLI::Option* speed = cmd->add_option(
+      "--speed", a->speeds, "Check only these desired speeds of each study (m/s, as in study.yaml)");
+  cmd->add_option("--shard", a->shard,
+                  "Check share K of N of every (folder, speed) item, e.g. 2/4: CI runs N "
+                  "shards in parallel, which together check everything once")
+      ->excludes(speed);
   cmd->callback([a, &exit_code] { exit_code = runCheck(*a); });
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -74,6 +75,33 @@ std::vector<std::string> findStudyResults(const std::string& root) {
   return out;
 }
 
+std::vector<double> studyResultSpeeds(const std::string& dir,
+                                      const std::function<std::string(const std::string&)>& resolve) {
+  try {
+    return loadStudy(dir + "/study.yaml", resolve).speeds;
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+std::vector<CheckItem> checkShard(const std::vector<std::string>& dirs, int index, int count,
+                                  const std::function<std::string(const std::string&)>& resolve) {
+  if (count < 1 || index < 0 || index >= count)
+    throw std::invalid_argument("check shard " + std::to_string(index + 1) + "/" +
+                                std::to_string(count) + ": the shard must be in 1.." +
+                                std::to_string(std::max(count, 1)));
+  std::vector<CheckItem> all;
+  for (const auto& d : dirs) {
+    const std::vector<double> speeds = studyResultSpeeds(d, resolve);
+    if (speeds.empty()) all.push_back({d, NAN});
+    for (double v : speeds) all.push_back({d, v});
+  }
+  std::vector<CheckItem> mine;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (static_cast<int>(i % count) == index) mine.push_back(all[i]);
+  return mine;
+}
+
 CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
   CheckReport rep;
   auto resolve = [&](const std::string& p) { return opt.resolve ? opt.resolve(p) : p; };
@@ -114,8 +142,22 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
     std::string error;
     sim::SpeedRun run;
   };
+  std::vector<double> speeds = study.speeds;
+  if (!opt.speeds.empty()) {
+    speeds.clear();
+    std::string have;
+    for (double v : study.speeds) have += (have.empty() ? "" : ", ") + fmt(v);
+    for (double v : opt.speeds) {
+      const auto hit = std::find_if(study.speeds.begin(), study.speeds.end(),
+                                    [v](double s) { return std::abs(s - v) < 1e-9; });
+      if (hit != study.speeds.end())
+        speeds.push_back(*hit);
+      else
+        add(fmt(v), "speed is one of the study's", "[" + have + "]", "not in the study", false);
+    }
+  }
   std::vector<Item> items;
-  for (double v : study.speeds) {
+  for (double v : speeds) {
     Item it;
     it.speed = v;
     char b[32];

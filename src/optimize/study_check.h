@@ -36,6 +36,10 @@ struct CheckReport {
 
 struct CheckOptions {
   bool stability = true;  ///< Recompute spectral radii (the expensive part).
+  /// Check only these desired speeds of the study (empty: all of them). A
+  /// speed the study does not have gives a failing row that lists the ones
+  /// it has, so a typo cannot pass as "nothing to check".
+  std::vector<double> speeds;
   std::function<std::string(const std::string&)> resolve;
   bool progress = true;
 };
@@ -43,6 +47,25 @@ struct CheckOptions {
 /// Checks one results folder. Never throws for a failed criterion; a folder
 /// that cannot be read gives a failing row that says why.
 CheckReport checkStudyResults(const std::string& results_dir, const CheckOptions& options);
+
+/// The desired speeds a results folder's study.yaml lists (empty if it
+/// cannot be read; checkStudyResults then reports why).
+std::vector<double> studyResultSpeeds(const std::string& results_dir,
+                                      const std::function<std::string(const std::string&)>& resolve);
+
+/// One unit of `hoptune check` work: a results folder and one of its speeds
+/// (NaN: the whole folder, whose study.yaml could not be read).
+struct CheckItem {
+  std::string dir;
+  double speed;
+};
+
+/// Every (folder, speed) item of `dirs`, and the share of them that shard
+/// `index` of `count` checks: item i goes to shard i mod count, in the order
+/// of `dirs` and of each study's speeds. The shards are disjoint and their
+/// union is every item, so `count` CI jobs check everything exactly once.
+std::vector<CheckItem> checkShard(const std::vector<std::string>& dirs, int index, int count,
+                                  const std::function<std::string(const std::string&)>& resolve);
 
 /// The results folders under `root` (every directory holding a study.yaml,
 /// not descending into it), sorted.

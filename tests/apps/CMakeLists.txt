@@ -48,3 +48,10 @@ hoptune_add_test(apps_sweep_library_cli_test
   LIBS hoptune_controller nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_sweep_library_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_sweep_library_cli_test hoptune)
+
+# check --shard: refusals and an empty shard (nothing is simulated).
+hoptune_add_test(apps_check_cli_test
+  SOURCES check_cli_test.cc
+  LIBS hoptune_sim)
+target_compile_definitions(apps_check_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_check_cli_test hoptune)

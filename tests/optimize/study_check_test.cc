@@ -10,6 +10,7 @@
 // acceptance runs to write the folder, then 1.5 s per check.
 #include "optimize/study_check.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -215,6 +216,32 @@ TEST_F(StudyCheckTest, EveryEditOfTheRecordedBestSetFails) {
 }
 
 // No simulation: folders written by hand.
+// `--speed`: only the asked speeds are checked, and a speed the study does
+// not have fails with a row that lists the ones it has, before anything is
+// simulated.
+TEST_F(StudyCheckTest, ASpeedFilterChecksThatSpeedAndRefusesOneTheStudyLacks) {
+  CheckOptions o;
+  o.stability = false;
+  o.progress = false;
+  o.resolve = sourceResolver();
+  o.speeds = {1.0};
+  const CheckReport same = checkStudyResults(results_, o);
+  EXPECT_TRUE(same.pass()) << same.table();
+  EXPECT_EQ(same.rows.size(), check(results_).rows.size()) << same.table();
+
+  o.speeds = {0.7};
+  const CheckReport other = checkStudyResults(results_, o);
+  EXPECT_FALSE(other.pass());
+  const CheckRow* x = row(other, "speed is one of the study's");
+  ASSERT_NE(x, nullptr) << other.table();
+  EXPECT_FALSE(x->pass);
+  EXPECT_EQ(x->speed, "0.7");
+  EXPECT_EQ(x->recorded, "[1]");
+  EXPECT_EQ(x->now, "not in the study");
+  EXPECT_EQ(row(other, "reproduces: mean_speed"), nullptr) << other.table();
+  EXPECT_EQ(other.failures(), 1) << other.table();
+}
+
 TEST(StudyCheckFolderTest, UnreadableFoldersFailWithARowAndResultsAreFound) {
   ScratchDir scratch("study-check-folders");
   const CheckReport missing = checkResults(scratch / "results/no-such-results");
@@ -269,6 +296,50 @@ TEST(StudyCheckFolderTest, AResultsFolderIsItsOwnRoot) {
   fs::create_directories(dir);
   writeFile(dir + "/study.yaml", toYaml(study));
   EXPECT_EQ(findStudyResults(dir), std::vector<std::string>{dir});
+}
+
+// `--shard K/N`: item i of the (folder, speed) list goes to shard i mod N,
+// so the shards are disjoint, cover every item, and keep the order; a folder
+// whose study.yaml cannot be read is one item (its check reports why).
+TEST(StudyCheckFolderTest, ShardsAreDisjointAndTogetherHoldEveryItem) {
+  ScratchDir scratch("study-check-shards");
+  const std::string lib = scratch / "results/a-library";
+  const std::string one = scratch / "results/b-one";
+  const std::string bad = scratch / "results/c-unreadable";
+  for (const auto& d : {lib, one, bad}) fs::create_directories(d);
+  const std::string library_study =
+      "name: check-library\n"
+      "parameters:\n"
+      "  k_f: {lower: 0.03, upper: 0.12}\n"
+      "scenario: {speeds: [0.5, 1.0, 1.5], duration: 1.2, window: 2}\n"
+      "algorithm: {name: neldermead, max_evaluations: 1}\n";
+  writeFile(lib + "/study.yaml", toYaml(parseStudy(library_study, "lib.yaml", sourceResolver())));
+  writeFile(one + "/study.yaml", toYaml(parseStudy(kCheckStudy, "one.yaml", sourceResolver())));
+  writeFile(bad + "/study.yaml", "name: [unclosed\n");
+  const std::vector<std::string> dirs = findStudyResults(scratch / "results");
+  ASSERT_EQ(dirs, (std::vector<std::string>{lib, one, bad}));
+  EXPECT_EQ(studyResultSpeeds(lib, sourceResolver()), (std::vector<double>{0.5, 1.0, 1.5}));
+
+  auto names = [](const std::vector<CheckItem>& items) {
+    std::vector<std::string> out;
+    for (const auto& it : items)
+      out.push_back(fs::path(it.dir).filename().string() + "@" +
+                    (std::isnan(it.speed) ? std::string("all") : std::to_string(it.speed).substr(0, 3)));
+    return out;
+  };
+  EXPECT_EQ(names(checkShard(dirs, 0, 1, sourceResolver())),
+            (std::vector<std::string>{"a-library@0.5", "a-library@1.0", "a-library@1.5",
+                                      "b-one@1.0", "c-unreadable@all"}));
+  EXPECT_EQ(names(checkShard(dirs, 0, 2, sourceResolver())),
+            (std::vector<std::string>{"a-library@0.5", "a-library@1.5", "c-unreadable@all"}));
+  EXPECT_EQ(names(checkShard(dirs, 1, 2, sourceResolver())),
+            (std::vector<std::string>{"a-library@1.0", "b-one@1.0"}));
+  // More shards than items: the last ones are empty, none is lost.
+  size_t total = 0;
+  for (int k = 0; k < 7; ++k) total += checkShard(dirs, k, 7, sourceResolver()).size();
+  EXPECT_EQ(total, 5u);
+  EXPECT_THROW(checkShard(dirs, 2, 2, sourceResolver()), std::invalid_argument);
+  EXPECT_THROW(checkShard(dirs, 0, 0, sourceResolver()), std::invalid_argument);
 }
 
 }  // namespace

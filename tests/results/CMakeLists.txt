@@ -1,15 +1,30 @@
 # CI checks on the committed study results: `hoptune check` re-simulates every
 # best parameter set under results/ (folders with a study.yaml), recomputes its
 # metrics and spectral radius, and fails if an acceptance criterion is not met
-# or a recorded number no longer reproduces. The table is also written to the
-# build folder for the CI log.
-add_test(NAME results_check
-  COMMAND hoptune check ${PROJECT_SOURCE_DIR}/results
-          --report ${CMAKE_BINARY_DIR}/results_check.md)
-# Timeout: 745 s on 2026-12-16, but more than 2400 s on 2026-12-17 on a
-# machine that built and ran everything about 2x slower (every check passed
-# until the timeout stopped it). 4200 s keeps build plus tests inside CI's
-# 90 min on such a machine, and a hang still ends.
-set_tests_properties(results_check PROPERTIES
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  TIMEOUT 4200)
+# or a recorded number no longer reproduces. Each shard's table is also written
+# to the build folder for the CI log.
+#
+# The work is split into shards over the (folder, speed) items (`--shard K/N`,
+# item i in shard i mod N), which together check every item exactly once, so
+# `ctest -j` runs them side by side. One serial run left a core idle for much
+# of its time: single-set folders re-simulate one 20 s run on one thread, and a
+# regression's settle and averaged orbit are serial strides.
+set(HOPTUNE_CHECK_SHARDS 4 CACHE STRING "Number of results_check shards")
+math(EXPR _last "${HOPTUNE_CHECK_SHARDS} - 1")
+foreach(k RANGE ${_last})
+  math(EXPR _k1 "${k} + 1")
+  set(_name results_check_${_k1}_of_${HOPTUNE_CHECK_SHARDS})
+  add_test(NAME ${_name}
+    COMMAND hoptune check ${PROJECT_SOURCE_DIR}/results
+            --shard ${_k1}/${HOPTUNE_CHECK_SHARDS}
+            --report ${CMAKE_BINARY_DIR}/${_name}.md)
+  # COST puts the shards first in ctest's queue, so the short unit tests fill
+  # the gaps instead of leaving a shard to run alone at the end. Timeout: the
+  # whole check took 745 s on 2026-12-16 and about 50 min on 2026-12-17 on a
+  # machine about 2x slower; a shard is a quarter of that, and a hang still
+  # ends.
+  set_tests_properties(${_name} PROPERTIES
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COST 1000
+    TIMEOUT 3000)
+endforeach()
