@@ -20,6 +20,8 @@ struct StudyArgs {
   bool fresh = false;
   bool no_stability = false;
   bool quiet = false;
+  bool report_only = false;
+  std::vector<double> speeds;
   int threads = 0;
 };
 
@@ -31,12 +33,19 @@ int runStudyCommand(const StudyArgs& a) {
   opt.resume = a.resume;
   opt.fresh = a.fresh;
   opt.report_stability = !a.no_stability;
+  opt.report_only = a.report_only;
+  opt.report_speeds = a.speeds;
   opt.progress = !a.quiet;
   opt.resolve = resolveDataPath;
   opt.git_revision = optimize::gitRevision(HOPTUNE_SOURCE_DIR);
-  std::fprintf(stderr, "study %s: %s, %d evaluations per speed, %zu speed(s), %d thread(s) -> %s\n",
-               study.name.c_str(), study.algorithm.name.c_str(), study.algorithm.max_evaluations,
-               study.speeds.size(), omp_get_max_threads(), opt.out.c_str());
+  if (a.report_only)
+    std::fprintf(stderr, "study %s: re-reporting the search in %s (%s), %d thread(s)\n",
+                 study.name.c_str(), opt.out.c_str(),
+                 a.speeds.empty() ? "every speed" : "the speeds given", omp_get_max_threads());
+  else
+    std::fprintf(stderr, "study %s: %s, %d evaluations per speed, %zu speed(s), %d thread(s) -> %s\n",
+                 study.name.c_str(), study.algorithm.name.c_str(), study.algorithm.max_evaluations,
+                 study.speeds.size(), omp_get_max_threads(), opt.out.c_str());
   const optimize::StudyOutcome out = optimize::runStudy(study, opt);
   for (const auto& s : out.speeds) {
     std::printf("study %s: v = %.2f m/s: best cost %.5g after %d evaluations (%d failed; %s)\n",
@@ -58,6 +67,12 @@ void addStudyCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--fresh", a->fresh, "Discard an existing checkpoint and start over");
   cmd->add_flag("--no-stability", a->no_stability, "Skip the Poincaré report of the best sets");
   cmd->add_flag("--quiet", a->quiet, "No progress line");
+  CLI::Option* report = cmd->add_flag(
+      "--report-only", a->report_only,
+      "Redo the reports of the search already in --out (same search settings and model), "
+      "e.g. after a report setting changed; the search's files are kept");
+  cmd->add_option("--speed", a->speeds, "With --report-only: re-report only these speeds")
+      ->needs(report);
   cmd->add_option("--threads", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 256));
   cmd->callback([a, &exit_code] { exit_code = runStudyCommand(*a); });

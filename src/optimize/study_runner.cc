@@ -305,6 +305,48 @@ void convergencePlot(const std::string& dir, const std::vector<Record>& history,
     std::fprintf(stderr, "study: convergence plot: %s\n", err.c_str());
 }
 
+// Report-only: a speed's outcome as its search recorded it in summary.json.
+SpeedOutcome previousOutcome(const Study& study, const std::string& dir, double speed) {
+  const std::string path = dir + "/summary.json";
+  std::ifstream in(path);
+  if (!in) throw StudyError("--report-only: " + path + ": cannot open (no finished search here)");
+  SpeedOutcome so;
+  try {
+    in >> so.summary;
+    so.speed = speed;
+    so.evaluations = so.summary.at("evaluations").get<int>();
+    so.failed = so.summary.at("failed_evaluations").get<int>();
+    so.stop_reason = so.summary.at("stop_reason").get<std::string>();
+    so.best.cost = fromNullable(so.summary.at("best").at("cost"));
+    so.summary.at("best").at("eval").get<int>();
+    so.summary.at("start").at("penalized");
+    for (const auto& p : study.parameters)
+      so.best_values.push_back(so.summary.at("best").at("values").at(p.key).get<double>());
+  } catch (const std::exception& e) {
+    throw StudyError("--report-only: " + path + ": not a finished search's summary (" + e.what() +
+                     ")");
+  }
+  return so;
+}
+
+// Report-only: the speed's best_params.yaml, which must be the recorded best
+// field by field (an edited set would be reported as the search's result).
+controller::FsmParams previousBest(const Study& study, const std::string& dir, const json& summary) {
+  const std::string path = dir + "/best_params.yaml";
+  const controller::FsmParams p = controller::readFsmParams(path);
+  const json& rec = summary.contains("best_params") ? summary["best_params"] : json();
+  for (const auto& f : controller::kFsmParamFields)
+    if (!rec.contains(f.key) || !rec[f.key].is_number() || rec[f.key].get<double>() != p.*(f.member))
+      throw StudyError("--report-only: " + path + ": " + f.key +
+                       " is not the value summary.json records for the search's best");
+  for (size_t i = 0; i < study.parameters.size(); ++i)
+    if (summary["best"]["values"][study.parameters[i].key].get<double>() !=
+        p.*(field(study.parameters[i].key).member))
+      throw StudyError("--report-only: " + path + ": " + study.parameters[i].key +
+                       " is not the search's best value in summary.json");
+  return p;
+}
+
 }  // namespace
 
 std::vector<double> toPhysical(const Study& study, const std::vector<double>& u) {
@@ -364,32 +406,74 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   auto resolve = [&](const std::string& p) { return opt.resolve ? opt.resolve(p) : p; };
   const sim::ModelParams model = sim::loadModelParams(resolve(study.model_file));
   const controller::FsmParams start = controller::readFsmParams(resolve(study.start_file));
-  sim::makeDirectories(opt.out);
-
+  const bool library = study.speeds.size() > 1;
   const std::string resolved = toYaml(study);
   Checkpoint checkpoint(opt.out + "/checkpoint.json", checkpointHash(study));
-  if (opt.resume) {
-    checkpoint.load();
-    std::fprintf(stderr, "study %s: resuming with %d checkpointed evaluations\n",
-                 study.name.c_str(), checkpoint.size());
-  } else if (std::filesystem::exists(opt.out + "/checkpoint.json") && !opt.fresh) {
-    throw StudyError(opt.out + "/checkpoint.json exists: pass --resume to continue that run, or "
-                     "--fresh to discard it");
+  // Report-only: the search is the one already in opt.out. Only a study whose
+  // searches are the same (same checkpoint hash: only report, acceptance or
+  // description settings differ) on the same model may re-report it.
+  json previous_info;
+  if (opt.report_only) {
+    if (opt.resume || opt.fresh)
+      throw StudyError("--report-only re-reports the search in " + opt.out +
+                       "; it cannot be combined with --resume or --fresh");
+    Study previous;
+    try {
+      previous = loadStudy(opt.out + "/study.yaml", resolve);
+      std::ifstream in(opt.out + "/study_info.json");
+      if (!in) throw StudyError(opt.out + "/study_info.json: cannot open");
+      in >> previous_info;
+    } catch (const std::exception& e) {
+      throw StudyError("--report-only needs the results of a finished run in " + opt.out + ": " +
+                       e.what());
+    }
+    if (checkpointHash(previous) != checkpointHash(study))
+      throw StudyError("--report-only: " + study.file + " searches differently from " + opt.out +
+                       "/study.yaml (search hash " + checkpointHash(study) + " against " +
+                       checkpointHash(previous) +
+                       "): only report, acceptance and description settings may differ; run the "
+                       "study to get results for this search");
+    if (previous_info.value("model_hash", "") != sim::modelHash(model))
+      throw StudyError("--report-only: the model " + study.model_file + " hashes to " +
+                       sim::modelHash(model) + ", but the search in " + opt.out + " used " +
+                       previous_info.value("model_hash", "") + "; run the study again");
+    for (double v : opt.report_speeds)
+      if (std::none_of(study.speeds.begin(), study.speeds.end(),
+                       [v](double s) { return std::abs(s - v) < 1e-9; })) {
+        std::string have;
+        for (double s : study.speeds) have += (have.empty() ? "" : ", ") + fmt(s);
+        throw StudyError("--speed " + fmt(v) + ": not a speed of the study (its speeds: " + have +
+                         ")");
+      }
+  } else {
+    if (!opt.report_speeds.empty())
+      throw StudyError("--speed selects the speeds to re-report; it needs --report-only");
+    sim::makeDirectories(opt.out);
+    if (opt.resume) {
+      checkpoint.load();
+      std::fprintf(stderr, "study %s: resuming with %d checkpointed evaluations\n",
+                   study.name.c_str(), checkpoint.size());
+    } else if (std::filesystem::exists(opt.out + "/checkpoint.json") && !opt.fresh) {
+      throw StudyError(opt.out + "/checkpoint.json exists: pass --resume to continue that run, or "
+                       "--fresh to discard it");
+    }
   }
   sim::writeFileAtomic(opt.out + "/study.yaml", resolved);
-  const json info = {{"study", study.name},
-                     {"study_file", study.file},
-                     {"seed", study.algorithm.seed},
-                     {"algorithm", study.algorithm.name},
-                     {"git_revision", opt.git_revision.empty() ? "unknown" : opt.git_revision},
-                     {"model_file", study.model_file},
-                     {"model_hash", sim::modelHash(model)},
-                     {"start_file", study.start_file}};
+  json info = {{"study", study.name},
+               {"study_file", study.file},
+               {"seed", study.algorithm.seed},
+               {"algorithm", study.algorithm.name},
+               {"git_revision", opt.git_revision.empty() ? "unknown" : opt.git_revision},
+               {"model_file", study.model_file},
+               {"model_hash", sim::modelHash(model)},
+               {"start_file", study.start_file}};
+  if (opt.report_only)
+    info["search_git_revision"] =
+        previous_info.value("search_git_revision", previous_info.value("git_revision", "unknown"));
   sim::writeFileAtomic(opt.out + "/study_info.json", info.dump(2) + "\n");
 
   StudyOutcome outcome;
   json run_info = {{"threads", omp_get_max_threads()}, {"speeds", json::array()}};
-  const bool library = study.speeds.size() > 1;
   std::vector<double> initial_values;
   for (const auto& p : study.parameters) initial_values.push_back(p.initial);
   // Warm start: each speed starts from the best set of the speed tuned
@@ -411,6 +495,35 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
 
   for (double speed : study.speeds) {
     const std::string dir = library ? opt.out + "/" + speedDirName(speed) : opt.out;
+    char label[64];
+    std::snprintf(label, sizeof label, "%s v=%.2f", study.name.c_str(), speed);
+    SpeedOutcome so;
+    so.speed = speed;
+    controller::FsmParams best_params;
+    json summary;
+    // What the report needs from the search.
+    int best_eval = 0;
+    double best_penalized = NAN, start_penalized = NAN;
+    if (opt.report_only) {
+      so = previousOutcome(study, dir, speed);
+      const bool chosen = opt.report_speeds.empty() ||
+                          std::any_of(opt.report_speeds.begin(), opt.report_speeds.end(),
+                                      [speed](double v) { return std::abs(v - speed) < 1e-9; });
+      if (!chosen) {  // this speed keeps its report
+        outcome.speeds.push_back(std::move(so));
+        continue;
+      }
+      best_params = previousBest(study, dir, so.summary);
+      for (const char* k : {"study", "speed", "algorithm", "seed", "evaluations",
+                            "failed_evaluations", "stop_reason", "best", "best_params", "start"})
+        summary[k] = so.summary[k];
+      best_eval = so.summary["best"]["eval"].get<int>();
+      best_penalized = fromNullable(so.summary["best"]["penalized"]);
+      start_penalized = fromNullable(so.summary["start"]["penalized"]);
+      if (library) sim::writeFileAtomic(dir + "/study_info.json", info.dump(2) + "\n");
+      std::fprintf(stderr, "study %s: re-reporting the search's best set (evaluation %d of %d)\n",
+                   label, best_eval, so.evaluations);
+    } else {
     sim::makeDirectories(dir);
     if (library) sim::writeFileAtomic(dir + "/study_info.json", info.dump(2) + "\n");
     const std::string skey = speedKey(speed);
@@ -418,8 +531,6 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     const std::vector<double> u0 =
         toUnit(study, library && study.warm_start ? warmStart(speed) : initial_values);
 
-    char label[64];
-    std::snprintf(label, sizeof label, "%s v=%.2f", study.name.c_str(), speed);
     Progress progress(opt.progress, label, study.algorithm.max_evaluations);
     std::vector<Record> history;
     int simulated = 0, failed = 0;
@@ -491,13 +602,11 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     for (size_t i = 1; i < history.size(); ++i)
       if (history[i].penalized < history[best_i].penalized) best_i = i;
     const Record& best = history[best_i];
-    SpeedOutcome so;
-    so.speed = speed;
     so.best_values = toPhysical(study, best.u);
     so.evaluations = static_cast<int>(history.size());
     so.failed = failed;
     so.stop_reason = result.stop_reason;
-    controller::FsmParams best_params = applyValues(study, start, so.best_values);
+    best_params = applyValues(study, start, so.best_values);
     best_params.xdot_d = speed;
     controller::writeFsmParams(best_params, dir + "/best_params.yaml.tmp");
     std::filesystem::rename(dir + "/best_params.yaml.tmp", dir + "/best_params.yaml");
@@ -506,7 +615,6 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     convergencePlot(dir, history, std::string(label) + ": " + study.algorithm.name);
     tuned_sets.emplace_back(speed, so.best_values);
 
-    json summary;
     summary["study"] = study.name;
     summary["speed"] = speed;
     summary["algorithm"] = study.algorithm.name;
@@ -528,6 +636,16 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       summary["best_params"][f.key] = best_params.*(f.member);
     summary["start"] = {{"cost", start_rec.cost}, {"penalized", start_rec.penalized},
                         {"failed", start_rec.failed}, {"reason", start_rec.reason}};
+    best_eval = static_cast<int>(best_i) + 1;
+    best_penalized = best.penalized;
+    start_penalized = start_rec.penalized;
+    so.best.cost = best.cost;
+    so.best.constraints = best.constraints;
+    so.best.failed = best.failed;
+    so.best.reason = best.reason;
+    run_info["speeds"].push_back({{"speed", speed}, {"wall_time_s", progress.elapsed()},
+                                  {"simulated_evaluations", simulated}});
+    }
 
     // Acceptance-length runs of the start set and the best set (nominal model).
     if (opt.compare) {
@@ -591,14 +709,14 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       md << "# " << study.name << " at ẋ_d = " << fmt(speed, "%.2f")
          << " m/s: start set against the tuned set\n\n"
          << "Start set `" << study.start_file << "`; tuned set `best_params.yaml` (evaluation "
-         << best_i + 1 << " of " << so.evaluations << ", " << study.algorithm.name << ", seed "
+         << best_eval << " of " << so.evaluations << ", " << study.algorithm.name << ", seed "
          << study.algorithm.seed << "). Runs of " << fmt(study.acceptance.duration, "%.0f")
          << " s on the nominal model from the study's initial condition; metrics over the last "
          << study.window << " hops.\n\n| | start | tuned |\n|---|---|---|\n";
       auto row = [&](const std::string& name, const std::string& a, const std::string& b) {
         md << "| " << name << " | " << a << " | " << b << " |\n";
       };
-      row("study cost (penalized)", fmt(start_rec.penalized), fmt(best.penalized));
+      row("study cost (penalized)", fmt(start_penalized), fmt(best_penalized));
       auto outcome = [](const sim::SpeedRun& r) {
         return r.metrics.fell ? "fell: " + r.metrics.fall_detail : std::string("no fall");
       };
@@ -644,14 +762,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       sim::writeFileAtomic(dir + "/comparison.md", md.str());
     }
     sim::writeFileAtomic(dir + "/summary.json", summary.dump(2) + "\n");
-    so.best = CandidateScore{};
-    so.best.cost = best.cost;
-    so.best.constraints = best.constraints;
-    so.best.failed = best.failed;
-    so.best.reason = best.reason;
     so.summary = summary;
-    run_info["speeds"].push_back({{"speed", speed}, {"wall_time_s", progress.elapsed()},
-                                  {"simulated_evaluations", simulated}});
     outcome.speeds.push_back(std::move(so));
   }
 
@@ -756,8 +867,10 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     if (!sim::runGnuplot(gp + plot + "\n", opt.out + "/library.gp", &err))
       std::fprintf(stderr, "study: library plot: %s\n", err.c_str());
   }
-  checkpoint.save();
-  sim::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
+  if (!opt.report_only) {  // a re-report leaves the search's checkpoint and timings alone
+    checkpoint.save();
+    sim::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
+  }
   return outcome;
 }
 

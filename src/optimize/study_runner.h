@@ -44,6 +44,17 @@ struct StudyRunOptions {
   std::string out;              ///< Results folder.
   bool resume = false;          ///< Continue from out/checkpoint.json.
   bool fresh = false;           ///< Discard an existing checkpoint.
+  /// Redo the reports (acceptance runs, comparison.md, stability/,
+  /// summary.json, library.md) of the search already in `out`, without
+  /// searching: for report settings changed since (e.g. the regression's
+  /// pairs_undecided). Refused unless the study searches exactly as the one
+  /// in out/study.yaml (same checkpoint hash) on the same model, and each
+  /// best_params.yaml is the recorded best. checkpoint.json, history.csv,
+  /// convergence.png and run_info.json are left as they are.
+  bool report_only = false;
+  /// With report_only: only these speeds (empty: all); the others keep
+  /// their reports and only enter library.md.
+  std::vector<double> report_speeds;
   bool report_stability = true; ///< Poincaré report of each best set.
   bool compare = true;          ///< Re-simulate start and best for comparison.md.
   bool progress = true;         ///< Live progress line on stderr.

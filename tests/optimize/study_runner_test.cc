@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -340,6 +341,105 @@ TEST(StudyRunnerTest, ResumeRefusesAMissingForeignOrBrokenCheckpoint) {
   msg = studyErrorOf([&] { runStudy(study, o); });
   EXPECT_NE(msg.find("unknown checkpoint format"), std::string::npos) << msg;
   EXPECT_FALSE(fs::exists(dir / "history.csv"));
+}
+
+// --report-only: the reports of the search already in a folder are made
+// again without searching. With the same study they come out byte for byte
+// as the full run wrote them; with a changed report-side setting (here the
+// acceptance duration, which is not in the checkpoint hash) only the chosen
+// speed's report changes; the search's files are never touched; and a study
+// that searches differently, an edited best set or an unknown speed is
+// refused before anything is written.
+TEST(StudyRunnerTest, ReportOnlyRedoesTheReportsOfTheSearchInTheFolder) {
+  ScratchDir dir("study-report-only");
+  const char* text =
+      "name: report-probe\n"
+      "parameters:\n"
+      "  k_f: {lower: 0.03, upper: 0.12}\n"
+      "scenario: {speeds: [0.5, 1.0], duration: 1.2, window: 2}\n"
+      "algorithm: {name: neldermead, max_evaluations: 1}\n"
+      "acceptance: {duration: 1.5}\n";
+  const Study study = parseStudy(text, "report.yaml", sourceResolver());
+  const std::string out = dir / "run";
+  StudyRunOptions o = quietOptions(out);
+  o.compare = true;  // the acceptance runs are the report here
+  runStudy(study, o);
+  auto snapshot = [&] {
+    std::map<std::string, std::string> files;
+    for (const char* f : {"checkpoint.json", "run_info.json", "library.md", "study.yaml"})
+      files[f] = readFile(out + "/" + f);
+    for (const char* v : {"v_0.50", "v_1.00"})
+      for (const char* f : {"summary.json", "history.csv", "best_params.yaml", "comparison.md",
+                            "convergence.dat"})
+        files[std::string(v) + "/" + f] = readFile(out + "/" + v + "/" + f);
+    return files;
+  };
+  const auto before = snapshot();
+
+  StudyRunOptions r = o;
+  r.report_only = true;
+  runStudy(study, r);
+  EXPECT_EQ(snapshot(), before) << "the same study re-reports exactly what the run wrote";
+  EXPECT_EQ(readJson(out + "/study_info.json").at("search_git_revision"), "unknown");
+
+  // Acceptance runs of 2 s at 1.0 m/s only.
+  const Study longer = parseStudy(std::string(text).replace(std::string(text).find("duration: 1.5"),
+                                                            13, "duration: 2.0"),
+                                  "report.yaml", sourceResolver());
+  r.report_speeds = {1.0};
+  runStudy(longer, r);
+  const auto after = snapshot();
+  for (const auto& [f, content] : before) {
+    const bool rereported = f == "v_1.00/summary.json" || f == "v_1.00/comparison.md" ||
+                            f == "library.md" || f == "study.yaml";
+    if (rereported)
+      EXPECT_NE(after.at(f), content) << f << " should have been re-reported";
+    else
+      EXPECT_EQ(after.at(f), content) << f << " belongs to the search or to another speed";
+  }
+  const json was = json::parse(before.at("v_1.00/summary.json"));
+  const json now = readJson(out + "/v_1.00/summary.json");
+  EXPECT_EQ(now.at("acceptance_run").at("duration").get<double>(), 2.0);
+  EXPECT_LT(was.at("acceptance_run").at("duration").get<double>(), 2.0);
+  for (const char* k : {"best", "start", "best_params", "evaluations", "stop_reason"})
+    EXPECT_EQ(now.at(k), was.at(k)) << k << " is the search's, not the report's";
+
+  // Refusals, each before anything is written.
+  const auto settled = snapshot();
+  std::string msg = studyErrorOf([&] {
+    runStudy(parseStudy(std::string(text).replace(std::string(text).find("max_evaluations: 1"), 18,
+                                                  "max_evaluations: 2"),
+                        "report.yaml", sourceResolver()),
+             r);
+  });
+  EXPECT_NE(msg.find("searches differently from " + out + "/study.yaml"), std::string::npos) << msg;
+  StudyRunOptions unknown = r;
+  unknown.report_speeds = {0.7};
+  msg = studyErrorOf([&] { runStudy(longer, unknown); });
+  EXPECT_NE(msg.find("--speed 0.7: not a speed of the study (its speeds: 0.5, 1)"),
+            std::string::npos)
+      << msg;
+  StudyRunOptions no_report = o;
+  no_report.report_speeds = {1.0};
+  msg = studyErrorOf([&] { runStudy(longer, no_report); });
+  EXPECT_NE(msg.find("needs --report-only"), std::string::npos) << msg;
+  StudyRunOptions elsewhere = r;
+  elsewhere.out = dir / "empty";
+  msg = studyErrorOf([&] { runStudy(longer, elsewhere); });
+  EXPECT_NE(msg.find("needs the results of a finished run in " + elsewhere.out), std::string::npos)
+      << msg;
+  EXPECT_EQ(snapshot(), settled);
+  // An edited best set is not the search's result.
+  std::string edited = settled.at("v_1.00/best_params.yaml");
+  const size_t at = edited.find("k_f: ");
+  ASSERT_NE(at, std::string::npos);
+  edited.replace(at, edited.find('\n', at) - at, "k_f: 0.1111");
+  testing::writeFile(out + "/v_1.00/best_params.yaml", edited);
+  msg = studyErrorOf([&] { runStudy(longer, r); });
+  EXPECT_NE(msg.find("v_1.00/best_params.yaml: k_f is not the value summary.json records"),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(readFile(out + "/v_1.00/summary.json"), settled.at("v_1.00/summary.json"));
 }
 
 }  // namespace
