@@ -70,6 +70,15 @@ nlohmann::json namesOf(const std::vector<int>& indices, const std::vector<std::s
   return a;
 }
 
+// The verdict a regression fit supports: none from an inadequate fit, else
+// from where its bootstrap interval of the radius lies against 1.
+Verdict regressionVerdict(const RegressionResult& g) {
+  return !g.fit_adequate      ? Verdict::kMarginal
+         : g.radius_upper < 1 ? Verdict::kStable
+         : g.radius_lower > 1 ? Verdict::kUnstable
+                              : Verdict::kMarginal;
+}
+
 // The regression branch of analyzeGait: settle, average an orbit, fit.
 void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
                          const GaitStabilityOptions& o, GaitStability& out) {
@@ -138,8 +147,9 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
     // Pairs 0 means "twice the fitted coordinates" (RegressionOptions).
     const int used = o.regression.pairs > 0 ? o.regression.pairs
                                             : 2 * static_cast<int>(first.fitted.size());
-    if (o.pairs_undecided > used && first.ok && first.fit_adequate && first.radius_lower <= 1 &&
-        first.radius_upper >= 1) {
+    // Undecided: an adequate fit whose interval contains 1.
+    if (o.pairs_undecided > used && first.ok && first.fit_adequate &&
+        regressionVerdict(first) == Verdict::kMarginal) {
       out.first_pairs = used;
       out.first_radius = first.spectral_radius;
       out.first_lower = first.radius_lower;
@@ -191,10 +201,7 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
     rep.floquet.spectral_radius_excluding_neutral =
         std::pow(rep.floquet.spectral_radius_excluding_neutral, inv_h);
   }
-  rep.floquet.verdict = !g.fit_adequate      ? Verdict::kMarginal
-                        : g.radius_upper < 1 ? Verdict::kStable
-                        : g.radius_lower > 1 ? Verdict::kUnstable
-                                             : Verdict::kMarginal;
+  rep.floquet.verdict = regressionVerdict(g);
   rep.fixed_point.x = center;
   rep.fixed_point.image = g.image_center;
   rep.fixed_point.residual = fittedDistance(g.image_center, center, g.fitted, rep.scales);
