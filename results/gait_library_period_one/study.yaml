@@ -56,6 +56,7 @@ stability:
   amplitude: [0.05, 0.1, 0.2]
   min_explained: 0.5
   pairs: 12
+  pairs_undecided: 24
   seed: 1
   lead: 1
   strides: 2
@@ -87,6 +88,6 @@ acceptance:
   pitch_min: -inf
   period_min: 0
   period_max: inf
-  spectral_radius_max: inf
+  spectral_radius_max: 1
   reproduce_abs: 1e-06
   reproduce_rel: 1e-06

@@ -688,6 +688,12 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
           if (k == 1 && cycle && g.method == "regression") {
             rho_lo = g.regression.radius_lower;
             rho_hi = g.regression.radius_upper;
+            // The undecided first cloud, when a larger one replaced it.
+            if (g.first_pairs > 0)
+              summary["spectral_radius_first_cloud"] = {{"pairs", g.first_pairs},
+                                                        {"spectral_radius", g.first_radius},
+                                                        {"lower", g.first_lower},
+                                                        {"upper", g.first_upper}};
           }
           if (k == 1)
             writeStabilityReport(g, model, best_params, gk, "best_params.yaml", study.model_file,
@@ -802,6 +808,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
                  ? " [" + fmt(fromNullable(s.summary["spectral_radius_lower"]), "%.2f") + ", " +
                        fmt(fromNullable(s.summary["spectral_radius_upper"]), "%.2f") + "]"
                  : std::string())
+         << (s.summary.contains("spectral_radius_first_cloud") && std::isfinite(rho) ? " ¹" : "")
          << " | ["
          << speedDirName(s.speed) << "](" << speedDirName(s.speed) << "/comparison.md) |\n";
       // Columns: speed, mean, RMS, fell, ρ, and the interval's ends (NaN
@@ -815,6 +822,21 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       any_rho = any_rho || std::isfinite(rho);
       any_interval = any_interval || std::isfinite(summaryValue("spectral_radius_upper"));
     }
+    // Which radii come from the second, larger cloud, and what the first said.
+    std::string second;
+    for (const SpeedOutcome* sp : by_speed) {
+      if (!sp->summary.contains("spectral_radius_first_cloud")) continue;
+      const json& f = sp->summary["spectral_radius_first_cloud"];
+      second += (second.empty() ? "" : "; ") + fmt(sp->speed, "%.2f") + " m/s: " +
+                fmt(fromNullable(f["spectral_radius"]), "%.3f") + " [" +
+                fmt(fromNullable(f["lower"]), "%.2f") + ", " + fmt(fromNullable(f["upper"]), "%.2f") +
+                "] with " + std::to_string(f["pairs"].get<int>()) + " pairs";
+    }
+    if (!second.empty())
+      md << "\n¹ From a second cloud of " << study.stability.pairs_undecided
+         << " pairs (`stability.pairs_undecided`), run because the first cloud's interval "
+            "contained 1: "
+         << second << ".\n";
     // The reach, stated plainly.
     double reach = NAN, fastest = -INFINITY, fastest_at = NAN, fastest_rms = NAN;
     for (const SpeedOutcome* sp : by_speed) {

@@ -59,6 +59,14 @@ stability:
   # above that variation. The amplitude study is
   # results/gait_library_period_one/amplitude.md.
   amplitude: [0.05, 0.1, 0.2]
+  # When the kept fit's 90 % interval still contains 1 (undecided), the
+  # whole ladder runs again with 24 pairs and its result is the report's.
+  # With 12 pairs 0.25 m/s (1.05, [0.92, 1.17]) and 1.0 m/s (0.83, [0.71,
+  # 1.04]) were undecided; 24 pairs decide both. The report keeps the first
+  # cloud's interval. Added after the search (a report-only setting: the
+  # reports were redone with `hoptune study --report-only`, the search is
+  # the one of 2026-12-15).
+  pairs_undecided: 24
   # 1e-6 instead of 1e-9: the map's jitter from the 0.5 ms sampling is far
   # above the integrator's error at either (0.75 m/s, amplitude 0.1: radius
   # 0.854 at 1e-6, 0.865 at 1e-9, inside each other's intervals), and the
@@ -67,6 +75,8 @@ stability:
 acceptance:
   duration: 20
   # Every desired speed must hop 20 s without falling (no bound above which
-  # a fall is accepted). No radius bound: the reduced map's 90 % upper bound
-  # is below 1 at 9 of the 11 speeds, and at 0.25 and 1.0 m/s the interval
-  # contains 1 (library.md); the recorded radii and bounds must reproduce.
+  # a fall is accepted), and at every speed the reduced map's 90 % upper
+  # bound of the spectral radius must be below 1 (from the 24-pair cloud
+  # where the 12-pair one was undecided); the recorded radii and bounds must
+  # reproduce.
+  spectral_radius_max: 1.0
