@@ -305,6 +305,13 @@ void convergencePlot(const std::string& dir, const std::vector<Record>& history,
     std::fprintf(stderr, "study: convergence plot: %s\n", err.c_str());
 }
 
+// Report-only: whether `speed` is re-reported (every speed when none is named).
+bool reReported(const StudyRunOptions& opt, double speed) {
+  return opt.report_speeds.empty() ||
+         std::any_of(opt.report_speeds.begin(), opt.report_speeds.end(),
+                     [speed](double v) { return std::abs(v - speed) < 1e-9; });
+}
+
 // Report-only: a speed's outcome as its search recorded it in summary.json.
 SpeedOutcome previousOutcome(const Study& study, const std::string& dir, double speed) {
   const std::string path = dir + "/summary.json";
@@ -445,6 +452,13 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
         throw StudyError("--speed " + fmt(v) + ": not a speed of the study (its speeds: " + have +
                          ")");
       }
+    // Every speed's record, and each re-reported best set, is read once here
+    // so that a bad one is refused before anything is rewritten.
+    for (double v : study.speeds) {
+      const std::string dir = library ? opt.out + "/" + speedDirName(v) : opt.out;
+      const SpeedOutcome so = previousOutcome(study, dir, v);
+      if (reReported(opt, v)) previousBest(study, dir, so.summary);
+    }
   } else {
     if (!opt.report_speeds.empty())
       throw StudyError("--speed selects the speeds to re-report; it needs --report-only");
@@ -506,10 +520,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     double best_penalized = NAN, start_penalized = NAN;
     if (opt.report_only) {
       so = previousOutcome(study, dir, speed);
-      const bool chosen = opt.report_speeds.empty() ||
-                          std::any_of(opt.report_speeds.begin(), opt.report_speeds.end(),
-                                      [speed](double v) { return std::abs(v - speed) < 1e-9; });
-      if (!chosen) {  // this speed keeps its report
+      if (!reReported(opt, speed)) {  // this speed keeps its report
         outcome.speeds.push_back(std::move(so));
         continue;
       }

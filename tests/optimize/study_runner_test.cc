@@ -435,11 +435,19 @@ TEST(StudyRunnerTest, ReportOnlyRedoesTheReportsOfTheSearchInTheFolder) {
   ASSERT_NE(at, std::string::npos);
   edited.replace(at, edited.find('\n', at) - at, "k_f: 0.1111");
   testing::writeFile(out + "/v_1.00/best_params.yaml", edited);
-  msg = studyErrorOf([&] { runStudy(longer, r); });
+  // Every speed, with a study whose acceptance differs again: refused before
+  // 0.5 m/s (fine) is re-reported or the study is rewritten.
+  const Study shorter = parseStudy(std::string(text).replace(std::string(text).find("duration: 1.5"),
+                                                             13, "duration: 1.0"),
+                                   "report.yaml", sourceResolver());
+  StudyRunOptions all = r;
+  all.report_speeds.clear();
+  msg = studyErrorOf([&] { runStudy(shorter, all); });
   EXPECT_NE(msg.find("v_1.00/best_params.yaml: k_f is not the value summary.json records"),
             std::string::npos)
       << msg;
-  EXPECT_EQ(readFile(out + "/v_1.00/summary.json"), settled.at("v_1.00/summary.json"));
+  for (const char* f : {"study.yaml", "library.md", "v_0.50/summary.json", "v_1.00/summary.json"})
+    EXPECT_EQ(readFile(out + "/" + f), settled.at(f)) << f;
 }
 
 }  // namespace
