@@ -19,10 +19,12 @@ foreach(k RANGE ${_last})
             --shard ${_k1}/${HOPTUNE_CHECK_SHARDS}
             --report ${CMAKE_BINARY_DIR}/${_name}.md)
   # COST puts the shards first in ctest's queue, so the short unit tests fill
-  # the gaps instead of leaving a shard to run alone at the end. Timeout: the
-  # whole check took 745 s on 2026-12-16 and about 50 min on 2026-12-17 on a
-  # machine about 2x slower; a shard is a quarter of that, and a hang still
-  # ends.
+  # the gaps instead of leaving a shard to run alone at the end. Measured on
+  # 2026-12-17 (fresh clone, ctest -j2, two shards at a time): 1736, 1101,
+  # 1458 and 1409 s, the whole suite 3219 s. Most of it is CPU, not idle
+  # time: the library's eleven regression ladders (two of them with the
+  # 24-pair second cloud), period_one_1ms's 24-pair ladder at accuracy 1e-9,
+  # and 31 re-simulations of 20 s. Timeout: twice a shard, so a hang ends.
   set_tests_properties(${_name} PROPERTIES
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     COST 1000
