@@ -24,9 +24,10 @@ foreach(k RANGE ${_last})
   # 1458 and 1409 s, the whole suite 3219 s. Most of it is CPU, not idle
   # time: the library's eleven regression ladders (two of them with the
   # 24-pair second cloud), period_one_1ms's 24-pair ladder at accuracy 1e-9,
-  # and 31 re-simulations of 20 s. Timeout: twice a shard, so a hang ends.
+  # and 31 re-simulations of 20 s. Timeout: twice the longest shard, so a
+  # machine twice as slow still passes and a hang still ends.
   set_tests_properties(${_name} PROPERTIES
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     COST 1000
-    TIMEOUT 3000)
+    TIMEOUT 3600)
 endforeach()
