@@ -191,31 +191,8 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
       add(it.label, "best set readable and runnable", "-", it.error, false);
       continue;
     }
-    // The committed parameter file is the recorded best, field by field; a
-    // missing or non-numeric recorded value counts as a difference.
-    bool same = true;
-    std::string diff;
-    const json& all = it.summary.contains("best_params") ? it.summary["best_params"] : json();
-    for (const auto& f : controller::kFsmParamFields) {
-      const bool rec = all.is_object() && all.contains(f.key) && all[f.key].is_number();
-      if (!rec || all[f.key].get<double>() != it.params.*(f.member)) {
-        same = false;
-        diff += (diff.empty() ? "" : ", ") + std::string(f.key);
-      }
-    }
-    // And the tuned values recorded with the search's best.
-    const json& values = it.summary.contains("best") && it.summary["best"].contains("values")
-                             ? it.summary["best"]["values"]
-                             : json();
-    for (const auto& p : study.parameters) {
-      const controller::FsmParamField& f = *controller::findFsmParamField(p.key);
-      const bool rec = values.is_object() && values.contains(p.key) && values[p.key].is_number();
-      if ((!rec || values[p.key].get<double>() != it.params.*(f.member)) &&
-          (", " + diff + ",").find(", " + p.key + ",") == std::string::npos) {
-        same = false;
-        diff += (diff.empty() ? "" : ", ") + std::string("best.values.") + p.key;
-      }
-    }
+    const std::string diff = recordedBestDifference(study, it.summary, it.params);
+    const bool same = diff.empty();
     add(it.label, "best_params.yaml = recorded best", "-", same ? "identical" : "differs: " + diff,
         same);
 

@@ -337,20 +337,14 @@ SpeedOutcome previousOutcome(const Study& study, const std::string& dir, double 
 }
 
 // Report-only: the speed's best_params.yaml, which must be the recorded best
-// field by field (an edited set would be reported as the search's result).
+// (an edited set would be reported as the search's result).
 controller::FsmParams previousBest(const Study& study, const std::string& dir, const json& summary) {
   const std::string path = dir + "/best_params.yaml";
   const controller::FsmParams p = controller::readFsmParams(path);
-  const json& rec = summary.contains("best_params") ? summary["best_params"] : json();
-  for (const auto& f : controller::kFsmParamFields)
-    if (!rec.contains(f.key) || !rec[f.key].is_number() || rec[f.key].get<double>() != p.*(f.member))
-      throw StudyError("--report-only: " + path + ": " + f.key +
-                       " is not the value summary.json records for the search's best");
-  for (size_t i = 0; i < study.parameters.size(); ++i)
-    if (summary["best"]["values"][study.parameters[i].key].get<double>() !=
-        p.*(field(study.parameters[i].key).member))
-      throw StudyError("--report-only: " + path + ": " + study.parameters[i].key +
-                       " is not the search's best value in summary.json");
+  const std::string diff = recordedBestDifference(study, summary, p);
+  if (!diff.empty())
+    throw StudyError("--report-only: " + path + ": " + diff +
+                     " is not the value summary.json records for the search's best");
   return p;
 }
 
@@ -905,6 +899,27 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     sim::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
   }
   return outcome;
+}
+
+std::string recordedBestDifference(const Study& study, const json& summary,
+                                   const controller::FsmParams& params) {
+  std::string diff;
+  auto differs = [&diff](const std::string& key) { diff += (diff.empty() ? "" : ", ") + key; };
+  const json& all = summary.contains("best_params") ? summary["best_params"] : json();
+  for (const auto& f : controller::kFsmParamFields) {
+    const bool rec = all.is_object() && all.contains(f.key) && all[f.key].is_number();
+    if (!rec || all[f.key].get<double>() != params.*(f.member)) differs(f.key);
+  }
+  const json& values = summary.contains("best") && summary["best"].contains("values")
+                           ? summary["best"]["values"]
+                           : json();
+  for (const auto& p : study.parameters) {
+    const bool rec = values.is_object() && values.contains(p.key) && values[p.key].is_number();
+    if ((!rec || values[p.key].get<double>() != params.*(field(p.key).member)) &&
+        (", " + diff + ",").find(", " + p.key + ",") == std::string::npos)
+      differs("best.values." + p.key);
+  }
+  return diff;
 }
 
 std::string checkpointHash(const Study& study) {

@@ -90,6 +90,15 @@ struct StudyOutcome {
 /// folder); never for a bad candidate.
 StudyOutcome runStudy(const Study& study, const StudyRunOptions& options);
 
+/// The keys in which `params` differs from the best set a speed's
+/// summary.json records (every field of its best_params, and best.values of
+/// the tuned keys as "best.values.<key>" where best_params agrees),
+/// comma-separated; empty when identical. A missing or non-numeric recorded
+/// value counts as a difference. `hoptune check` reports it, and
+/// `study --report-only` refuses a set that differs.
+std::string recordedBestDifference(const Study& study, const nlohmann::json& summary,
+                                   const controller::FsmParams& params);
+
 /// The git revision of the source tree `dir` ("<sha>" or "<sha>-dirty"),
 /// or "unknown".
 std::string gitRevision(const std::string& dir);
