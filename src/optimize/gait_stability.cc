@@ -118,6 +118,9 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   checkAmplitudeLadder(ladder, "stability option 'amplitudes'");
   checkSecondCloud(o.regression.pairs, o.pairs_undecided, "stability option 'pairs'",
                    "stability option 'pairs_undecided'");
+  // A second cloud starts with the first cloud's pairs (same centre, seed
+  // and rungs), which the cache then serves instead of simulating again.
+  StrideCache cache;
   auto runLadder = [&](int pairs) {
     out.amplitude_trials.clear();
     out.ladder_strides = 0;
@@ -125,7 +128,7 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
       RegressionOptions ro = o.regression;
       ro.amplitude = a;
       ro.pairs = pairs;
-      RegressionResult t = regressionJacobian(pool, center, held, ro);
+      RegressionResult t = regressionJacobian(pool, center, held, ro, &cache);
       out.ladder_strides += t.evaluations;
       // The least explained variance over the fitted states (a state that
       // does not vary has none and is skipped); NaN for a failed fit.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -32,7 +33,27 @@ double quantile(std::vector<double> sorted_values, double q) {
   return sorted_values[lo] + (pos - static_cast<double>(lo)) * (sorted_values[hi] - sorted_values[lo]);
 }
 
+std::vector<std::uint64_t> bitsOf(const ::Eigen::VectorXd& x) {
+  std::vector<std::uint64_t> bits(static_cast<std::size_t>(x.size()));
+  static_assert(sizeof(double) == sizeof(std::uint64_t));
+  if (x.size() > 0) std::memcpy(bits.data(), x.data(), bits.size() * sizeof(double));
+  return bits;
+}
+
 }  // namespace
+
+const std::vector<::Eigen::VectorXd>* StrideCache::find(const ::Eigen::VectorXd& start,
+                                                        int length) const {
+  const auto it = trajectories_.find(bitsOf(start));
+  if (it == trajectories_.end() || static_cast<int>(it->second.size()) < length + 1) return nullptr;
+  return &it->second;
+}
+
+void StrideCache::insert(std::vector<::Eigen::VectorXd> trajectory) {
+  if (trajectory.empty()) return;
+  auto& kept = trajectories_[bitsOf(trajectory.front())];
+  if (trajectory.size() > kept.size()) kept = std::move(trajectory);
+}
 
 std::vector<bool> constantCoordinates(const std::vector<::Eigen::VectorXd>& points,
                                       const ::Eigen::VectorXd& scales, double tolerance) {
@@ -49,7 +70,7 @@ std::vector<bool> constantCoordinates(const std::vector<::Eigen::VectorXd>& poin
 
 RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& center,
                                     const std::vector<bool>& held_in,
-                                    const RegressionOptions& o) {
+                                    const RegressionOptions& o, StrideCache* cache) {
   const int n = pool.dimension();
   const ::Eigen::VectorXd& scales = pool.scales();
   auto invalid = [](const std::string& field, double value, const std::string& range) {
@@ -109,22 +130,44 @@ RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& cent
   const int starts = 2 * pairs, length = o.lead + o.strides - 1 + h;
   std::vector<std::vector<::Eigen::VectorXd>> traj(static_cast<std::size_t>(starts));
   std::vector<std::string> failure(static_cast<std::size_t>(starts));
-  const std::vector<std::string> errors = pool.parallelFor(starts, [&](ReturnMap& map, int i) {
+  // The starts, and which of them the cache does not hold (those are run).
+  std::vector<int> missing;
+  for (int i = 0; i < starts; ++i) {
     ::Eigen::VectorXd x = center;
     for (int j = 0; j < m; ++j)
       x[fit[static_cast<std::size_t>(j)]] +=
           (i % 2 == 0 ? 1 : -1) * o.amplitude * d(i / 2, j) * scales[fit[static_cast<std::size_t>(j)]];
     auto& t = traj[static_cast<std::size_t>(i)];
-    t.push_back(x);
-    for (int k = 0; k < length; ++k) {
-      MapResult step = guardedApply(map, t.back());
-      if (!step.ok) {
-        failure[static_cast<std::size_t>(i)] = step.failure;
-        return;
-      }
-      t.push_back(std::move(step.next));
+    const std::vector<::Eigen::VectorXd>* kept = cache ? cache->find(x, length) : nullptr;
+    if (kept) {
+      t.assign(kept->begin(), kept->begin() + length + 1);
+      r.reused += length;
+    } else {
+      t.push_back(std::move(x));
+      missing.push_back(i);
     }
-  });
+  }
+  const std::vector<std::string> run_errors =
+      pool.parallelFor(static_cast<int>(missing.size()), [&](ReturnMap& map, int task) {
+        const std::size_t i = static_cast<std::size_t>(missing[static_cast<std::size_t>(task)]);
+        auto& t = traj[i];
+        for (int k = 0; k < length; ++k) {
+          MapResult step = guardedApply(map, t.back());
+          if (!step.ok) {
+            failure[i] = step.failure;
+            return;
+          }
+          t.push_back(std::move(step.next));
+        }
+      });
+  std::vector<std::string> errors(static_cast<std::size_t>(starts));
+  for (std::size_t task = 0; task < missing.size(); ++task)
+    errors[static_cast<std::size_t>(missing[task])] = run_errors[task];
+  if (cache)
+    for (int i : missing) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      if (errors[k].empty() && failure[k].empty()) cache->insert(traj[k]);
+    }
   r.evaluations = starts * length;
   for (int i = 0; i < starts; ++i) {
     const std::string why = errors[static_cast<std::size_t>(i)].empty()

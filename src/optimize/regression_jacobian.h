@@ -57,6 +57,7 @@
 /// bootstrap are serial. The result is the same for any thread count.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -115,7 +116,11 @@ struct RegressionResult {
   double amplitude = 0;
   std::uint64_t seed = 0;
   int pairs = 0;
-  int evaluations = 0;               ///< Strides simulated.
+  /// Strides in the cloud (starts × strides per start). Each was simulated
+  /// once, by this call or, for `reused` of them, by an earlier cloud.
+  int evaluations = 0;
+  /// Strides of `evaluations` taken from a StrideCache instead of simulated.
+  int reused = 0;
   std::vector<int> fitted;           ///< Indices of the perturbed and fitted coordinates.
   int lead = 0;
   int strides = 1;
@@ -152,6 +157,32 @@ struct RegressionResult {
   int bootstrap = 0;
 };
 
+/// The strides of earlier clouds, by their exact start, for fits that draw
+/// some of the same starts again. The cloud's directions are the first rows
+/// of one seeded stream, so a cloud of 2N pairs at the same centre,
+/// amplitude and seed starts with the N pairs of the cloud of N; an
+/// amplitude ladder re-run with more pairs (gait_stability.h, a second
+/// cloud) then needs only the new pairs simulated. A stride map is a pure
+/// function (return_map.h), so a reused stride is the one the map would
+/// give again, bit for bit, and the fit does not change.
+///
+/// Valid for one map only: keep a cache with the MapPool it was filled from.
+/// Only trajectories whose every stride succeeded are kept.
+class StrideCache {
+ public:
+  /// The strides run from `start` (start first), at least `length` + 1
+  /// states of them; null if none were kept.
+  const std::vector<::Eigen::VectorXd>* find(const ::Eigen::VectorXd& start, int length) const;
+  /// Keeps `trajectory` (its first state is the start), unless a longer
+  /// one from the same start is kept already.
+  void insert(std::vector<::Eigen::VectorXd> trajectory);
+  int size() const { return static_cast<int>(trajectories_.size()); }
+
+ private:
+  // Keyed by the bit patterns of the start, so equal means identical input.
+  std::map<std::vector<std::uint64_t>, std::vector<::Eigen::VectorXd>> trajectories_;
+};
+
 /// Coordinates whose value is the same, to `tolerance` in scaled units, at
 /// every point of `points` (the states of a settled orbit).
 std::vector<bool> constantCoordinates(const std::vector<::Eigen::VectorXd>& points,
@@ -162,8 +193,11 @@ std::vector<bool> constantCoordinates(const std::vector<::Eigen::VectorXd>& poin
 /// failure anywhere in the cloud makes the result !ok and names the stride,
 /// because a cloud that leaves the basin does not measure the gait.
 /// Throws std::invalid_argument for invalid options, naming the field.
+/// With a `cache`, starts it holds are not simulated again, and the
+/// trajectories of the new starts are added to it.
 RegressionResult regressionJacobian(MapPool& pool, const ::Eigen::VectorXd& center,
                                     const std::vector<bool>& held,
-                                    const RegressionOptions& options = {});
+                                    const RegressionOptions& options = {},
+                                    StrideCache* cache = nullptr);
 
 }  // namespace hoptune::optimize

@@ -6,7 +6,9 @@
 
 #include <omp.h>
 
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -158,6 +160,68 @@ TEST(RegressionJacobianTest, AHorizonFitsTheMultiStrideMapAndReportsPerStrideRad
   EXPECT_THROW(regressionJacobian(pool, m.x_star, {}, o), std::invalid_argument);
   o.horizon = 21;
   EXPECT_THROW(regressionJacobian(pool, m.x_star, {}, o), std::invalid_argument);
+}
+
+// A cloud of 2N pairs starts with the cloud of N (one seeded stream of
+// directions), so with a StrideCache the larger cloud simulates only its new
+// pairs, and its fit is bit for bit the one it gets with nothing cached.
+TEST(RegressionJacobianTest, ACacheServesTheStartsOfASmallerCloudAndChangesNoBit) {
+  const Spiral4 m;
+  auto applied = std::make_shared<std::atomic<int>>(0);
+  const MapFactory jumps = sawtoothSpiral(m, 0.05);
+  MapPool pool([jumps, applied] {
+    auto inner = std::shared_ptr<ReturnMap>(jumps());
+    return std::make_unique<FunctionMap>(std::vector<std::string>{"a", "b", "c", "d"}, inner->stateScales(),
+                                         [inner, applied](const ::Eigen::VectorXd& x) {
+                                           ++*applied;
+                                           return inner->apply(x);
+                                         });
+  });
+  RegressionOptions o;
+  o.amplitude = 0.1;
+  o.lead = 1;
+  o.strides = 2;  // each start runs lead + strides = 3 strides
+  o.pairs = 6;
+  StrideCache cache;
+  const RegressionResult small = regressionJacobian(pool, m.x_star, {}, o, &cache);
+  ASSERT_TRUE(small.ok) << small.failure;
+  EXPECT_EQ(applied->load(), 12 * 3);
+  EXPECT_EQ(small.reused, 0);
+  EXPECT_EQ(cache.size(), 12);
+
+  o.pairs = 12;
+  *applied = 0;
+  const RegressionResult cached = regressionJacobian(pool, m.x_star, {}, o, &cache);
+  ASSERT_TRUE(cached.ok) << cached.failure;
+  EXPECT_EQ(applied->load(), 12 * 3) << "only the 6 new pairs are simulated";
+  EXPECT_EQ(cached.reused, 12 * 3);
+  EXPECT_EQ(cached.evaluations, 24 * 3);
+  EXPECT_EQ(cache.size(), 24);
+
+  *applied = 0;
+  const RegressionResult fresh = regressionJacobian(pool, m.x_star, {}, o);
+  EXPECT_EQ(applied->load(), 24 * 3);
+  EXPECT_EQ(fresh.reused, 0);
+  EXPECT_EQ(fresh.evaluations, cached.evaluations);
+  EXPECT_EQ(fresh.scaled, cached.scaled);
+  EXPECT_EQ(fresh.image_center, cached.image_center);
+  EXPECT_EQ(fresh.spectral_radius, cached.spectral_radius);
+  EXPECT_EQ(fresh.radius_lower, cached.radius_lower);
+  EXPECT_EQ(fresh.radius_upper, cached.radius_upper);
+  EXPECT_EQ(fresh.residual_rms, cached.residual_rms);
+
+  // Another amplitude draws other starts: nothing is reused, and a shorter
+  // trajectory (one stride fewer) is served from a longer one's prefix.
+  o.amplitude = 0.05;
+  *applied = 0;
+  EXPECT_EQ(regressionJacobian(pool, m.x_star, {}, o, &cache).reused, 0);
+  EXPECT_EQ(applied->load(), 24 * 3);
+  o.strides = 1;
+  *applied = 0;
+  const RegressionResult shorter = regressionJacobian(pool, m.x_star, {}, o, &cache);
+  EXPECT_EQ(applied->load(), 0);
+  EXPECT_EQ(shorter.reused, 24 * 2);
+  EXPECT_EQ(shorter.scaled, regressionJacobian(pool, m.x_star, {}, o).scaled);
 }
 
 TEST(RegressionJacobianTest, HeldCoordinatesAreNotPerturbedAndAddZeroMultipliers) {
