@@ -4,6 +4,8 @@
 # speed; each speed starts from the best set of the speed below it
 # (continuation), the first from the hand-tuned baseline. The paper's
 # hand-tuned controller hopped up to about 1.5 m/s and failed above 2 m/s.
+# Superseded by gait_library_period_one.yaml; its results were retired from
+# results/ on 2026-12-17 (last committed at revision b75ab59).
 name: gait_library
 description: "Gait library 0-2.5 m/s: CMA-ES per speed with continuation from the speed below"
 model: studies/models/kenken.yaml
@@ -39,6 +41,6 @@ stability:
   newton: 1
 acceptance:
   duration: 20
-  # The reach stated by results/gait_library/library.md: every speed up to
+  # The reach stated by its library.md (revision b75ab59): every speed up to
   # 2.0 m/s desired hops 20 s without falling; 2.25 and 2.5 fall.
   no_fall_up_to: 2.0
