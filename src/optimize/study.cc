@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -568,6 +569,22 @@ std::string toYaml(const Study& s) {
      << "\n  reproduce_abs: " << num(ac.reproduce_abs)
      << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
   return os.str();
+}
+
+const double* findStudySpeed(const Study& study, double v) {
+  for (const double& s : study.speeds)
+    if (std::abs(s - v) < 1e-9) return &s;
+  return nullptr;
+}
+
+std::string studySpeedList(const Study& study) {
+  std::string list;
+  for (double s : study.speeds) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", s);
+    list += (list.empty() ? "" : ", ") + std::string(b);
+  }
+  return list;
 }
 
 }  // namespace hoptune::optimize

@@ -195,4 +195,10 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
 /// The resolved study, every field written.
 std::string toYaml(const Study& study);
 
+/// The entry of `study.speeds` within 1e-9 m/s of `v` (a speed named on a
+/// command line, or read back from a results folder), or nullptr.
+const double* findStudySpeed(const Study& study, double v);
+/// `study.speeds` as "0, 0.25, 0.5" (%g), for messages naming the valid speeds.
+std::string studySpeedList(const Study& study);
+
 }  // namespace hoptune::optimize

@@ -145,15 +145,12 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
   std::vector<double> speeds = study.speeds;
   if (!opt.speeds.empty()) {
     speeds.clear();
-    std::string have;
-    for (double v : study.speeds) have += (have.empty() ? "" : ", ") + fmt(v);
     for (double v : opt.speeds) {
-      const auto hit = std::find_if(study.speeds.begin(), study.speeds.end(),
-                                    [v](double s) { return std::abs(s - v) < 1e-9; });
-      if (hit != study.speeds.end())
+      if (const double* hit = findStudySpeed(study, v))
         speeds.push_back(*hit);
       else
-        add(fmt(v), "speed is one of the study's", "[" + have + "]", "not in the study", false);
+        add(fmt(v), "speed is one of the study's", "[" + studySpeedList(study) + "]",
+            "not in the study", false);
     }
   }
   std::vector<Item> items;

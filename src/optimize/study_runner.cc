@@ -439,13 +439,9 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
                        sim::modelHash(model) + ", but the search in " + opt.out + " used " +
                        previous_info.value("model_hash", "") + "; run the study again");
     for (double v : opt.report_speeds)
-      if (std::none_of(study.speeds.begin(), study.speeds.end(),
-                       [v](double s) { return std::abs(s - v) < 1e-9; })) {
-        std::string have;
-        for (double s : study.speeds) have += (have.empty() ? "" : ", ") + fmt(s);
-        throw StudyError("--speed " + fmt(v) + ": not a speed of the study (its speeds: " + have +
-                         ")");
-      }
+      if (!findStudySpeed(study, v))
+        throw StudyError("--speed " + fmt(v) + ": not a speed of the study (its speeds: " +
+                         studySpeedList(study) + ")");
     // Every speed's record, and each re-reported best set, is read once here
     // so that a bad one is refused before anything is rewritten.
     for (double v : study.speeds) {
