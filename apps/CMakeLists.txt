@@ -11,7 +11,6 @@ add_executable(hoptune
   hoptune/compare_command.cc
 )
 hoptune_target_defaults(hoptune)
-hoptune_precompile(hoptune <Simbody.h> <Eigen/Dense> <nlohmann/json.hpp> <CLI/CLI.hpp>)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hoptune PRIVATE hoptune_optimize hoptune_sim CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_compile_definitions(hoptune PRIVATE HOPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

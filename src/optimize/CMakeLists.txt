@@ -40,7 +40,6 @@ add_library(hoptune_optimize
   study_runner.cc)
 add_library(hoptune::optimize ALIAS hoptune_optimize)
 hoptune_target_defaults(hoptune_optimize)
-hoptune_precompile(hoptune_optimize <Simbody.h> <Eigen/Dense> <nlohmann/json.hpp>)
 target_include_directories(hoptune_optimize PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hoptune_optimize
   PUBLIC hoptune_sim hoptune_search Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json

@@ -24,7 +24,6 @@ add_library(hoptune_sim
   udp_source.cc
 )
 hoptune_target_defaults(hoptune_sim)
-hoptune_precompile(hoptune_sim <Simbody.h> <nlohmann/json.hpp>)
 target_include_directories(hoptune_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hoptune_sim
   PUBLIC hoptune_controller SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json
