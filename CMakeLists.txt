@@ -8,17 +8,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Debian's Simbody 3.7 was built without NDEBUG, and the layout of
-# SimTK::CacheEntryInfo depends on it (simbody#701): code that includes
-# Simbody and is compiled with -DNDEBUG segfaults in realizeTopology().
-# Keep the optimisation level of each configuration and drop -DNDEBUG;
-# Eigen's own assertions are switched off with EIGEN_NO_DEBUG instead.
+# NDEBUG follows the Simbody library found (simbody#701, see
+# cmake/HoptuneFlags.cmake); .ci/build.sh points Simbody_DIR at the Release
+# build that .ci/simbody.sh caches outside the checkout.
 include(cmake/HoptuneFlags.cmake)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(yaml-cpp REQUIRED)
 find_package(Simbody REQUIRED)
+hoptune_simbody_flags()
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -13,7 +13,8 @@ add_executable(hoptune
 hoptune_target_defaults(hoptune)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hoptune PRIVATE hoptune_optimize hoptune_sim CLI11::CLI11 OpenMP::OpenMP_CXX)
-target_compile_definitions(hoptune PRIVATE HOPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(hoptune PRIVATE HOPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HOPTUNE_VERSION="${PROJECT_VERSION}")
 
 # hoptune-controller: the lean robot-side binary. It links hoptune_controller
 # only (and through it yaml-cpp): no Simbody, NLopt, Ipopt, pagmo, TBB or

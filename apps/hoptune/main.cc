@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "hoptune/commands.h"
+#include "sim/build_info.h"
 
 namespace hoptune::app {
 
@@ -18,6 +19,11 @@ std::string resolveDataPath(const std::string& path) {
 int main(int argc, char** argv) {
   CLI::App app{"hoptune: simulate, analyse and tune Kenken's hopping gait"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] {
+    return std::string("hoptune " HOPTUNE_VERSION "\nSimbody: ") +
+           hoptune::sim::simbodyBuildDescription() +
+           "\nSimbody loaded: " + hoptune::sim::simbodyLoadedLibrary();
+  });
   int exit_code = 0;
   hoptune::app::addSimulateCommand(app, exit_code);
   hoptune::app::addExportCommand(app, exit_code);

@@ -2,6 +2,7 @@ add_library(hoptune_sim
   actuator_rig.cc
   apex_watcher.cc
   atomic_file.cc
+  build_info.cc
   control_sampler.cc
   controller_state_json.cc
   fsm_source.cc
@@ -28,3 +29,8 @@ target_include_directories(hoptune_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hoptune_sim
   PUBLIC hoptune_controller SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)
+# The Simbody library configured against (cmake/HoptuneFlags.cmake), for
+# `hoptune --version` and `bench`; only this file recompiles when it changes.
+set_source_files_properties(build_info.cc PROPERTIES
+  COMPILE_DEFINITIONS "HOPTUNE_SIMBODY_DESCRIPTION=\"${HOPTUNE_SIMBODY_DESCRIPTION}\"")
+target_link_libraries(hoptune_sim PRIVATE ${CMAKE_DL_LIBS})

@@ -1,14 +1,17 @@
-// Guards the NDEBUG pitfall of Debian's Simbody 3.7 (shared/DEPENDENCIES.md,
-// simbody#701): code that includes Simbody and is compiled with -DNDEBUG
-// disagrees with the library about the layout of SimTK::CacheEntryInfo and
-// crashes in realizeTopology(). cmake/HoptuneFlags.cmake strips NDEBUG from
-// every configuration; this test fails if that ever stops working, and runs
-// one real simulation through the code paths that crashed.
+// Guards the NDEBUG rule of Simbody 3.7 (simbody#701): the layout of
+// SimTK::CacheEntryInfo changes with NDEBUG, so code that includes Simbody
+// must be compiled with NDEBUG exactly when the library was. Debian's
+// libsimbody is built without it, the Release build of .ci/simbody.sh with
+// it; cmake/HoptuneFlags.cmake sets NDEBUG (and HOPTUNE_SIMBODY_NDEBUG) from
+// the library found. This test fails if the two ever disagree, and runs one
+// real simulation through the code paths that crashed.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
+#include "sim/build_info.h"
 #include "sim/hop_detector.h"
 #include "sim/kenken_model.h"
 #include "sim/simulation.h"
@@ -16,15 +19,32 @@
 namespace hoptune::sim {
 namespace {
 
-TEST(ReleaseSmokeTest, CompiledWithoutNdebug) {
-#ifdef NDEBUG
-  FAIL() << "This translation unit was compiled with NDEBUG. Debian's Simbody 3.7 was "
-            "built without it, and SimTK::CacheEntryInfo changes layout with NDEBUG "
-            "(simbody#701): Simbody code built this way segfaults in realizeTopology(). "
-            "cmake/HoptuneFlags.cmake must strip -DNDEBUG from CMAKE_CXX_FLAGS_<CONFIG>.";
+TEST(ReleaseSmokeTest, NdebugAgreesWithTheSimbodyLibrary) {
+#ifndef HOPTUNE_SIMBODY_NDEBUG
+  FAIL() << "HOPTUNE_SIMBODY_NDEBUG is not defined: cmake/HoptuneFlags.cmake did not run "
+            "hoptune_simbody_flags() after find_package(Simbody).";
 #else
-  SUCCEED();
+#ifdef NDEBUG
+  constexpr bool kHere = true;
+#else
+  constexpr bool kHere = false;
 #endif
+  EXPECT_EQ(kHere, HOPTUNE_SIMBODY_NDEBUG == 1)
+      << "This translation unit's NDEBUG differs from the Simbody library's build "
+         "(HOPTUNE_SIMBODY_NDEBUG): SimTK::CacheEntryInfo then has two layouts "
+         "(simbody#701) and realizeTopology() segfaults.";
+  // The library compiled into hoptune_sim follows the same rule.
+  EXPECT_EQ(compiledWithNdebug(), kHere);
+#endif
+}
+
+TEST(ReleaseSmokeTest, NamesTheLibraryItRuns) {
+  // `hoptune --version` and `bench` print these; a timing without them is
+  // not comparable (Debian's library is 2-2.7x slower).
+  EXPECT_NE(simbodyBuildDescription().find("NDEBUG"), std::string::npos)
+      << simbodyBuildDescription();
+  EXPECT_NE(simbodyLoadedLibrary().find("SimTKsimbody"), std::string::npos)
+      << simbodyLoadedLibrary();
 }
 
 TEST(ReleaseSmokeTest, OneSecondPassiveDropRuns) {
