@@ -16,6 +16,7 @@
 #include "optimize/study.h"
 #include "optimize/study_runner.h"
 #include "sim/fsm_source.h"
+#include "sim/build_info.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
 #include "sim/simulation.h"
@@ -31,6 +32,8 @@ struct BenchArgs {
   bool jacobian = false;
   std::string study;
   int candidates = 8;
+  std::string scheme = "model";  ///< model, sampled, rkm or both.
+  std::string only_case;         ///< drop, sine or fsm; empty for all.
 };
 
 double median(std::vector<double> v);
@@ -118,7 +121,7 @@ using SourceFactory = std::function<std::unique_ptr<sim::InputSource>()>;
 
 void benchCase(const char* name, const sim::ModelParams& params, const SourceFactory& make,
                const BenchArgs& a) {
-  std::vector<double> rtf, steps, evals;
+  std::vector<double> rtf, steps, evals, us_per_eval;
   std::string end;
   for (int k = 0; k < a.repeats; ++k) {
     sim::KenkenModel model(params);
@@ -132,10 +135,14 @@ void benchCase(const char* name, const sim::ModelParams& params, const SourceFac
     rtf.push_back(r.summary.realtime_factor);
     steps.push_back(r.summary.steps / T);
     evals.push_back(r.summary.realizations / T);
+    us_per_eval.push_back(r.summary.realizations > 0
+                              ? 1e6 * r.summary.wall_time / r.summary.realizations
+                              : 0.0);
     end = sim::toString(r.summary.end);
   }
-  std::printf("%-28s %10.3f %14.0f %18.0f   (%s, median of %d)\n", name, median(rtf),
-              median(steps), median(evals), end.c_str(), a.repeats);
+  std::printf("%-28s %-8s %10.3f %12.0f %16.0f %10.2f   (%s, median of %d)\n", name,
+              sim::toString(params.simulation.integrator), median(rtf), median(steps),
+              median(evals), median(us_per_eval), end.c_str(), a.repeats);
 }
 
 }  // namespace
@@ -155,28 +162,54 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
                   "Only time a study's candidate evaluator on 1 and 2 threads (evaluations/s)");
   cmd->add_option("--candidates", a->candidates, "Candidates per batch for --study")
       ->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--scheme", a->scheme,
+                  "Integration scheme: the model file's, sampled, rkm, or both in one run")
+      ->check(CLI::IsMember({"model", "sampled", "rkm", "both"}))->capture_default_str();
+  cmd->add_option("--case", a->only_case, "Only one case: drop, sine or fsm")
+      ->check(CLI::IsMember({"drop", "sine", "fsm"}));
   cmd->callback([a, &exit_code] {
     if (!a->study.empty()) {
       benchStudy(*a);
       exit_code = 0;
       return;
     }
-    const sim::ModelParams params = sim::loadModelParams(resolveDataPath(a->model));
-    std::printf("%-28s %10s %14s %18s\n", "case", "realtime", "steps/sim-s", "dyn-evals/sim-s");
-    benchCase("passive drop (i = 0)", params, nullptr, *a);
+    const sim::ModelParams model_params = sim::loadModelParams(resolveDataPath(a->model));
+    std::vector<sim::ModelParams> variants;
+    auto with = [&](sim::IntegratorScheme s) {
+      sim::ModelParams p = model_params;
+      p.simulation.integrator = s;
+      return p;
+    };
+    if (a->scheme == "model") variants = {model_params};
+    if (a->scheme == "sampled") variants = {with(sim::IntegratorScheme::kSampled)};
+    if (a->scheme == "rkm") variants = {with(sim::IntegratorScheme::kRkm)};
+    if (a->scheme == "both")
+      variants = {with(sim::IntegratorScheme::kSampled), with(sim::IntegratorScheme::kRkm)};
+    std::printf("Simbody: %s\nloaded:  %s\nmodel:   %s (friction %s, accuracy %g)\n",
+                sim::simbodyBuildDescription().c_str(), sim::simbodyLoadedLibrary().c_str(),
+                a->model.c_str(), sim::toString(model_params.contact.friction_model),
+                model_params.simulation.accuracy);
+    std::printf("%-28s %-8s %10s %12s %16s %10s\n", "case", "scheme", "realtime", "steps/sim-s",
+                "dyn-evals/sim-s", "us/eval");
+    controller::FsmParams fsm = controller::readFsmParams(resolveDataPath(a->params));
+    fsm.xdot_d = 1.0;
     sim::ChannelSchedule hip{sim::ChannelSchedule::Kind::kSine};
     hip.amplitude = 0.004;
     hip.frequency = 2.0;
     sim::ChannelSchedule knee{sim::ChannelSchedule::Kind::kSine};
     knee.amplitude = 0.003;
     knee.frequency = 2.0;
-    benchCase("open-loop sine currents", params,
-              [&] { return std::make_unique<sim::OpenLoopSchedule>(hip, knee); }, *a);
-    controller::FsmParams fsm = controller::readFsmParams(resolveDataPath(a->params));
-    fsm.xdot_d = 1.0;
-    benchCase("closed-loop FSM, 1.0 m/s", params,
-              [&] { return std::make_unique<sim::FsmSource>(fsm); }, *a);
-    if (a->jacobian) benchJacobian(params, fsm);
+    const bool all = a->only_case.empty();
+    for (const sim::ModelParams& params : variants) {
+      if (all || a->only_case == "drop") benchCase("passive drop (i = 0)", params, nullptr, *a);
+      if (all || a->only_case == "sine")
+        benchCase("open-loop sine currents", params,
+                  [&] { return std::make_unique<sim::OpenLoopSchedule>(hip, knee); }, *a);
+      if (all || a->only_case == "fsm")
+        benchCase("closed-loop FSM, 1.0 m/s", params,
+                  [&] { return std::make_unique<sim::FsmSource>(fsm); }, *a);
+    }
+    if (a->jacobian) benchJacobian(variants.front(), fsm);
     exit_code = 0;
   });
 }

@@ -99,7 +99,7 @@ KenkenModel::KenkenModel(const ModelParams& params)
   hip_ = hip;
   knee_ = knee;
 
-  auto* contact = new ToeContact(foot_, p_FT_, params_.contact);
+  auto* contact = new ToeContact(forces_, foot_, p_FT_, params_.contact);
   SimTK::Force::Custom(forces_, contact);
   contact_ = contact;
 
@@ -329,6 +329,9 @@ void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::s
   };
   j["hip"] = act(model.hip());
   j["knee"] = act(model.knee());
+  // The stiction deflection of the toe from its anchor (0 with the
+  // regularized friction model, which has no such state).
+  j["toe"] = {{"deflection", model.contact().deflection(s)}};
   if (controller != nullptr) j["controller"] = controllerSnapshotJson(*controller);
   writeFileAtomic(path, j.dump(2) + "\n");
 }
@@ -367,6 +370,11 @@ void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string&
   };
   act(model.hip(), "hip");
   act(model.knee(), "knee");
+  // Optional: a file from before the stiction model starts on its anchor.
+  if (j.contains("toe")) {
+    if (!j["toe"].is_object()) throw std::runtime_error(path + ": 'toe' must be an object");
+    model.contact().setDeflection(s, num(j["toe"], "toe", "deflection"));
+  }
   s.setTime(j.value("t", 0.0));
 }
 

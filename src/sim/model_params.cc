@@ -67,6 +67,10 @@ void forEachField(P& p, F&& f) {
   f(Field{"contact", "friction", "-", 0, 3, false, false}, p.contact.friction);
   f(Field{"contact", "slip_velocity", "m/s", 0, 1, true, false}, p.contact.slip_velocity);
   f(Field{"contact", "switch_threshold", "N", 0, 200, false, false}, p.contact.switch_threshold);
+  f(Field{"contact", "tangential_stiffness", "N/m", 0, 1e8, true, false},
+    p.contact.tangential_stiffness);
+  f(Field{"contact", "tangential_damping", "N*s/m", 0, 1e5, true, false},
+    p.contact.tangential_damping);
   // hydraulics
   auto& h = p.hydraulics;
   f(Field{"hydraulics", "supply_pressure", "Pa", 0, 40e6, true, false}, h.supply_pressure);
@@ -102,6 +106,31 @@ void forEachField(P& p, F&& f) {
   f(Field{"simulation", "output_interval", "s", 0, 1, true, false}, s.output_interval);
   f(Field{"simulation", "fall_hip_height", "m", 0, 1, false, false}, s.fall_hip_height);
   f(Field{"simulation", "fall_pitch", "rad", 0, 3.2, true, false}, s.fall_pitch);
+}
+
+/// One named choice of the model file: its section, key and valid names.
+struct Choice {
+  const char* section;
+  const char* key;
+  std::vector<std::string> names;  ///< In enum order.
+};
+
+/// Calls `f(choice, index_ref)` for every choice field; `index_ref` is the
+/// enum's underlying value. Written first in its section by toYaml().
+template <class P, class F>
+void forEachChoice(P& p, F&& f) {
+  int friction = static_cast<int>(p.contact.friction_model);
+  f(Choice{"contact", "friction_model", {"regularized", "stiction"}}, friction);
+  p.contact.friction_model = static_cast<FrictionModel>(friction);
+  int scheme = static_cast<int>(p.simulation.integrator);
+  f(Choice{"simulation", "integrator", {"rkm", "sampled"}}, scheme);
+  p.simulation.integrator = static_cast<IntegratorScheme>(scheme);
+}
+
+std::string choiceList(const Choice& c) {
+  std::string list;
+  for (const auto& n : c.names) list += (list.empty() ? "" : ", ") + n;
+  return list;
 }
 
 /// Shortest decimal form that reads back to the same double.
@@ -206,6 +235,7 @@ ModelParams parseModelParams(const std::string& yaml_text, const std::string& or
   ModelParams p;
   std::map<std::string, std::set<std::string>> known;
   forEachField(p, [&](const Field& f, double&) { known[f.section].insert(f.key); });
+  forEachChoice(p, [&](const Choice& c, int&) { known[c.section].insert(c.key); });
 
   for (const auto& sec : root) {
     const auto name = sec.first.as<std::string>();
@@ -225,6 +255,21 @@ ModelParams parseModelParams(const std::string& yaml_text, const std::string& or
       }
     }
   }
+
+  forEachChoice(p, [&](const Choice& c, int& index) {
+    const std::string full = std::string(c.section) + "." + c.key;
+    const YAML::Node sec = root[c.section];
+    if (!sec || !sec[c.key])
+      fail(origin, "missing key '" + full + "' (one of: " + choiceList(c) + ")");
+    const YAML::Node node = sec[c.key];
+    const std::string name = node.IsScalar() ? node.Scalar() : std::string("<not a name>");
+    for (std::size_t i = 0; i < c.names.size(); ++i)
+      if (c.names[i] == name) {
+        index = static_cast<int>(i);
+        return;
+      }
+    fail(origin, "key '" + full + "' = '" + name + "' is not one of: " + choiceList(c));
+  });
 
   forEachField(p, [&](const Field& f, double& v) {
     const std::string full = std::string(f.section) + "." + f.key;
@@ -259,14 +304,26 @@ ModelParams loadModelParams(const std::string& path) {
 std::string toYaml(const ModelParams& params) {
   std::ostringstream os;
   std::string section;
-  forEachField(const_cast<ModelParams&>(params), [&](const Field& f, double& v) {
+  ModelParams copy = params;
+  forEachField(copy, [&](const Field& f, double& v) {
     if (section != f.section) {
       section = f.section;
       os << section << ":\n";
+      forEachChoice(copy, [&](const Choice& c, int& index) {
+        if (section == c.section) os << "  " << c.key << ": " << c.names.at(index) << "\n";
+      });
     }
     os << "  " << f.key << ": " << formatNumber(v) << "  # " << f.unit << "\n";
   });
   return os.str();
+}
+
+const char* toString(FrictionModel m) {
+  return m == FrictionModel::kRegularized ? "regularized" : "stiction";
+}
+
+const char* toString(IntegratorScheme s) {
+  return s == IntegratorScheme::kRkm ? "rkm" : "sampled";
 }
 
 std::string modelHash(const ModelParams& params) {

@@ -54,13 +54,32 @@ struct LegParams {
   double stop_damping = 10.0;      ///< Joint stop damping [N·m·s/rad], [0, 1e4].
 };
 
-/// Toe–ground contact: Hunt–Crossley normal force, regularized Coulomb friction.
+/// How the toe's tangential (friction) force is modelled.
+enum class FrictionModel {
+  /// Coulomb's law regularized, F = −μ N v / √(v² + v_s²): no state, but a
+  /// stiff damper μN/v_s in stance that caps an explicit step near 60 µs.
+  kRegularized,
+  /// Elastic stiction: a spring-damper (tangential_stiffness,
+  /// tangential_damping) to an anchor that holds a stuck toe and slides once
+  /// the spring force reaches μN. One state, the toe's deflection from its
+  /// anchor; no stiff term, so steps are set by the rest of the robot.
+  kStiction
+};
+
+/// Toe–ground contact: Hunt–Crossley normal force and Coulomb friction,
+/// regularized or as elastic stiction.
 struct ContactParams {
+  FrictionModel friction_model = FrictionModel::kStiction;
   double stiffness = 5.0e6;  ///< k in N = k δ^1.5 (1 + 1.5 c δ̇) [N/m^1.5], (0, 1e9].
   double dissipation = 0.5;  ///< Hunt–Crossley c [s/m], [0, 10].
   double friction = 0.8;     ///< Coulomb coefficient μ [-], [0, 3].
   double slip_velocity = 0.02;  ///< Friction regularisation velocity [m/s], (0, 1].
   double switch_threshold = 5.0;  ///< Foot switch closes above this normal force [N], [0, 200].
+  /// Stiction anchor spring [N/m], (0, 1e8]; the stuck toe deflects μN/k at most.
+  double tangential_stiffness = 2.0e5;
+  /// Stiction anchor damping [N·s/m], (0, 1e5]. Its ratio to the stiffness is
+  /// also the time constant with which a sliding anchor follows the toe.
+  double tangential_damping = 600.0;
 };
 
 /// One electro-hydraulic servo-actuator: servovalve + single-ended cylinder.
@@ -97,8 +116,22 @@ struct HydraulicParams {
   double flowGain() const;
 };
 
+/// Which integration scheme advances a run (docs/simulation.md).
+enum class IntegratorScheme {
+  /// Simbody's error-controlled Runge–Kutta–Merson with its event handling:
+  /// the reference.
+  kRkm,
+  /// The project's own embedded Runge–Kutta (Kutta–Merson 4(3), or
+  /// Dormand–Prince 5(4) below accuracy 2e-6) that steps from controller
+  /// sample to controller sample, keeps its step size across the
+  /// zero-order-hold change and localizes the flight apex on its dense
+  /// output (sim/sampled_integrator.h).
+  kSampled
+};
+
 /// Integrator and sampling settings of a simulation.
 struct SimulationParams {
+  IntegratorScheme integrator = IntegratorScheme::kSampled;
   double gravity = 9.80665;        ///< [m/s²], [0, 30].
   double accuracy = 1.0e-4;        ///< Integrator relative accuracy [-], [1e-12, 1e-1].
   double control_period = 0.0005;  ///< Controller sample period, ZOH [s], (0, 0.1].
@@ -130,6 +163,11 @@ ModelParams parseModelParams(const std::string& yaml_text, const std::string& or
 std::string toYaml(const ModelParams& params);
 /// Range checks of every field and the cross-field rules. Throws ModelParamError.
 void validate(const ModelParams& params, const std::string& origin = "<model>");
+/// The model file's name of a choice ("regularized", "stiction", "rkm",
+/// "sampled").
+const char* toString(FrictionModel m);
+const char* toString(IntegratorScheme s);
+
 /// A stable hash (FNV-1a, hex) of the canonical YAML of the parameters.
 std::string modelHash(const ModelParams& params);
 

@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <memory>
 
 #include "sim/apex_watcher.h"
 #include "controller/fsm_controller.h"
 #include "sim/control_sampler.h"
+#include "sim/sampled_integrator.h"
 
 namespace hoptune::sim {
 
@@ -47,6 +49,97 @@ RunResult runSimulation(KenkenModel& model, InputSource* source, const RunOption
   return runSimulationFrom(model, source, state, options);
 }
 
+namespace {
+
+/// The one interface the run loop needs from either scheme.
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  virtual void initialize(const SimTK::State& s) = 0;
+  /// Advances to t; false when the run must end here (a requested section,
+  /// a stop by a handler, or a failure; failure() tells which).
+  virtual bool stepTo(double t) = 0;
+  virtual const SimTK::State& state() const = 0;
+  virtual std::string failure() const = 0;
+  virtual long steps() const = 0;
+  virtual long attempts() const = 0;
+  virtual long evaluations() const = 0;
+};
+
+/// Simbody's Runge–Kutta–Merson through its TimeStepper: the controller
+/// sample and the apex are Simbody events (the reference scheme).
+class RkmStepper final : public Stepper {
+ public:
+  RkmStepper(KenkenModel& model, double accuracy)
+      : integ_(model.system()), stepper_(model.system(), integ_) {
+    integ_.setAccuracy(accuracy);
+  }
+  void initialize(const SimTK::State& s) override { stepper_.initialize(s); }
+  bool stepTo(double t) override {
+    stepper_.stepTo(t);
+    return !(integ_.isSimulationOver() && integ_.getTime() < t - 1e-12);
+  }
+  const SimTK::State& state() const override { return stepper_.getState(); }
+  std::string failure() const override {
+    if (!integ_.isSimulationOver()) return "";
+    if (integ_.getTerminationReason() == SimTK::Integrator::EventHandlerRequestedTermination)
+      return "";
+    return std::string("integrator stopped: ") +
+           SimTK::Integrator::getTerminationReasonString(integ_.getTerminationReason());
+  }
+  long steps() const override { return integ_.getNumStepsTaken(); }
+  long attempts() const override { return integ_.getNumStepsAttempted(); }
+  long evaluations() const override { return integ_.getNumRealizations(); }
+
+ private:
+  SimTK::RungeKuttaMersonIntegrator integ_;
+  SimTK::TimeStepper stepper_;
+};
+
+/// The project's sample-to-sample embedded Runge–Kutta (sim/sampled_integrator.h).
+class SampledStepper final : public Stepper {
+ public:
+  SampledStepper(KenkenModel& model, double accuracy)
+      : integ_(model.system(), accuracy, model.params().simulation.control_period) {
+    const ControlSampler& sampler = model.sampler();
+    integ_.setSampleHandler([&sampler](SimTK::State& s) {
+      sampler.sampleNow(s);
+      return sampler.error().empty();
+    });
+    integ_.setDiscreteCopier([&model](const SimTK::State& from, SimTK::State& to) {
+      model.hip().setCurrent(to, model.hip().current(from));
+      model.knee().setCurrent(to, model.knee().current(from));
+    });
+    const ApexWatcher& apex = model.apex();
+    integ_.setSection([&apex](const SimTK::State& s) { return apex.getValue(s); },
+                      [&apex](SimTK::State& s) {
+                        bool stop = false;
+                        apex.handleEvent(s, 0, stop);
+                        return stop;
+                      });
+  }
+  void initialize(const SimTK::State& s) override { integ_.initialize(s); }
+  bool stepTo(double t) override {
+    status_ = integ_.stepTo(t);
+    return status_ == SampledIntegrator::Status::kReached;
+  }
+  const SimTK::State& state() const override { return integ_.state(); }
+  std::string failure() const override {
+    return status_ == SampledIntegrator::Status::kFailed
+               ? "integrator stopped: " + integ_.failure()
+               : std::string();
+  }
+  long steps() const override { return integ_.steps(); }
+  long attempts() const override { return integ_.attempts(); }
+  long evaluations() const override { return integ_.evaluations(); }
+
+ private:
+  SampledIntegrator integ_;
+  SampledIntegrator::Status status_ = SampledIntegrator::Status::kReached;
+};
+
+}  // namespace
+
 RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::State state,
                             const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
@@ -63,9 +156,12 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
   model.apex().stopAfter(options.stop_at_apex, state.getTime() + options.apex_after);
   HopDetector hops;
 
-  SimTK::RungeKuttaMersonIntegrator integ(model.system());
-  integ.setAccuracy(options.accuracy > 0 ? options.accuracy : sp.accuracy);
-  SimTK::TimeStepper stepper(model.system(), integ);
+  const double accuracy = options.accuracy > 0 ? options.accuracy : sp.accuracy;
+  std::unique_ptr<Stepper> stepper;
+  if (sp.integrator == IntegratorScheme::kSampled)
+    stepper = std::make_unique<SampledStepper>(model, accuracy);
+  else
+    stepper = std::make_unique<RkmStepper>(model, accuracy);
 
   const double t0 = state.getTime();
   const double t_end = t0 + options.duration;
@@ -73,27 +169,29 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
     sum.end = why;
     sum.detail = detail;
   };
+  bool started = false;
 
   try {
-    // The first sample at t0; the periodic handler takes the later ones.
+    // The first sample at t0; the sampler takes the later ones.
     if (options.sample_at_start) {
       sampler.sampleNow(state);
     } else {
       sampler.markSampled(options.last_sample_time);
     }
-    stepper.initialize(state);
+    stepper->initialize(state);
+    started = true;
     auto record = [&](const SimTK::State& s) {
       const Sample smp = model.sample(s);
       hops.add(smp);
       if (options.record) result.samples.push_back(smp);
     };
-    record(stepper.getState());
+    record(stepper->state());
     double next_progress = t0 + 0.1;
     long k = 0;
     while (true) {
       const double t_next = std::min(t_end, t0 + (++k) * sp.output_interval);
-      stepper.stepTo(t_next);
-      const SimTK::State& s = stepper.getState();
+      const bool reached = stepper->stepTo(t_next);
+      const SimTK::State& s = stepper->state();
       if (!sampler.error().empty()) {
         finish(EndReason::kControllerError, sampler.error());
         break;
@@ -107,10 +205,10 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
         finish(EndReason::kSection, "");
         break;
       }
-      if (integ.isSimulationOver() && s.getTime() < t_end - 1e-12) {
+      if (!reached && s.getTime() < t_end - 1e-12) {
+        const std::string why = stepper->failure();
         finish(EndReason::kIntegratorFailure,
-               std::string("integrator stopped: ") +
-                   SimTK::Integrator::getTerminationReasonString(integ.getTerminationReason()));
+               why.empty() ? "integrator stopped at t = " + std::to_string(s.getTime()) : why);
         break;
       }
       if (options.stop_on_controller_fall && source &&
@@ -136,15 +234,16 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
     finish(EndReason::kIntegratorFailure, e.what());
   }
 
-  try {
-    result.final_state = integ.getState();
-    sum.duration_simulated = integ.getTime() - t0;
-  } catch (const std::exception&) {
+  if (started) {
+    result.final_state = stepper->state();
+    sum.duration_simulated = result.final_state.getTime() - t0;
+  } else {
     result.final_state = state;  // the integrator never started
   }
-  sum.steps = integ.getNumStepsTaken();
-  sum.step_attempts = integ.getNumStepsAttempted();
-  sum.realizations = integ.getNumRealizations();
+  sum.steps = stepper->steps();
+  sum.step_attempts = stepper->attempts();
+  sum.realizations = stepper->evaluations();
+  sum.scheme = toString(sp.integrator);
   sum.hops = hops.hops();
   sum.apex_times = model.apex().times();
   sum.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();

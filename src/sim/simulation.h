@@ -1,8 +1,10 @@
 #pragma once
 /// @file
 /// One simulation run of Kenken: build the model, set the initial state,
-/// integrate with the error-controlled Runge–Kutta–Merson integrator while
-/// the sampled controller runs every control period, record, and stop
+/// integrate with the model's scheme (simulation.integrator: the project's
+/// sample-to-sample Runge–Kutta, or Simbody's Runge–Kutta–Merson as the
+/// reference) while the sampled controller runs every control period,
+/// record, and stop
 /// cleanly on a fall, a non-finite state, or an integrator failure. Nothing
 /// that happens inside a run escapes as an exception: the reason is in the
 /// summary.
@@ -65,6 +67,7 @@ struct RunSummary {
   long steps = 0;              ///< Integrator steps taken.
   long step_attempts = 0;
   long realizations = 0;       ///< Dynamics evaluations (realizations).
+  std::string scheme;          ///< The integration scheme that ran ("sampled", "rkm").
   double wall_time = 0;        ///< [s]
   double realtime_factor = 0;  ///< Simulated / wall time.
   std::vector<HopRecord> hops;

@@ -43,11 +43,14 @@ leg:
   stop_damping: 10.0         # choice
 
 contact:
+  friction_model: stiction # choice: elastic stiction (an anchor spring that holds a stuck toe); "regularized" is Coulomb's law smoothed over slip_velocity, the stiff old model (docs/simulation.md)
   stiffness: 5.0e6         # choice: rubber toe pad, about 2 mm of penetration at 500 N
   dissipation: 0.5         # choice: Hunt-Crossley c; restitution about 0.7 at 0.6 m/s impact
   friction: 0.8            # choice: rubber on floor
-  slip_velocity: 0.02      # choice: friction regularisation; 0.01 m/s costs 3-4x the steps of 0.1 (shared/DEPENDENCIES.md)
+  slip_velocity: 0.02      # choice: used by friction_model regularized only; 0.01 m/s costs 3-4x the steps of 0.1 (shared/DEPENDENCIES.md)
   switch_threshold: 5.0    # choice: foot switch closes above 5 N
+  tangential_stiffness: 2.0e5  # choice (stiction): a stuck toe deflects at most mu N / k = 2 mm at 500 N, as the rubber pad does normally
+  tangential_damping: 600.0    # choice (stiction): damping ratio about 1 on the 0.43 kg foot; c/k = 3 ms is how fast a sliding anchor follows
 
 hydraulics:
   supply_pressure: 14.0e6    # T1: ratings given at 14 MPa
@@ -77,6 +80,7 @@ hydraulics:
   stroke_margin: 0.005       # choice: 5 mm of stroke left at each joint stop
 
 simulation:
+  integrator: sampled        # choice: the project's sample-to-sample embedded Runge-Kutta; "rkm" is Simbody's Runge-Kutta-Merson, the reference (docs/simulation.md)
   gravity: 9.80665
   accuracy: 1.0e-4           # integrator relative accuracy; tests/sim/convergence_test.cc shows results converge below it
   control_period: 0.0005     # paper sec. 2.2: single timer task at 0.5 ms

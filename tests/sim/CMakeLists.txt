@@ -53,3 +53,9 @@ hoptune_add_test(sim_hardware_export_test
 hoptune_add_test(sim_udp_source_test
   SOURCES udp_source_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_sampled_integrator_test
+  SOURCES sampled_integrator_test.cc
+  LIBS hoptune_sim)
+hoptune_add_test(sim_accuracy_contract_test
+  SOURCES accuracy_contract_test.cc
+  LIBS hoptune_sim)

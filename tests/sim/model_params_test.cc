@@ -139,7 +139,8 @@ TEST(ModelParamsTest, RejectsMissingKeyNamingFileKeyAndRange) {
 }
 
 TEST(ModelParamsTest, RejectsMissingSection) {
-  // Removing a whole section is a missing key too; its first key is named.
+  // Removing a whole section is a missing key too; its first key (the
+  // friction model's choice) is named.
   std::string yaml;
   bool skip = false;
   for (const std::string& l : lines(kDefaultsYaml)) {
@@ -148,7 +149,7 @@ TEST(ModelParamsTest, RejectsMissingSection) {
   }
   std::string path;
   const std::string msg = loadError("missing_section.yaml", yaml, &path);
-  expectMentions(msg, {path, "missing key", "contact.stiffness"});
+  expectMentions(msg, {path, "missing key", "contact.friction_model", "regularized, stiction"});
 }
 
 TEST(ModelParamsTest, RejectsNegativeMassNamingFileKeyValueAndRange) {
