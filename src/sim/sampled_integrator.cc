@@ -226,9 +226,19 @@ SampledIntegrator::Status SampledIntegrator::stepTo(double t_target) {
   long attempts_here = 0;
   const Tableau& tb = *tableau_;
   while (state_.getTime() < t_target) {
+    // A sample due now (the last call ended on it): take it before moving
+    // on. A sample at the very end of a call waits for the next call, so
+    // an output at a sample time shows the state before the new command,
+    // as Simbody's TimeStepper does, and a run's end time is not sampled.
+    if (nextSampleTime() <= state_.getTime()) {
+      ++next_sample_;
+      const bool go_on = !on_sample_ || on_sample_(state_);
+      refreshAfterHandler();
+      if (!go_on) return Status::kStopped;
+    }
     const double t = state_.getTime();
     const double t_sample = nextSampleTime();
-    const bool to_sample = t_sample <= t_target;
+    const bool to_sample = t_sample < t_target;
     const double t_bound = to_sample ? t_sample : t_target;
     const double span = t_bound - t;
     // Clip to the boundary; split a span a little longer than one step into

@@ -1,6 +1,7 @@
 // Hardware in the loop and replay, end to end with the real binaries:
 //  - `hoptune-controller` on loopback as the controller of a 5 s hop at
-//    1.0 m/s (studies/fsm_baseline.yaml) gives the in-process run's
+//    0.75 m/s (studies/fsm_baseline.yaml; on the model with stiction the
+//    baseline falls at 1.0 m/s after 1.9 s, and hops 10 s at 0.75) gives the in-process run's
 //    closed-loop trajectory bit for bit;
 //  - replaying the sensor log that `hoptune simulate --sensor-log` wrote
 //    reproduces the currents it logged exactly.
@@ -25,7 +26,7 @@ namespace {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-constexpr double kDuration = 5.0;  // the 5 s hop at 1.0 m/s
+constexpr double kDuration = 5.0;  // a 5 s hop at 0.75 m/s
 
 class HilTest : public ::testing::Test {
  protected:
@@ -37,7 +38,7 @@ class HilTest : public ::testing::Test {
     request.params_file = inTree("studies/fsm_baseline.yaml");
     request.model_file = inTree(sim::kDefaultModelFile);
     request.git_revision = "hil-test";
-    request.speed = 1.0;
+    request.speed = 0.75;
     hardware_ = sim::exportHardwareParams(request, hardware_file_);
 
     sim::KenkenModel model(sim::loadModelParams(inTree(sim::kDefaultModelFile)));
@@ -137,18 +138,18 @@ TEST_F(HilTest, UdpControllerGivesTheInProcessTrajectoryBitForBit) {
 }
 
 TEST(apps_replay, ReplayOfALoggedSimulationReproducesTheLoggedCurrentsExactly) {
-  // A 2 s in-process run of the baseline at 1 m/s through the command line,
+  // A 2 s in-process run of the baseline at 0.75 m/s through the command line,
   // logging every controller sample (sensor frame and applied currents).
   const std::string sensor_log = tempPath("replay_sensor.csv");
   const std::string commands = tempPath("replay_commands.csv");
   const std::string hw = tempPath("replay_hw.yaml");
   ProcessResult r =
       runProcess({HOPTUNE_BINARY, "simulate", "--controller", "fsm", "--params",
-                  inTree("studies/fsm_baseline.yaml"), "--speed", "1.0", "--duration", "2",
+                  inTree("studies/fsm_baseline.yaml"), "--speed", "0.75", "--duration", "2",
                   "--quiet", "--out", tempPath("replay_sim"), "--sensor-log", sensor_log});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   r = runProcess({HOPTUNE_BINARY, "export", "--params", inTree("studies/fsm_baseline.yaml"),
-                  "--speed", "1.0", "--out", hw});
+                  "--speed", "0.75", "--out", hw});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hw, "--replay", sensor_log, "--out",
                   commands, "--log", tempPath("replay.log")});

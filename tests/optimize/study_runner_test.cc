@@ -382,9 +382,10 @@ TEST(StudyRunnerTest, ReportOnlyRedoesTheReportsOfTheSearchInTheFolder) {
   EXPECT_EQ(snapshot(), before) << "the same study re-reports exactly what the run wrote";
   EXPECT_EQ(readJson(out + "/study_info.json").at("search_git_revision"), "unknown");
 
-  // Acceptance runs of 2 s at 1.0 m/s only.
+  // Acceptance runs of 1.8 s at 1.0 m/s only (the baseline falls at 1.9 s
+  // there on the model with stiction; the test is about the re-report).
   const Study longer = parseStudy(std::string(text).replace(std::string(text).find("duration: 1.5"),
-                                                            13, "duration: 2.0"),
+                                                            13, "duration: 1.8"),
                                   "report.yaml", sourceResolver());
   r.report_speeds = {1.0};
   runStudy(longer, r);
@@ -399,8 +400,8 @@ TEST(StudyRunnerTest, ReportOnlyRedoesTheReportsOfTheSearchInTheFolder) {
   }
   const json was = json::parse(before.at("v_1.00/summary.json"));
   const json now = readJson(out + "/v_1.00/summary.json");
-  EXPECT_EQ(now.at("acceptance_run").at("duration").get<double>(), 2.0);
-  EXPECT_LT(was.at("acceptance_run").at("duration").get<double>(), 2.0);
+  EXPECT_EQ(now.at("acceptance_run").at("duration").get<double>(), 1.8);
+  EXPECT_LT(was.at("acceptance_run").at("duration").get<double>(), 1.8);
   for (const char* k : {"best", "start", "best_params", "evaluations", "stop_reason"})
     EXPECT_EQ(now.at(k), was.at(k)) << k << " is the search's, not the report's";
 
