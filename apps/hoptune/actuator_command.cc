@@ -59,8 +59,7 @@ int runActuator(ActuatorArgs a) {
   }
   nlohmann::json j;
   j["mode"] = a.mode;
-  j["model_file"] = a.model;
-  j["model_hash"] = sim::modelHash(params);
+  j.update(provenanceJson(a.model, params));  // command, model_file, model_hash, git_revision
   j["error"] = r.error;
   j["integrator_steps"] = r.steps;
   j["max_speed"] = max_speed;

@@ -1,10 +1,13 @@
 // `hoptune check`: re-simulate committed study results and verify their
-// acceptance criteria and recorded numbers.
+// acceptance criteria and recorded numbers; re-run recorded runs (simulate,
+// actuator, sweep, poincare outputs) and compare their numbers.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "hoptune/commands.h"
+#include "optimize/run_check.h"
 #include "optimize/study_check.h"
 #include "sim/atomic_file.h"
 
@@ -30,13 +33,23 @@ bool parseShard(const std::string& s, int& index, int& count) {
   return true;
 }
 
+// This program's own binary, which re-runs the recorded commands.
+std::string selfBinary() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec && !self.empty()) return self.string();
+  return commandLine().empty() ? std::string() : commandLine().front();
+}
+
 int runCheck(const CheckArgs& a) {
   std::vector<std::string> dirs;
   for (const auto& d : (a.dirs.empty() ? std::vector<std::string>{"results"} : a.dirs)) {
     const std::string r = resolveDataPath(d);
-    auto found = optimize::findStudyResults(r);
+    auto found = optimize::findCheckFolders(r);
     if (found.empty()) {
-      std::fprintf(stderr, "check: no study results (a folder with study.yaml) under '%s'\n",
+      std::fprintf(stderr,
+                   "check: nothing to check under '%s': no study results (a folder with "
+                   "study.yaml) and no recorded run (summary.json, sweep.json or stability.json)\n",
                    d.c_str());
       return 2;
     }
@@ -45,6 +58,8 @@ int runCheck(const CheckArgs& a) {
   optimize::CheckOptions opt;
   opt.stability = !a.no_stability;
   opt.resolve = resolveDataPath;
+  opt.hoptune_binary = selfBinary();
+  opt.default_model = kDefaultModel;
   // A shard checks its share of the (folder, speed) items: per folder, the
   // speeds assigned to it; a folder none of whose items it holds is skipped.
   std::vector<std::pair<std::string, std::vector<double>>> work;
@@ -66,9 +81,13 @@ int runCheck(const CheckArgs& a) {
     for (const auto& d : dirs) work.push_back({d, a.speeds});
   }
   optimize::CheckReport all;
+  size_t runs = 0;
   for (const auto& [d, speeds] : work) {
-    opt.speeds = speeds;
-    const optimize::CheckReport r = optimize::checkStudyResults(d, opt);
+    opt.speeds = speeds;  // a recorded run is one item, checked in full
+    const bool recorded = !optimize::recordFileOf(d).empty();
+    runs += recorded ? 1 : 0;
+    const optimize::CheckReport r =
+        recorded ? optimize::checkRecordedRun(d, opt) : optimize::checkStudyResults(d, opt);
     all.rows.insert(all.rows.end(), r.rows.begin(), r.rows.end());
     std::fprintf(stderr, "check %s: %s\n", d.c_str(),
                  r.pass() ? "pass" : (std::to_string(r.failures()) + " failure(s)").c_str());
@@ -76,8 +95,8 @@ int runCheck(const CheckArgs& a) {
   const std::string table = all.table();
   std::printf("%s", table.c_str());
   if (!a.report.empty()) sim::writeFileAtomic(a.report, table);
-  std::printf("check: %zu study folder(s), %zu checks, %d failed\n", work.size(), all.rows.size(),
-              all.failures());
+  std::printf("check: %zu study folder(s), %zu recorded run(s), %zu checks, %d failed\n",
+              work.size() - runs, runs, all.rows.size(), all.failures());
   return all.pass() ? 0 : 1;
 }
 
@@ -86,12 +105,18 @@ int runCheck(const CheckArgs& a) {
 void addCheckCommand(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<CheckArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "check", "Re-simulate committed study results and verify their acceptance criteria");
-  cmd->add_option("dirs", a->dirs, "Results folders or roots to search (default: results)");
+      "check",
+      "Re-simulate committed study results and verify their acceptance criteria; re-run "
+      "recorded simulate/actuator/sweep/poincare outputs and compare their numbers");
+  cmd->add_option("dirs", a->dirs,
+                  "Results folders or roots to search (default: results): study folders "
+                  "(study.yaml) and recorded runs (summary.json, sweep.json, stability.json)");
   cmd->add_flag("--no-stability", a->no_stability, "Skip the spectral-radius checks");
   cmd->add_option("--report", a->report, "Also write the table to this Markdown file");
   CLI::Option* speed = cmd->add_option(
-      "--speed", a->speeds, "Check only these desired speeds of each study (m/s, as in study.yaml)");
+      "--speed", a->speeds,
+      "Check only these desired speeds of each study (m/s, as in study.yaml); recorded runs "
+      "are checked in full");
   cmd->add_option("--shard", a->shard,
                   "Check share K of N of every (folder, speed) item, e.g. 2/4: CI runs N "
                   "shards in parallel, which together check everything once")

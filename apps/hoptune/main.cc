@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "hoptune/commands.h"
+#include "optimize/study_runner.h"
 #include "sim/build_info.h"
 
 namespace hoptune::app {
@@ -12,6 +13,26 @@ std::string resolveDataPath(const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute() || fs::exists(path)) return path;
   const fs::path in_tree = fs::path(HOPTUNE_SOURCE_DIR) / path;
   return fs::exists(in_tree) ? in_tree.string() : path;
+}
+
+namespace {
+std::vector<std::string>& commandLineStore() {
+  static std::vector<std::string> argv;
+  return argv;
+}
+}  // namespace
+
+void setCommandLine(int argc, char** argv) {
+  commandLineStore().assign(argv, argv + argc);
+}
+
+const std::vector<std::string>& commandLine() { return commandLineStore(); }
+
+nlohmann::json provenanceJson(const std::string& model_file, const sim::ModelParams& model) {
+  return {{"command", commandLine()},
+          {"model_file", model_file},
+          {"model_hash", sim::modelHash(model)},
+          {"git_revision", optimize::gitRevision(HOPTUNE_SOURCE_DIR)}};
 }
 
 }  // namespace hoptune::app
@@ -24,6 +45,7 @@ int main(int argc, char** argv) {
            hoptune::sim::simbodyBuildDescription() +
            "\nSimbody loaded: " + hoptune::sim::simbodyLoadedLibrary();
   });
+  hoptune::app::setCommandLine(argc, argv);
   int exit_code = 0;
   hoptune::app::addSimulateCommand(app, exit_code);
   hoptune::app::addExportCommand(app, exit_code);

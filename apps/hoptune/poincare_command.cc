@@ -139,7 +139,10 @@ int runPoincare(PoincareArgs a) {
     std::ostringstream table, dat;
     table << "| ẋ_d [m/s] | spectral radius | verdict | period [s] | residual | note |\n"
           << "|---|---|---|---|---|---|\n";
-    nlohmann::json rows = nlohmann::json::array();
+    // sweep.json: the command line, model and revision (for `hoptune check`)
+    // and one entry per speed.
+    nlohmann::json rows = provenanceJson(a.model, model);
+    rows["runs"] = nlohmann::json::array();
     for (double v = lo; v <= hi + 1e-9; v += step) {
       const optimize::GaitStability r = analyze(model, params, v, a, false);
       const double rho = r.ok ? r.report.floquet.spectral_radius : NAN;
@@ -152,9 +155,10 @@ int runPoincare(PoincareArgs a) {
                     : r.noCycleReason(1e-3))
             << " |\n";
       if (r.ok) dat << v << " " << rho << "\n";
-      rows.push_back({{"speed", v}, {"ok", r.ok}, {"failure", r.failure},
-                      {"spectral_radius", r.ok ? nlohmann::json(rho) : nlohmann::json(nullptr)},
-                      {"residual", r.ok ? nlohmann::json(r.residual()) : nlohmann::json(nullptr)}});
+      rows["runs"].push_back(
+          {{"speed", v}, {"ok", r.ok}, {"failure", r.failure},
+           {"spectral_radius", r.ok ? nlohmann::json(rho) : nlohmann::json(nullptr)},
+           {"residual", r.ok ? nlohmann::json(r.residual()) : nlohmann::json(nullptr)}});
     }
     sim::writeFileAtomic(a.out + "/sweep.md", table.str());
     sim::writeFileAtomic(a.out + "/sweep.json", rows.dump(2) + "\n");
@@ -171,7 +175,8 @@ int runPoincare(PoincareArgs a) {
   }
   const double speed = std::isnan(a.speed) ? params.xdot_d : a.speed;
   const optimize::GaitStability r = analyze(model, params, speed, a, true);
-  optimize::writeStabilityReport(r, model, params, options(a, true), a.params, a.model, a.out);
+  optimize::writeStabilityReport(r, model, params, options(a, true), a.params, a.model, a.out,
+                                 provenanceJson(a.model, model));
   if (r.ok) {
     std::printf("poincare: %s, spectral radius %.4f, period %.4f s, residual %.2g\n",
                 optimize::toString(r.report.floquet.verdict), r.report.floquet.spectral_radius,

@@ -24,6 +24,7 @@ namespace {
 struct SimulateArgs {
   std::string model = kDefaultModel;
   std::string out = "out/simulate";
+  bool out_given = false;  ///< --out on the command line (it then overrides a scenario's output).
   double duration = 5.0;
   std::string initial = "drop";
   double drop_height = 0.1;
@@ -77,7 +78,7 @@ ResolvedRun fromFlags(const SimulateArgs& a) {
   r.input_kind = a.input;
   r.plot = a.plot;
   r.snapshots = a.snapshots;
-  r.schedule = a.input == "csv" ? sim::OpenLoopSchedule::fromCsv(a.csv)
+  r.schedule = a.input == "csv" ? sim::OpenLoopSchedule::fromCsv(resolveDataPath(a.csv))
                                 : sim::OpenLoopSchedule(channel(a, a.i1), channel(a, a.i2));
   sim::RunOptions& opt = r.options;
   opt.duration = a.duration;
@@ -88,7 +89,7 @@ ResolvedRun fromFlags(const SimulateArgs& a) {
     opt.initial.kind = sim::InitialCondition::Kind::kStanding;
   } else {
     opt.initial.kind = sim::InitialCondition::Kind::kFile;
-    opt.initial.state_file = a.initial;
+    opt.initial.state_file = resolveDataPath(a.initial);
   }
   opt.initial.drop_height = a.drop_height;
   opt.initial.leg_length = a.leg_length;
@@ -97,17 +98,21 @@ ResolvedRun fromFlags(const SimulateArgs& a) {
 }
 
 ResolvedRun fromScenario(const SimulateArgs& a) {
-  const sim::Scenario sc = sim::loadScenario(a.scenario);
+  sim::Scenario sc = sim::loadScenario(resolveDataPath(a.scenario));
   ResolvedRun r;
   r.model = sc.model;
-  r.out = sc.output;
+  // --out, when given, redirects the scenario's output folder (`hoptune
+  // check` re-runs a recorded scenario into a scratch folder this way).
+  r.out = a.out_given ? a.out : sc.output;
   r.title = sc.title.empty() ? a.scenario : sc.title;
   r.input_kind = sc.input_kind;
   r.plot = true;
   r.snapshots = sc.snapshots;
   r.schedule = sc.csv.empty() ? sim::OpenLoopSchedule(sc.hip, sc.knee)
-                              : sim::OpenLoopSchedule::fromCsv(sc.csv);
+                              : sim::OpenLoopSchedule::fromCsv(resolveDataPath(sc.csv));
   r.options = sc.run;
+  if (r.options.initial.kind == sim::InitialCondition::Kind::kFile)
+    r.options.initial.state_file = resolveDataPath(r.options.initial.state_file);
   return r;
 }
 
@@ -169,8 +174,7 @@ int runSimulate(const SimulateArgs& a) {
   if (recorder) sim::writeSensorLog(a.sensor_log, recorder->rows());
   if (!a.quiet) std::fprintf(stderr, "\n");
   extra["title"] = run.title;
-  extra["model_file"] = run.model;
-  extra["model_hash"] = sim::modelHash(params);
+  extra.update(provenanceJson(run.model, params));  // command, model_file, model_hash, git_revision
   extra["input"] = run.input_kind;
   if (!a.scenario.empty()) extra["scenario"] = a.scenario;
   sim::MetricOptions mo;
@@ -212,7 +216,9 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "Simulate Kenken and write CSV, summary, plots");
   cmd->add_option("--model", args->model, "Model YAML file")->capture_default_str();
-  cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
+  CLI::Option* out = cmd->add_option(
+      "--out", args->out, "Output directory (given with --scenario: instead of its output)");
+  out->capture_default_str();
   cmd->add_option("--duration", args->duration, "Simulated time [s]")
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   cmd->add_option("--initial", args->initial,
@@ -272,7 +278,8 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 0.01));
   cmd->add_option("--noise-seed", args->noise.seed, "Seed of the encoder noise");
   cmd->add_option("--snapshots", args->snapshots, "Times [s] of a stick-figure strip");
-  cmd->callback([args, &exit_code] {
+  cmd->callback([args, out, &exit_code] {
+    args->out_given = out->count() > 0;
     if (args->input == "csv" && args->csv.empty())
       throw CLI::ValidationError("--csv", "--input csv needs --csv FILE");
     exit_code = runSimulate(*args);

@@ -91,7 +91,10 @@ int runSweep(const SweepArgs& a) {
                  runs[i].metrics.fell ? "fell" : "no fall");
   }
   sim::makeDirectories(a.out);
-  nlohmann::json all = nlohmann::json::array();
+  // sweep.json: how the sweep was made (command line, model, revision, for
+  // `hoptune check` to re-run it) and one entry per speed.
+  nlohmann::json all = provenanceJson(a.model, model);
+  all["runs"] = nlohmann::json::array();
   for (size_t i = 0; i < runs.size(); ++i) {
     const sim::SpeedRun& r = runs[i];
     char name[32];
@@ -112,9 +115,9 @@ int runSweep(const SweepArgs& a) {
                                   a.snapshots, "FSM stride, desired speed " + std::string(name).substr(6) + " m/s", &err))
         std::cerr << "sweep: stick figures skipped: " << err << "\n";
     }
-    all.push_back({{"desired_speed", r.desired_speed},
-                   {"params_file", files[i]},
-                   {"metrics", sim::metricsJson(r.metrics)}});
+    all["runs"].push_back({{"desired_speed", r.desired_speed},
+                           {"params_file", files[i]},
+                           {"metrics", sim::metricsJson(r.metrics)}});
   }
   const std::string table = sim::speedTable(runs);
   sim::writeFileAtomic(a.out + "/table.md", table);

@@ -28,6 +28,8 @@ add_library(hoptune_optimize
   regression_jacobian.cc
   return_map.h
   return_map.cc
+  run_check.h
+  run_check.cc
   step_size_study.h
   step_size_study.cc
   study.h

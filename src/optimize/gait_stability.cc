@@ -578,10 +578,12 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
 void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
                           const controller::FsmParams& params_in,
                           const GaitStabilityOptions& options, const std::string& params_file,
-                          const std::string& model_file, const std::string& dir) {
+                          const std::string& model_file, const std::string& dir,
+                          const nlohmann::json& extra) {
   sim::makeDirectories(dir);
-  sim::writeFileAtomic(dir + "/stability.json",
-                       stabilityJson(g, model, params_file).dump(2) + "\n");
+  nlohmann::json j = stabilityJson(g, model, params_file);
+  if (extra.is_object()) j.update(extra);
+  sim::writeFileAtomic(dir + "/stability.json", j.dump(2) + "\n");
   sim::writeFileAtomic(dir + "/stability.md", markdownReport(g, options, params_file, model_file));
   if (!g.ok) return;
   char title[96];

@@ -143,11 +143,14 @@ GaitStability analyzeOrbitByRegression(MapPool& pool, const ::Eigen::VectorXd& s
 
 /// Writes stability.json, stability.md, multipliers.png, decay.png and
 /// fixed_point_state.json into `dir` (created). `params_file` and
-/// `model_file` only label the report.
+/// `model_file` only label the report. `extra` is merged into
+/// stability.json (`hoptune poincare` records its command line, model and
+/// git revision there).
 void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
                           const controller::FsmParams& params, const GaitStabilityOptions& options,
                           const std::string& params_file, const std::string& model_file,
-                          const std::string& dir);
+                          const std::string& dir,
+                          const nlohmann::json& extra = nlohmann::json::object());
 
 /// The JSON written to stability.json.
 nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& model,

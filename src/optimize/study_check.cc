@@ -52,7 +52,7 @@ int CheckReport::failures() const {
 
 std::string CheckReport::table() const {
   std::ostringstream os;
-  os << "| result | study | ẋ_d | check | recorded | now |\n|---|---|---|---|---|---|\n";
+  os << "| result | study or run | ẋ_d | check | recorded | now |\n|---|---|---|---|---|---|\n";
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& r : rows)
       if (r.pass == (pass == 1))

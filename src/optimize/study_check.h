@@ -10,6 +10,8 @@
 /// - fails a row if a criterion is not met or a recorded number no longer
 ///   reproduces within the study's tolerance (|now − recorded| ≤ abs +
 ///   rel·|recorded|).
+/// Recorded runs (simulate, actuator, sweep, poincare outputs) are checked
+/// by run_check.h, with the same rows and report.
 
 #include <functional>
 #include <string>
@@ -18,7 +20,7 @@
 namespace hoptune::optimize {
 
 struct CheckRow {
-  std::string study;
+  std::string study;      ///< The study's name, or a recorded run's folder (e.g. "characteristic/passive_drop").
   std::string speed;      ///< "1.00", or "-" for study-wide rows.
   std::string criterion;  ///< e.g. "speed_error <= 0.05", "reproduces: mean_speed".
   std::string recorded;   ///< Recorded value, or "-".
@@ -42,6 +44,13 @@ struct CheckOptions {
   std::vector<double> speeds;
   std::function<std::string(const std::string&)> resolve;
   bool progress = true;
+  /// Recorded runs (run_check.h): the hoptune binary that re-runs their
+  /// command (`hoptune check` passes itself), the relative tolerance of
+  /// their numbers, and the model file of a record that names none (the
+  /// commands' default).
+  std::string hoptune_binary;
+  double run_rel_tol = 1e-9;
+  std::string default_model = "studies/models/kenken.yaml";
 };
 
 /// Checks one results folder. Never throws for a failed criterion; a folder
@@ -54,7 +63,8 @@ std::vector<double> studyResultSpeeds(const std::string& results_dir,
                                       const std::function<std::string(const std::string&)>& resolve);
 
 /// One unit of `hoptune check` work: a results folder and one of its speeds
-/// (NaN: the whole folder, whose study.yaml could not be read).
+/// (NaN: the whole folder: a recorded run (run_check.h), or a study folder
+/// whose study.yaml could not be read).
 struct CheckItem {
   std::string dir;
   double speed;

@@ -55,3 +55,11 @@ hoptune_add_test(apps_check_cli_test
   LIBS hoptune_sim)
 target_compile_definitions(apps_check_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_check_cli_test hoptune)
+
+# check on recorded runs: simulate/actuator/sweep/poincare record their
+# command; check re-runs it and compares (0.2-0.6 s runs).
+hoptune_add_test(apps_check_runs_cli_test
+  SOURCES check_runs_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_check_runs_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_check_runs_cli_test hoptune)

@@ -32,7 +32,7 @@ TEST(check_cli, AShardWithoutItemsChecksNothing) {
       {HOPTUNE_BINARY, "check", inTree("results/algorithms/alg_cmaes"), "--shard", "2/2"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("shard 2/2 holds 0 of the items"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("check: 0 study folder(s), 0 checks, 0 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("check: 0 study folder(s), 0 recorded run(s), 0 checks, 0 failed"), std::string::npos) << r.out;
 }
 
 }  // namespace

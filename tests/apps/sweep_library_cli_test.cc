@@ -52,7 +52,14 @@ TEST(sweep_library_cli, EachSpeedRunsTheLibrarysSetForIt) {
   EXPECT_EQ(hops(out + "/speed_0.00"), hops(base + "/speed_0.00"));
   EXPECT_NE(hops(out + "/speed_0.50"), hops(base + "/speed_0.50"));
   fs::remove_all(base);
-  const nlohmann::json all = nlohmann::json::parse(readFile(out + "/sweep.json"));
+  // sweep.json: the recorded command line (for `hoptune check`) and the runs.
+  const nlohmann::json sweep = nlohmann::json::parse(readFile(out + "/sweep.json"));
+  EXPECT_EQ(sweep["command"],
+            nlohmann::json({HOPTUNE_BINARY, "sweep", "--library", lib, "--speeds", "0", "0.5",
+                            "--duration", "1.2", "--no-plot", "--out", out}));
+  EXPECT_TRUE(sweep["model_hash"].is_string());
+  EXPECT_TRUE(sweep["git_revision"].is_string());
+  const nlohmann::json& all = sweep["runs"];
   ASSERT_EQ(all.size(), 2u);
   EXPECT_EQ(all[0]["params_file"], lib + "/v_0.00/best_params.yaml");
   EXPECT_EQ(all[1]["params_file"], lib + "/v_0.50/best_params.yaml");

@@ -1,7 +1,10 @@
 # CI checks on the committed study results: `hoptune check` re-simulates every
 # best parameter set under results/ (folders with a study.yaml), recomputes its
 # metrics and spectral radius, and fails if an acceptance criterion is not met
-# or a recorded number no longer reproduces. Each shard's table is also written
+# or a recorded number no longer reproduces. It also re-runs every recorded
+# run (characteristic/*, actuator/*, section5/*, poincare/*: the command line
+# their summary.json, sweep.json or stability.json records) and compares its
+# numbers; each such folder is one item. Each shard's table is also written
 # to the build folder for the CI log.
 #
 # The work is split into shards over the (folder, speed) items (`--shard K/N`,
