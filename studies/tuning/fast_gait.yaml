@@ -34,7 +34,7 @@ constraints:
   pitch_min: -0.5     # [rad] -29 deg
 algorithm:
   name: cmaes
-  max_evaluations: 160
+  max_evaluations: 320   # raised from 160 with the fast engine (issue 16)
   population: 10
   initial_step: 0.1
   seed: 5

@@ -35,7 +35,7 @@ constraints:
   pitch_min: -0.35    # [rad]
 algorithm:
   name: cmaes
-  max_evaluations: 64
+  max_evaluations: 128   # raised from 64 with the fast engine (issue 16): 16 generations of 8 per speed
   population: 8
   initial_step: 0.08
   seed: 3

@@ -53,7 +53,7 @@ constraints:
   pitch_min: -0.35
 algorithm:
   name: cmaes
-  max_evaluations: 40
+  max_evaluations: 160   # raised from 40 with the fast engine (issue 16)
   population: 8
   initial_step: 0.08
   seed: 1

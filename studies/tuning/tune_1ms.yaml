@@ -35,7 +35,7 @@ constraints:
   pitch_min: -0.35    # [rad] 20 deg nose-down, the lower end of the issue's band
 algorithm:
   name: cmaes
-  max_evaluations: 128
+  max_evaluations: 256   # raised from 128 with the fast engine (issue 16)
   population: 8
   initial_step: 0.08
   seed: 1

@@ -25,7 +25,7 @@ constraints:
   pitch_min: -0.35
 algorithm:
   name: bobyqa
-  max_evaluations: 40
+  max_evaluations: 80   # raised from 40 with the fast engine (issue 16)
   population: 8        # used by cmaes only
   initial_step: 0.08
   seed: 1
