@@ -458,6 +458,24 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     a.period_min = r.number("period_min", a.period_min, 0, 5);
     a.period_max = r.number("period_max", a.period_max, 0, kInf);
     a.spectral_radius_max = r.number("spectral_radius_max", a.spectral_radius_max, 0, kInf);
+    if (r.has("spectral_radius_except")) {
+      const YAML::Node ex = r.child("spectral_radius_except");
+      if (!ex.IsSequence())
+        r.fail("acceptance.spectral_radius_except", "must be a list of the study's speeds");
+      for (size_t i = 0; i < ex.size(); ++i) {
+        const std::string field = "acceptance.spectral_radius_except[" + std::to_string(i) + "]";
+        double v = 0;
+        try {
+          v = ex[i].as<double>();
+        } catch (const std::exception&) {
+          r.fail(field, "= '" + (ex[i].IsScalar() ? ex[i].Scalar() : std::string("<not a scalar>")) +
+                            "' is not a number (one of the study's speeds: " + studySpeedList(s) + ")");
+        }
+        if (findStudySpeed(s, v) == nullptr)
+          r.fail(field, "= " + num(v) + " is not one of the study's speeds (" + studySpeedList(s) + ")");
+        a.spectral_radius_except.push_back(v);
+      }
+    }
     a.reproduce_abs = r.number("reproduce_abs", a.reproduce_abs, 0, 1e3);
     a.reproduce_rel = r.number("reproduce_rel", a.reproduce_rel, 0, 1);
     r.finish();
@@ -565,10 +583,22 @@ std::string toYaml(const Study& s) {
      << num(ac.speed_error_max) << "\n  speed_rms_max: " << num(ac.speed_rms_max)
      << "\n  pitch_max: " << num(ac.pitch_max) << "\n  pitch_min: " << num(ac.pitch_min)
      << "\n  period_min: " << num(ac.period_min) << "\n  period_max: " << num(ac.period_max)
-     << "\n  spectral_radius_max: " << num(ac.spectral_radius_max)
-     << "\n  reproduce_abs: " << num(ac.reproduce_abs)
+     << "\n  spectral_radius_max: " << num(ac.spectral_radius_max);
+  if (!ac.spectral_radius_except.empty()) {
+    os << "\n  spectral_radius_except: [";
+    for (size_t i = 0; i < ac.spectral_radius_except.size(); ++i)
+      os << (i ? ", " : "") << num(ac.spectral_radius_except[i]);
+    os << "]";
+  }
+  os << "\n  reproduce_abs: " << num(ac.reproduce_abs)
      << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
   return os.str();
+}
+
+bool AcceptanceSpec::radiusRequiredAt(double speed) const {
+  for (double v : spectral_radius_except)
+    if (std::abs(v - speed) <= 1e-9) return false;
+  return true;
 }
 
 const double* findStudySpeed(const Study& study, double v) {

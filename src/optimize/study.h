@@ -153,6 +153,11 @@ struct AcceptanceSpec {
   double pitch_min = -1e300;          ///< [rad]
   double period_min = 0, period_max = 1e300;  ///< Mean hop period band [s].
   double spectral_radius_max = 1e300; ///< Checked only if finite.
+  /// Speeds of the study at which spectral_radius_max is not required: the
+  /// radius is still reported and must still reproduce, but the study makes
+  /// no stability claim there (a library speed whose interval contains 1).
+  std::vector<double> spectral_radius_except;
+  bool radiusRequiredAt(double speed) const;
   /// A recorded number reproduces if |now − recorded| ≤ abs + rel·|recorded|.
   double reproduce_abs = 1e-6;
   double reproduce_rel = 1e-6;

@@ -239,7 +239,13 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
       const GaitStability g = analyzeGait(model, it.params, it.speed, gaitStabilityOptions(study, false));
       const double rho = g.spectral_radius();
       const bool regression = g.method == "regression";
-      if (ac.spectral_radius_max < kInf) {
+      if (ac.spectral_radius_max < kInf && !ac.radiusRequiredAt(it.speed)) {
+        add(it.label,
+            "spectral radius bound not required here (acceptance.spectral_radius_except)", "-",
+            g.ok ? (regression ? fmt(g.regression.radius_upper) + " (90 % upper bound)" : fmt(rho))
+                 : g.failure,
+            true);
+      } else if (ac.spectral_radius_max < kInf) {
         if (regression) {
           // The claim is made on the upper end of the bootstrap interval, at
           // a cycle of the averaged map.

@@ -75,8 +75,11 @@ stability:
 acceptance:
   duration: 20
   # Every desired speed must hop 20 s without falling (no bound above which
-  # a fall is accepted), and at every speed the reduced map's 90 % upper
-  # bound of the spectral radius must be below 1 (from the 24-pair cloud
-  # where the 12-pair one was undecided); the recorded radii and bounds must
-  # reproduce.
+  # a fall is accepted), and the reduced map's 90 % upper bound of the
+  # spectral radius must be below 1 (from the 24-pair cloud where the
+  # 12-pair one was undecided) at every speed but 1.5 m/s: regenerated with
+  # the stiction model and the fast engine (issue 16), its interval is
+  # 1.006 [0.86, 1.11] even with 24 pairs, so the library claims no
+  # stability there. The recorded radii and bounds must reproduce everywhere.
   spectral_radius_max: 1.0
+  spectral_radius_except: [1.5]

@@ -88,3 +88,8 @@ endforeach()
 target_compile_definitions(optimize_study_resume_test PRIVATE
   HOPTUNE_BINARY="$<TARGET_FILE:hoptune>")
 add_dependencies(optimize_study_resume_test hoptune)
+# The accuracy contract's stability clause: the fast gait's radius with the
+# reference integrator inside its committed interval (minutes of strides).
+hoptune_add_test(optimize_radius_contract_test
+  SOURCES radius_contract_test.cc
+  LIBS hoptune_optimize)

@@ -473,3 +473,34 @@ TEST(StudyTest, StudiesTheSearchWouldRefuseAreRefusedWhenRead) {
 
 }  // namespace
 }  // namespace hoptune::optimize
+
+namespace hoptune::optimize {
+namespace {
+
+TEST(StudyTest, SpectralRadiusExceptNamesStudySpeedsAndRoundTrips) {
+  const Study s = parseStudy(
+      valid("scenario: {speeds: [0.5, 1.0, 1.5]}\n"
+            "acceptance: {spectral_radius_max: 1.0, spectral_radius_except: [1.5]}\n"),
+      kOrigin, sourceResolver());
+  EXPECT_EQ(s.acceptance.spectral_radius_except, (std::vector<double>{1.5}));
+  EXPECT_TRUE(s.acceptance.radiusRequiredAt(0.5));
+  EXPECT_TRUE(s.acceptance.radiusRequiredAt(1.0));
+  EXPECT_FALSE(s.acceptance.radiusRequiredAt(1.5));
+  expectExactRoundTrip(s);
+  // A speed the study does not tune is refused, naming the field and the
+  // study's speeds.
+  try {
+    parseStudy(valid("scenario: {speeds: [0.5, 1.0]}\n"
+                     "acceptance: {spectral_radius_except: [1.25]}\n"),
+               kOrigin, sourceResolver());
+    ADD_FAILURE() << "an exception at a speed outside the study was accepted";
+  } catch (const StudyError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("acceptance.spectral_radius_except[0]"), std::string::npos) << m;
+    EXPECT_NE(m.find("1.25"), std::string::npos) << m;
+    EXPECT_NE(m.find("0.5, 1"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace hoptune::optimize
