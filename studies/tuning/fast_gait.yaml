@@ -45,6 +45,10 @@ stability:
   # As gait_library_period_one (the reasons are in that file).
   method: regression
   pairs: 12
+  # A second cloud of 24 pairs when the first interval contains 1 (added
+  # with the fast engine, issue 16: regenerated, the 12-pair interval was
+  # 0.79 [0.69, 1.11]).
+  pairs_undecided: 24
   amplitude: [0.05, 0.1, 0.2]
   accuracy: 1.0e-6
 acceptance:
