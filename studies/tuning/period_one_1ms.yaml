@@ -41,7 +41,7 @@ constraints:
   pitch_min: -0.35    # [rad]
 algorithm:
   name: cmaes
-  max_evaluations: 240
+  max_evaluations: 480   # raised from 240 with the fast engine (issue 16): at 240 the regenerated best set missed the speed bands (1.134 m/s, RMS 0.133)
   population: 12
   initial_step: 0.15
   seed: 7
