@@ -59,6 +59,7 @@ stability:
   amplitude: [0.05, 0.1, 0.2]
   min_explained: 0.5
   pairs: 12
+  pairs_undecided: 24
   seed: 1
   lead: 1
   strides: 2
@@ -73,7 +74,7 @@ constraints:
   spectral_radius_max: inf
 algorithm:
   name: cmaes
-  max_evaluations: 160
+  max_evaluations: 320
   seed: 5
   initial_step: 0.1
   population: 10

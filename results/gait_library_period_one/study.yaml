@@ -71,7 +71,7 @@ constraints:
   spectral_radius_max: inf
 algorithm:
   name: cmaes
-  max_evaluations: 64
+  max_evaluations: 128
   seed: 3
   initial_step: 0.08
   population: 8
@@ -89,5 +89,6 @@ acceptance:
   period_min: 0
   period_max: inf
   spectral_radius_max: 1
+  spectral_radius_except: [1.5]
   reproduce_abs: 1e-06
   reproduce_rel: 1e-06

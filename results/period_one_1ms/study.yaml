@@ -67,6 +67,7 @@ stability:
   seed: 1
   lead: 1
   strides: 2
+  horizon: 1
   states: [z, xd, phi, phid]
 constraints:
   pitch_max: 0.35
@@ -77,7 +78,7 @@ constraints:
   spectral_radius_max: inf
 algorithm:
   name: cmaes
-  max_evaluations: 240
+  max_evaluations: 480
   seed: 7
   initial_step: 0.15
   population: 12

@@ -4,10 +4,10 @@ description: "Ipopt: minimum cost of transport at 1.0 m/s subject to speed RMS <
 model: "studies/models/kenken.yaml"
 start: "results/tune_1ms/best_params.yaml"
 parameters:
-  i_c: {lower: 0.0004, upper: 0.002, initial: 0.0007465050009373198, scale: linear}
-  zdot_d: {lower: 0.5, upper: 2, initial: 1.8416834296790734, scale: linear}
-  theta_b: {lower: 0.1, upper: 0.35, initial: 0.22720205694364354, scale: linear}
-  k_f: {lower: 0, upper: 0.2, initial: 0.03725649368303981, scale: linear}
+  i_c: {lower: 0.0004, upper: 0.002, initial: 0.0005213459978048767, scale: linear}
+  zdot_d: {lower: 0.5, upper: 2, initial: 1.7276353233898174, scale: linear}
+  theta_b: {lower: 0.1, upper: 0.35, initial: 0.18824249856861652, scale: linear}
+  k_f: {lower: 0, upper: 0.2, initial: 0.013835572319525733, scale: linear}
 scenario:
   speeds: [1]
   warm_start: true

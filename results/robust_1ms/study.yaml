@@ -69,7 +69,7 @@ constraints:
   spectral_radius_max: inf
 algorithm:
   name: cmaes
-  max_evaluations: 40
+  max_evaluations: 160
   seed: 1
   initial_step: 0.08
   population: 8

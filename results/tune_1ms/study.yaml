@@ -65,7 +65,7 @@ constraints:
   spectral_radius_max: inf
 algorithm:
   name: cmaes
-  max_evaluations: 128
+  max_evaluations: 256
   seed: 1
   initial_step: 0.08
   population: 8

@@ -80,16 +80,17 @@ hoptune_add_test(optimize_run_check_test
 hoptune_add_test(optimize_study_resume_test
   SOURCES study_resume_test.cc
   LIBS nlohmann_json::nlohmann_json)
+# The accuracy contract's stability clause: the fast gait's radius with the
+# reference integrator inside its committed interval (minutes of strides).
+hoptune_add_test(optimize_radius_contract_test
+  SOURCES radius_contract_test.cc
+  LIBS hoptune_optimize)
 foreach(t optimize_study_test optimize_study_evaluator_test optimize_study_runner_test
-          optimize_study_check_test optimize_run_check_test optimize_study_resume_test)
+          optimize_study_check_test optimize_run_check_test optimize_study_resume_test
+          optimize_radius_contract_test)
   # study_test_support.h: the data files of a test run by hand, outside CTest.
   target_compile_definitions(${t} PRIVATE HOPTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 target_compile_definitions(optimize_study_resume_test PRIVATE
   HOPTUNE_BINARY="$<TARGET_FILE:hoptune>")
 add_dependencies(optimize_study_resume_test hoptune)
-# The accuracy contract's stability clause: the fast gait's radius with the
-# reference integrator inside its committed interval (minutes of strides).
-hoptune_add_test(optimize_radius_contract_test
-  SOURCES radius_contract_test.cc
-  LIBS hoptune_optimize)

@@ -55,9 +55,11 @@ constraints:
   pitch_min: -0.35
   leg_angle_max: inf
   current_max: inf
+  speed_rms_max: inf
+  spectral_radius_max: inf
 algorithm:
   name: bobyqa
-  max_evaluations: 40
+  max_evaluations: 80
   seed: 1
   initial_step: 0.08
   population: 8

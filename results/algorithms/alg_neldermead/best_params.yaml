@@ -1,12 +1,12 @@
 # hoptune FsmParams (src/controller/fsm_params.h). SI units; the
 # comment after each value gives its unit and valid range.
-k_p: 0.01147622432250971  # [0, 1] A/rad
-phi_d: -0.08658375999999998  # [-0.5, 0.5] rad
+k_p: 0.01433307349630752  # [0, 1] A/rad
+phi_d: -0.1011884082839882  # [-0.5, 0.5] rad
 zdot_d: 1.9906  # [-1, 2] m/s
-i_c: 0.0009434748800000001  # [0, 0.01] A
+i_c: 0.0008100519072794376  # [0, 0.01] A
 r_max: 0.51537  # [0.1, 1] m
-k_f: 0.07115492  # [0, 1] rad/(m/s)
-theta_b: 0.19573565000000004  # [-0.5, 0.5] rad
+k_f: 0.0728998915194649  # [0, 1] rad/(m/s)
+theta_b: 0.19954659191950203  # [-0.5, 0.5] rad
 r_0: 0.49154  # [0.1, 1] m
 r_ret: 0.44529  # [0.1, 1] m
 f_s: 4.78169  # [0.5, 50] Hz

@@ -1,12 +1,12 @@
 # hoptune FsmParams (src/controller/fsm_params.h). SI units; the
 # comment after each value gives its unit and valid range.
-k_p: 0.011489999999999997  # [0, 1] A/rad
-phi_d: -0.08387  # [-0.5, 0.5] rad
+k_p: 0.01651277368306493  # [0, 1] A/rad
+phi_d: -0.09962000000000007  # [-0.5, 0.5] rad
 zdot_d: 1.9906  # [-1, 2] m/s
-i_c: 0.0008159999999999999  # [0, 0.01] A
+i_c: 0.00086  # [0, 0.01] A
 r_max: 0.51537  # [0.1, 1] m
-k_f: 0.04863999999999999  # [0, 1] rad/(m/s)
-theta_b: 0.21273000000000003  # [-0.5, 0.5] rad
+k_f: 0.06914  # [0, 1] rad/(m/s)
+theta_b: 0.18773  # [-0.5, 0.5] rad
 r_0: 0.49154  # [0.1, 1] m
 r_ret: 0.44529  # [0.1, 1] m
 f_s: 4.78169  # [0.5, 50] Hz

@@ -59,7 +59,7 @@ constraints:
   spectral_radius_max: inf
 algorithm:
   name: sbplx
-  max_evaluations: 40
+  max_evaluations: 80
   seed: 1
   initial_step: 0.08
   population: 8

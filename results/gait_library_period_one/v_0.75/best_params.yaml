@@ -1,12 +1,12 @@
 # hoptune FsmParams (src/controller/fsm_params.h). SI units; the
 # comment after each value gives its unit and valid range.
-k_p: 0.00398784831581268  # [0, 1] A/rad
-phi_d: -0.19704488331653447  # [-0.5, 0.5] rad
+k_p: 0.0028006563200300883  # [0, 1] A/rad
+phi_d: -0.1807214281050778  # [-0.5, 0.5] rad
 zdot_d: 1.6140049120957036  # [-1, 2] m/s
-i_c: 0.00044299362809612424  # [0, 0.01] A
+i_c: 0.0007236137494972148  # [0, 0.01] A
 r_max: 0.51537  # [0.1, 1] m
-k_f: 0.10843798810986521  # [0, 1] rad/(m/s)
-theta_b: 0.26775430170591474  # [-0.5, 0.5] rad
+k_f: 0.05998970409095469  # [0, 1] rad/(m/s)
+theta_b: 0.24425094610438652  # [-0.5, 0.5] rad
 r_0: 0.4972214589491876  # [0.1, 1] m
 r_ret: 0.45527136588244604  # [0.1, 1] m
 f_s: 4.102781582393874  # [0.5, 50] Hz
@@ -30,6 +30,6 @@ k_d: 0.0004415580837275463  # [0, 1] A/(rad/s)
 pitch_two_sided: 1  # [0, 1] -
 hold_attitude: 1  # [0, 1] -
 ext_end_on_phidot: 0  # [0, 1] -
-k_neutral: 0.4049356550502148  # [0, 2] 1
+k_neutral: 0.5579151373256243  # [0, 2] 1
 switch_debounce_time: 0  # [0, 0.1] s
 phidot_ext: 0  # [-10, 10] rad/s

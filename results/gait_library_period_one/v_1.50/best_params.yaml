@@ -1,12 +1,12 @@
 # hoptune FsmParams (src/controller/fsm_params.h). SI units; the
 # comment after each value gives its unit and valid range.
-k_p: 0.003414863977247409  # [0, 1] A/rad
-phi_d: -0.1623468906251183  # [-0.5, 0.5] rad
+k_p: 0.0026333139036859078  # [0, 1] A/rad
+phi_d: -0.06923842894276622  # [-0.5, 0.5] rad
 zdot_d: 1.6140049120957036  # [-1, 2] m/s
-i_c: 0.0003392813025544643  # [0, 0.01] A
+i_c: 0.0006595252621340107  # [0, 0.01] A
 r_max: 0.51537  # [0.1, 1] m
-k_f: 0.05881731178789922  # [0, 1] rad/(m/s)
-theta_b: 0.30248523103401054  # [-0.5, 0.5] rad
+k_f: 0.0686792988286626  # [0, 1] rad/(m/s)
+theta_b: 0.2944689498758011  # [-0.5, 0.5] rad
 r_0: 0.4972214589491876  # [0.1, 1] m
 r_ret: 0.45527136588244604  # [0.1, 1] m
 f_s: 4.102781582393874  # [0.5, 50] Hz
@@ -30,6 +30,6 @@ k_d: 0.0004415580837275463  # [0, 1] A/(rad/s)
 pitch_two_sided: 1  # [0, 1] -
 hold_attitude: 1  # [0, 1] -
 ext_end_on_phidot: 0  # [0, 1] -
-k_neutral: 0.23360000872202702  # [0, 2] 1
+k_neutral: 0.21146554088858643  # [0, 2] 1
 switch_debounce_time: 0  # [0, 0.1] s
 phidot_ext: 0  # [-10, 10] rad/s

@@ -1,12 +1,12 @@
 # hoptune FsmParams (src/controller/fsm_params.h). SI units; the
 # comment after each value gives its unit and valid range.
-k_p: 0.003992555780988121  # [0, 1] A/rad
-phi_d: -0.17799985561280335  # [-0.5, 0.5] rad
+k_p: 0.002216579636309178  # [0, 1] A/rad
+phi_d: 0.00934618072054999  # [-0.5, 0.5] rad
 zdot_d: 1.6140049120957036  # [-1, 2] m/s
-i_c: 0.0007693643969225286  # [0, 0.01] A
+i_c: 0.0005078808652052621  # [0, 0.01] A
 r_max: 0.51537  # [0.1, 1] m
-k_f: 0.028571582067237197  # [0, 1] rad/(m/s)
-theta_b: 0.26784521836703806  # [-0.5, 0.5] rad
+k_f: 0.049271065391102105  # [0, 1] rad/(m/s)
+theta_b: 0.2806420198615451  # [-0.5, 0.5] rad
 r_0: 0.4972214589491876  # [0.1, 1] m
 r_ret: 0.45527136588244604  # [0.1, 1] m
 f_s: 4.102781582393874  # [0.5, 50] Hz
@@ -30,6 +30,6 @@ k_d: 0.0004415580837275463  # [0, 1] A/(rad/s)
 pitch_two_sided: 1  # [0, 1] -
 hold_attitude: 1  # [0, 1] -
 ext_end_on_phidot: 0  # [0, 1] -
-k_neutral: 0.3300647230779504  # [0, 2] 1
+k_neutral: 0.33307372231994  # [0, 2] 1
 switch_debounce_time: 0  # [0, 0.1] s
 phidot_ext: 0  # [-10, 10] rad/s

@@ -1,6 +1,6 @@
 set terminal pngcairo size 750,650 font 'Sans,10'
 set output 'basin.png'
-set title 'Basin, zero pitch offset: recovered within 12 strides (4/9 recovered)'
+set title 'Basin, zero pitch offset: recovered within 12 strides (7/9 recovered)'
 set xlabel 'offset of z'
 set ylabel 'offset of xd'
 set grid

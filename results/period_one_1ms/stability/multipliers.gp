@@ -1,6 +1,6 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 0.625982, stable)'
+set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 0.601860, stable)'
 set size square
 set grid
 set parametric

@@ -1,6 +1,6 @@
 set terminal pngcairo size 800,550 font 'Sans,10'
 set output 'decay.png'
-set title 'Perturbation decay: predicted |lambda| 5.141275, measured 2258488616.783367'
+set title 'Perturbation decay: predicted |lambda| 1.461348, measured 254.247399'
 set logscale y
 set format y '10^{%L}'
 set grid

@@ -1,12 +1,12 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 5.141275, unstable)'
+set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 1.461348, unstable)'
 set size square
 set grid
 set parametric
 set trange [0:2*pi]
-set xrange [-5.6554:5.6554]
-set yrange [-5.6554:5.6554]
+set xrange [-1.60748:1.60748]
+set yrange [-1.60748:1.60748]
 set xlabel 'Re {/Symbol l}'
 set ylabel 'Im {/Symbol l}'
 set key outside bottom center horizontal

@@ -1,6 +1,6 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 0.25 m/s (spectral radius excl. neutral 0.446511, stable)'
+set title 'Floquet multipliers, x_d = 0.25 m/s (spectral radius excl. neutral 0.544340, stable)'
 set size square
 set grid
 set parametric

@@ -1,6 +1,6 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 0.807030, stable)'
+set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 0.818347, stable)'
 set size square
 set grid
 set parametric

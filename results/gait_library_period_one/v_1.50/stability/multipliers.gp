@@ -1,6 +1,6 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 1.50 m/s (spectral radius excl. neutral 0.913204, stable)'
+set title 'Floquet multipliers, x_d = 1.50 m/s (spectral radius excl. neutral 1.006430, marginal)'
 set size square
 set grid
 set parametric

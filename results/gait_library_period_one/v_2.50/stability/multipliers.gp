@@ -1,6 +1,6 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 2.50 m/s (spectral radius excl. neutral 0.681731, stable)'
+set title 'Floquet multipliers, x_d = 2.50 m/s (spectral radius excl. neutral 0.665682, stable)'
 set size square
 set grid
 set parametric

@@ -1,6 +1,6 @@
 set terminal pngcairo size 800,550 font 'Sans,10'
 set output 'decay.png'
-set title 'Perturbation decay: predicted |lambda| 8.919104, measured 37283489.864338'
+set title 'Perturbation decay: predicted |lambda| 203.107396, measured 804.294322'
 set logscale y
 set format y '10^{%L}'
 set grid

@@ -1,12 +1,12 @@
 set terminal pngcairo size 700,700 font 'Sans,10'
 set output 'multipliers.png'
-set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 0.807030, stable)'
+set title 'Floquet multipliers, x_d = 1.00 m/s (spectral radius excl. neutral 203.107396, unstable)'
 set size square
 set grid
 set parametric
 set trange [0:2*pi]
-set xrange [-1.2:1.2]
-set yrange [-1.2:1.2]
+set xrange [-223.418:223.418]
+set yrange [-223.418:223.418]
 set xlabel 'Re {/Symbol l}'
 set ylabel 'Im {/Symbol l}'
 set key outside bottom center horizontal
