@@ -2,8 +2,10 @@
 # Realtime factor of hoptune's closed-loop FSM at 1.0 m/s against the MuJoCo
 # peer (../shared/peers/mujoco-kenken), on one core, alternating the two in
 # the same run so that machine noise hits both alike; prints the medians and
-# their ratio. With BASELINE=<path to an older hoptune binary> (for example a
-# build of 7ebe3fc against Debian's Simbody) it alternates that one too.
+# their ratio. With BASELINE=<absolute path to an older hoptune binary in
+# <tree>/build/apps/> (for example a build of 7ebe3fc against Debian's
+# Simbody) it alternates that one too, run in its own tree, so with that
+# revision's model file and parameter set.
 #
 #   tools/bench_vs_peer.sh [rounds=7] [seconds=10]
 #
@@ -21,13 +23,13 @@ PARAMS=${PARAMS:-results/gait_library_period_one/v_1.00/best_params.yaml}
 [ -x "$HOPTUNE" ] || { echo "bench_vs_peer: no $HOPTUNE; build first (bash .ci/build.sh)" >&2; exit 1; }
 [ -x "$MJBENCH" ] || { echo "bench_vs_peer: no MuJoCo peer at $MJBENCH; see $PEER_XML_DIR/README.md" >&2; exit 1; }
 
-rtf_hoptune() {  # binary -> realtime factor of the closed-loop case
+rtf_hoptune() {  # binary -> realtime factor of the closed-loop case (after the scheme column)
   taskset -c "$CORE" "$1" bench --case fsm --params "$PARAMS" --repeats 1 --duration "$SECONDS_SIM" \
-    | awk '/closed-loop FSM/ { for (i = 1; i <= NF; ++i) if ($i ~ /^[0-9.]+$/) { print $i; exit } }'
+    | awk '/closed-loop FSM/ { for (i = 1; i < NF; ++i) if ($i == "m/s") { print $(i + 2); exit } }'
 }
-rtf_baseline() {  # an older binary without --case: take its closed-loop row
-  taskset -c "$CORE" "$1" bench --params "$PARAMS" --repeats 1 --duration "$SECONDS_SIM" \
-    | awk '/closed-loop FSM/ { for (i = 1; i <= NF; ++i) if ($i ~ /^[0-9.]+$/ && $i !~ /^1\.0$/) { print $i; exit } }'
+rtf_baseline() {  # an older binary, in its own tree (model and params of that revision)
+  (cd "$(dirname "$1")/../.." && taskset -c "$CORE" "$1" bench --params "$PARAMS" --repeats 1 --duration "$SECONDS_SIM") \
+    | awk '/closed-loop FSM/ { for (i = 1; i < NF; ++i) if ($i == "m/s") { print $(i + 1); exit } }'
 }
 rtf_peer() {
   (cd "$PEER_XML_DIR" && taskset -c "$CORE" "$MJBENCH" act rk4 5e-4 1 "$SECONDS_SIM") \
