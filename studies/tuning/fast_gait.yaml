@@ -1,10 +1,10 @@
 # Past the paper's failure speed: a gait that runs at 2 m/s and above. The
 # hand-tuned controller of the paper deteriorates above 1.5 m/s and fails
-# beyond 2 m/s (section 5). The gait library gait_library_period_one reaches
-# 1.97 m/s mean at xdot_d = 2.25 with 6 gains and 64 evaluations per speed,
-# with the body pitched down to -24 deg. This study tunes that set again at
-# xdot_d = 2.25 with three more gains of the stance and flight (zdot_d, r_0,
-# f_s), 160 evaluations, a wider pitch band (the fast gaits lean forward
+# beyond 2 m/s (section 5). The start is the 2.25 m/s set of the gait
+# library as it was before issue 16 (1.97 m/s mean then; 1.99 m/s on the
+# model with stiction, studies/tuning/starts/library_2_25.yaml). This study
+# tunes it again at xdot_d = 2.25 with three more gains of the stance and
+# flight (zdot_d, r_0, f_s), 320 evaluations, a wider pitch band (the fast gaits lean forward
 # more; the paper's own pitch at 1 m/s was 0 ... -15 deg) and a heavier
 # tracking weight.
 name: fast_gait

@@ -61,11 +61,9 @@ stability:
   amplitude: [0.05, 0.1, 0.2]
   # When the kept fit's 90 % interval still contains 1 (undecided), the
   # whole ladder runs again with 24 pairs and its result is the report's.
-  # With 12 pairs 0.25 m/s (1.05, [0.92, 1.17]) and 1.0 m/s (0.83, [0.71,
-  # 1.04]) were undecided; 24 pairs decide both. The report keeps the first
-  # cloud's interval. Added after the search (a report-only setting: the
-  # reports were redone with `hoptune study --report-only`, the search is
-  # the one of 2026-12-15).
+  # Regenerated with the fast engine (issue 16), 12 pairs left 1.0, 1.25
+  # and 1.5 m/s undecided; 24 pairs decide the first two (library.md's
+  # footnote). The report keeps the first cloud's interval.
   pairs_undecided: 24
   # 1e-6 instead of 1e-9: the map's jitter from the 0.5 ms sampling is far
   # above the integrator's error at either (0.75 m/s, amplitude 0.1: radius

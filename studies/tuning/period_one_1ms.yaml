@@ -1,6 +1,6 @@
-# Tune at 1.0 m/s for a period-one gait. Study 1 (tune_1ms.yaml) tracks
-# 1.0 m/s on average, but its hop speeds swing by about ±0.15 m/s from stride
-# to stride: the apex return map has a complex unstable pair (angle about
+# Tune at 1.0 m/s for a period-one gait. Study 1 (tune_1ms.yaml) tracked
+# 1.0 m/s on average on the model before issue 16, but its hop speeds swung by
+# about ±0.15 m/s from stride to stride: the apex return map had a complex unstable pair (angle about
 # 110°, a three-hop speed/pitch oscillation) and the stance law switches the
 # hip current when the pitch crosses phi_d before the bottom in some strides
 # and not in others (HOLD, i1 = 0, versus PITCH), a border in the map.

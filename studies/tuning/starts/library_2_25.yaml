@@ -1,6 +1,8 @@
 # Start of studies/tuning/fast_gait.yaml: the best set of gait_library_period_one at
-# xdot_d = 2.25 m/s (results/gait_library_period_one/v_2.25/best_params.yaml, copied
-# unchanged), the fastest gait of that library: 1.97 m/s mean over 20 s.
+# xdot_d = 2.25 m/s as committed before issue 16 (then
+# results/gait_library_period_one/v_2.25/best_params.yaml, copied unchanged), the
+# fastest gait of that library: 1.97 m/s mean over 20 s on the regularized-friction
+# model; 1.99 m/s on the model with stiction (results/fast_gait/comparison.md).
 k_p: 0.003523078195510189  # [0, 1] A/rad
 phi_d: -0.16966690071624962  # [-0.5, 0.5] rad
 zdot_d: 1.6140049120957036  # [-1, 2] m/s
