@@ -263,7 +263,9 @@ TEST(StictionTest, StandingRobotDoesNotCreep) {
     mp.contact.friction_model = fm;
     mp.simulation.integrator = IntegratorScheme::kRkm;
     KenkenModel model(mp);
-    SimTK::State s = model.initialState({InitialCondition::Kind::kStanding});
+    InitialCondition standing;
+    standing.kind = InitialCondition::Kind::kStanding;
+    SimTK::State s = model.initialState(standing);
     model.system().realize(s, SimTK::Stage::Velocity);
     const double x0 = model.contact().evaluate(s).p_WT[0];
     SimTK::RungeKuttaMersonIntegrator integ(model.system());
