@@ -312,6 +312,19 @@ Sample KenkenModel::sample(const SimTK::State& s) const {
   return out;
 }
 
+Sample KenkenModel::hopSample(const SimTK::State& s) const {
+  system_.realize(s, SimTK::Stage::Velocity);
+  Sample out;
+  out.t = s.getTime();
+  out.q = configuration(s);
+  out.u = velocity(s);
+  out.foot_switch = contact_->evaluate(s).normal > params_.contact.switch_threshold;
+  out.hip_supply_energy = hip_->supplyEnergy(s);
+  out.knee_supply_energy = knee_->supplyEnergy(s);
+  if (sampler_->source() != nullptr) out.phase = sampler_->source()->phase();
+  return out;
+}
+
 void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::string& path,
                    const ControllerSnapshot* controller) {
   nlohmann::json j;

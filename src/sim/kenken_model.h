@@ -127,6 +127,11 @@ class KenkenModel {
 
   /// Full output row (needs Stage::Acceleration for the flows; realizes it).
   Sample sample(const SimTK::State& s) const;
+  /// Only what HopDetector reads (time, configuration, foot switch, supply
+  /// energies), computed exactly as sample() does; the rest is left at its
+  /// defaults. For runs that keep no time series: the full row costs about
+  /// as much as a dynamics evaluation at every output.
+  Sample hopSample(const SimTK::State& s) const;
   EnergyTerms energy(const SimTK::State& s) const;
   /// Why the robot counts as fallen, or nothing. Needs Stage::Position.
   std::optional<std::string> fallReason(const SimTK::State& s) const;

@@ -41,6 +41,21 @@ const Tableau& dormandPrince() {
   return t;
 }
 
+/// y += c x, element by element, without the temporary vector that
+/// SimTK's `y += c * x` allocates (the same operations, so the same bits).
+void addScaled(SimTK::Vector& y, double c, const SimTK::Vector& x) {
+  double* py = y.updContiguousScalarData();
+  const double* px = x.getContiguousScalarData();
+  for (int i = 0, n = y.size(); i < n; ++i) py[i] += c * px[i];
+}
+
+/// y = x, element by element, into a vector of the same size.
+void assign(SimTK::Vector& y, const SimTK::Vector& x) {
+  double* py = y.updContiguousScalarData();
+  const double* px = x.getContiguousScalarData();
+  for (int i = 0, n = y.size(); i < n; ++i) py[i] = px[i];
+}
+
 constexpr double kSafety = 0.9, kMinShrink = 0.1, kMaxGrow = 5.0;
 constexpr double kMinStep = 1e-12;  // [s]
 constexpr long kMaxAttemptsPerCall = 2000000;
@@ -162,17 +177,17 @@ double SampledIntegrator::attempt(double h, double t_end, bool always_end) {
   const int last = tb.stages - 1;
   if (!tb.fsal) {
     for (int i = 1; i < tb.stages; ++i) {
-      stage_y_ = y_;
+      assign(stage_y_, y_);
       for (int j = 0; j < i; ++j)
-        if (tb.a[i][j] != 0) stage_y_ += (h * tb.a[i][j]) * k_[j];
+        if (tb.a[i][j] != 0) addScaled(stage_y_, h * tb.a[i][j], k_[j]);
       evaluate(t + tb.c[i] * h, stage_y_, k_[i]);
     }
-    y_new_ = y_;
+    assign(y_new_, y_);
     for (int i = 0; i < tb.stages; ++i)
-      if (tb.b[i] != 0) y_new_ += (h * tb.b[i]) * k_[i];
+      if (tb.b[i] != 0) addScaled(y_new_, h * tb.b[i], k_[i]);
     err_ = 0.0;
     for (int i = 0; i < tb.stages; ++i)
-      if (tb.e[i] != 0) err_ += (h * tb.e[i]) * k_[i];
+      if (tb.e[i] != 0) addScaled(err_, h * tb.e[i], k_[i]);
     for (int i = 0; i < err_.size(); ++i)
       if (!std::isfinite(y_new_[i]) || !std::isfinite(err_[i]))
         return std::numeric_limits<double>::infinity();
@@ -187,9 +202,9 @@ double SampledIntegrator::attempt(double h, double t_end, bool always_end) {
     return norm;
   }
   for (int i = 1; i <= last; ++i) {
-    stage_y_ = y_;
+    assign(stage_y_, y_);
     for (int j = 0; j < i; ++j)
-      if (tb.a[i][j] != 0) stage_y_ += (h * tb.a[i][j]) * k_[j];
+      if (tb.a[i][j] != 0) addScaled(stage_y_, h * tb.a[i][j], k_[j]);
     if (i < last) {
       evaluate(t + tb.c[i] * h, stage_y_, k_[i]);
       continue;
@@ -206,7 +221,7 @@ double SampledIntegrator::attempt(double h, double t_end, bool always_end) {
   }
   err_ = 0.0;
   for (int i = 0; i < tb.stages; ++i)
-    if (tb.e[i] != 0) err_ += (h * tb.e[i]) * k_[i];
+    if (tb.e[i] != 0) addScaled(err_, h * tb.e[i], k_[i]);
   for (int i = 0; i < err_.size(); ++i)
     if (!std::isfinite(y_new_[i]) || !std::isfinite(err_[i]))
       return std::numeric_limits<double>::infinity();

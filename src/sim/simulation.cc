@@ -181,7 +181,7 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
     stepper->initialize(state);
     started = true;
     auto record = [&](const SimTK::State& s) {
-      const Sample smp = model.sample(s);
+      const Sample smp = options.record ? model.sample(s) : model.hopSample(s);
       hops.add(smp);
       if (options.record) result.samples.push_back(smp);
     };
