@@ -23,15 +23,13 @@ foreach(k RANGE ${_last})
             --report ${CMAKE_BINARY_DIR}/${_name}.md)
   # COST puts the shards first in ctest's queue, so the short unit tests fill
   # the gaps instead of leaving a shard to run alone at the end. Measured on
-  # 2026-12-17 (fresh clone of 183b9a9, ctest -j2, two shards at a time):
-  # 1206, 916, 686 and 825 s, the whole suite 2090 s. Most of it is CPU, not
-  # idle time: the library's eleven regression ladders (two of them with the
-  # 24-pair second cloud, whose first 12 pairs come from the first cloud's
-  # strides), period_one_1ms's 24-pair ladder at accuracy 1e-9, and 20
-  # re-simulations of 20 s. Timeout 3600 s: about three times the longest
-  # shard, so a much slower machine still passes and a hang still ends.
+  # 2026-12-18 (fresh clone of a8ca60a, the fast engine of issue 16, ctest -j2,
+  # two shards at a time): 98, 60, 164 and 78 s, the whole suite 246 s (it was
+  # 686-1206 s per shard and 2090 s in all on 2026-12-17). Timeout 1200 s:
+  # about seven times the longest shard, so a much slower machine still
+  # passes and a hang still ends.
   set_tests_properties(${_name} PROPERTIES
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     COST 1000
-    TIMEOUT 3600)
+    TIMEOUT 1200)
 endforeach()
