@@ -26,6 +26,10 @@ const char* toString(EndReason r) {
 
 namespace {
 
+/// The largest |start time| and duration a run accepts [s]: far beyond any
+/// experiment, and small enough that the 0.5 ms sample clock stays exact.
+constexpr double kMaxStartTime = 1e6;
+
 bool finiteState(const SimTK::State& s) {
   for (const auto* v : {&s.getQ(), &s.getU(), &s.getZ()})
     for (int i = 0; i < v->size(); ++i)
@@ -156,7 +160,25 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
   model.apex().stopAfter(options.stop_at_apex, state.getTime() + options.apex_after);
   HopDetector hops;
 
+  // Settings no integrator can honour end the run at once, with the reason,
+  // instead of hanging or overflowing the sample clock (a start time of
+  // 1e300 s from a state file, a NaN duration, an accuracy out of range).
   const double accuracy = options.accuracy > 0 ? options.accuracy : sp.accuracy;
+  std::string refused;
+  if (!std::isfinite(state.getTime()) || std::abs(state.getTime()) > kMaxStartTime)
+    refused = "start time " + std::to_string(state.getTime()) + " s is outside [-1e6, 1e6] s";
+  else if (!(options.duration > 0) || !std::isfinite(options.duration) ||
+           options.duration > kMaxStartTime)
+    refused = "duration " + std::to_string(options.duration) + " s is outside (0, 1e6] s";
+  else if (!(accuracy > 0 && accuracy <= 0.1))
+    refused = "accuracy " + std::to_string(accuracy) + " is outside (0, 0.1]";
+  if (!refused.empty()) {
+    sum.end = EndReason::kIntegratorFailure;
+    sum.detail = "refused before integrating: " + refused;
+    result.final_state = state;
+    sampler.setSource(nullptr);
+    return result;
+  }
   std::unique_ptr<Stepper> stepper;
   if (sp.integrator == IntegratorScheme::kSampled)
     stepper = std::make_unique<SampledStepper>(model, accuracy);

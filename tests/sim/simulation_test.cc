@@ -123,6 +123,34 @@ TEST(SimulationTest, ToppledRobotEndsWithFell) {
   EXPECT_GT(last.q.phi, 0.6);
 }
 
+TEST(SimulationTest, SettingsNoIntegratorCanHonourAreRefusedAtOnce) {
+  // A start time far out (a damaged state file), a NaN or negative
+  // duration and an accuracy out of range each end the run before any
+  // step, as an integrator failure with the reason, for both schemes.
+  for (IntegratorScheme scheme : {IntegratorScheme::kSampled, IntegratorScheme::kRkm}) {
+    ModelParams mp;
+    mp.simulation.integrator = scheme;
+    KenkenModel model(mp);
+    auto run = [&](double t0, double duration, double accuracy) {
+      SimTK::State s = model.initialState(InitialCondition{});
+      s.setTime(t0);
+      RunOptions opt;
+      opt.duration = duration;
+      opt.accuracy = accuracy;
+      return runSimulationFrom(model, nullptr, s, opt).summary;
+    };
+    for (const RunSummary& r : {run(1e300, 1.0, 0), run(-2e6, 1.0, 0), run(0, std::nan(""), 0),
+                                run(0, -1.0, 0), run(0, 1.0, 0.5)}) {
+      EXPECT_EQ(r.end, EndReason::kIntegratorFailure) << toString(scheme);
+      EXPECT_TRUE(contains(r.detail, "refused before integrating")) << r.detail;
+      EXPECT_EQ(r.steps, 0);
+    }
+    // The bounds themselves are accepted.
+    const RunSummary ok = run(1e6 - 0.01, 0.01, 0);
+    EXPECT_NE(ok.end, EndReason::kIntegratorFailure) << ok.detail;
+  }
+}
+
 TEST(SimulationTest, StateJsonRoundTripIsExact) {
   KenkenModel model{ModelParams{}};
   SimTK::State s = model.defaultState();
