@@ -8,6 +8,7 @@
 #include "controller/hardware_params.h"
 #include "hoptune/commands.h"
 #include "sim/hardware_export.h"
+#include "sim/process.h"
 
 namespace hoptune::app {
 namespace {
@@ -24,14 +25,10 @@ struct ExportArgs {
 
 // `git describe` of the source tree this binary was built from, or empty.
 std::string sourceRevision() {
-  const std::string command = std::string("git -C '") + HOPTUNE_SOURCE_DIR +
-                              "' describe --always --dirty --abbrev=40 2>/dev/null";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return "";
-  char buffer[256] = {};
-  std::string text;
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) text += buffer;
-  if (::pclose(pipe) != 0) return "";
+  const auto out = sim::captureProgram(
+      {{"git", "-C", HOPTUNE_SOURCE_DIR, "describe", "--always", "--dirty", "--abbrev=40"}});
+  if (!out) return "";
+  std::string text = *out;
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   return text;
 }

@@ -10,17 +10,11 @@
 #include <sstream>
 
 #include "sim/atomic_file.h"
+#include "sim/process.h"
 
 namespace hoptune::optimize {
 
 namespace {
-
-// Quoting for a POSIX shell command line.
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // Quoting for a gnuplot single-quoted string ('' is a literal quote).
 std::string gnuplotQuote(const std::string& s) {
@@ -42,14 +36,13 @@ PlotResult render(const std::string& dir, const std::string& stem, const std::st
     r.message = e.what();
     return r;
   }
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (!sim::programOnPath("gnuplot")) {
     r.message = "gnuplot is not installed (apt-get install gnuplot-nox)";
     return r;
   }
   const std::string log = stem + ".gp.log";
-  const std::string cmd = "cd " + shellQuote(dir) + " && gnuplot " + shellQuote(stem + ".gp") +
-                          " 2>" + shellQuote(log);
-  if (std::system(cmd.c_str()) != 0) {
+  // No shell: gnuplot starts in `dir` with the script's name as its argument.
+  if (sim::runProgram({{"gnuplot", stem + ".gp"}, dir, dir + "/" + log}) != 0) {
     r.message = "gnuplot failed, see " + dir + "/" + log;
     return r;
   }

@@ -18,6 +18,7 @@
 #include "sim/atomic_file.h"
 #include "sim/run_output.h"
 #include "sim/speed_sweep.h"
+#include "sim/process.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -385,21 +386,17 @@ controller::FsmParams applyValues(const Study& study, controller::FsmParams base
 }
 
 std::string gitRevision(const std::string& dir) {
-  auto run = [](const std::string& cmd) {
-    std::string out;
-    if (FILE* p = popen(cmd.c_str(), "r")) {
-      char b[256];
-      while (std::fgets(b, sizeof b, p)) out += b;
-      if (pclose(p) != 0) return std::string();
-    }
+  // git without a shell: `dir` is one argument, never parsed.
+  auto run = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {"git", "-C", dir});
+    std::string out = sim::captureProgram({args}).value_or("");
     while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
     return out;
   };
-  const std::string q = "'" + dir + "'";
-  const std::string sha = run("git -C " + q + " rev-parse HEAD 2>/dev/null");
+  const std::string sha = run({"rev-parse", "HEAD"});
   if (sha.empty()) return "unknown";
   const std::string dirty =
-      run("git -C " + q + " status --porcelain --untracked-files=no -- src apps studies 2>/dev/null");
+      run({"status", "--porcelain", "--untracked-files=no", "--", "src", "apps", "studies"});
   return dirty.empty() ? sha : sha + "-dirty";
 }
 

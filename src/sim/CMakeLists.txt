@@ -18,6 +18,7 @@ add_library(hoptune_sim
   recording_source.cc
   run_output.cc
   scenario.cc
+  process.cc
   sampled_integrator.cc
   simulation.cc
   speed_sweep.cc

@@ -1,5 +1,7 @@
 #include "sim/run_output.h"
 
+#include "sim/process.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -159,13 +161,13 @@ nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
 }
 
 bool runGnuplot(const std::string& script, const std::string& script_path, std::string* error) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (!programOnPath("gnuplot")) {
     if (error) *error = "gnuplot is not installed (apt-get install gnuplot-nox)";
     return false;
   }
   writeFileAtomic(script_path, script);
-  const std::string cmd = "gnuplot '" + script_path + "' 2>'" + script_path + ".log'";
-  if (std::system(cmd.c_str()) != 0) {
+  // No shell: the script's path goes to gnuplot as one argument.
+  if (runProgram({{"gnuplot", script_path}, "", script_path + ".log"}) != 0) {
     if (error) *error = "gnuplot failed, see " + script_path + ".log";
     return false;
   }

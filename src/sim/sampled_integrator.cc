@@ -185,13 +185,8 @@ double SampledIntegrator::attempt(double h, double t_end, bool always_end) {
     assign(y_new_, y_);
     for (int i = 0; i < tb.stages; ++i)
       if (tb.b[i] != 0) addScaled(y_new_, h * tb.b[i], k_[i]);
-    err_ = 0.0;
-    for (int i = 0; i < tb.stages; ++i)
-      if (tb.e[i] != 0) addScaled(err_, h * tb.e[i], k_[i]);
-    for (int i = 0; i < err_.size(); ++i)
-      if (!std::isfinite(y_new_[i]) || !std::isfinite(err_[i]))
-        return std::numeric_limits<double>::infinity();
-    const double norm = errorNorm(err_);
+    const double norm = estimateError(h);
+    if (!std::isfinite(norm)) return norm;
     if (norm <= accuracy_ || always_end) {  // only a step kept needs f at its end
       cand_.setTime(t_end);
       cand_.updY() = y_new_;
@@ -219,6 +214,11 @@ double SampledIntegrator::attempt(double h, double t_end, bool always_end) {
     k_[i] = cand_.getYDot();
     f_new_ = k_[i];
   }
+  return estimateError(h);
+}
+
+double SampledIntegrator::estimateError(double h) {
+  const Tableau& tb = *tableau_;
   err_ = 0.0;
   for (int i = 0; i < tb.stages; ++i)
     if (tb.e[i] != 0) addScaled(err_, h * tb.e[i], k_[i]);

@@ -104,6 +104,9 @@ class SampledIntegrator {
   /// and cand_ and returns the error norm.
   double attempt(double h, double t_end, bool always_end = false);
   double errorNorm(const SimTK::Vector& err) const;
+  /// err_ from the stages k_ of a step of size h, and its norm (infinite
+  /// if the new solution or the estimate is not finite).
+  double estimateError(double h);
   /// The candidate (realized by attempt()) becomes the current state.
   void accept(double t_new);
   void computeScales();

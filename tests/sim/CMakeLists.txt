@@ -59,3 +59,6 @@ hoptune_add_test(sim_sampled_integrator_test
 hoptune_add_test(sim_accuracy_contract_test
   SOURCES accuracy_contract_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_process_test
+  SOURCES process_test.cc
+  LIBS hoptune_sim)
