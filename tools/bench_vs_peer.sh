@@ -46,9 +46,17 @@ for ((r = 1; r <= ROUNDS; ++r)); do
 done
 mh=$(printf '%s\n' "${H[@]}" | median)
 mp=$(printf '%s\n' "${P[@]}" | median)
+# Per-round ratios: the two runs of a round share the machine's state, so
+# their median is steadier than the ratio of the two medians when the
+# machine's speed drifts during the run.
+RP=(); RB=()
+for ((r = 0; r < ROUNDS; ++r)); do
+  RP+=("$(awk -v a="${H[r]}" -v b="${P[r]}" 'BEGIN { print a / b }')")
+  if [ -n "${BASELINE:-}" ]; then RB+=("$(awk -v a="${H[r]}" -v b="${B[r]}" 'BEGIN { print a / b }')"); fi
+done
 echo "median realtime factor over $ROUNDS rounds of $SECONDS_SIM s on core $CORE:"
-echo "  hoptune $mh, MuJoCo peer $mp, ratio hoptune/peer $(awk -v a="$mh" -v b="$mp" 'BEGIN { printf "%.2f", a / b }')"
+echo "  hoptune $mh, MuJoCo peer $mp, ratio of medians $(awk -v a="$mh" -v b="$mp" 'BEGIN { printf "%.2f", a / b }'), median per-round ratio hoptune/peer $(printf '%s\n' "${RP[@]}" | median)"
 if [ -n "${BASELINE:-}" ]; then
   mb=$(printf '%s\n' "${B[@]}" | median)
-  echo "  baseline $mb, ratio hoptune/baseline $(awk -v a="$mh" -v b="$mb" 'BEGIN { printf "%.1f", a / b }')"
+  echo "  baseline $mb, ratio of medians $(awk -v a="$mh" -v b="$mb" 'BEGIN { printf "%.1f", a / b }'), median per-round ratio hoptune/baseline $(printf '%s\n' "${RB[@]}" | median)"
 fi
