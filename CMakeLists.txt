@@ -24,6 +24,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 
 add_subdirectory(src/controller)
+add_subdirectory(src/robot)
 add_subdirectory(src/sim)
 add_subdirectory(src/optimize)
 add_subdirectory(apps)

@@ -16,7 +16,7 @@ target_link_libraries(hoptune PRIVATE hoptune_optimize hoptune_sim CLI11::CLI11 
 target_compile_definitions(hoptune PRIVATE HOPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HOPTUNE_VERSION="${PROJECT_VERSION}")
 
-# hoptune-controller: the lean robot-side binary. It links hoptune_controller
+# hoptune-controller: the lean robot-side binary. It links hoptune_robot
 # only (and through it yaml-cpp): no Simbody, NLopt, Ipopt, pagmo, TBB or
 # OpenMP.
 add_executable(hoptune-controller
@@ -25,4 +25,4 @@ add_executable(hoptune-controller
   hoptune_controller/allocation_counter.cc)
 hoptune_target_defaults(hoptune-controller)
 target_include_directories(hoptune-controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hoptune-controller PRIVATE hoptune_controller)
+target_link_libraries(hoptune-controller PRIVATE hoptune_robot)

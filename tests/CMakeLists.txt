@@ -17,6 +17,7 @@ function(hoptune_add_test name)
 endfunction()
 
 add_subdirectory(controller)
+add_subdirectory(robot)
 add_subdirectory(sim)
 add_subdirectory(optimize)
 add_subdirectory(apps)

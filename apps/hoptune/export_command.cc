@@ -5,7 +5,7 @@
 #include <memory>
 #include <optional>
 
-#include "controller/hardware_params.h"
+#include "robot/hardware_params.h"
 #include "hoptune/commands.h"
 #include "sim/hardware_export.h"
 #include "sim/process.h"
@@ -41,7 +41,7 @@ int runExport(const ExportArgs& a) {
   request.git_revision = a.git_revision.empty() ? sourceRevision() : a.git_revision;
   if (a.have_speed) request.speed = a.speed;
   request.resolve = resolveDataPath;
-  const controller::HardwareParams hw = sim::exportHardwareParams(request, a.out);
+  const robot::HardwareParams hw = sim::exportHardwareParams(request, a.out);
   std::printf("export: wrote %s (schema %d, robot %s, model %s hash %s, source %s, revision %s)\n",
               a.out.c_str(), hw.schema_version, hw.robot_model.c_str(), hw.model_file.c_str(),
               hw.model_hash.c_str(), hw.source_study.c_str(), hw.git_revision.c_str());

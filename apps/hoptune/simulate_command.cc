@@ -142,7 +142,7 @@ int runSimulate(const SimulateArgs& a) {
   std::unique_ptr<sim::UdpSource> udp;
   if (a.controller.rfind("udp://", 0) == 0) {
     // Hardware in the loop: a running hoptune-controller is the controller.
-    udp = std::make_unique<sim::UdpSource>(controller::parseUdpUrl(a.controller),
+    udp = std::make_unique<sim::UdpSource>(robot::parseUdpUrl(a.controller),
                                            a.controller_timeout_ms / 1000.0);
     source = udp.get();
     run.input_kind = "udp";

@@ -18,17 +18,18 @@
 #include <string>
 #include <vector>
 
-#include "controller/frame_protocol.h"
-#include "controller/hardware_params.h"
-#include "controller/robot_loop.h"
-#include "controller/stream_log.h"
-#include "controller/udp_link.h"
+#include "robot/frame_protocol.h"
+#include "robot/hardware_params.h"
+#include "robot/robot_loop.h"
+#include "robot/stream_log.h"
+#include "robot/udp_link.h"
 #include "hoptune_controller/allocation_counter.h"
 
 namespace hoptune::app {
 namespace {
 
 namespace ctl = hoptune::controller;
+namespace robot = hoptune::robot;
 
 constexpr const char* kUsage =
     "usage:\n"
@@ -148,10 +149,10 @@ class EventLog {
     if (owned_) ::close(fd_);
   }
 
-  void write(const ctl::LoopEvents& events) {
+  void write(const robot::LoopEvents& events) {
     for (std::size_t i = 0; i < events.size; ++i) {
       char line[256];
-      std::size_t n = ctl::formatEvent(events.items[i], line, sizeof line - 1);
+      std::size_t n = robot::formatEvent(events.items[i], line, sizeof line - 1);
       line[n++] = '\n';
       writeAll(line, n);
     }
@@ -209,55 +210,55 @@ void writeFileAtomic(const std::string& path, const std::string& content) {
   }
 }
 
-void printStats(const char* mode, const ctl::LoopState& s, std::uint64_t allocations) {
+void printStats(const char* mode, const robot::LoopState& s, std::uint64_t allocations) {
   std::printf("hoptune-controller: %s: %" PRIu64 " frames: %" PRIu64 " ok, %" PRIu64
               " held, %" PRIu64 " safe; %" PRIu64 " undecodable, %" PRIu64
               " missing; state %s%s%s; heap allocations in the loop: %" PRIu64 "\n",
               mode, s.safety.frames, s.replies_ok, s.replies_held, s.replies_safe, s.decode_errors,
               s.safety.missing, s.safety.safe ? "SAFE (" : "running",
-              s.safety.safe ? ctl::toString(s.safety.safe_reason) : "", s.safety.safe ? ")" : "",
+              s.safety.safe ? robot::toString(s.safety.safe_reason) : "", s.safety.safe ? ")" : "",
               allocations);
   std::fflush(stdout);
 }
 
 constexpr double kMaxWait = 0.1;  // [s]
 
-int runListen(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
-  ctl::UdpSocket socket(ctl::parseEndpoint(o.listen));
+int runListen(const Options& o, const robot::LoopConfig& config, EventLog& log) {
+  robot::UdpSocket socket(robot::parseEndpoint(o.listen));
   installSignalHandlers();
   std::printf("hoptune-controller: listening on %s (watchdog %g ms, clock %s)\n",
-              ctl::toString(socket.local()).c_str(), o.watchdog_ms, o.clock.c_str());
+              robot::toString(socket.local()).c_str(), o.watchdog_ms, o.clock.c_str());
   std::fflush(stdout);
 
-  ctl::LoopState state = ctl::initialLoopState(config);
-  ctl::LoopEvents events;
-  ctl::CommandFrame reply;
-  ctl::CommandFrameBytes reply_bytes;
-  std::uint8_t buffer[2 * ctl::kSensorFrameSize];
-  ctl::UdpPeer peer, from;
+  robot::LoopState state = robot::initialLoopState(config);
+  robot::LoopEvents events;
+  robot::CommandFrame reply;
+  robot::CommandFrameBytes reply_bytes;
+  std::uint8_t buffer[2 * robot::kSensorFrameSize];
+  robot::UdpPeer peer, from;
   bool have_peer = false;
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t allocations_before = allocationCount();
   while (g_stop == 0) {
     // Wake at the watchdog deadline, and at least every 100 ms so that a
     // stop signal that lands just before the wait is not missed for long.
-    const double deadline = ctl::watchdogDeadline(config.safety, state.safety);
+    const double deadline = robot::watchdogDeadline(config.safety, state.safety);
     const double timeout = config.frame_clock || std::isinf(deadline)
                                ? kMaxWait
                                : std::clamp(deadline - secondsSince(start), 0.0, kMaxWait);
     const long n = socket.receive(buffer, sizeof buffer, timeout, from);
-    if (n == ctl::UdpSocket::kInterrupted) continue;
+    if (n == robot::UdpSocket::kInterrupted) continue;
     const double now = secondsSince(start);
     events.size = 0;
-    if (n == ctl::UdpSocket::kTimeout) {
+    if (n == robot::UdpSocket::kTimeout) {
       // No frame before the watchdog deadline: safe state, and tell the robot.
-      if (ctl::handleIdle(now, config, state, reply, events) && have_peer) {
-        ctl::encodeCommandFrame(reply, reply_bytes);
+      if (robot::handleIdle(now, config, state, reply, events) && have_peer) {
+        robot::encodeCommandFrame(reply, reply_bytes);
         socket.send(reply_bytes.data(), reply_bytes.size(), peer);
       }
-    } else if (ctl::handleDatagram(buffer, static_cast<std::size_t>(n), now, config, state, reply,
+    } else if (robot::handleDatagram(buffer, static_cast<std::size_t>(n), now, config, state, reply,
                                    events)) {
-      ctl::encodeCommandFrame(reply, reply_bytes);
+      robot::encodeCommandFrame(reply, reply_bytes);
       socket.send(reply_bytes.data(), reply_bytes.size(), from);
       peer = from;
       have_peer = true;
@@ -268,28 +269,28 @@ int runListen(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
   return 0;
 }
 
-std::vector<ctl::SensorFrame> framesOf(const std::vector<ctl::SensorLogRow>& rows) {
-  std::vector<ctl::SensorFrame> frames;
+std::vector<robot::SensorFrame> framesOf(const std::vector<robot::SensorLogRow>& rows) {
+  std::vector<robot::SensorFrame> frames;
   frames.reserve(rows.size());
-  for (const ctl::SensorLogRow& row : rows)
-    frames.push_back(ctl::SensorFrame{row.seq, row.reading});
+  for (const robot::SensorLogRow& row : rows)
+    frames.push_back(robot::SensorFrame{row.seq, row.reading});
   return frames;
 }
 
-int runReplay(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
-  const std::vector<ctl::SensorFrame> frames = framesOf(ctl::readSensorLog(o.replay));
-  std::vector<ctl::CommandFrame> commands;
+int runReplay(const Options& o, const robot::LoopConfig& config, EventLog& log) {
+  const std::vector<robot::SensorFrame> frames = framesOf(robot::readSensorLog(o.replay));
+  std::vector<robot::CommandFrame> commands;
   commands.reserve(frames.size());
-  ctl::LoopState state = ctl::initialLoopState(config);
-  ctl::LoopEvents events;
+  robot::LoopState state = robot::initialLoopState(config);
+  robot::LoopEvents events;
   const std::uint64_t allocations_before = allocationCount();
-  for (const ctl::SensorFrame& frame : frames) {
+  for (const robot::SensorFrame& frame : frames) {
     events.size = 0;
-    commands.push_back(ctl::handleFrame(frame, 0.0, config, state, events));
+    commands.push_back(robot::handleFrame(frame, 0.0, config, state, events));
     log.write(events);
   }
   const std::uint64_t allocations = allocationCount() - allocations_before;
-  writeFileAtomic(o.out, ctl::commandLogCsv(commands));
+  writeFileAtomic(o.out, robot::commandLogCsv(commands));
   printStats("replayed", state, allocations);
   std::printf("hoptune-controller: wrote %s (%zu commands)\n", o.out.c_str(), commands.size());
   return 0;
@@ -297,14 +298,14 @@ int runReplay(const Options& o, const ctl::LoopConfig& config, EventLog& log) {
 
 // A hopping-like stream for the benchmark when no recording is given: 2 Hz
 // hops, the foot switch closed for 0.15 s of each 0.5 s.
-std::vector<ctl::SensorFrame> syntheticFrames(double period) {
+std::vector<robot::SensorFrame> syntheticFrames(double period) {
   constexpr double kTwoPi = 6.283185307179586;
-  std::vector<ctl::SensorFrame> frames;
+  std::vector<robot::SensorFrame> frames;
   const int count = static_cast<int>(std::lround(1.0 / period));
   for (int k = 0; k < count; ++k) {
     const double t = k * period;
     const double phase = std::fmod(t, 0.5);
-    ctl::SensorFrame f;
+    robot::SensorFrame f;
     f.seq = static_cast<std::uint64_t>(k) + 1;
     f.reading.t = t;
     f.reading.x = 1.0 * t;
@@ -325,36 +326,36 @@ double percentile(std::vector<double> values, double p) {
   return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-int runBench(const Options& o, const ctl::LoopConfig& config) {
-  const std::vector<ctl::SensorFrame> frames = o.replay.empty()
+int runBench(const Options& o, const robot::LoopConfig& config) {
+  const std::vector<robot::SensorFrame> frames = o.replay.empty()
                                                    ? syntheticFrames(config.params.sample_period)
-                                                   : framesOf(ctl::readSensorLog(o.replay));
+                                                   : framesOf(robot::readSensorLog(o.replay));
   if (frames.empty()) throw std::runtime_error("bench: the stream is empty");
-  std::vector<ctl::SensorFrameBytes> datagrams(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) ctl::encodeSensorFrame(frames[i], datagrams[i]);
+  std::vector<robot::SensorFrameBytes> datagrams(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) robot::encodeSensorFrame(frames[i], datagrams[i]);
 
   using Clock = std::chrono::steady_clock;
   const std::size_t n = static_cast<std::size_t>(o.bench);
   std::vector<double> loop_us(n), step_us(n);
-  ctl::LoopState state;
-  ctl::LoopEvents events;
-  ctl::CommandFrame reply;
-  ctl::CommandFrameBytes reply_bytes;
+  robot::LoopState state;
+  robot::LoopEvents events;
+  robot::CommandFrame reply;
+  robot::CommandFrameBytes reply_bytes;
   std::uint64_t ok = 0;
   const std::uint64_t allocations_before = allocationCount();
   // One loop pass: decode, safety monitor, FSM step, saturation, encode. The
   // stream restarts from a fresh state at each pass over it.
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = k % frames.size();
-    if (i == 0) state = ctl::initialLoopState(config);
+    if (i == 0) state = robot::initialLoopState(config);
     events.size = 0;
     const auto t0 = Clock::now();
-    ctl::handleDatagram(datagrams[i].data(), datagrams[i].size(), 0.0, config, state, reply,
+    robot::handleDatagram(datagrams[i].data(), datagrams[i].size(), 0.0, config, state, reply,
                         events);
-    ctl::encodeCommandFrame(reply, reply_bytes);
+    robot::encodeCommandFrame(reply, reply_bytes);
     const auto t1 = Clock::now();
     loop_us[k] = std::chrono::duration<double, std::micro>(t1 - t0).count();
-    ok += reply.status == ctl::CommandStatus::OK;
+    ok += reply.status == robot::CommandStatus::OK;
   }
   // controller::step() alone on the same readings.
   ctl::FsmState fsm;
@@ -395,15 +396,15 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "hoptune-controller: %s\n\n%s", e.what(), kUsage);
     return 2;
   }
-  ctl::HardwareParams hw;
+  robot::HardwareParams hw;
   try {
-    hw = ctl::readHardwareParams(o.params);
+    hw = robot::readHardwareParams(o.params);
   } catch (const ctl::ParamError& e) {
     std::fprintf(stderr, "hoptune-controller: refusing the parameter file: %s\n", e.what());
     return 2;
   }
-  const ctl::LoopConfig config =
-      ctl::loopConfig(hw, o.watchdog_ms / 1000.0, o.clock == "frame" || !o.replay.empty());
+  const robot::LoopConfig config =
+      robot::loopConfig(hw, o.watchdog_ms / 1000.0, o.clock == "frame" || !o.replay.empty());
   std::printf(
       "hoptune-controller: loaded %s: schema %d, robot %s, model %s (hash %s), source %s, "
       "revision %s; i1_max %g A, i2_max %g A, xdot_d %g m/s\n",
@@ -426,7 +427,7 @@ int run(int argc, char** argv) {
     std::fprintf(stderr,
                  "hoptune-controller: nothing to do (give --listen, --replay or --bench)\n");
     return 2;
-  } catch (const ctl::StreamLogError& e) {
+  } catch (const robot::StreamLogError& e) {
     std::fprintf(stderr, "hoptune-controller: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -29,7 +29,7 @@ add_library(hoptune_sim
 hoptune_target_defaults(hoptune_sim)
 target_include_directories(hoptune_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hoptune_sim
-  PUBLIC hoptune_controller SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json
+  PUBLIC hoptune_controller hoptune_robot SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)
 # The Simbody library configured against (cmake/HoptuneFlags.cmake), for
 # `hoptune --version` and `bench`; only this file recompiles when it changes.

@@ -47,8 +47,8 @@ StudyInfo readStudyInfo(const std::string& path) {
   return info;
 }
 
-controller::HardwareLimits hardwareLimitsFromModel(const ModelParams& model) {
-  controller::HardwareLimits limits;
+robot::HardwareLimits hardwareLimitsFromModel(const ModelParams& model) {
+  robot::HardwareLimits limits;
   const LegParams& leg = model.leg;
   limits.current_max = model.hydraulics.rated_current;
   limits.hip_min = leg.hip_min;
@@ -66,7 +66,7 @@ controller::HardwareLimits hardwareLimitsFromModel(const ModelParams& model) {
   return limits;
 }
 
-controller::HardwareParams prepareExport(const ExportRequest& request) {
+robot::HardwareParams prepareExport(const ExportRequest& request) {
   namespace fs = std::filesystem;
   const bool from_study = !request.study_dir.empty();
   if (from_study == !request.params_file.empty()) {
@@ -74,7 +74,7 @@ controller::HardwareParams prepareExport(const ExportRequest& request) {
         "export: give exactly one of a parameter file (--params) or a study "
         "folder (--study)");
   }
-  controller::HardwareParams hw;
+  robot::HardwareParams hw;
   std::string params_path, model_file = request.model_file;
   std::optional<std::string> recorded_hash;
   std::string info_path;
@@ -150,16 +150,16 @@ controller::HardwareParams prepareExport(const ExportRequest& request) {
   hw.limits = hardwareLimitsFromModel(model);
   hw.params = params;
   // Validate the set against the hardware (throws naming the field).
-  controller::validateForHardware(hw.params, hw.limits, params_path);
+  robot::validateForHardware(hw.params, hw.limits, params_path);
   return hw;
 }
 
-controller::HardwareParams exportHardwareParams(const ExportRequest& request,
+robot::HardwareParams exportHardwareParams(const ExportRequest& request,
                                                 const std::string& out) {
-  const controller::HardwareParams hw = prepareExport(request);
+  const robot::HardwareParams hw = prepareExport(request);
   // The text is complete before the file is opened; the rename makes it
   // appear whole or not at all.
-  const std::string text = controller::hardwareParamsToText(hw);
+  const std::string text = robot::hardwareParamsToText(hw);
   writeFileAtomic(out, text);
   return hw;
 }

@@ -17,7 +17,7 @@
 /// is never exported against a model that changed since it was tuned.
 ///
 /// Before anything is written, the set is checked with
-/// controller::validateForHardware() and the model's link lengths must equal
+/// robot::validateForHardware() and the model's link lengths must equal
 /// the controller's link_length. Any refusal throws (ExportError,
 /// controller::ParamError or sim::ModelParamError) naming the file, the
 /// field, the value and the valid range; the output is written atomically
@@ -29,7 +29,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "controller/hardware_params.h"
+#include "robot/hardware_params.h"
 #include "sim/model_params.h"
 
 namespace hoptune::sim {
@@ -53,7 +53,7 @@ StudyInfo readStudyInfo(const std::string& path);
 /// The limits that come from the model (hardware_limits.h): the rated
 /// current, the joint stops and the leg-length range of the knee stops;
 /// every other limit keeps its default.
-controller::HardwareLimits hardwareLimitsFromModel(const ModelParams& model);
+robot::HardwareLimits hardwareLimitsFromModel(const ModelParams& model);
 
 struct ExportRequest {
   std::string params_file;      ///< A parameter YAML; or empty, with study_dir.
@@ -69,11 +69,11 @@ struct ExportRequest {
 inline constexpr const char* kDefaultModelFile = "studies/models/kenken.yaml";
 
 /// Reads, checks and assembles everything; writes nothing.
-controller::HardwareParams prepareExport(const ExportRequest& request);
+robot::HardwareParams prepareExport(const ExportRequest& request);
 
 /// prepareExport(), then the file text written atomically to `out`.
 /// Returns what was written.
-controller::HardwareParams exportHardwareParams(const ExportRequest& request,
+robot::HardwareParams exportHardwareParams(const ExportRequest& request,
                                                 const std::string& out);
 
 }  // namespace hoptune::sim

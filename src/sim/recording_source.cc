@@ -8,7 +8,7 @@ namespace hoptune::sim {
 
 controller::CurrentCommand RecordingSource::update(const controller::SensorReading& reading) {
   const controller::CurrentCommand command = inner_.update(reading);
-  controller::SensorLogRow row;
+  robot::SensorLogRow row;
   row.seq = rows_.size() + 1;
   row.reading = reading;
   row.has_command = true;
@@ -17,10 +17,10 @@ controller::CurrentCommand RecordingSource::update(const controller::SensorReadi
   return command;
 }
 
-void writeSensorLog(const std::string& path, const std::vector<controller::SensorLogRow>& rows) {
+void writeSensorLog(const std::string& path, const std::vector<robot::SensorLogRow>& rows) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) makeDirectories(parent.string());
-  writeFileAtomic(path, controller::sensorLogCsv(rows, true));
+  writeFileAtomic(path, robot::sensorLogCsv(rows, true));
 }
 
 }  // namespace hoptune::sim

@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "controller/stream_log.h"
+#include "robot/stream_log.h"
 #include "sim/control_sampler.h"
 
 namespace hoptune::sim {
@@ -25,15 +25,15 @@ class RecordingSource : public InputSource {
   controller::CurrentCommand update(const controller::SensorReading& reading) override;
   int phase() const override { return inner_.phase(); }
 
-  const std::vector<controller::SensorLogRow>& rows() const { return rows_; }
+  const std::vector<robot::SensorLogRow>& rows() const { return rows_; }
 
  private:
   InputSource& inner_;
-  std::vector<controller::SensorLogRow> rows_;
+  std::vector<robot::SensorLogRow> rows_;
 };
 
 /// Writes `rows` with their commands as a sensor log, atomically, creating
 /// the folder if needed.
-void writeSensorLog(const std::string& path, const std::vector<controller::SensorLogRow>& rows);
+void writeSensorLog(const std::string& path, const std::vector<robot::SensorLogRow>& rows);
 
 }  // namespace hoptune::sim

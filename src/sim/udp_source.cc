@@ -7,22 +7,22 @@
 
 namespace hoptune::sim {
 
-UdpSource::UdpSource(const controller::UdpPeer& controller, double timeout)
-    : socket_(controller::UdpPeer{0, 0}), controller_(controller), timeout_(timeout) {}
+UdpSource::UdpSource(const robot::UdpPeer& controller, double timeout)
+    : socket_(robot::UdpPeer{0, 0}), controller_(controller), timeout_(timeout) {}
 
 controller::CurrentCommand UdpSource::update(const controller::SensorReading& reading) {
   using Clock = std::chrono::steady_clock;
-  controller::SensorFrame frame;
+  robot::SensorFrame frame;
   frame.seq = ++seq_;
   frame.reading = reading;
-  controller::SensorFrameBytes bytes;
-  controller::encodeSensorFrame(frame, bytes);
-  const std::string where = "controller at udp://" + controller::toString(controller_);
+  robot::SensorFrameBytes bytes;
+  robot::encodeSensorFrame(frame, bytes);
+  const std::string where = "controller at udp://" + robot::toString(controller_);
   if (!socket_.send(bytes.data(), bytes.size(), controller_)) {
     throw std::runtime_error(where + ": cannot send sensor frame seq " + std::to_string(frame.seq));
   }
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_);
-  std::uint8_t buffer[2 * controller::kCommandFrameSize];
+  std::uint8_t buffer[2 * robot::kCommandFrameSize];
   while (true) {
     const double remaining = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (remaining <= 0.0) {
@@ -31,19 +31,19 @@ controller::CurrentCommand UdpSource::update(const controller::SensorReading& re
           " (t = " + controller::formatExact(reading.t) + " s) within " +
           controller::formatExact(timeout_ * 1000.0) + " ms; is hoptune-controller running?");
     }
-    controller::UdpPeer from;
+    robot::UdpPeer from;
     const long n = socket_.receive(buffer, sizeof buffer, remaining, from);
-    if (n == controller::UdpSocket::kTimeout || n == controller::UdpSocket::kInterrupted) continue;
-    controller::CommandFrame reply;
+    if (n == robot::UdpSocket::kTimeout || n == robot::UdpSocket::kInterrupted) continue;
+    robot::CommandFrame reply;
     if (from.address != controller_.address || from.port != controller_.port ||
-        controller::decodeCommandFrame(buffer, static_cast<std::size_t>(n), reply) !=
-            controller::DecodeError::NONE ||
+        robot::decodeCommandFrame(buffer, static_cast<std::size_t>(n), reply) !=
+            robot::DecodeError::NONE ||
         reply.seq != frame.seq) {
       ++skipped_;
       continue;
     }
     phase_ = reply.phase;
-    if (reply.status == controller::CommandStatus::SAFE) ++safe_replies_;
+    if (reply.status == robot::CommandStatus::SAFE) ++safe_replies_;
     return reply.command;
   }
 }

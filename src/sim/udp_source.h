@@ -18,8 +18,8 @@
 #include <cstdint>
 #include <string>
 
-#include "controller/frame_protocol.h"
-#include "controller/udp_link.h"
+#include "robot/frame_protocol.h"
+#include "robot/udp_link.h"
 #include "sim/control_sampler.h"
 
 namespace hoptune::sim {
@@ -28,8 +28,8 @@ class UdpSource : public InputSource {
  public:
   /// `controller`: where hoptune-controller listens; `timeout`: longest wait
   /// for each reply [s]. Opens a socket on an ephemeral port; throws
-  /// controller::UdpError.
-  explicit UdpSource(const controller::UdpPeer& controller, double timeout = 0.1);
+  /// robot::UdpError.
+  explicit UdpSource(const robot::UdpPeer& controller, double timeout = 0.1);
 
   controller::CurrentCommand update(const controller::SensorReading& reading) override;
   /// The FSM phase the controller reported with its last reply.
@@ -42,8 +42,8 @@ class UdpSource : public InputSource {
   std::uint64_t skipped() const { return skipped_; }
 
  private:
-  controller::UdpSocket socket_;
-  controller::UdpPeer controller_;
+  robot::UdpSocket socket_;
+  robot::UdpPeer controller_;
   double timeout_;
   std::uint64_t seq_ = 0;
   int phase_ = -1;

@@ -17,14 +17,14 @@ add_dependencies(apps_hil_test hoptune hoptune-controller)
 # hoptune-controller: footprint, refusals, fault injection through the protocol.
 hoptune_add_test(apps_controller_binary_test
   SOURCES controller_binary_test.cc
-  LIBS hoptune_controller)
+  LIBS hoptune_robot)
 target_compile_definitions(apps_controller_binary_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_controller_binary_test hoptune-controller)
 
 # hoptune export as a command.
 hoptune_add_test(apps_export_cli_test
   SOURCES export_cli_test.cc
-  LIBS hoptune_controller)
+  LIBS hoptune_robot)
 target_compile_definitions(apps_export_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_export_cli_test hoptune hoptune-controller)
 
@@ -45,7 +45,7 @@ add_dependencies(apps_poincare_regression_cli_test hoptune)
 # sweep --library: a gait library's set per speed.
 hoptune_add_test(apps_sweep_library_cli_test
   SOURCES sweep_library_cli_test.cc
-  LIBS hoptune_controller nlohmann_json::nlohmann_json)
+  LIBS hoptune_robot nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_sweep_library_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_sweep_library_cli_test hoptune)
 

@@ -14,16 +14,17 @@
 #include <thread>
 #include <vector>
 
-#include "../controller/hardware_test_data.h"
-#include "controller/frame_protocol.h"
-#include "controller/hardware_params.h"
-#include "controller/safety_monitor.h"
+#include "../robot/hardware_test_data.h"
+#include "robot/frame_protocol.h"
+#include "robot/hardware_params.h"
+#include "robot/safety_monitor.h"
 #include "running_controller.h"
 
 namespace hoptune::apps::test {
 namespace {
 
 namespace ctl = hoptune::controller;
+namespace robot = hoptune::robot;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPeriod = 0.0005;
@@ -32,7 +33,7 @@ constexpr double kPeriod = 0.0005;
 std::string hardwareFile() {
   static const std::string path = [] {
     const std::string p = tempPath("binary_hw.yaml");
-    std::ofstream(p) << ctl::hardwareParamsToText(ctl::test::baselineHardware());
+    std::ofstream(p) << robot::hardwareParamsToText(robot::test::baselineHardware());
     return p;
   }();
   return path;
@@ -41,41 +42,41 @@ std::string hardwareFile() {
 // A test-side robot: sends sensor frames, reads command frames.
 class Robot {
  public:
-  explicit Robot(const ctl::UdpPeer& controller)
+  explicit Robot(const robot::UdpPeer& controller)
       : socket_({0x7F000001u, 0}), controller_(controller) {}
 
-  void send(const ctl::SensorFrame& frame) {
-    ctl::SensorFrameBytes bytes;
-    ctl::encodeSensorFrame(frame, bytes);
+  void send(const robot::SensorFrame& frame) {
+    robot::SensorFrameBytes bytes;
+    robot::encodeSensorFrame(frame, bytes);
     ASSERT_TRUE(socket_.send(bytes.data(), bytes.size(), controller_));
   }
   void sendRaw(const std::vector<std::uint8_t>& bytes) {
     socket_.send(bytes.data(), bytes.size(), controller_);
   }
   /// The next command frame, or nothing within `timeout_s`.
-  std::optional<ctl::CommandFrame> receive(double timeout_s = 5.0) {
+  std::optional<robot::CommandFrame> receive(double timeout_s = 5.0) {
     std::uint8_t buffer[256];
-    ctl::UdpPeer from;
+    robot::UdpPeer from;
     const long n = socket_.receive(buffer, sizeof buffer, timeout_s, from);
     if (n < 0) return std::nullopt;
-    ctl::CommandFrame c;
-    if (ctl::decodeCommandFrame(buffer, static_cast<std::size_t>(n), c) != ctl::DecodeError::NONE) {
+    robot::CommandFrame c;
+    if (robot::decodeCommandFrame(buffer, static_cast<std::size_t>(n), c) != robot::DecodeError::NONE) {
       ADD_FAILURE() << "undecodable reply";
       return std::nullopt;
     }
     return c;
   }
-  ctl::CommandFrame exchange(const ctl::SensorFrame& frame) {
+  robot::CommandFrame exchange(const robot::SensorFrame& frame) {
     send(frame);
-    const std::optional<ctl::CommandFrame> c = receive();
+    const std::optional<robot::CommandFrame> c = receive();
     EXPECT_TRUE(c.has_value()) << "no reply to seq " << frame.seq;
     EXPECT_EQ(c ? c->seq : 0, frame.seq);
-    return c.value_or(ctl::CommandFrame{});
+    return c.value_or(robot::CommandFrame{});
   }
 
  private:
-  ctl::UdpSocket socket_;
-  ctl::UdpPeer controller_;
+  robot::UdpSocket socket_;
+  robot::UdpPeer controller_;
 };
 
 class ControllerBinaryTest : public ::testing::Test {
@@ -95,12 +96,12 @@ class ControllerBinaryTest : public ::testing::Test {
   // Sends stream frames [0, n) and expects fresh commands.
   void sendValid(int n) {
     for (int k = 0; k < n; ++k) {
-      const ctl::CommandFrame c = robot_->exchange(stream_[static_cast<std::size_t>(k)]);
-      ASSERT_EQ(c.status, ctl::CommandStatus::OK) << k;
+      const robot::CommandFrame c = robot_->exchange(stream_[static_cast<std::size_t>(k)]);
+      ASSERT_EQ(c.status, robot::CommandStatus::OK) << k;
       last_ok_ = c;
     }
   }
-  void expectSaturated(const ctl::CommandFrame& c) {
+  void expectSaturated(const robot::CommandFrame& c) {
     EXPECT_LE(std::abs(c.command.i1), 0.010);
     EXPECT_LE(std::abs(c.command.i2), 0.010);
     EXPECT_FALSE(std::isnan(c.command.i1) || std::isnan(c.command.i2));
@@ -110,8 +111,8 @@ class ControllerBinaryTest : public ::testing::Test {
   RunningController controller_;
   std::unique_ptr<Robot> robot_;
   std::string log_;
-  ctl::CommandFrame last_ok_;
-  std::vector<ctl::SensorFrame> stream_ = ctl::test::hoppingStream(2000);
+  robot::CommandFrame last_ok_;
+  std::vector<robot::SensorFrame> stream_ = robot::test::hoppingStream(2000);
 };
 
 TEST(controller_binary, LinksNoSimulatorOptimizerOrThreadingLibrary) {
@@ -125,7 +126,7 @@ TEST(controller_binary, LinksNoSimulatorOptimizerOrThreadingLibrary) {
 }
 
 TEST(controller_binary, LoadsAGoodFileAndRefusesBadOnes) {
-  const std::string good = ctl::hardwareParamsToText(ctl::test::baselineHardware());
+  const std::string good = robot::hardwareParamsToText(robot::test::baselineHardware());
   ProcessResult r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--check"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("schema 1, robot kenken"), std::string::npos) << r.out;
@@ -142,11 +143,11 @@ TEST(controller_binary, LoadsAGoodFileAndRefusesBadOnes) {
     const char* expected;
   } cases[] = {
       {"tampered", replaced("k_2: {value: 0.0605", "k_2: {value: 0.0606"), "field 'checksum'"},
-      {"schema", ctl::test::reseal(replaced("schema_version: 1", "schema_version: 0")),
+      {"schema", robot::test::reseal(replaced("schema_version: 1", "schema_version: 0")),
        "stale file"},
-      {"missing", ctl::test::reseal(replaced("  k_d: {value: 0.00055, unit: \"A/(rad/s)\"}\n", "")),
+      {"missing", robot::test::reseal(replaced("  k_d: {value: 0.00055, unit: \"A/(rad/s)\"}\n", "")),
        "missing field 'params.k_d'"},
-      {"gain", ctl::test::reseal(replaced("k_2: {value: 0.0605", "k_2: {value: 0.7")),
+      {"gain", robot::test::reseal(replaced("k_2: {value: 0.0605", "k_2: {value: 0.7")),
        "field 'k_2': value 0.7 is outside the hardware range"},
   };
   for (const auto& c : cases) {
@@ -170,15 +171,15 @@ TEST_F(ControllerBinaryTest, CurrentsAreSaturatedToTheFileLimits) {
   start({"--clock", "frame"});
   // In flight, the hip encoder ramps 0.8 rad away from the swing reference:
   // −K_1 (q1 − q̄1) reaches −0.04 A, which must leave as −i1_max.
-  ctl::SensorFrame f = stream_[0];
+  robot::SensorFrame f = stream_[0];
   f.reading.foot_switch = false;
   int saturated = 0;
   for (int k = 0; k < 100; ++k) {
     f.seq = static_cast<std::uint64_t>(k) + 1;
     f.reading.t = k * kPeriod;
     f.reading.q1 = -0.4 + 0.008 * k;
-    const ctl::CommandFrame c = robot_->exchange(f);
-    ASSERT_EQ(c.status, ctl::CommandStatus::OK);
+    const robot::CommandFrame c = robot_->exchange(f);
+    ASSERT_EQ(c.status, robot::CommandStatus::OK);
     expectSaturated(c);
     saturated += c.command.i1 == -0.010;
   }
@@ -191,25 +192,25 @@ TEST_F(ControllerBinaryTest, NanFramesAreHeldThenTheSafeStateWithinTenMillisecon
   const double last_valid = stream_[99].reading.t;
   bool safe = false;
   for (int k = 1; k <= 40 && !safe; ++k) {
-    ctl::SensorFrame f = stream_[static_cast<std::size_t>(99 + k)];
+    robot::SensorFrame f = stream_[static_cast<std::size_t>(99 + k)];
     f.reading.q2 = kNaN;
-    const ctl::CommandFrame c = robot_->exchange(f);
+    const robot::CommandFrame c = robot_->exchange(f);
     expectSaturated(c);
-    if (c.status == ctl::CommandStatus::SAFE) {
+    if (c.status == robot::CommandStatus::SAFE) {
       safe = true;
       EXPECT_LE(f.reading.t - last_valid, 0.010 + kPeriod + 1e-12);
       EXPECT_EQ(c.command.i1, 0.0);
       EXPECT_EQ(c.command.i2, 0.0);
     } else {
-      ASSERT_EQ(c.status, ctl::CommandStatus::HELD);
-      EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::NON_FINITE));
+      ASSERT_EQ(c.status, robot::CommandStatus::HELD);
+      EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::NON_FINITE));
       EXPECT_EQ(c.command.i1, last_ok_.command.i1);  // the last command, held
       EXPECT_EQ(c.command.i2, last_ok_.command.i2);
     }
   }
   EXPECT_TRUE(safe);
   // Latched.
-  EXPECT_EQ(robot_->exchange(stream_[200]).status, ctl::CommandStatus::SAFE);
+  EXPECT_EQ(robot_->exchange(stream_[200]).status, robot::CommandStatus::SAFE);
   controller_.process->stop();
   const std::string text = log();
   EXPECT_NE(text.find("safety non_finite channel=q2 value=nan -> HELD"), std::string::npos) << text;
@@ -219,21 +220,21 @@ TEST_F(ControllerBinaryTest, NanFramesAreHeldThenTheSafeStateWithinTenMillisecon
 TEST_F(ControllerBinaryTest, StaleAndOutOfOrderFramesAreHeld) {
   start({"--clock", "frame"});
   sendValid(50);
-  ctl::CommandFrame c = robot_->exchange(stream_[49]);  // seq 50 again
-  EXPECT_EQ(c.status, ctl::CommandStatus::HELD);
-  EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::STALE_SEQUENCE));
+  robot::CommandFrame c = robot_->exchange(stream_[49]);  // seq 50 again
+  EXPECT_EQ(c.status, robot::CommandStatus::HELD);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::STALE_SEQUENCE));
   EXPECT_EQ(c.command.i1, last_ok_.command.i1);
   c = robot_->exchange(stream_[20]);  // seq 21, long gone
-  EXPECT_EQ(c.status, ctl::CommandStatus::HELD);
-  EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::OUT_OF_ORDER));
+  EXPECT_EQ(c.status, robot::CommandStatus::HELD);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::OUT_OF_ORDER));
   // A frame that overtook its predecessor is taken; the predecessor is then
   // out of order.
   c = robot_->exchange(stream_[51]);
-  EXPECT_EQ(c.status, ctl::CommandStatus::OK);
-  EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::SEQUENCE_GAP));
+  EXPECT_EQ(c.status, robot::CommandStatus::OK);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::SEQUENCE_GAP));
   c = robot_->exchange(stream_[50]);
-  EXPECT_EQ(c.status, ctl::CommandStatus::HELD);
-  EXPECT_EQ(robot_->exchange(stream_[52]).status, ctl::CommandStatus::OK);
+  EXPECT_EQ(c.status, robot::CommandStatus::HELD);
+  EXPECT_EQ(robot_->exchange(stream_[52]).status, robot::CommandStatus::OK);
   controller_.process->stop();
   const std::string text = log();
   EXPECT_NE(text.find("safety stale_sequence"), std::string::npos) << text;
@@ -247,15 +248,15 @@ TEST_F(ControllerBinaryTest, OutOfRangeFramesAreHeldThenTheSafeState) {
   const double last_valid = stream_[99].reading.t;
   bool safe = false;
   for (int k = 1; k <= 40 && !safe; ++k) {
-    ctl::SensorFrame f = stream_[static_cast<std::size_t>(99 + k)];
+    robot::SensorFrame f = stream_[static_cast<std::size_t>(99 + k)];
     f.reading.q1 = 2.0;  // far beyond the hip stop
-    const ctl::CommandFrame c = robot_->exchange(f);
+    const robot::CommandFrame c = robot_->exchange(f);
     expectSaturated(c);
-    if (c.status == ctl::CommandStatus::SAFE) {
+    if (c.status == robot::CommandStatus::SAFE) {
       safe = true;
       EXPECT_LE(f.reading.t - last_valid, 0.010 + kPeriod + 1e-12);
     } else {
-      EXPECT_EQ(c.event, static_cast<std::uint8_t>(ctl::SafetyEvent::OUT_OF_RANGE));
+      EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::OUT_OF_RANGE));
     }
   }
   EXPECT_TRUE(safe);
@@ -266,11 +267,11 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   sendValid(20);
   const auto last_reply = std::chrono::steady_clock::now();
   // No more frames: the controller must command zero on its own.
-  const std::optional<ctl::CommandFrame> c = robot_->receive(5.0);
+  const std::optional<robot::CommandFrame> c = robot_->receive(5.0);
   const double waited =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_reply).count();
   ASSERT_TRUE(c.has_value()) << "no safe command without frames";
-  EXPECT_EQ(c->status, ctl::CommandStatus::SAFE);
+  EXPECT_EQ(c->status, robot::CommandStatus::SAFE);
   EXPECT_EQ(c->seq, 20u);  // names the newest frame
   EXPECT_EQ(c->command.i1, 0.0);
   EXPECT_EQ(c->command.i2, 0.0);
@@ -281,7 +282,7 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   // the 10 ms are checked on the controller's own clock, in its log.
   EXPECT_GT(waited, 0.0);
   EXPECT_LT(waited, 0.5);
-  EXPECT_EQ(robot_->exchange(stream_[20]).status, ctl::CommandStatus::SAFE);
+  EXPECT_EQ(robot_->exchange(stream_[20]).status, robot::CommandStatus::SAFE);
   controller_.process->stop();
   const std::string text = log();
   const std::string marker = "watchdog no valid frame for ";
@@ -295,8 +296,8 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
 TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {
   start({"--clock", "frame"});
   sendValid(100);
-  const ctl::CommandFrame c = robot_->exchange(stream_[99 + 21]);  // 10.5 ms later
-  EXPECT_EQ(c.status, ctl::CommandStatus::SAFE);
+  const robot::CommandFrame c = robot_->exchange(stream_[99 + 21]);  // 10.5 ms later
+  EXPECT_EQ(c.status, robot::CommandStatus::SAFE);
   EXPECT_EQ(c.command.i1, 0.0);
 }
 
@@ -311,9 +312,9 @@ TEST_F(ControllerBinaryTest, UndecodableDatagramsAreDroppedAndTheLoopGoesOn) {
   std::mt19937_64 rng(20240608);  // fixed seed
   const int kRounds = 60, kBurst = 5;
   for (int round = 0; round < kRounds; ++round) {
-    const ctl::SensorFrame& next = stream_[static_cast<std::size_t>(10 + round)];
-    ctl::SensorFrameBytes valid;
-    ctl::encodeSensorFrame(next, valid);
+    const robot::SensorFrame& next = stream_[static_cast<std::size_t>(10 + round)];
+    robot::SensorFrameBytes valid;
+    robot::encodeSensorFrame(next, valid);
     for (int i = 0; i < kBurst; ++i) {
       std::vector<std::uint8_t> bytes;
       if (i % 2 == 0) {
@@ -326,8 +327,8 @@ TEST_F(ControllerBinaryTest, UndecodableDatagramsAreDroppedAndTheLoopGoesOn) {
       robot_->sendRaw(bytes);
     }
     // The first reply after the garbage is the one for the valid frame.
-    const ctl::CommandFrame c = robot_->exchange(next);
-    ASSERT_EQ(c.status, ctl::CommandStatus::OK) << round;
+    const robot::CommandFrame c = robot_->exchange(next);
+    ASSERT_EQ(c.status, robot::CommandStatus::OK) << round;
   }
   EXPECT_FALSE(robot_->receive(0.05).has_value());  // nothing else came back
   ASSERT_EQ(controller_.process->stop(), 0);

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/stream_log.h"
+#include "robot/stream_log.h"
 #include "running_controller.h"
 #include "sim/fsm_source.h"
 #include "sim/hardware_export.h"
@@ -52,15 +52,15 @@ class HilTest : public ::testing::Test {
   static void TearDownTestSuite() { std::remove(hardware_file_.c_str()); }
 
   static std::string hardware_file_;
-  static controller::HardwareParams hardware_;
+  static robot::HardwareParams hardware_;
   static sim::RunResult in_process_;
-  static std::vector<controller::SensorLogRow> rows_;
+  static std::vector<robot::SensorLogRow> rows_;
 };
 
 std::string HilTest::hardware_file_;
-controller::HardwareParams HilTest::hardware_;
+robot::HardwareParams HilTest::hardware_;
 sim::RunResult HilTest::in_process_;
-std::vector<controller::SensorLogRow> HilTest::rows_;
+std::vector<robot::SensorLogRow> HilTest::rows_;
 
 TEST_F(HilTest, UdpControllerGivesTheInProcessTrajectoryBitForBit) {
   ASSERT_EQ(in_process_.summary.end, sim::EndReason::kCompleted) << in_process_.summary.detail;
@@ -156,16 +156,16 @@ TEST(apps_replay, ReplayOfALoggedSimulationReproducesTheLoggedCurrentsExactly) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("heap allocations in the loop: 0"), std::string::npos) << r.out;
 
-  const std::vector<controller::SensorLogRow> logged = controller::readSensorLog(sensor_log);
+  const std::vector<robot::SensorLogRow> logged = robot::readSensorLog(sensor_log);
   ASSERT_EQ(logged.size(), 4000u);  // one per 0.5 ms sample of 2 s
-  const std::vector<controller::CommandFrame> replayed =
-      controller::parseCommandLog(readFile(commands), commands);
+  const std::vector<robot::CommandFrame> replayed =
+      robot::parseCommandLog(readFile(commands), commands);
   ASSERT_EQ(replayed.size(), logged.size());
   int nonzero = 0;
   for (std::size_t i = 0; i < logged.size(); ++i) {
     ASSERT_TRUE(logged[i].has_command);
     ASSERT_EQ(replayed[i].seq, logged[i].seq);
-    ASSERT_EQ(replayed[i].status, controller::CommandStatus::OK) << i;
+    ASSERT_EQ(replayed[i].status, robot::CommandStatus::OK) << i;
     ASSERT_TRUE(sameBits(replayed[i].command.i1, logged[i].command.i1)) << i;
     ASSERT_TRUE(sameBits(replayed[i].command.i2, logged[i].command.i2)) << i;
     nonzero += logged[i].command.i1 != 0.0;

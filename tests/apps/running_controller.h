@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "child_process.h"
-#include "controller/udp_link.h"
+#include "robot/udp_link.h"
 
 namespace hoptune::apps::test {
 
 struct RunningController {
   std::unique_ptr<ChildProcess> process;
-  controller::UdpPeer address;
+  robot::UdpPeer address;
 };
 
 /// `hoptune-controller --params HW --listen 127.0.0.1:0 <extra...>`; fails
@@ -33,7 +33,7 @@ inline RunningController startController(const std::string& hardware_file,
     const std::size_t at = line.find(marker);
     if (at == std::string::npos) continue;
     const std::size_t start = at + marker.size();
-    c.address = controller::UdpPeer{
+    c.address = robot::UdpPeer{
         0x7F000001u,
         static_cast<std::uint16_t>(std::stoi(line.substr(start, line.find(' ', start) - start)))};
     return c;

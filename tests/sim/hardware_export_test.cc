@@ -71,9 +71,9 @@ std::string errorOf(const std::function<void()>& f) {
 
 TEST(HardwareExportTest, ParameterFileExportsAndLoadsBack) {
   const std::string out = tempPath("hw_from_params.yaml");
-  const controller::HardwareParams written =
+  const robot::HardwareParams written =
       exportHardwareParams(fromParams("studies/fsm_baseline.yaml"), out);
-  const controller::HardwareParams hw = controller::readHardwareParams(out);
+  const robot::HardwareParams hw = robot::readHardwareParams(out);
   const controller::FsmParams p = controller::readFsmParams(inTree("studies/fsm_baseline.yaml"));
   for (const controller::FsmParamField& f : controller::kFsmParamFields) {
     EXPECT_TRUE(sameBits(hw.params.*(f.member), p.*(f.member))) << f.key;
@@ -89,7 +89,7 @@ TEST(HardwareExportTest, ParameterFileExportsAndLoadsBack) {
   EXPECT_EQ(hw.limits.ankle_max, model.leg.ankle_max);
   EXPECT_NEAR(hw.limits.leg_length_min, 0.31, 1e-3);  // Table 1: 0.31–0.52 m
   EXPECT_NEAR(hw.limits.leg_length_max, 0.52, 1e-3);
-  EXPECT_EQ(readText(out), controller::hardwareParamsToText(written));
+  EXPECT_EQ(readText(out), robot::hardwareParamsToText(written));
   std::remove(out.c_str());
 }
 
@@ -108,7 +108,7 @@ TEST(HardwareExportTest, StudyFolderWithStudyInfo) {
   ExportRequest r = fromParams("");
   r.params_file.clear();
   r.study_dir = makeStudy("study_ok", info, baselineText());
-  const controller::HardwareParams hw = prepareExport(r);
+  const robot::HardwareParams hw = prepareExport(r);
   EXPECT_EQ(hw.source_study, "cmaes_1mps");
   EXPECT_EQ(hw.git_revision, "abc123");
   EXPECT_EQ(hw.model_hash, modelHashOfTree());
@@ -137,7 +137,7 @@ TEST(HardwareExportTest, StudyWithoutStudyInfoNeedsTheModel) {
   EXPECT_NE(e.find("study_info.json: missing"), std::string::npos) << e;
   EXPECT_NE(e.find("--model"), std::string::npos) << e;
   r.model_file = kDefaultModelFile;
-  const controller::HardwareParams hw = prepareExport(r);
+  const robot::HardwareParams hw = prepareExport(r);
   EXPECT_EQ(hw.source_study, fs::path(r.study_dir).filename().string());
   EXPECT_EQ(hw.git_revision, "rev-under-test");
   fs::remove_all(r.study_dir);

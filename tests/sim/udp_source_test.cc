@@ -16,8 +16,8 @@
 namespace hoptune::sim {
 namespace {
 
-using controller::UdpPeer;
-using controller::UdpSocket;
+using robot::UdpPeer;
+using robot::UdpSocket;
 
 constexpr UdpPeer kLoopbackAnyPort{0x7F000001u, 0};
 
@@ -42,18 +42,18 @@ TEST(UdpSourceTest, NoReplyIsAClearErrorWithinTheTimeout) {
 
 TEST(UdpSourceTest, ExactReadingOutAndMatchingReplyIn) {
   UdpSocket responder(kLoopbackAnyPort);
-  controller::SensorFrame received;
+  robot::SensorFrame received;
   std::thread thread([&] {
     std::uint8_t buffer[128];
     UdpPeer from;
     const long n = responder.receive(buffer, sizeof buffer, 5.0, from);
-    ASSERT_EQ(controller::decodeSensorFrame(buffer, static_cast<std::size_t>(n), received),
-              controller::DecodeError::NONE);
-    controller::CommandFrame reply;
+    ASSERT_EQ(robot::decodeSensorFrame(buffer, static_cast<std::size_t>(n), received),
+              robot::DecodeError::NONE);
+    robot::CommandFrame reply;
     reply.seq = received.seq - 1;  // a late reply to an earlier frame
     reply.command = {0.009, 0.009};
-    controller::CommandFrameBytes bytes;
-    controller::encodeCommandFrame(reply, bytes);
+    robot::CommandFrameBytes bytes;
+    robot::encodeCommandFrame(reply, bytes);
     responder.send(bytes.data(), bytes.size(), from);
     const std::uint8_t garbage[5] = {1, 2, 3, 4, 5};
     responder.send(garbage, sizeof garbage, from);
@@ -61,8 +61,8 @@ TEST(UdpSourceTest, ExactReadingOutAndMatchingReplyIn) {
     reply.t = received.reading.t;
     reply.command = {-0.001, 0.002};
     reply.phase = 2;
-    reply.status = controller::CommandStatus::OK;
-    controller::encodeCommandFrame(reply, bytes);
+    reply.status = robot::CommandStatus::OK;
+    robot::encodeCommandFrame(reply, bytes);
     responder.send(bytes.data(), bytes.size(), from);
   });
   UdpSource source(responder.local(), 5.0);

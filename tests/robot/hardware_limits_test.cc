@@ -1,6 +1,6 @@
 // validateForHardware(): the baseline passes; each hardware limit refuses a
 // set beyond it with a message naming the field, its value and the limit.
-#include "controller/hardware_limits.h"
+#include "robot/hardware_limits.h"
 
 #include <gtest/gtest.h>
 
@@ -10,16 +10,16 @@
 
 #include "hardware_test_data.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 using test::baselineParams;
 using test::kenkenLimits;
 
-std::string refusal(const FsmParams& p, const HardwareLimits& l = kenkenLimits()) {
+std::string refusal(const controller::FsmParams& p, const HardwareLimits& l = kenkenLimits()) {
   try {
     validateForHardware(p, l, "set.yaml");
-  } catch (const ParamError& e) {
+  } catch (const controller::ParamError& e) {
     return e.what();
   }
   return "";
@@ -29,26 +29,26 @@ void expectContains(const std::string& text, const std::string& part) {
   EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
 }
 
-TEST(controller_hardware_limits, BaselineAndDefaultsPass) {
+TEST(robot_hardware_limits, BaselineAndDefaultsPass) {
   EXPECT_EQ(refusal(baselineParams()), "");
   // The defaults of FsmParams are a first guess, but also hardware-safe.
-  EXPECT_EQ(refusal(FsmParams{}), "");
+  EXPECT_EQ(refusal(controller::FsmParams{}), "");
 }
 
-TEST(controller_hardware_limits, LimitsFromTheModelAreRequired) {
-  FsmParams p = baselineParams();
+TEST(robot_hardware_limits, LimitsFromTheModelAreRequired) {
+  controller::FsmParams p = baselineParams();
   const std::string e = refusal(p, HardwareLimits{});
   expectContains(e, "current_max");
   expectContains(e, "not a finite number");
 }
 
-TEST(controller_hardware_limits, CurrentLimits) {
+TEST(robot_hardware_limits, CurrentLimits) {
   HardwareLimits l = kenkenLimits();
   l.current_max = 0.008;  // a smaller valve
   std::string e = refusal(baselineParams(), l);
   expectContains(e, "field 'i1_max': value 0.01");
   expectContains(e, "(0, 0.008] A");
-  FsmParams p = baselineParams();
+  controller::FsmParams p = baselineParams();
   p.i2_max = 0.0;
   expectContains(refusal(p), "field 'i2_max': value 0");
   p = baselineParams();
@@ -57,8 +57,8 @@ TEST(controller_hardware_limits, CurrentLimits) {
   expectContains(refusal(p), "field 'i_c': value 0.006");
 }
 
-TEST(controller_hardware_limits, LegLengthAndLegAngleRanges) {
-  FsmParams p = baselineParams();
+TEST(robot_hardware_limits, LegLengthAndLegAngleRanges) {
+  controller::FsmParams p = baselineParams();
   p.r_max = 0.53;  // within the FSM's [l, 3 l] but beyond the knee stop
   std::string e = refusal(p);
   expectContains(e, "field 'r_max': value 0.53");
@@ -72,28 +72,28 @@ TEST(controller_hardware_limits, LegLengthAndLegAngleRanges) {
                  "field 'theta_b': value 0.45 is outside the hardware range [-0.4, 0.4]");
 }
 
-TEST(controller_hardware_limits, LegAngleRangeMustBeReachableWithinTheJointStops) {
+TEST(robot_hardware_limits, LegAngleRangeMustBeReachableWithinTheJointStops) {
   HardwareLimits l = kenkenLimits();
   l.leg_angle_max = 1.0;  // θ = 1 rad at r = 0.31 m needs q1 = −1.52 < hip_min
   const std::string e = refusal(baselineParams(), l);
   expectContains(e, "is not reachable within the hip stops");
 }
 
-TEST(controller_hardware_limits, GainBounds) {
+TEST(robot_hardware_limits, GainBounds) {
   const struct {
     const char* key;
-    double FsmParams::*member;
+    double controller::FsmParams::*member;
     double value;
     const char* limit;
   } cases[] = {
-      {"k_p", &FsmParams::k_p, 0.6, "position_gain_max"},
-      {"k_1", &FsmParams::k_1, 0.9, "position_gain_max"},
-      {"k_2", &FsmParams::k_2, 0.51, "position_gain_max"},
-      {"k_d", &FsmParams::k_d, 0.01, "rate_gain_max"},
-      {"k_f", &FsmParams::k_f, 0.8, "speed_gain_max"},
+      {"k_p", &controller::FsmParams::k_p, 0.6, "position_gain_max"},
+      {"k_1", &controller::FsmParams::k_1, 0.9, "position_gain_max"},
+      {"k_2", &controller::FsmParams::k_2, 0.51, "position_gain_max"},
+      {"k_d", &controller::FsmParams::k_d, 0.01, "rate_gain_max"},
+      {"k_f", &controller::FsmParams::k_f, 0.8, "speed_gain_max"},
   };
   for (const auto& c : cases) {
-    FsmParams p = baselineParams();
+    controller::FsmParams p = baselineParams();
     p.*(c.member) = c.value;
     ASSERT_NO_THROW(validate(p));  // inside the FSM's own ranges
     const std::string e = refusal(p);
@@ -102,8 +102,8 @@ TEST(controller_hardware_limits, GainBounds) {
   }
 }
 
-TEST(controller_hardware_limits, RateEstimatorOfTheTwoKilohertzLoop) {
-  FsmParams p = baselineParams();
+TEST(robot_hardware_limits, RateEstimatorOfTheTwoKilohertzLoop) {
+  controller::FsmParams p = baselineParams();
   p.sample_period = 0.001;  // a 1 kHz estimator on the 2 kHz loop
   p.rate_cutoff_frequency = 50.0;
   std::string e = refusal(p);
@@ -116,8 +116,8 @@ TEST(controller_hardware_limits, RateEstimatorOfTheTwoKilohertzLoop) {
   expectContains(refusal(p), "field 'rate_cutoff_frequency': value 2");
 }
 
-TEST(controller_hardware_limits, FallDetectionCannotBeSwitchedOff) {
-  FsmParams p = baselineParams();
+TEST(robot_hardware_limits, FallDetectionCannotBeSwitchedOff) {
+  controller::FsmParams p = baselineParams();
   p.fall_z_min = 0.0;
   expectContains(refusal(p), "field 'fall_z_min': value 0");
   p = baselineParams();
@@ -125,7 +125,7 @@ TEST(controller_hardware_limits, FallDetectionCannotBeSwitchedOff) {
   expectContains(refusal(p), "field 'fall_phi_max': value 1.5");
 }
 
-TEST(controller_hardware_limits, InconsistentLimitsAreRefused) {
+TEST(robot_hardware_limits, InconsistentLimitsAreRefused) {
   HardwareLimits l = kenkenLimits();
   l.z_min = 2.0;
   expectContains(refusal(baselineParams(), l), "hardware limit 'z_min'");
@@ -137,11 +137,11 @@ TEST(controller_hardware_limits, InconsistentLimitsAreRefused) {
   expectContains(refusal(baselineParams(), l), "'joint_rate_max'");
 }
 
-TEST(controller_hardware_limits, FsmRangesAreCheckedFirst) {
-  FsmParams p = baselineParams();
+TEST(robot_hardware_limits, FsmRangesAreCheckedFirst) {
+  controller::FsmParams p = baselineParams();
   p.k_1 = std::nan("");
   expectContains(refusal(p), "key 'k_1': value nan");
 }
 
 }  // namespace
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

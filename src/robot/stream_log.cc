@@ -1,4 +1,4 @@
-#include "controller/stream_log.h"
+#include "robot/stream_log.h"
 
 #include <charconv>
 #include <fstream>
@@ -7,9 +7,9 @@
 
 #include "controller/exact_number.h"
 #include "controller/fsm_controller.h"
-#include "controller/safety_monitor.h"
+#include "robot/safety_monitor.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 constexpr std::string_view kSensorHeader = "seq,t,x,z,phi,q1,q2,q3,foot_switch";
@@ -64,8 +64,8 @@ void forEachRow(std::string_view text, const std::string& source, std::string_vi
 }
 
 void appendNumber(std::string& out, double value) {
-  char buffer[kExactNumberMaxLength + 1];
-  out.append(buffer, formatExact(value, buffer, sizeof buffer));
+  char buffer[controller::kExactNumberMaxLength + 1];
+  out.append(buffer, controller::formatExact(value, buffer, sizeof buffer));
 }
 
 }  // namespace
@@ -79,7 +79,7 @@ std::string sensorLogCsv(const std::vector<SensorLogRow>& rows, bool with_comman
   if (with_commands) out += kSensorCommandColumns;
   out += '\n';
   for (const SensorLogRow& row : rows) {
-    const SensorReading& r = row.reading;
+    const controller::SensorReading& r = row.reading;
     out += std::to_string(row.seq);
     for (const double v : {r.t, r.x, r.z, r.phi, r.q1, r.q2, r.q3}) {
       out += ',';
@@ -127,7 +127,7 @@ std::vector<SensorLogRow> parseSensorLog(std::string_view text, const std::strin
     double* values[] = {&row.reading.t,  &row.reading.x,  &row.reading.z, &row.reading.phi,
                         &row.reading.q1, &row.reading.q2, &row.reading.q3};
     for (std::size_t i = 0; i < 7; ++i) {
-      if (!parseExact(f[i + 1], *values[i])) {
+      if (!controller::parseExact(f[i + 1], *values[i])) {
         refuse(source, line,
                std::string("column ") + kNames[i] + ": '" + std::string(f[i + 1]) +
                    "' is not a number");
@@ -139,7 +139,7 @@ std::vector<SensorLogRow> parseSensorLog(std::string_view text, const std::strin
     row.reading.foot_switch = f[8] == "1";
     if (with_commands) {
       row.has_command = true;
-      if (!parseExact(f[9], row.command.i1) || !parseExact(f[10], row.command.i2)) {
+      if (!controller::parseExact(f[9], row.command.i1) || !controller::parseExact(f[10], row.command.i2)) {
         refuse(source, line, "columns i1, i2: not numbers");
       }
     }
@@ -165,8 +165,8 @@ std::string commandLogCsv(const std::vector<CommandFrame>& commands) {
     out += ',';
     out += toString(c.status);
     out += ',';
-    out += c.phase <= static_cast<std::uint8_t>(Phase::FALLEN)
-               ? toString(static_cast<Phase>(c.phase))
+    out += c.phase <= static_cast<std::uint8_t>(controller::Phase::FALLEN)
+               ? toString(static_cast<controller::Phase>(c.phase))
                : "unknown";
     out += ',';
     out += toString(static_cast<SafetyEvent>(c.event));
@@ -195,7 +195,7 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
     if (f.size() != 7) refuse(source, line, std::to_string(f.size()) + " columns, expected 7");
     CommandFrame c;
     if (!parseUnsigned(f[0], c.seq)) refuse(source, line, "column seq: not an unsigned integer");
-    if (!parseExact(f[1], c.t)) refuse(source, line, "column t: not a number");
+    if (!controller::parseExact(f[1], c.t)) refuse(source, line, "column t: not a number");
     bool status_known = false;
     for (const CommandStatus s : {CommandStatus::OK, CommandStatus::HELD, CommandStatus::SAFE}) {
       if (f[2] == toString(s)) {
@@ -205,8 +205,8 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
     }
     if (!status_known) refuse(source, line, "column status: '" + std::string(f[2]) + "'");
     bool phase_known = false;
-    for (int p = 0; p <= static_cast<int>(Phase::FALLEN); ++p) {
-      if (f[3] == toString(static_cast<Phase>(p))) {
+    for (int p = 0; p <= static_cast<int>(controller::Phase::FALLEN); ++p) {
+      if (f[3] == toString(static_cast<controller::Phase>(p))) {
         c.phase = static_cast<std::uint8_t>(p);
         phase_known = true;
       }
@@ -220,7 +220,7 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
       }
     }
     if (!event_known) refuse(source, line, "column event: '" + std::string(f[4]) + "'");
-    if (!parseExact(f[5], c.command.i1) || !parseExact(f[6], c.command.i2)) {
+    if (!controller::parseExact(f[5], c.command.i1) || !controller::parseExact(f[6], c.command.i2)) {
       refuse(source, line, "columns i1, i2: not numbers");
     }
     commands.push_back(c);
@@ -228,4 +228,4 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
   return commands;
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

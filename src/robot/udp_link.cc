@@ -1,4 +1,4 @@
-#include "controller/udp_link.h"
+#include "robot/udp_link.h"
 
 #include <arpa/inet.h>
 #include <netdb.h>
@@ -12,7 +12,7 @@
 #include <cstring>
 #include <ctime>
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 sockaddr_in toSockaddr(const UdpPeer& peer) {
@@ -155,4 +155,4 @@ bool UdpSocket::send(const std::uint8_t* data, std::size_t size, const UdpPeer& 
   return n == static_cast<ssize_t>(size);
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

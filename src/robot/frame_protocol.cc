@@ -1,11 +1,11 @@
-#include "controller/frame_protocol.h"
+#include "robot/frame_protocol.h"
 
 #include <cstring>
 #include <limits>
 
 #include "controller/checksum.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 static_assert(std::numeric_limits<double>::is_iec559, "the protocol sends IEEE 754 doubles");
 
@@ -55,7 +55,7 @@ DecodeError checkEnvelope(const std::uint8_t* data, std::size_t size, std::size_
   if (data == nullptr || size != size_expected) return DecodeError::WRONG_SIZE;
   if (getU32(data) != magic) return DecodeError::BAD_MAGIC;
   if (getU16(data + 4) != kProtocolVersion) return DecodeError::BAD_VERSION;
-  if (getU32(data + size - 4) != crc32(data, size - 4)) return DecodeError::BAD_CRC;
+  if (getU32(data + size - 4) != controller::crc32(data, size - 4)) return DecodeError::BAD_CRC;
   return DecodeError::NONE;
 }
 
@@ -63,7 +63,7 @@ DecodeError checkEnvelope(const std::uint8_t* data, std::size_t size, std::size_
 
 void encodeSensorFrame(const SensorFrame& frame, SensorFrameBytes& out) {
   std::uint8_t* p = out.data();
-  const SensorReading& r = frame.reading;
+  const controller::SensorReading& r = frame.reading;
   putU32(p, kSensorFrameMagic);
   putU16(p + 4, kProtocolVersion);
   putU16(p + 6, r.foot_switch ? kFootSwitchFlag : 0u);
@@ -75,7 +75,7 @@ void encodeSensorFrame(const SensorFrame& frame, SensorFrameBytes& out) {
   putF64(p + 48, r.q1);
   putF64(p + 56, r.q2);
   putF64(p + 64, r.q3);
-  putU32(p + 72, crc32(p, 72));
+  putU32(p + 72, controller::crc32(p, 72));
 }
 
 void encodeCommandFrame(const CommandFrame& frame, CommandFrameBytes& out) {
@@ -90,7 +90,7 @@ void encodeCommandFrame(const CommandFrame& frame, CommandFrameBytes& out) {
   putF64(p + 32, frame.command.i2);
   p[40] = frame.event;
   p[41] = p[42] = p[43] = 0;
-  putU32(p + 44, crc32(p, 44));
+  putU32(p + 44, controller::crc32(p, 44));
 }
 
 DecodeError decodeSensorFrame(const std::uint8_t* data, std::size_t size, SensorFrame& out) {
@@ -99,7 +99,7 @@ DecodeError decodeSensorFrame(const std::uint8_t* data, std::size_t size, Sensor
   const std::uint16_t flags = getU16(data + 6);
   if ((flags & ~kFootSwitchFlag) != 0) return DecodeError::BAD_FLAGS;
   out.seq = getU64(data + 8);
-  SensorReading& r = out.reading;
+  controller::SensorReading& r = out.reading;
   r.foot_switch = (flags & kFootSwitchFlag) != 0;
   r.t = getF64(data + 16);
   r.x = getF64(data + 24);
@@ -150,4 +150,4 @@ const char* toString(CommandStatus status) {
   return "unknown";
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

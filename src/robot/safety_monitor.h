@@ -37,10 +37,10 @@
 #include <cstdint>
 
 #include "controller/controller_io.h"
-#include "controller/frame_protocol.h"
-#include "controller/hardware_limits.h"
+#include "robot/frame_protocol.h"
+#include "robot/hardware_limits.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 /// Safety events; the values are sent in the command frame's event byte.
 enum class SafetyEvent : std::uint8_t {
@@ -73,7 +73,7 @@ struct SafetyState {
   std::uint64_t newest_seq = 0;                 ///< Newest seq seen.
   bool have_valid = false;                      ///< A valid frame has been seen.
   double last_valid_now = 0.0;                  ///< `now` of the last valid frame [s].
-  SensorReading last_valid;                     ///< The last valid reading.
+  controller::SensorReading last_valid;                     ///< The last valid reading.
   std::uint64_t frames = 0;                     ///< Frames checked.
   std::uint64_t refused = 0;                    ///< Frames kept from the FSM (refused, or safe).
   std::uint64_t missing = 0;                    ///< Frames missing (sequence gaps).
@@ -104,9 +104,9 @@ double watchdogDeadline(const SafetyConfig& config, const SafetyState& state);
 void enterSafeState(SafetyEvent reason, double now, SafetyState& state);
 
 /// Each current clamped to ±its limit; a non-finite current becomes 0.
-CurrentCommand saturate(const CurrentCommand& command, double i1_max, double i2_max);
+controller::CurrentCommand saturate(const controller::CurrentCommand& command, double i1_max, double i2_max);
 
 const char* toString(SafetyEvent event);
 const char* toString(SensorChannel channel);
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

@@ -24,16 +24,16 @@
 #include <vector>
 
 #include "controller/controller_io.h"
-#include "controller/frame_protocol.h"
+#include "robot/frame_protocol.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 /// One recorded sensor frame, with the command applied if recorded.
 struct SensorLogRow {
   std::uint64_t seq = 0;
-  SensorReading reading;
+  controller::SensorReading reading;
   bool has_command = false;
-  CurrentCommand command;
+  controller::CurrentCommand command;
 };
 
 class StreamLogError : public std::runtime_error {
@@ -57,4 +57,4 @@ std::string commandLogCsv(const std::vector<CommandFrame>& commands);
 /// Parses a command log; throws StreamLogError.
 std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::string& source);
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

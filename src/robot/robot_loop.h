@@ -28,15 +28,15 @@
 #include <cstdint>
 
 #include "controller/fsm_controller.h"
-#include "controller/frame_protocol.h"
-#include "controller/hardware_params.h"
-#include "controller/safety_monitor.h"
+#include "robot/frame_protocol.h"
+#include "robot/hardware_params.h"
+#include "robot/safety_monitor.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 /// The constant inputs of the loop.
 struct LoopConfig {
-  FsmParams params;
+  controller::FsmParams params;
   HardwareLimits limits;
   SafetyConfig safety;
   /// false: the monitor's clock is the `now` the caller passes (the receive
@@ -55,9 +55,9 @@ LoopConfig loopConfig(const HardwareParams& hardware, double watchdog, bool fram
 
 /// Everything the loop remembers between frames.
 struct LoopState {
-  FsmState fsm;
+  controller::FsmState fsm;
   SafetyState safety;
-  CurrentCommand last_command;  ///< Last command sent with status OK.
+  controller::CurrentCommand last_command;  ///< Last command sent with status OK.
   std::uint64_t replies_ok = 0, replies_held = 0, replies_safe = 0;
   std::uint64_t decode_errors = 0;
   std::uint64_t events_dropped = 0;  ///< Events beyond LoopEvents capacity.
@@ -77,15 +77,15 @@ struct LoopEvent {
   std::uint64_t seq = 0;  ///< seq of the frame, 0 if none.
   double t = 0.0;         ///< Time stamp of the frame [s].
   // FSM_TRANSITION
-  Event fsm_event = Event::NONE;
-  Phase from = Phase::SWING, to = Phase::SWING;
+  controller::Event fsm_event = controller::Event::NONE;
+  controller::Phase from = controller::Phase::SWING, to = controller::Phase::SWING;
   // SAFETY
   SafetyEvent safety = SafetyEvent::NONE;
   SensorChannel channel = SensorChannel::NONE;
   double value = 0.0;       ///< Offending value, or ms without a valid frame.
   std::uint64_t count = 0;  ///< Frames missing (SEQUENCE_GAP), bytes (DECODE_ERROR).
   DecodeError decode = DecodeError::NONE;
-  FallReason fall = FallReason::NONE;
+  controller::FallReason fall = controller::FallReason::NONE;
 };
 
 /// The events of one pass; at most four can occur (watchdog, refusal, gap;
@@ -117,4 +117,4 @@ bool handleIdle(double now, const LoopConfig& config, LoopState& state, CommandF
 /// <from>-><to>" or "now=<s> seq=<n> t=<s> safety <event> <details>".
 std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capacity);
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

@@ -1,9 +1,9 @@
-#include "controller/safety_monitor.h"
+#include "robot/safety_monitor.h"
 
 #include <cmath>
 #include <limits>
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 FrameVerdict refuse(SafetyEvent event, SensorChannel channel, double value, FrameVerdict verdict,
@@ -18,14 +18,14 @@ FrameVerdict refuse(SafetyEvent event, SensorChannel channel, double value, Fram
 
 struct Channel {
   SensorChannel id;
-  double SensorReading::*member;
+  double controller::SensorReading::*member;
 };
 
 constexpr Channel kChannels[] = {
-    {SensorChannel::T, &SensorReading::t},   {SensorChannel::X, &SensorReading::x},
-    {SensorChannel::Z, &SensorReading::z},   {SensorChannel::PHI, &SensorReading::phi},
-    {SensorChannel::Q1, &SensorReading::q1}, {SensorChannel::Q2, &SensorReading::q2},
-    {SensorChannel::Q3, &SensorReading::q3},
+    {SensorChannel::T, &controller::SensorReading::t},   {SensorChannel::X, &controller::SensorReading::x},
+    {SensorChannel::Z, &controller::SensorReading::z},   {SensorChannel::PHI, &controller::SensorReading::phi},
+    {SensorChannel::Q1, &controller::SensorReading::q1}, {SensorChannel::Q2, &controller::SensorReading::q2},
+    {SensorChannel::Q3, &controller::SensorReading::q3},
 };
 
 // Plausible range of a position channel (t has none).
@@ -121,7 +121,7 @@ FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimi
   state.newest_seq = frame.seq;
   if (state.safe) return refuse(SafetyEvent::NONE, SensorChannel::NONE, 0.0, verdict, state);
 
-  const SensorReading& r = frame.reading;
+  const controller::SensorReading& r = frame.reading;
   // 2. Every value finite.
   for (const Channel& c : kChannels) {
     if (!std::isfinite(r.*(c.member))) {
@@ -167,12 +167,12 @@ FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimi
   return verdict;
 }
 
-CurrentCommand saturate(const CurrentCommand& command, double i1_max, double i2_max) {
+controller::CurrentCommand saturate(const controller::CurrentCommand& command, double i1_max, double i2_max) {
   auto clamp = [](double v, double limit) {
     if (!std::isfinite(v)) return 0.0;
     return v < -limit ? -limit : (v > limit ? limit : v);
   };
-  return CurrentCommand{clamp(command.i1, i1_max), clamp(command.i2, i2_max)};
+  return controller::CurrentCommand{clamp(command.i1, i1_max), clamp(command.i2, i2_max)};
 }
 
 const char* toString(SafetyEvent event) {
@@ -206,4 +206,4 @@ const char* toString(SensorChannel channel) {
   return "unknown";
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

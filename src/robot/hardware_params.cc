@@ -1,4 +1,4 @@
-#include "controller/hardware_params.h"
+#include "robot/hardware_params.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -9,7 +9,7 @@
 #include "controller/checksum.h"
 #include "controller/exact_number.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 constexpr std::string_view kChecksumKey = "checksum: ";
@@ -71,7 +71,7 @@ double readEntry(const YAML::Node& entry, const std::string& section, const char
       have_value = true;
       // A quoted scalar is a string in YAML, hence the tag test.
       const bool plain = item_value.IsScalar() && item_value.Tag() != "!";
-      if (!plain || !parseExact(item_value.Scalar(), value)) {
+      if (!plain || !controller::parseExact(item_value.Scalar(), value)) {
         refuse(source,
                "field '" + name + "': value " + describe(item_value) + " is not a plain number");
       }
@@ -155,7 +155,7 @@ HardwareParams fromRoot(const YAML::Node& root, std::string_view text, const std
                        std::to_string(kHardwareSchemaVersion) + ")");
   }
   double version = 0.0;
-  if (!version_node.IsScalar() || !parseExact(version_node.Scalar(), version)) {
+  if (!version_node.IsScalar() || !controller::parseExact(version_node.Scalar(), version)) {
     refuse(source, "field 'schema_version': value " + describe(version_node) +
                        " is not a number (expected " + std::to_string(kHardwareSchemaVersion) +
                        ")");
@@ -208,12 +208,12 @@ HardwareParams fromRoot(const YAML::Node& root, std::string_view text, const std
   hw.source_study = readString(root["source_study"], "source_study", source);
   hw.git_revision = readString(root["git_revision"], "git_revision", source);
   readSection(root["limits"], "limits", kHardwareLimitFields, hw.limits, source);
-  readSection(root["params"], "params", kFsmParamFields, hw.params, source);
+  readSection(root["params"], "params", controller::kFsmParamFields, hw.params, source);
   try {
     validateForHardware(hw.params, hw.limits, source);
   } catch (const HardwareFileError&) {
     throw;
-  } catch (const ParamError& e) {
+  } catch (const controller::ParamError& e) {
     throw HardwareFileError(e.what());
   }
   return hw;
@@ -222,7 +222,7 @@ HardwareParams fromRoot(const YAML::Node& root, std::string_view text, const std
 }  // namespace
 
 std::string hardwareChecksum(std::string_view body) {
-  return std::string(kChecksumPrefix) + toHex64(fnv1a64(body));
+  return std::string(kChecksumPrefix) + controller::toHex64(controller::fnv1a64(body));
 }
 
 std::string hardwareParamsToText(const HardwareParams& hw) {
@@ -244,7 +244,7 @@ std::string hardwareParamsToText(const HardwareParams& hw) {
     validateForHardware(hw.params, hw.limits, source);
   } catch (const HardwareFileError&) {
     throw;
-  } catch (const ParamError& e) {
+  } catch (const controller::ParamError& e) {
     throw HardwareFileError(e.what());
   }
 
@@ -261,12 +261,12 @@ std::string hardwareParamsToText(const HardwareParams& hw) {
   text += "git_revision: " + quoted(hw.git_revision) + "\n";
   text += "limits:\n";
   for (const HardwareLimitField& field : kHardwareLimitFields) {
-    text += std::string("  ") + field.key + ": {value: " + formatExact(hw.limits.*(field.member)) +
+    text += std::string("  ") + field.key + ": {value: " + controller::formatExact(hw.limits.*(field.member)) +
             ", unit: " + quoted(field.unit) + "}\n";
   }
   text += "params:\n";
-  for (const FsmParamField& field : kFsmParamFields) {
-    text += std::string("  ") + field.key + ": {value: " + formatExact(hw.params.*(field.member)) +
+  for (const controller::FsmParamField& field : controller::kFsmParamFields) {
+    text += std::string("  ") + field.key + ": {value: " + controller::formatExact(hw.params.*(field.member)) +
             ", unit: " + quoted(field.unit) + "}\n";
   }
   text += std::string(kChecksumKey) + quoted(hardwareChecksum(text)) + "\n";
@@ -296,4 +296,4 @@ HardwareParams readHardwareParams(const std::string& path) {
   return hardwareParamsFromText(text.str(), path);
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

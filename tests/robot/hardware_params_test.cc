@@ -1,7 +1,7 @@
 // The hardware parameter file: exact round trip, every refusal (tampered
 // checksum, wrong schema version, missing field, out-of-limit gain, and the
 // rest), and a seeded fuzz of the loader.
-#include "controller/hardware_params.h"
+#include "robot/hardware_params.h"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@
 
 #include "hardware_test_data.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 using test::baselineHardware;
@@ -61,7 +61,7 @@ std::string replaceLine(const std::string& text, const std::string& prefix,
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-TEST(controller_hardware_params, ExportAndLoadRoundTripExactly) {
+TEST(robot_hardware_params, ExportAndLoadRoundTripExactly) {
   HardwareParams hw = baselineHardware();
   // Values with long decimal expansions must come back bit for bit.
   hw.params.k_d = 0.1 / 3.0 * 0.01;
@@ -75,7 +75,7 @@ TEST(controller_hardware_params, ExportAndLoadRoundTripExactly) {
   EXPECT_EQ(back.model_hash, hw.model_hash);
   EXPECT_EQ(back.source_study, hw.source_study);
   EXPECT_EQ(back.git_revision, hw.git_revision);
-  for (const FsmParamField& f : kFsmParamFields) {
+  for (const controller::FsmParamField& f : controller::kFsmParamFields) {
     EXPECT_TRUE(sameBits(back.params.*(f.member), hw.params.*(f.member))) << f.key;
   }
   for (const HardwareLimitField& f : kHardwareLimitFields) {
@@ -84,7 +84,7 @@ TEST(controller_hardware_params, ExportAndLoadRoundTripExactly) {
   EXPECT_EQ(hardwareParamsToText(back), text);  // and the text is stable
 }
 
-TEST(controller_hardware_params, FileCarriesUnitsProvenanceAndChecksum) {
+TEST(robot_hardware_params, FileCarriesUnitsProvenanceAndChecksum) {
   const std::string text = hardwareParamsToText(baselineHardware());
   expectContains(text, "schema_version: 1\n");
   expectContains(text, "robot_model: \"kenken\"\n");
@@ -92,7 +92,7 @@ TEST(controller_hardware_params, FileCarriesUnitsProvenanceAndChecksum) {
   expectContains(text, "git_revision: \"test-revision\"\n");
   expectContains(text, "  k_d: {value: 0.00055, unit: \"A/(rad/s)\"}\n");
   expectContains(text, "  current_max: {value: 0.01, unit: \"A\"}\n");
-  for (const FsmParamField& f : kFsmParamFields) {
+  for (const controller::FsmParamField& f : controller::kFsmParamFields) {
     expectContains(text, std::string("  ") + f.key + ": {value: ");
   }
   const std::size_t at = text.rfind("checksum: \"fnv1a64:");
@@ -101,7 +101,7 @@ TEST(controller_hardware_params, FileCarriesUnitsProvenanceAndChecksum) {
   EXPECT_EQ(at + 37, text.size());  // 16 hex digits, the last line
 }
 
-TEST(controller_hardware_params, RefusesATamperedChecksumOrContent) {
+TEST(robot_hardware_params, RefusesATamperedChecksumOrContent) {
   const std::string text = hardwareParamsToText(baselineHardware());
   // A value changed by hand, checksum left alone.
   std::string edited = replaceLine(text, "  k_1:", "  k_1: {value: 0.06, unit: \"A/rad\"}");
@@ -122,7 +122,7 @@ TEST(controller_hardware_params, RefusesATamperedChecksumOrContent) {
   expectContains(refusal(text.substr(0, text.size() / 2)), "hw.yaml");
 }
 
-TEST(controller_hardware_params, RefusesAWrongSchemaVersion) {
+TEST(robot_hardware_params, RefusesAWrongSchemaVersion) {
   const std::string text = hardwareParamsToText(baselineHardware());
   // Checked before the checksum, which belongs to the schema: a resealed
   // file of another version is still refused, and so is an unsealed one.
@@ -137,7 +137,7 @@ TEST(controller_hardware_params, RefusesAWrongSchemaVersion) {
   expectContains(e, "missing field 'schema_version'");
 }
 
-TEST(controller_hardware_params, RefusesAMissingField) {
+TEST(robot_hardware_params, RefusesAMissingField) {
   const std::string text = hardwareParamsToText(baselineHardware());
   std::string e = refusal(reseal(replaceLine(text, "  k_d:", "")));
   expectContains(e, "missing field 'params.k_d' [A/(rad/s)]");
@@ -149,7 +149,7 @@ TEST(controller_hardware_params, RefusesAMissingField) {
   expectContains(e, "field 'params.k_d': missing value");
 }
 
-TEST(controller_hardware_params, RefusesAnOutOfLimitGain) {
+TEST(robot_hardware_params, RefusesAnOutOfLimitGain) {
   const std::string text = hardwareParamsToText(baselineHardware());
   // 0.9 A/rad is inside the FSM's own range [0, 1] but beyond the 0.5 A/rad
   // hardware bound; the file is resealed, so only the limit check can catch it.
@@ -163,7 +163,7 @@ TEST(controller_hardware_params, RefusesAnOutOfLimitGain) {
   EXPECT_THROW(hardwareParamsToText(hw), HardwareFileError);
 }
 
-TEST(controller_hardware_params, RefusesOtherInconsistencies) {
+TEST(robot_hardware_params, RefusesOtherInconsistencies) {
   const std::string text = hardwareParamsToText(baselineHardware());
   expectContains(
       refusal(reseal(replaceLine(text, "  k_1:", "  k_1: {value: 0.05, unit: \"A/deg\"}"))),
@@ -184,7 +184,7 @@ TEST(controller_hardware_params, RefusesOtherInconsistencies) {
   expectContains(refusal(reseal("schema_version: 1\nparams: [\n")), "not valid YAML");
 }
 
-TEST(controller_hardware_params, WriterRefusesBadMetadata) {
+TEST(robot_hardware_params, WriterRefusesBadMetadata) {
   HardwareParams hw = baselineHardware();
   hw.git_revision = "";
   EXPECT_THROW(hardwareParamsToText(hw), HardwareFileError);
@@ -193,7 +193,7 @@ TEST(controller_hardware_params, WriterRefusesBadMetadata) {
   EXPECT_THROW(hardwareParamsToText(hw), HardwareFileError);
 }
 
-TEST(controller_hardware_params, ReadsAFileAndNamesAMissingOne) {
+TEST(robot_hardware_params, ReadsAFileAndNamesAMissingOne) {
   const std::string path = ::testing::TempDir() + "hoptune_hw_test_" + std::to_string(::getpid());
   std::ofstream(path) << hardwareParamsToText(baselineHardware());
   EXPECT_EQ(readHardwareParams(path).params.k_2, baselineHardware().params.k_2);
@@ -210,7 +210,7 @@ TEST(controller_hardware_params, ReadsAFileAndNamesAMissingOne) {
 // resealed. The loader must never crash or throw anything but
 // HardwareFileError, must refuse every changed file that was not resealed,
 // and whatever it accepts must pass validateForHardware().
-TEST(controller_hardware_params, FuzzedFilesAreRefusedCleanly) {
+TEST(robot_hardware_params, FuzzedFilesAreRefusedCleanly) {
   const std::string original = hardwareParamsToText(baselineHardware());
   std::mt19937_64 rng(20240606);  // fixed seed
   auto uniform = [&](std::size_t n) {
@@ -269,4 +269,4 @@ TEST(controller_hardware_params, FuzzedFilesAreRefusedCleanly) {
 }
 
 }  // namespace
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 /// An IPv4 address and port, both in host byte order.
 struct UdpPeer {
@@ -64,4 +64,4 @@ class UdpSocket {
   int fd_ = -1;
 };
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

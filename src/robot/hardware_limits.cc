@@ -1,4 +1,4 @@
-#include "controller/hardware_limits.h"
+#include "robot/hardware_limits.h"
 
 #include <cmath>
 #include <optional>
@@ -7,38 +7,38 @@
 #include "controller/exact_number.h"
 #include "controller/four_bar.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 static_assert(sizeof(HardwareLimits) == kHardwareLimitFields.size() * sizeof(double),
               "each HardwareLimits field needs an entry in kHardwareLimitFields");
 
 namespace {
 
-const FsmParamField& paramField(std::string_view key) {
-  for (const FsmParamField& field : kFsmParamFields) {
+const controller::FsmParamField& paramField(std::string_view key) {
+  for (const controller::FsmParamField& field : controller::kFsmParamFields) {
     if (key == field.key) return field;
   }
-  throw ParamError("internal: no FsmParams field '" + std::string(key) + "'");
+  throw controller::ParamError("internal: no FsmParams field '" + std::string(key) + "'");
 }
 
 std::string range(double low, double high, const char* unit) {
-  return "[" + formatExact(low) + ", " + formatExact(high) + "] " + unit;
+  return "[" + controller::formatExact(low) + ", " + controller::formatExact(high) + "] " + unit;
 }
 
 // Refuses the limit `key` of `source` with the reason `why`.
 [[noreturn]] void refuseLimit(const std::string& source, const char* key, double value,
                               const std::string& why) {
-  throw ParamError(source + ": hardware limit '" + key + "': value " + formatExact(value) + " " +
+  throw controller::ParamError(source + ": hardware limit '" + key + "': value " + controller::formatExact(value) + " " +
                    why);
 }
 
 // Refuses the parameter `key` unless low ≤ value ≤ high (NaN fails).
-void requireParam(const std::string& source, const FsmParams& params, const char* key, double low,
+void requireParam(const std::string& source, const controller::FsmParams& params, const char* key, double low,
                   double high, const std::string& limit) {
-  const FsmParamField& field = paramField(key);
+  const controller::FsmParamField& field = paramField(key);
   const double value = params.*(field.member);
   if (value >= low && value <= high) return;
-  throw ParamError(source + ": field '" + key + "': value " + formatExact(value) +
+  throw controller::ParamError(source + ": field '" + key + "': value " + controller::formatExact(value) +
                    " is outside the hardware range " + range(low, high, field.unit) + " (" + limit +
                    ")");
 }
@@ -74,7 +74,7 @@ void validateLimits(const HardwareLimits& limits, const std::string& source) {
   for (const auto& pair : pairs) {
     if (!(pair.low < pair.high)) {
       refuseLimit(source, pair.low_key, pair.low,
-                  "is not below " + std::string(pair.high_key) + " = " + formatExact(pair.high));
+                  "is not below " + std::string(pair.high_key) + " = " + controller::formatExact(pair.high));
     }
   }
   for (const char* key :
@@ -94,11 +94,11 @@ void validateLimits(const HardwareLimits& limits, const std::string& source) {
   if (!(limits.rate_cutoff_max < nyquist)) {
     refuseLimit(
         source, "rate_cutoff_max", limits.rate_cutoff_max,
-        "is not below the Nyquist frequency 1/(2 loop_period) = " + formatExact(nyquist) + " Hz");
+        "is not below the Nyquist frequency 1/(2 loop_period) = " + controller::formatExact(nyquist) + " Hz");
   }
 }
 
-void validateForHardware(const FsmParams& params, const HardwareLimits& limits,
+void validateForHardware(const controller::FsmParams& params, const HardwareLimits& limits,
                          const std::string& source) {
   validate(params, source);
   validateLimits(limits, source);
@@ -106,11 +106,11 @@ void validateForHardware(const FsmParams& params, const HardwareLimits& limits,
   // Current limits: the FSM saturates to i1_max, i2_max, which the valves
   // must be rated for; the EXTEND thrust i_c passes through that saturation.
   for (const char* key : {"i1_max", "i2_max"}) {
-    const FsmParamField& field = paramField(key);
+    const controller::FsmParamField& field = paramField(key);
     const double value = params.*(field.member);
     if (!(value > 0.0 && value <= l.current_max)) {
-      throw ParamError(source + ": field '" + key + "': value " + formatExact(value) +
-                       " is outside the hardware range (0, " + formatExact(l.current_max) +
+      throw controller::ParamError(source + ": field '" + key + "': value " + controller::formatExact(value) +
+                       " is outside the hardware range (0, " + controller::formatExact(l.current_max) +
                        "] A (limit current_max; zero would disable the valve)");
     }
   }
@@ -129,17 +129,17 @@ void validateForHardware(const FsmParams& params, const HardwareLimits& limits,
   for (int i = 0; i <= kLengthSamples; ++i) {
     const double r = l.leg_length_min + (l.leg_length_max - l.leg_length_min) * i / kLengthSamples;
     for (const double theta : {l.leg_angle_min, l.leg_angle_max}) {
-      const std::optional<LegJoints> q =
-          idealInverseKinematics(VirtualLeg{r, theta}, params.link_length);
+      const std::optional<controller::LegJoints> q =
+          idealInverseKinematics(controller::VirtualLeg{r, theta}, params.link_length);
       const bool reachable = q && q->q1 >= l.hip_min && q->q1 <= l.hip_max &&
                              q->q2 >= l.knee_min - 1e-9 && q->q2 <= l.knee_max + 1e-9;
       if (!reachable) {
-        throw ParamError(source + ": leg angle range [" + formatExact(l.leg_angle_min) + ", " +
-                         formatExact(l.leg_angle_max) + "] rad at leg length " + formatExact(r) +
+        throw controller::ParamError(source + ": leg angle range [" + controller::formatExact(l.leg_angle_min) + ", " +
+                         controller::formatExact(l.leg_angle_max) + "] rad at leg length " + controller::formatExact(r) +
                          " m is not reachable within the hip stops " +
                          range(l.hip_min, l.hip_max, "rad") + " and knee stops " +
                          range(l.knee_min, l.knee_max, "rad") + " with link_length " +
-                         formatExact(params.link_length) + " m");
+                         controller::formatExact(params.link_length) + " m");
       }
     }
   }
@@ -161,4 +161,4 @@ void validateForHardware(const FsmParams& params, const HardwareLimits& limits,
                l.fall_phi_max_ceiling, "limit fall_phi_max_ceiling");
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

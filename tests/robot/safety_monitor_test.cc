@@ -1,7 +1,7 @@
 // The safety monitor: each fault of the issue (NaN, stale, missing,
 // out-of-range, out-of-order frames, and impossible jumps) is refused or
 // leads to the safe state within the 10 ms watchdog.
-#include "controller/safety_monitor.h"
+#include "robot/safety_monitor.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 #include "hardware_test_data.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 using test::hoppingStream;
@@ -47,15 +47,15 @@ TEST_F(SafetyMonitorTest, SmoothStreamIsAccepted) {
 
 TEST_F(SafetyMonitorTest, NonFiniteValuesAreRefusedAndNamed) {
   feedValid(10);
-  const SensorReading before = state_.last_valid;
+  const controller::SensorReading before = state_.last_valid;
   const struct {
-    double SensorReading::*member;
+    double controller::SensorReading::*member;
     SensorChannel channel;
   } channels[] = {
-      {&SensorReading::t, SensorChannel::T},   {&SensorReading::x, SensorChannel::X},
-      {&SensorReading::z, SensorChannel::Z},   {&SensorReading::phi, SensorChannel::PHI},
-      {&SensorReading::q1, SensorChannel::Q1}, {&SensorReading::q2, SensorChannel::Q2},
-      {&SensorReading::q3, SensorChannel::Q3}};
+      {&controller::SensorReading::t, SensorChannel::T},   {&controller::SensorReading::x, SensorChannel::X},
+      {&controller::SensorReading::z, SensorChannel::Z},   {&controller::SensorReading::phi, SensorChannel::PHI},
+      {&controller::SensorReading::q1, SensorChannel::Q1}, {&controller::SensorReading::q2, SensorChannel::Q2},
+      {&controller::SensorReading::q3, SensorChannel::Q3}};
   std::uint64_t seq = 10;
   for (const auto& c : channels) {
     for (const double bad : {kNaN, std::numeric_limits<double>::infinity()}) {
@@ -96,16 +96,16 @@ TEST_F(SafetyMonitorTest, StaleAndOutOfOrderSequenceNumbersAreRefused) {
 TEST_F(SafetyMonitorTest, OutOfRangeValuesAreRefused) {
   feedValid(10);
   const struct {
-    double SensorReading::*member;
+    double controller::SensorReading::*member;
     double value;
     SensorChannel channel;
-  } cases[] = {{&SensorReading::x, 2000.0, SensorChannel::X},
-               {&SensorReading::z, -0.2, SensorChannel::Z},
-               {&SensorReading::z, 1.6, SensorChannel::Z},
-               {&SensorReading::phi, 3.2, SensorChannel::PHI},
-               {&SensorReading::q1, 0.5236 + 0.31, SensorChannel::Q1},
-               {&SensorReading::q2, 0.0, SensorChannel::Q2},  // knee_max −0.58 + 0.3
-               {&SensorReading::q3, -3.0, SensorChannel::Q3}};
+  } cases[] = {{&controller::SensorReading::x, 2000.0, SensorChannel::X},
+               {&controller::SensorReading::z, -0.2, SensorChannel::Z},
+               {&controller::SensorReading::z, 1.6, SensorChannel::Z},
+               {&controller::SensorReading::phi, 3.2, SensorChannel::PHI},
+               {&controller::SensorReading::q1, 0.5236 + 0.31, SensorChannel::Q1},
+               {&controller::SensorReading::q2, 0.0, SensorChannel::Q2},  // knee_max −0.58 + 0.3
+               {&controller::SensorReading::q3, -3.0, SensorChannel::Q3}};
   std::uint64_t seq = 10;
   for (const auto& c : cases) {
     SensorFrame f = next(10);
@@ -190,15 +190,15 @@ TEST_F(SafetyMonitorTest, TimeStampGapBeyondTheWatchdogIsTheSafeState) {
   EXPECT_EQ(v.missing, 20u);
 }
 
-TEST(controller_safety_monitor, SaturateClampsAndZeroesNonFinite) {
-  const CurrentCommand c = saturate({0.02, -0.03}, 0.01, 0.008);
+TEST(robot_safety_monitor, SaturateClampsAndZeroesNonFinite) {
+  const controller::CurrentCommand c = saturate({0.02, -0.03}, 0.01, 0.008);
   EXPECT_EQ(c.i1, 0.01);
   EXPECT_EQ(c.i2, -0.008);
-  const CurrentCommand d = saturate({kNaN, 0.004}, 0.01, 0.01);
+  const controller::CurrentCommand d = saturate({kNaN, 0.004}, 0.01, 0.01);
   EXPECT_EQ(d.i1, 0.0);
   EXPECT_EQ(d.i2, 0.004);
   EXPECT_EQ(saturate({-std::numeric_limits<double>::infinity(), 0}, 0.01, 0.01).i1, 0.0);
 }
 
 }  // namespace
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

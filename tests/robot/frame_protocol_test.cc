@@ -1,6 +1,6 @@
 // The UDP frame protocol: the byte layout of docs/robot_protocol.md, exact
 // round trips, each decode error, and a seeded fuzz of the parser.
-#include "controller/frame_protocol.h"
+#include "robot/frame_protocol.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include "controller/checksum.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 SensorFrame sampleFrame() {
@@ -31,7 +31,7 @@ SensorFrame sampleFrame() {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-TEST(controller_frame_protocol, SensorFrameByteLayoutIsLittleEndian) {
+TEST(robot_frame_protocol, SensorFrameByteLayoutIsLittleEndian) {
   SensorFrameBytes b;
   encodeSensorFrame(sampleFrame(), b);
   const std::uint8_t head[] = {'H', 'T', 'S', 'F', 1, 0, 1, 0,   // magic, version, flags
@@ -43,12 +43,12 @@ TEST(controller_frame_protocol, SensorFrameByteLayoutIsLittleEndian) {
   // z = 0.5 = 0x3FE0000000000000 at offset 32.
   const std::uint8_t z[] = {0, 0, 0, 0, 0, 0, 0xE0, 0x3F};
   EXPECT_EQ(std::memcmp(b.data() + 32, z, 8), 0);
-  const std::uint32_t crc = crc32(b.data(), 72);
+  const std::uint32_t crc = controller::crc32(b.data(), 72);
   EXPECT_EQ(b[72], crc & 0xFF);
   EXPECT_EQ(b[75], crc >> 24);
 }
 
-TEST(controller_frame_protocol, CommandFrameByteLayout) {
+TEST(robot_frame_protocol, CommandFrameByteLayout) {
   CommandFrame c;
   c.seq = 42;
   c.t = 1.5;
@@ -72,7 +72,7 @@ TEST(controller_frame_protocol, CommandFrameByteLayout) {
   EXPECT_TRUE(sameBits(back.command.i2, -0.005));
 }
 
-TEST(controller_frame_protocol, RoundTripKeepsEveryBitEvenOfNonFiniteValues) {
+TEST(robot_frame_protocol, RoundTripKeepsEveryBitEvenOfNonFiniteValues) {
   SensorFrame f = sampleFrame();
   f.reading.x = std::numeric_limits<double>::quiet_NaN();
   f.reading.z = -std::numeric_limits<double>::infinity();
@@ -84,21 +84,21 @@ TEST(controller_frame_protocol, RoundTripKeepsEveryBitEvenOfNonFiniteValues) {
   ASSERT_EQ(decodeSensorFrame(b.data(), b.size(), back), DecodeError::NONE);
   EXPECT_EQ(back.seq, f.seq);
   EXPECT_EQ(back.reading.foot_switch, true);
-  for (double SensorReading::*m :
-       {&SensorReading::t, &SensorReading::x, &SensorReading::z, &SensorReading::phi,
-        &SensorReading::q1, &SensorReading::q2, &SensorReading::q3}) {
+  for (double controller::SensorReading::*m :
+       {&controller::SensorReading::t, &controller::SensorReading::x, &controller::SensorReading::z, &controller::SensorReading::phi,
+        &controller::SensorReading::q1, &controller::SensorReading::q2, &controller::SensorReading::q3}) {
     EXPECT_TRUE(sameBits(back.reading.*m, f.reading.*m));
   }
 }
 
-TEST(controller_frame_protocol, EachDecodeError) {
+TEST(robot_frame_protocol, EachDecodeError) {
   SensorFrameBytes good;
   encodeSensorFrame(sampleFrame(), good);
   SensorFrame out;
   EXPECT_EQ(decodeSensorFrame(good.data(), 75, out), DecodeError::WRONG_SIZE);
   EXPECT_EQ(decodeSensorFrame(nullptr, 76, out), DecodeError::WRONG_SIZE);
   auto resealed = [](SensorFrameBytes b) {
-    const std::uint32_t crc = crc32(b.data(), 72);
+    const std::uint32_t crc = controller::crc32(b.data(), 72);
     for (int i = 0; i < 4; ++i) b[72 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
     return b;
   };
@@ -124,7 +124,7 @@ TEST(controller_frame_protocol, EachDecodeError) {
 
 // Every single corrupted byte at every position is caught: CRC-32 detects
 // all error bursts up to 32 bits.
-TEST(controller_frame_protocol, EverySingleByteCorruptionIsRefused) {
+TEST(robot_frame_protocol, EverySingleByteCorruptionIsRefused) {
   SensorFrameBytes good;
   encodeSensorFrame(sampleFrame(), good);
   SensorFrame out;
@@ -142,7 +142,7 @@ TEST(controller_frame_protocol, EverySingleByteCorruptionIsRefused) {
 // corruptions of valid frames. The parser never reads out of bounds (the
 // sanitizer-free check is that it returns), leaves `out` untouched on
 // error, and accepts only what re-encodes to the same bytes.
-TEST(controller_frame_protocol, FuzzedDatagramsAreRefusedCleanly) {
+TEST(robot_frame_protocol, FuzzedDatagramsAreRefusedCleanly) {
   std::mt19937_64 rng(20240607);  // fixed seed
   SensorFrameBytes good;
   encodeSensorFrame(sampleFrame(), good);
@@ -180,4 +180,4 @@ TEST(controller_frame_protocol, FuzzedDatagramsAreRefusedCleanly) {
 }
 
 }  // namespace
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

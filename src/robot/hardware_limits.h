@@ -24,7 +24,7 @@
 
 #include "controller/fsm_params.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 struct HardwareLimits {
   static constexpr double kFromModel = std::numeric_limits<double>::quiet_NaN();
@@ -165,7 +165,7 @@ void validateLimits(const HardwareLimits& limits, const std::string& source);
 ///  - fall_z_min ≥ fall_z_min_floor; fall_phi_max ≤ fall_phi_max_ceiling.
 /// Throws ParamError naming `source`, the field, its value, the hardware
 /// range and the limit it comes from.
-void validateForHardware(const FsmParams& params, const HardwareLimits& limits,
+void validateForHardware(const controller::FsmParams& params, const HardwareLimits& limits,
                          const std::string& source);
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

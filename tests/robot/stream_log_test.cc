@@ -1,6 +1,6 @@
 // Recorded streams: sensor and command logs round-trip exactly and refuse
 // malformed lines by line and column.
-#include "controller/stream_log.h"
+#include "robot/stream_log.h"
 
 #include <gtest/gtest.h>
 
@@ -12,12 +12,12 @@
 
 #include "hardware_test_data.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-TEST(controller_stream_log, SensorLogRoundTripsExactly) {
+TEST(robot_stream_log, SensorLogRoundTripsExactly) {
   std::vector<SensorLogRow> rows;
   for (const SensorFrame& f : test::hoppingStream(500)) {
     SensorLogRow row;
@@ -36,9 +36,9 @@ TEST(controller_stream_log, SensorLogRoundTripsExactly) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
       EXPECT_EQ(back[i].seq, rows[i].seq);
       EXPECT_EQ(back[i].reading.foot_switch, rows[i].reading.foot_switch);
-      for (double SensorReading::*m :
-           {&SensorReading::t, &SensorReading::z, &SensorReading::phi, &SensorReading::q1,
-            &SensorReading::q2, &SensorReading::q3}) {
+      for (double controller::SensorReading::*m :
+           {&controller::SensorReading::t, &controller::SensorReading::z, &controller::SensorReading::phi, &controller::SensorReading::q1,
+            &controller::SensorReading::q2, &controller::SensorReading::q3}) {
         EXPECT_TRUE(sameBits(back[i].reading.*m, rows[i].reading.*m)) << i;
       }
       EXPECT_EQ(back[i].has_command, with_commands);
@@ -51,7 +51,7 @@ TEST(controller_stream_log, SensorLogRoundTripsExactly) {
   }
 }
 
-TEST(controller_stream_log, CommandLogRoundTripsExactly) {
+TEST(robot_stream_log, CommandLogRoundTripsExactly) {
   std::vector<CommandFrame> commands(3);
   commands[0] = {1, 0.0, {1.0 / 3.0 * 1e-2, -1e-17}, CommandStatus::OK, 4, 0};
   commands[1] = {2, 0.0005, {0.001, 0.002}, CommandStatus::HELD, 4, 1};
@@ -66,7 +66,7 @@ TEST(controller_stream_log, CommandLogRoundTripsExactly) {
   EXPECT_EQ(back[2].event, 9);
 }
 
-TEST(controller_stream_log, MalformedLinesAreNamed) {
+TEST(robot_stream_log, MalformedLinesAreNamed) {
   auto refusal = [](const std::string& text) -> std::string {
     try {
       parseSensorLog(text, "log.csv");
@@ -87,4 +87,4 @@ TEST(controller_stream_log, MalformedLinesAreNamed) {
 }
 
 }  // namespace
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

@@ -44,7 +44,7 @@
 
 #include "controller/controller_io.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 inline constexpr std::uint16_t kProtocolVersion = 1;
 inline constexpr std::size_t kSensorFrameSize = 76;
@@ -59,7 +59,7 @@ using CommandFrameBytes = std::array<std::uint8_t, kCommandFrameSize>;
 /// One sensor sample as sent by the robot.
 struct SensorFrame {
   std::uint64_t seq = 0;
-  SensorReading reading;
+  controller::SensorReading reading;
 };
 
 /// What the controller did with a sensor frame.
@@ -73,7 +73,7 @@ enum class CommandStatus : std::uint8_t {
 struct CommandFrame {
   std::uint64_t seq = 0;  ///< Echo of the sensor frame's seq.
   double t = 0.0;         ///< Echo of the sensor frame's time stamp [s].
-  CurrentCommand command;
+  controller::CurrentCommand command;
   CommandStatus status = CommandStatus::OK;
   std::uint8_t phase = 0;  ///< controller::Phase of the FSM after the frame.
   std::uint8_t event = 0;  ///< SafetyEvent of this frame, 0 = none.
@@ -102,4 +102,4 @@ DecodeError decodeCommandFrame(const std::uint8_t* data, std::size_t size, Comma
 const char* toString(DecodeError error);
 const char* toString(CommandStatus status);
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

@@ -2,7 +2,7 @@
 // every FSM transition and safety event is logged, faults injected as
 // datagrams lead to held (saturated) commands or the safe state within the
 // 10 ms watchdog, and a pass allocates nothing on the heap.
-#include "controller/robot_loop.h"
+#include "robot/robot_loop.h"
 
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 using test::baselineHardware;
@@ -98,11 +98,11 @@ class RobotLoopTest : public ::testing::Test {
 };
 
 TEST_F(RobotLoopTest, ValidFramesGiveExactlyTheControllersCommands) {
-  FsmState direct = initialState(config_.params);
+  controller::FsmState direct = initialState(config_.params);
   int transitions = 0;
   for (const SensorFrame& f : stream_) {
-    const Phase before = direct.phase;
-    const CurrentCommand expected = step(f.reading, config_.params, direct);
+    const controller::Phase before = direct.phase;
+    const controller::CurrentCommand expected = step(f.reading, config_.params, direct);
     transitions += direct.phase != before;
     ASSERT_TRUE(send(f));
     ASSERT_EQ(reply_.status, CommandStatus::OK) << f.seq;
@@ -112,7 +112,7 @@ TEST_F(RobotLoopTest, ValidFramesGiveExactlyTheControllersCommands) {
     ASSERT_TRUE(sameBits(reply_.command.i2, expected.i2)) << f.seq;
     ASSERT_EQ(reply_.phase, static_cast<std::uint8_t>(direct.phase));
   }
-  EXPECT_NE(direct.phase, Phase::FALLEN);
+  EXPECT_NE(direct.phase, controller::Phase::FALLEN);
   // Every transition is one log line, e.g. "... fsm td_pos SWING->HOLD".
   EXPECT_GE(transitions, 8);
   EXPECT_EQ(static_cast<int>(log_.size()), transitions);
@@ -196,7 +196,7 @@ TEST_F(RobotLoopTest, PersistentFaultsReachTheSafeStateWithinTenMilliseconds) {
   }
 }
 
-TEST(controller_robot_loop, WallClockWatchdogBetweenFramesSendsASafeCommand) {
+TEST(robot_robot_loop, WallClockWatchdogBetweenFramesSendsASafeCommand) {
   const LoopConfig config = loopConfig(baselineHardware(), 0.010, false);
   LoopState state = initialLoopState(config);
   LoopEvents events;
@@ -229,7 +229,7 @@ TEST_F(RobotLoopTest, FallDetectedByTheControllerIsTheSafeState) {
   ASSERT_TRUE(state_.safety.safe);
   EXPECT_EQ(state_.safety.safe_reason, SafetyEvent::FALL);
   EXPECT_EQ(reply_.status, CommandStatus::SAFE);
-  EXPECT_EQ(reply_.phase, static_cast<std::uint8_t>(Phase::FALLEN));
+  EXPECT_EQ(reply_.phase, static_cast<std::uint8_t>(controller::Phase::FALLEN));
   EXPECT_TRUE(logged("fsm fall "));
   EXPECT_TRUE(logged("safety fall hip_too_low -> SAFE"));
 }
@@ -271,4 +271,4 @@ TEST_F(RobotLoopTest, APassAllocatesNothing) {
 }
 
 }  // namespace
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

@@ -39,9 +39,9 @@
 #include <string_view>
 
 #include "controller/fsm_params.h"
-#include "controller/hardware_limits.h"
+#include "robot/hardware_limits.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 
 /// The schema this code writes and reads. Bump it whenever the layout or the
 /// meaning of a field changes.
@@ -58,13 +58,13 @@ struct HardwareParams {
   std::string source_study;  ///< Study name, or the parameter file exported.
   std::string git_revision;  ///< Revision of the tree that exported the file.
   HardwareLimits limits;
-  FsmParams params;
+  controller::FsmParams params;
 };
 
 /// A hardware parameter file that must not be used.
-class HardwareFileError : public ParamError {
+class HardwareFileError : public controller::ParamError {
  public:
-  using ParamError::ParamError;
+  using controller::ParamError::ParamError;
 };
 
 /// The checksum value of a file whose content before the checksum line is
@@ -83,4 +83,4 @@ HardwareParams hardwareParamsFromText(std::string_view text, const std::string& 
 /// Reads and checks a file. Throws HardwareFileError.
 HardwareParams readHardwareParams(const std::string& path);
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

@@ -1,4 +1,4 @@
-#include "controller/robot_loop.h"
+#include "robot/robot_loop.h"
 
 #include <cinttypes>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "controller/exact_number.h"
 
-namespace hoptune::controller {
+namespace hoptune::robot {
 namespace {
 
 void push(LoopEvents& events, LoopState& state, const LoopEvent& event) {
@@ -48,7 +48,7 @@ double tickFrameClock(double t, const LoopConfig& config, LoopState& state) {
 }
 
 CommandFrame reply(const SensorFrame& frame, const LoopState& state, CommandStatus status,
-                   const CurrentCommand& command, SafetyEvent event) {
+                   const controller::CurrentCommand& command, SafetyEvent event) {
   CommandFrame out;
   out.seq = frame.seq;
   out.t = frame.reading.t;
@@ -61,7 +61,7 @@ CommandFrame reply(const SensorFrame& frame, const LoopState& state, CommandStat
 
 CommandFrame safeReply(const SensorFrame& frame, LoopState& state) {
   ++state.replies_safe;
-  return reply(frame, state, CommandStatus::SAFE, CurrentCommand{}, state.safety.safe_reason);
+  return reply(frame, state, CommandStatus::SAFE, controller::CurrentCommand{}, state.safety.safe_reason);
 }
 
 }  // namespace
@@ -77,7 +77,7 @@ LoopConfig loopConfig(const HardwareParams& hardware, double watchdog, bool fram
 
 LoopState initialLoopState(const LoopConfig& config) {
   LoopState state;
-  state.fsm = initialState(config.params, Phase::SWING);
+  state.fsm = initialState(config.params, controller::Phase::SWING);
   return state;
 }
 
@@ -103,8 +103,8 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
     return reply(frame, state, CommandStatus::HELD, state.last_command, verdict.event);
   }
 
-  const Phase before = state.fsm.phase;
-  const CurrentCommand command = step(frame.reading, config.params, state.fsm);
+  const controller::Phase before = state.fsm.phase;
+  const controller::CurrentCommand command = step(frame.reading, config.params, state.fsm);
   if (state.fsm.phase != before) {
     LoopEvent transition;
     transition.kind = LoopEvent::Kind::FSM_TRANSITION;
@@ -116,7 +116,7 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
     transition.to = state.fsm.phase;
     push(events, state, transition);
   }
-  if (state.fsm.phase == Phase::FALLEN) {
+  if (state.fsm.phase == controller::Phase::FALLEN) {
     // fall detected by the FSM → safe state
     enterSafeState(SafetyEvent::FALL, now, state.safety);
     LoopEvent fall = safetyEvent(SafetyEvent::FALL, now, frame);
@@ -171,10 +171,10 @@ bool handleIdle(double now, const LoopConfig& config, LoopState& state, CommandF
 
 std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capacity) {
   if (capacity == 0) return 0;
-  char t[kExactNumberMaxLength + 1];
-  char value[kExactNumberMaxLength + 1];
-  formatExact(event.t, t, sizeof t);
-  formatExact(event.value, value, sizeof value);
+  char t[controller::kExactNumberMaxLength + 1];
+  char value[controller::kExactNumberMaxLength + 1];
+  controller::formatExact(event.t, t, sizeof t);
+  controller::formatExact(event.value, value, sizeof value);
   int n = 0;
   if (event.kind == LoopEvent::Kind::FSM_TRANSITION) {
     n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s fsm %s %s->%s", event.now,
@@ -216,4 +216,4 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
   return static_cast<std::size_t>(n) < capacity ? static_cast<std::size_t>(n) : capacity - 1;
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::robot

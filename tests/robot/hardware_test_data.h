@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "controller/frame_protocol.h"
+#include "robot/frame_protocol.h"
 #include "controller/fsm_params.h"
-#include "controller/hardware_params.h"
+#include "robot/hardware_params.h"
 
-namespace hoptune::controller::test {
+namespace hoptune::robot::test {
 
 inline std::string sourceDir() {
   const char* dir = std::getenv("HOPTUNE_SOURCE_DIR");
@@ -38,8 +38,8 @@ inline HardwareLimits kenkenLimits() {
   return l;
 }
 
-inline FsmParams baselineParams() {
-  return readFsmParams(sourceDir() + "/studies/fsm_baseline.yaml");
+inline controller::FsmParams baselineParams() {
+  return controller::readFsmParams(sourceDir() + "/studies/fsm_baseline.yaml");
 }
 
 inline HardwareParams baselineHardware() {
@@ -87,4 +87,4 @@ inline std::string reseal(const std::string& text) {
   return body + "checksum: \"" + hardwareChecksum(body) + "\"\n";
 }
 
-}  // namespace hoptune::controller::test
+}  // namespace hoptune::robot::test

@@ -1,0 +1,23 @@
+# hoptune_robot: the runtime on the robot's computer around the control law:
+# the hardware parameter file and its limits, the frame protocol, the safety
+# monitor, the 2 kHz loop that combines them, recorded streams and UDP.
+# Standard library, POSIX sockets and, privately, yaml-cpp.
+add_library(hoptune_robot
+  frame_protocol.h
+  frame_protocol.cc
+  hardware_limits.h
+  hardware_limits.cc
+  hardware_params.h
+  hardware_params.cc
+  robot_loop.h
+  robot_loop.cc
+  safety_monitor.h
+  safety_monitor.cc
+  stream_log.h
+  stream_log.cc
+  udp_link.h
+  udp_link.cc)
+add_library(hoptune::robot ALIAS hoptune_robot)
+hoptune_target_defaults(hoptune_robot)
+target_include_directories(hoptune_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hoptune_robot PUBLIC hoptune_controller PRIVATE yaml-cpp)
