@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 
+add_subdirectory(src/common)
 add_subdirectory(src/controller)
 add_subdirectory(src/robot)
 add_subdirectory(src/sim)

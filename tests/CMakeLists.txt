@@ -16,6 +16,7 @@ function(hoptune_add_test name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(controller)
 add_subdirectory(robot)
 add_subdirectory(sim)

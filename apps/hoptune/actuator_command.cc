@@ -7,7 +7,7 @@
 
 #include "hoptune/commands.h"
 #include "sim/actuator_rig.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/run_output.h"
 
 namespace hoptune::app {
@@ -44,8 +44,8 @@ int runActuator(ActuatorArgs a) {
   }
   const sim::OpenLoopSchedule schedule(ch, ch);
   const sim::RigResult r = sim::runActuatorRig(params.hydraulics, schedule, a.rig);
-  sim::makeDirectories(a.out);
-  sim::writeFileAtomic(a.out + "/actuator.csv", sim::rigCsv(r.samples));
+  common::makeDirectories(a.out);
+  common::writeFileAtomic(a.out + "/actuator.csv", sim::rigCsv(r.samples));
 
   double max_speed = 0, max_force = 0, rms_error = 0;
   int n = 0;
@@ -67,7 +67,7 @@ int runActuator(ActuatorArgs a) {
   j["rated_force"] = params.hydraulics.supply_pressure * params.hydraulics.capArea();
   j["rated_no_load_speed"] = sim::noLoadSpeed(params.hydraulics, 1.0);
   if (n > 0) j["tracking_rms_error"] = std::sqrt(rms_error / n);
-  sim::writeFileAtomic(a.out + "/summary.json", j.dump(2) + "\n");
+  common::writeFileAtomic(a.out + "/summary.json", j.dump(2) + "\n");
 
   if (a.plot) {
     const std::string f = a.out + "/actuator.csv";

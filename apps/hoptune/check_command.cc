@@ -9,7 +9,7 @@
 #include "hoptune/commands.h"
 #include "optimize/run_check.h"
 #include "optimize/study_check.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace hoptune::app {
 namespace {
@@ -94,7 +94,7 @@ int runCheck(const CheckArgs& a) {
   }
   const std::string table = all.table();
   std::printf("%s", table.c_str());
-  if (!a.report.empty()) sim::writeFileAtomic(a.report, table);
+  if (!a.report.empty()) common::writeFileAtomic(a.report, table);
   std::printf("check: %zu study folder(s), %zu recorded run(s), %zu checks, %d failed\n",
               work.size() - runs, runs, all.rows.size(), all.failures());
   return all.pass() ? 0 : 1;

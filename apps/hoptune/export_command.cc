@@ -8,7 +8,7 @@
 #include "robot/hardware_params.h"
 #include "hoptune/commands.h"
 #include "sim/hardware_export.h"
-#include "sim/process.h"
+#include "common/process.h"
 
 namespace hoptune::app {
 namespace {
@@ -25,7 +25,7 @@ struct ExportArgs {
 
 // `git describe` of the source tree this binary was built from, or empty.
 std::string sourceRevision() {
-  const auto out = sim::captureProgram(
+  const auto out = common::captureProgram(
       {{"git", "-C", HOPTUNE_SOURCE_DIR, "describe", "--always", "--dirty", "--abbrev=40"}});
   if (!out) return "";
   std::string text = *out;

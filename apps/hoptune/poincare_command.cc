@@ -18,7 +18,7 @@
 #include "optimize/poincare.h"
 #include "optimize/gait_stability.h"
 #include "optimize/poincare_plots.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/run_output.h"
 #include "sim/stride_map.h"
 
@@ -104,7 +104,7 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
                n | 1, bo.max_strides);
   const optimize::BasinTable t = optimize::estimateBasin(pool, g.report.fixed_point.x, bo);
   optimize::writeBasinCsv(t, a.out + "/basin.csv");
-  sim::writeFileAtomic(a.out + "/basin.json",
+  common::writeFileAtomic(a.out + "/basin.json",
                        optimize::toJson(t, sim::KenkenStrideMap::names()).dump(2) + "\n");
   optimize::BasinTable slice = t;
   slice.axes = {t.axes[0], t.axes[1]};
@@ -129,7 +129,7 @@ int runPoincare(PoincareArgs a) {
                              "--regression-pairs-undecided");
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
   const controller::FsmParams params = controller::readFsmParams(resolveDataPath(a.params));
-  sim::makeDirectories(a.out);
+  common::makeDirectories(a.out);
   if (!a.sweep.empty()) {
     double lo, hi, step;
     char c1, c2;
@@ -160,9 +160,9 @@ int runPoincare(PoincareArgs a) {
            {"spectral_radius", r.ok ? nlohmann::json(rho) : nlohmann::json(nullptr)},
            {"residual", r.ok ? nlohmann::json(r.residual()) : nlohmann::json(nullptr)}});
     }
-    sim::writeFileAtomic(a.out + "/sweep.md", table.str());
-    sim::writeFileAtomic(a.out + "/sweep.json", rows.dump(2) + "\n");
-    sim::writeFileAtomic(a.out + "/sweep.dat", dat.str());
+    common::writeFileAtomic(a.out + "/sweep.md", table.str());
+    common::writeFileAtomic(a.out + "/sweep.json", rows.dump(2) + "\n");
+    common::writeFileAtomic(a.out + "/sweep.dat", dat.str());
     std::string err;
     const std::string gp = "set terminal pngcairo size 700,450 font 'Sans,10'\nset output '" +
                            a.out + "/sweep.png'\nset grid\nset xlabel 'desired speed [m/s]'\n"

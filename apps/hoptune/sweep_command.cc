@@ -11,7 +11,7 @@
 
 #include "controller/fsm_params.h"
 #include "hoptune/commands.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/hardware_export.h"
 #include "sim/run_output.h"
 #include "sim/speed_sweep.h"
@@ -90,7 +90,7 @@ int runSweep(const SweepArgs& a) {
     std::fprintf(stderr, "sweep: %d/%d done (x_d = %.2f m/s: %s)\n", ++done, n, a.speeds[i],
                  runs[i].metrics.fell ? "fell" : "no fall");
   }
-  sim::makeDirectories(a.out);
+  common::makeDirectories(a.out);
   // sweep.json: how the sweep was made (command line, model, revision, for
   // `hoptune check` to re-run it) and one entry per speed.
   nlohmann::json all = provenanceJson(a.model, model);
@@ -120,8 +120,8 @@ int runSweep(const SweepArgs& a) {
                            {"metrics", sim::metricsJson(r.metrics)}});
   }
   const std::string table = sim::speedTable(runs);
-  sim::writeFileAtomic(a.out + "/table.md", table);
-  sim::writeFileAtomic(a.out + "/sweep.json", all.dump(2) + "\n");
+  common::writeFileAtomic(a.out + "/table.md", table);
+  common::writeFileAtomic(a.out + "/sweep.json", all.dump(2) + "\n");
   std::printf("%s", table.c_str());
   std::printf("sweep: wrote %s/table.md, sweep.json and one folder per speed\n", a.out.c_str());
   return 0;

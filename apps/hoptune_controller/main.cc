@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "common/atomic_file.h"
 #include "robot/frame_protocol.h"
 #include "robot/hardware_params.h"
 #include "robot/robot_loop.h"
@@ -28,6 +29,7 @@
 namespace hoptune::app {
 namespace {
 
+namespace common = hoptune::common;
 namespace ctl = hoptune::controller;
 namespace robot = hoptune::robot;
 
@@ -194,22 +196,6 @@ void installSignalHandlers() {
   ::sigaction(SIGTERM, &action, nullptr);
 }
 
-// Temporary file and rename: the output appears whole or not at all.
-void writeFileAtomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) throw std::runtime_error(path + ": cannot open for writing");
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  if (std::fclose(f) != 0 || !ok) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
-}
-
 void printStats(const char* mode, const robot::LoopState& s, std::uint64_t allocations) {
   std::printf("hoptune-controller: %s: %" PRIu64 " frames: %" PRIu64 " ok, %" PRIu64
               " held, %" PRIu64 " safe; %" PRIu64 " undecodable, %" PRIu64
@@ -290,7 +276,7 @@ int runReplay(const Options& o, const robot::LoopConfig& config, EventLog& log) 
     log.write(events);
   }
   const std::uint64_t allocations = allocationCount() - allocations_before;
-  writeFileAtomic(o.out, robot::commandLogCsv(commands));
+  common::writeFileAtomic(o.out, robot::commandLogCsv(commands));
   printStats("replayed", state, allocations);
   std::printf("hoptune-controller: wrote %s (%zu commands)\n", o.out.c_str(), commands.size());
   return 0;

@@ -10,12 +10,8 @@ add_library(hoptune_controller
   fsm_params.h
   fsm_params.cc
   rate_estimator.h
-  rate_estimator.cc
-  checksum.h
-  checksum.cc
-  exact_number.h
-  exact_number.cc)
+  rate_estimator.cc)
 add_library(hoptune::controller ALIAS hoptune_controller)
 hoptune_target_defaults(hoptune_controller)
 target_include_directories(hoptune_controller PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hoptune_controller PRIVATE yaml-cpp)
+target_link_libraries(hoptune_controller PUBLIC hoptune_common PRIVATE yaml-cpp)

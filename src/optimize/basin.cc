@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace hoptune::optimize {
 
@@ -127,7 +127,7 @@ std::string basinCsv(const BasinTable& table) {
 }
 
 void writeBasinCsv(const BasinTable& table, const std::string& path) {
-  sim::writeFileAtomic(path, basinCsv(table));
+  common::writeFileAtomic(path, basinCsv(table));
 }
 
 }  // namespace hoptune::optimize

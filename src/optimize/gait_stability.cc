@@ -12,7 +12,7 @@
 #include "optimize/kenken_return_map.h"
 #include "optimize/map_pool.h"
 #include "optimize/poincare_plots.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/controller_state_json.h"
 
 namespace hoptune::optimize {
@@ -580,11 +580,11 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
                           const GaitStabilityOptions& options, const std::string& params_file,
                           const std::string& model_file, const std::string& dir,
                           const nlohmann::json& extra) {
-  sim::makeDirectories(dir);
+  common::makeDirectories(dir);
   nlohmann::json j = stabilityJson(g, model, params_file);
   if (extra.is_object()) j.update(extra);
-  sim::writeFileAtomic(dir + "/stability.json", j.dump(2) + "\n");
-  sim::writeFileAtomic(dir + "/stability.md", markdownReport(g, options, params_file, model_file));
+  common::writeFileAtomic(dir + "/stability.json", j.dump(2) + "\n");
+  common::writeFileAtomic(dir + "/stability.md", markdownReport(g, options, params_file, model_file));
   if (!g.ok) return;
   char title[96];
   std::snprintf(title, sizeof title, "Floquet multipliers, x_d = %.2f m/s", g.desired_speed);

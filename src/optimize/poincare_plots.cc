@@ -9,8 +9,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "sim/atomic_file.h"
-#include "sim/process.h"
+#include "common/atomic_file.h"
+#include "common/process.h"
 
 namespace hoptune::optimize {
 
@@ -29,20 +29,20 @@ PlotResult render(const std::string& dir, const std::string& stem, const std::st
                   const std::string& script) {
   PlotResult r;
   try {
-    sim::makeDirectories(dir);
-    sim::writeFileAtomic(dir + "/" + stem + ".dat", data);
-    sim::writeFileAtomic(dir + "/" + stem + ".gp", script);
+    common::makeDirectories(dir);
+    common::writeFileAtomic(dir + "/" + stem + ".dat", data);
+    common::writeFileAtomic(dir + "/" + stem + ".gp", script);
   } catch (const std::exception& e) {
     r.message = e.what();
     return r;
   }
-  if (!sim::programOnPath("gnuplot")) {
+  if (!common::programOnPath("gnuplot")) {
     r.message = "gnuplot is not installed (apt-get install gnuplot-nox)";
     return r;
   }
   const std::string log = stem + ".gp.log";
   // No shell: gnuplot starts in `dir` with the script's name as its argument.
-  if (sim::runProgram({{"gnuplot", stem + ".gp"}, dir, dir + "/" + log}) != 0) {
+  if (common::runProgram({{"gnuplot", stem + ".gp"}, dir, dir + "/" + log}) != 0) {
     r.message = "gnuplot failed, see " + dir + "/" + log;
     return r;
   }

@@ -10,7 +10,7 @@
 
 #include "optimize/candidate_evaluator.h"
 #include "optimize/study.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/run_output.h"
 
 namespace hoptune::optimize {
@@ -100,8 +100,8 @@ std::string compareConvergence(const std::vector<std::string>& dirs, const std::
     plot << (r ? ", " : "plot ") << "'" << out_stem << ".dat' index " << r
          << " w steps lw 2 t '" << hs[r].name << "'";
   }
-  sim::writeFileAtomic(out_stem + ".dat", dat.str());
-  sim::writeFileAtomic(out_stem + ".md", md.str());
+  common::writeFileAtomic(out_stem + ".dat", dat.str());
+  common::writeFileAtomic(out_stem + ".md", md.str());
   const std::string gp = "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" +
                          out_stem + ".png'\nset grid\nset logscale y\nset key noenhanced\n"
                          "set xlabel 'evaluation'\nset ylabel 'best cost so far (penalized)'\n" +
@@ -155,7 +155,7 @@ std::string compareHeldOut(const std::string& held_out_study, const std::vector<
        << falls + ok << " | " << fmt(ok ? rms / ok : NAN, "%.3f") << " | "
        << fmt(ok ? pmax / ok * 180 / M_PI : NAN, "%.1f") << " |\n";
   }
-  sim::writeFileAtomic(out_md, md.str());
+  common::writeFileAtomic(out_md, md.str());
   return md.str();
 }
 

@@ -12,13 +12,13 @@
 #include <map>
 #include <sstream>
 
-#include "controller/checksum.h"
+#include "common/checksum.h"
 #include "optimize/gait_stability.h"
 #include "optimize/search/search.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/run_output.h"
 #include "sim/speed_sweep.h"
-#include "sim/process.h"
+#include "common/process.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -199,7 +199,7 @@ class Checkpoint {
       for (const auto& [_, r] : m) list.push_back(toJson(r));  // sorted by key: deterministic
       j["speeds"][speed_key] = list;
     }
-    sim::writeFileAtomic(path_, j.dump() + "\n");
+    common::writeFileAtomic(path_, j.dump() + "\n");
   }
 
  private:
@@ -292,7 +292,7 @@ void convergencePlot(const std::string& dir, const std::vector<Record>& history,
     dat << i + 1 << " " << history[i].penalized << " " << best << " "
         << (history[i].failed ? 1 : 0) << "\n";
   }
-  sim::writeFileAtomic(dir + "/convergence.dat", dat.str());
+  common::writeFileAtomic(dir + "/convergence.dat", dat.str());
   const std::string gp =
       "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" + dir +
       "/convergence.png'\nset title '" + title +
@@ -389,7 +389,7 @@ std::string gitRevision(const std::string& dir) {
   // git without a shell: `dir` is one argument, never parsed.
   auto run = [&](std::vector<std::string> args) {
     args.insert(args.begin(), {"git", "-C", dir});
-    std::string out = sim::captureProgram({args}).value_or("");
+    std::string out = common::captureProgram({args}).value_or("");
     while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
     return out;
   };
@@ -449,7 +449,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   } else {
     if (!opt.report_speeds.empty())
       throw StudyError("--speed selects the speeds to re-report; it needs --report-only");
-    sim::makeDirectories(opt.out);
+    common::makeDirectories(opt.out);
     if (opt.resume) {
       checkpoint.load();
       std::fprintf(stderr, "study %s: resuming with %d checkpointed evaluations\n",
@@ -459,7 +459,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
                        "--fresh to discard it");
     }
   }
-  sim::writeFileAtomic(opt.out + "/study.yaml", resolved);
+  common::writeFileAtomic(opt.out + "/study.yaml", resolved);
   json info = {{"study", study.name},
                {"study_file", study.file},
                {"seed", study.algorithm.seed},
@@ -471,7 +471,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   if (opt.report_only)
     info["search_git_revision"] =
         previous_info.value("search_git_revision", previous_info.value("git_revision", "unknown"));
-  sim::writeFileAtomic(opt.out + "/study_info.json", info.dump(2) + "\n");
+  common::writeFileAtomic(opt.out + "/study_info.json", info.dump(2) + "\n");
 
   StudyOutcome outcome;
   json run_info = {{"threads", omp_get_max_threads()}, {"speeds", json::array()}};
@@ -518,12 +518,12 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       best_eval = so.summary["best"]["eval"].get<int>();
       best_penalized = fromNullable(so.summary["best"]["penalized"]);
       start_penalized = fromNullable(so.summary["start"]["penalized"]);
-      if (library) sim::writeFileAtomic(dir + "/study_info.json", info.dump(2) + "\n");
+      if (library) common::writeFileAtomic(dir + "/study_info.json", info.dump(2) + "\n");
       std::fprintf(stderr, "study %s: re-reporting the search's best set (evaluation %d of %d)\n",
                    label, best_eval, so.evaluations);
     } else {
-    sim::makeDirectories(dir);
-    if (library) sim::writeFileAtomic(dir + "/study_info.json", info.dump(2) + "\n");
+    common::makeDirectories(dir);
+    if (library) common::writeFileAtomic(dir + "/study_info.json", info.dump(2) + "\n");
     const std::string skey = speedKey(speed);
     CandidateEvaluator evaluator(study, start, makeScenarios(model, study, speed, study.ensemble));
     const std::vector<double> u0 =
@@ -608,7 +608,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     best_params.xdot_d = speed;
     controller::writeFsmParams(best_params, dir + "/best_params.yaml.tmp");
     std::filesystem::rename(dir + "/best_params.yaml.tmp", dir + "/best_params.yaml");
-    sim::writeFileAtomic(dir + "/history.csv",
+    common::writeFileAtomic(dir + "/history.csv",
                          historyCsv(study, history, evaluator.constraintNames()));
     convergencePlot(dir, history, std::string(label) + ": " + study.algorithm.name);
     tuned_sets.emplace_back(speed, so.best_values);
@@ -763,9 +763,9 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       }
       md << "\n![convergence](convergence.png)\n";
       if (opt.report_stability) md << "\nStability report: [stability/stability.md](stability/stability.md)\n";
-      sim::writeFileAtomic(dir + "/comparison.md", md.str());
+      common::writeFileAtomic(dir + "/comparison.md", md.str());
     }
-    sim::writeFileAtomic(dir + "/summary.json", summary.dump(2) + "\n");
+    common::writeFileAtomic(dir + "/summary.json", summary.dump(2) + "\n");
     so.summary = summary;
     outcome.speeds.push_back(std::move(so));
   }
@@ -860,8 +860,8 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
        << fmt(fastest, "%.2f") << " m/s (at ẋ_d = " << fmt(fastest_at, "%.2f")
        << " m/s, per-hop RMS error " << fmt(fastest_rms, "%.2f") << " m/s).\n";
     md << "\n![library](library.png)\n";
-    sim::writeFileAtomic(opt.out + "/library.md", md.str());
-    sim::writeFileAtomic(opt.out + "/library.dat", dat.str());
+    common::writeFileAtomic(opt.out + "/library.md", md.str());
+    common::writeFileAtomic(opt.out + "/library.dat", dat.str());
     // Achieved against desired speed (the diagonal is perfect tracking), the
     // per-hop RMS error as bars, falls marked; the spectral radius on the
     // right axis where a speed has a period-one cycle, with its interval as
@@ -889,7 +889,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   }
   if (!opt.report_only) {  // a re-report leaves the search's checkpoint and timings alone
     checkpoint.save();
-    sim::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
+    common::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
   }
   return outcome;
 }
@@ -934,7 +934,7 @@ std::string checkpointHash(const Study& study) {
   evaluated.erase(evaluated.find("\ndescription: "),
                   evaluated.find('\n', evaluated.find("\ndescription: ") + 1) -
                       evaluated.find("\ndescription: "));
-  return controller::toHex64(controller::fnv1a64(evaluated));
+  return common::toHex64(common::fnv1a64(evaluated));
 }
 
 GaitStabilityOptions gaitStabilityOptions(const Study& study, bool report) {

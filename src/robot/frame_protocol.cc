@@ -3,7 +3,7 @@
 #include <cstring>
 #include <limits>
 
-#include "controller/checksum.h"
+#include "common/checksum.h"
 
 namespace hoptune::robot {
 
@@ -55,7 +55,7 @@ DecodeError checkEnvelope(const std::uint8_t* data, std::size_t size, std::size_
   if (data == nullptr || size != size_expected) return DecodeError::WRONG_SIZE;
   if (getU32(data) != magic) return DecodeError::BAD_MAGIC;
   if (getU16(data + 4) != kProtocolVersion) return DecodeError::BAD_VERSION;
-  if (getU32(data + size - 4) != controller::crc32(data, size - 4)) return DecodeError::BAD_CRC;
+  if (getU32(data + size - 4) != common::crc32(data, size - 4)) return DecodeError::BAD_CRC;
   return DecodeError::NONE;
 }
 
@@ -75,7 +75,7 @@ void encodeSensorFrame(const SensorFrame& frame, SensorFrameBytes& out) {
   putF64(p + 48, r.q1);
   putF64(p + 56, r.q2);
   putF64(p + 64, r.q3);
-  putU32(p + 72, controller::crc32(p, 72));
+  putU32(p + 72, common::crc32(p, 72));
 }
 
 void encodeCommandFrame(const CommandFrame& frame, CommandFrameBytes& out) {
@@ -90,7 +90,7 @@ void encodeCommandFrame(const CommandFrame& frame, CommandFrameBytes& out) {
   putF64(p + 32, frame.command.i2);
   p[40] = frame.event;
   p[41] = p[42] = p[43] = 0;
-  putU32(p + 44, controller::crc32(p, 44));
+  putU32(p + 44, common::crc32(p, 44));
 }
 
 DecodeError decodeSensorFrame(const std::uint8_t* data, std::size_t size, SensorFrame& out) {

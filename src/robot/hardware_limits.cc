@@ -4,7 +4,7 @@
 #include <optional>
 #include <string_view>
 
-#include "controller/exact_number.h"
+#include "common/exact_number.h"
 #include "controller/four_bar.h"
 
 namespace hoptune::robot {
@@ -22,13 +22,13 @@ const controller::FsmParamField& paramField(std::string_view key) {
 }
 
 std::string range(double low, double high, const char* unit) {
-  return "[" + controller::formatExact(low) + ", " + controller::formatExact(high) + "] " + unit;
+  return "[" + common::formatExact(low) + ", " + common::formatExact(high) + "] " + unit;
 }
 
 // Refuses the limit `key` of `source` with the reason `why`.
 [[noreturn]] void refuseLimit(const std::string& source, const char* key, double value,
                               const std::string& why) {
-  throw controller::ParamError(source + ": hardware limit '" + key + "': value " + controller::formatExact(value) + " " +
+  throw controller::ParamError(source + ": hardware limit '" + key + "': value " + common::formatExact(value) + " " +
                    why);
 }
 
@@ -38,7 +38,7 @@ void requireParam(const std::string& source, const controller::FsmParams& params
   const controller::FsmParamField& field = paramField(key);
   const double value = params.*(field.member);
   if (value >= low && value <= high) return;
-  throw controller::ParamError(source + ": field '" + key + "': value " + controller::formatExact(value) +
+  throw controller::ParamError(source + ": field '" + key + "': value " + common::formatExact(value) +
                    " is outside the hardware range " + range(low, high, field.unit) + " (" + limit +
                    ")");
 }
@@ -74,7 +74,7 @@ void validateLimits(const HardwareLimits& limits, const std::string& source) {
   for (const auto& pair : pairs) {
     if (!(pair.low < pair.high)) {
       refuseLimit(source, pair.low_key, pair.low,
-                  "is not below " + std::string(pair.high_key) + " = " + controller::formatExact(pair.high));
+                  "is not below " + std::string(pair.high_key) + " = " + common::formatExact(pair.high));
     }
   }
   for (const char* key :
@@ -94,7 +94,7 @@ void validateLimits(const HardwareLimits& limits, const std::string& source) {
   if (!(limits.rate_cutoff_max < nyquist)) {
     refuseLimit(
         source, "rate_cutoff_max", limits.rate_cutoff_max,
-        "is not below the Nyquist frequency 1/(2 loop_period) = " + controller::formatExact(nyquist) + " Hz");
+        "is not below the Nyquist frequency 1/(2 loop_period) = " + common::formatExact(nyquist) + " Hz");
   }
 }
 
@@ -109,8 +109,8 @@ void validateForHardware(const controller::FsmParams& params, const HardwareLimi
     const controller::FsmParamField& field = paramField(key);
     const double value = params.*(field.member);
     if (!(value > 0.0 && value <= l.current_max)) {
-      throw controller::ParamError(source + ": field '" + key + "': value " + controller::formatExact(value) +
-                       " is outside the hardware range (0, " + controller::formatExact(l.current_max) +
+      throw controller::ParamError(source + ": field '" + key + "': value " + common::formatExact(value) +
+                       " is outside the hardware range (0, " + common::formatExact(l.current_max) +
                        "] A (limit current_max; zero would disable the valve)");
     }
   }
@@ -134,12 +134,12 @@ void validateForHardware(const controller::FsmParams& params, const HardwareLimi
       const bool reachable = q && q->q1 >= l.hip_min && q->q1 <= l.hip_max &&
                              q->q2 >= l.knee_min - 1e-9 && q->q2 <= l.knee_max + 1e-9;
       if (!reachable) {
-        throw controller::ParamError(source + ": leg angle range [" + controller::formatExact(l.leg_angle_min) + ", " +
-                         controller::formatExact(l.leg_angle_max) + "] rad at leg length " + controller::formatExact(r) +
+        throw controller::ParamError(source + ": leg angle range [" + common::formatExact(l.leg_angle_min) + ", " +
+                         common::formatExact(l.leg_angle_max) + "] rad at leg length " + common::formatExact(r) +
                          " m is not reachable within the hip stops " +
                          range(l.hip_min, l.hip_max, "rad") + " and knee stops " +
                          range(l.knee_min, l.knee_max, "rad") + " with link_length " +
-                         controller::formatExact(params.link_length) + " m");
+                         common::formatExact(params.link_length) + " m");
       }
     }
   }

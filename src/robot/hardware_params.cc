@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "controller/checksum.h"
-#include "controller/exact_number.h"
+#include "common/checksum.h"
+#include "common/exact_number.h"
 
 namespace hoptune::robot {
 namespace {
@@ -71,7 +71,7 @@ double readEntry(const YAML::Node& entry, const std::string& section, const char
       have_value = true;
       // A quoted scalar is a string in YAML, hence the tag test.
       const bool plain = item_value.IsScalar() && item_value.Tag() != "!";
-      if (!plain || !controller::parseExact(item_value.Scalar(), value)) {
+      if (!plain || !common::parseExact(item_value.Scalar(), value)) {
         refuse(source,
                "field '" + name + "': value " + describe(item_value) + " is not a plain number");
       }
@@ -155,7 +155,7 @@ HardwareParams fromRoot(const YAML::Node& root, std::string_view text, const std
                        std::to_string(kHardwareSchemaVersion) + ")");
   }
   double version = 0.0;
-  if (!version_node.IsScalar() || !controller::parseExact(version_node.Scalar(), version)) {
+  if (!version_node.IsScalar() || !common::parseExact(version_node.Scalar(), version)) {
     refuse(source, "field 'schema_version': value " + describe(version_node) +
                        " is not a number (expected " + std::to_string(kHardwareSchemaVersion) +
                        ")");
@@ -222,7 +222,7 @@ HardwareParams fromRoot(const YAML::Node& root, std::string_view text, const std
 }  // namespace
 
 std::string hardwareChecksum(std::string_view body) {
-  return std::string(kChecksumPrefix) + controller::toHex64(controller::fnv1a64(body));
+  return std::string(kChecksumPrefix) + common::toHex64(common::fnv1a64(body));
 }
 
 std::string hardwareParamsToText(const HardwareParams& hw) {
@@ -261,12 +261,12 @@ std::string hardwareParamsToText(const HardwareParams& hw) {
   text += "git_revision: " + quoted(hw.git_revision) + "\n";
   text += "limits:\n";
   for (const HardwareLimitField& field : kHardwareLimitFields) {
-    text += std::string("  ") + field.key + ": {value: " + controller::formatExact(hw.limits.*(field.member)) +
+    text += std::string("  ") + field.key + ": {value: " + common::formatExact(hw.limits.*(field.member)) +
             ", unit: " + quoted(field.unit) + "}\n";
   }
   text += "params:\n";
   for (const controller::FsmParamField& field : controller::kFsmParamFields) {
-    text += std::string("  ") + field.key + ": {value: " + controller::formatExact(hw.params.*(field.member)) +
+    text += std::string("  ") + field.key + ": {value: " + common::formatExact(hw.params.*(field.member)) +
             ", unit: " + quoted(field.unit) + "}\n";
   }
   text += std::string(kChecksumKey) + quoted(hardwareChecksum(text)) + "\n";

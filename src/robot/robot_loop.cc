@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controller/exact_number.h"
+#include "common/exact_number.h"
 
 namespace hoptune::robot {
 namespace {
@@ -171,10 +171,10 @@ bool handleIdle(double now, const LoopConfig& config, LoopState& state, CommandF
 
 std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capacity) {
   if (capacity == 0) return 0;
-  char t[controller::kExactNumberMaxLength + 1];
-  char value[controller::kExactNumberMaxLength + 1];
-  controller::formatExact(event.t, t, sizeof t);
-  controller::formatExact(event.value, value, sizeof value);
+  char t[common::kExactNumberMaxLength + 1];
+  char value[common::kExactNumberMaxLength + 1];
+  common::formatExact(event.t, t, sizeof t);
+  common::formatExact(event.value, value, sizeof value);
   int n = 0;
   if (event.kind == LoopEvent::Kind::FSM_TRANSITION) {
     n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s fsm %s %s->%s", event.now,

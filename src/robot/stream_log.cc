@@ -5,7 +5,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "controller/exact_number.h"
+#include "common/exact_number.h"
 #include "controller/fsm_controller.h"
 #include "robot/safety_monitor.h"
 
@@ -64,8 +64,8 @@ void forEachRow(std::string_view text, const std::string& source, std::string_vi
 }
 
 void appendNumber(std::string& out, double value) {
-  char buffer[controller::kExactNumberMaxLength + 1];
-  out.append(buffer, controller::formatExact(value, buffer, sizeof buffer));
+  char buffer[common::kExactNumberMaxLength + 1];
+  out.append(buffer, common::formatExact(value, buffer, sizeof buffer));
 }
 
 }  // namespace
@@ -127,7 +127,7 @@ std::vector<SensorLogRow> parseSensorLog(std::string_view text, const std::strin
     double* values[] = {&row.reading.t,  &row.reading.x,  &row.reading.z, &row.reading.phi,
                         &row.reading.q1, &row.reading.q2, &row.reading.q3};
     for (std::size_t i = 0; i < 7; ++i) {
-      if (!controller::parseExact(f[i + 1], *values[i])) {
+      if (!common::parseExact(f[i + 1], *values[i])) {
         refuse(source, line,
                std::string("column ") + kNames[i] + ": '" + std::string(f[i + 1]) +
                    "' is not a number");
@@ -139,7 +139,7 @@ std::vector<SensorLogRow> parseSensorLog(std::string_view text, const std::strin
     row.reading.foot_switch = f[8] == "1";
     if (with_commands) {
       row.has_command = true;
-      if (!controller::parseExact(f[9], row.command.i1) || !controller::parseExact(f[10], row.command.i2)) {
+      if (!common::parseExact(f[9], row.command.i1) || !common::parseExact(f[10], row.command.i2)) {
         refuse(source, line, "columns i1, i2: not numbers");
       }
     }
@@ -195,7 +195,7 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
     if (f.size() != 7) refuse(source, line, std::to_string(f.size()) + " columns, expected 7");
     CommandFrame c;
     if (!parseUnsigned(f[0], c.seq)) refuse(source, line, "column seq: not an unsigned integer");
-    if (!controller::parseExact(f[1], c.t)) refuse(source, line, "column t: not a number");
+    if (!common::parseExact(f[1], c.t)) refuse(source, line, "column t: not a number");
     bool status_known = false;
     for (const CommandStatus s : {CommandStatus::OK, CommandStatus::HELD, CommandStatus::SAFE}) {
       if (f[2] == toString(s)) {
@@ -220,7 +220,7 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
       }
     }
     if (!event_known) refuse(source, line, "column event: '" + std::string(f[4]) + "'");
-    if (!controller::parseExact(f[5], c.command.i1) || !controller::parseExact(f[6], c.command.i2)) {
+    if (!common::parseExact(f[5], c.command.i1) || !common::parseExact(f[6], c.command.i2)) {
       refuse(source, line, "columns i1, i2: not numbers");
     }
     commands.push_back(c);

@@ -1,7 +1,6 @@
 add_library(hoptune_sim
   actuator_rig.cc
   apex_watcher.cc
-  atomic_file.cc
   build_info.cc
   control_sampler.cc
   controller_state_json.cc
@@ -18,7 +17,6 @@ add_library(hoptune_sim
   recording_source.cc
   run_output.cc
   scenario.cc
-  process.cc
   sampled_integrator.cc
   simulation.cc
   speed_sweep.cc

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "controller/exact_number.h"
+#include "common/exact_number.h"
 #include "controller/four_bar.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace hoptune::sim {
 namespace {
@@ -140,11 +140,11 @@ robot::HardwareParams prepareExport(const ExportRequest& request) {
        {model.leg.thigh.length, model.leg.shank.length, model.leg.foot.length}) {
     if (std::abs(length - params.link_length) > 1e-9) {
       throw ExportError(params_path + ": field 'link_length': value " +
-                        controller::formatExact(params.link_length) +
+                        common::formatExact(params.link_length) +
                         " m differs from the link lengths of " + model_path + " (thigh " +
-                        controller::formatExact(model.leg.thigh.length) + ", shank " +
-                        controller::formatExact(model.leg.shank.length) + ", foot " +
-                        controller::formatExact(model.leg.foot.length) + " m)");
+                        common::formatExact(model.leg.thigh.length) + ", shank " +
+                        common::formatExact(model.leg.shank.length) + ", foot " +
+                        common::formatExact(model.leg.foot.length) + " m)");
     }
   }
   hw.limits = hardwareLimitsFromModel(model);
@@ -160,7 +160,7 @@ robot::HardwareParams exportHardwareParams(const ExportRequest& request,
   // The text is complete before the file is opened; the rename makes it
   // appear whole or not at all.
   const std::string text = robot::hardwareParamsToText(hw);
-  writeFileAtomic(out, text);
+  common::writeFileAtomic(out, text);
   return hw;
 }
 

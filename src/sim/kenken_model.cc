@@ -7,7 +7,7 @@
 
 #include "controller/four_bar.h"
 #include "sim/apex_watcher.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/control_sampler.h"
 #include "sim/controller_state_json.h"
 
@@ -346,7 +346,7 @@ void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::s
   // regularized friction model, which has no such state).
   j["toe"] = {{"deflection", model.contact().deflection(s)}};
   if (controller != nullptr) j["controller"] = controllerSnapshotJson(*controller);
-  writeFileAtomic(path, j.dump(2) + "\n");
+  common::writeFileAtomic(path, j.dump(2) + "\n");
 }
 
 void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string& path) {

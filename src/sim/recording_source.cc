@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace hoptune::sim {
 
@@ -19,8 +19,8 @@ controller::CurrentCommand RecordingSource::update(const controller::SensorReadi
 
 void writeSensorLog(const std::string& path, const std::vector<robot::SensorLogRow>& rows) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) makeDirectories(parent.string());
-  writeFileAtomic(path, robot::sensorLogCsv(rows, true));
+  if (!parent.empty()) common::makeDirectories(parent.string());
+  common::writeFileAtomic(path, robot::sensorLogCsv(rows, true));
 }
 
 }  // namespace hoptune::sim

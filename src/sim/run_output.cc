@@ -1,13 +1,13 @@
 #include "sim/run_output.h"
 
-#include "sim/process.h"
+#include "common/process.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace hoptune::sim {
 namespace {
@@ -152,22 +152,22 @@ nlohmann::json metricsJson(const GaitMetrics& m) {
 
 nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
                                const nlohmann::json& extra) {
-  makeDirectories(dir);
+  common::makeDirectories(dir);
   nlohmann::json j = summaryJson(result.summary);
   j.update(extra);
-  writeFileAtomic(dir + "/timeseries.csv", timeSeriesCsv(result.samples));
-  writeFileAtomic(dir + "/summary.json", j.dump(2) + "\n");
+  common::writeFileAtomic(dir + "/timeseries.csv", timeSeriesCsv(result.samples));
+  common::writeFileAtomic(dir + "/summary.json", j.dump(2) + "\n");
   return j;
 }
 
 bool runGnuplot(const std::string& script, const std::string& script_path, std::string* error) {
-  if (!programOnPath("gnuplot")) {
+  if (!common::programOnPath("gnuplot")) {
     if (error) *error = "gnuplot is not installed (apt-get install gnuplot-nox)";
     return false;
   }
-  writeFileAtomic(script_path, script);
+  common::writeFileAtomic(script_path, script);
   // No shell: the script's path goes to gnuplot as one argument.
-  if (runProgram({{"gnuplot", script_path}, "", script_path + ".log"}) != 0) {
+  if (common::runProgram({{"gnuplot", script_path}, "", script_path + ".log"}) != 0) {
     if (error) *error = "gnuplot failed, see " + script_path + ".log";
     return false;
   }
@@ -275,7 +275,7 @@ bool writeStickFigures(const std::string& png_path, const ModelParams& params,
     ++panel;
   }
   const std::string data_path = png_path + ".dat";
-  writeFileAtomic(data_path, data.str());
+  common::writeFileAtomic(data_path, data.str());
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << 260 * panel << ",420 font 'Sans,9' noenhanced\n"
      << "set output '" << png_path << "'\n"

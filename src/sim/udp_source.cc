@@ -3,7 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "controller/exact_number.h"
+#include "common/exact_number.h"
 
 namespace hoptune::sim {
 
@@ -28,8 +28,8 @@ controller::CurrentCommand UdpSource::update(const controller::SensorReading& re
     if (remaining <= 0.0) {
       throw std::runtime_error(
           where + ": no reply to sensor frame seq " + std::to_string(frame.seq) +
-          " (t = " + controller::formatExact(reading.t) + " s) within " +
-          controller::formatExact(timeout_ * 1000.0) + " ms; is hoptune-controller running?");
+          " (t = " + common::formatExact(reading.t) + " s) within " +
+          common::formatExact(timeout_ * 1000.0) + " ms; is hoptune-controller running?");
     }
     robot::UdpPeer from;
     const long n = socket_.receive(buffer, sizeof buffer, remaining, from);

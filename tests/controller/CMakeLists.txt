@@ -16,9 +16,3 @@ hoptune_add_test(controller_rate_estimator_test
 hoptune_add_test(controller_fsm_controller_test
   SOURCES fsm_controller_test.cc
   LIBS hoptune_controller)
-hoptune_add_test(controller_checksum_test
-  SOURCES checksum_test.cc
-  LIBS hoptune_controller)
-hoptune_add_test(controller_exact_number_test
-  SOURCES exact_number_test.cc
-  LIBS hoptune_controller)

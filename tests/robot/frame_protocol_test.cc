@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "controller/checksum.h"
+#include "common/checksum.h"
 
 namespace hoptune::robot {
 namespace {
@@ -43,7 +43,7 @@ TEST(robot_frame_protocol, SensorFrameByteLayoutIsLittleEndian) {
   // z = 0.5 = 0x3FE0000000000000 at offset 32.
   const std::uint8_t z[] = {0, 0, 0, 0, 0, 0, 0xE0, 0x3F};
   EXPECT_EQ(std::memcmp(b.data() + 32, z, 8), 0);
-  const std::uint32_t crc = controller::crc32(b.data(), 72);
+  const std::uint32_t crc = common::crc32(b.data(), 72);
   EXPECT_EQ(b[72], crc & 0xFF);
   EXPECT_EQ(b[75], crc >> 24);
 }
@@ -98,7 +98,7 @@ TEST(robot_frame_protocol, EachDecodeError) {
   EXPECT_EQ(decodeSensorFrame(good.data(), 75, out), DecodeError::WRONG_SIZE);
   EXPECT_EQ(decodeSensorFrame(nullptr, 76, out), DecodeError::WRONG_SIZE);
   auto resealed = [](SensorFrameBytes b) {
-    const std::uint32_t crc = controller::crc32(b.data(), 72);
+    const std::uint32_t crc = common::crc32(b.data(), 72);
     for (int i = 0; i < 4; ++i) b[72 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
     return b;
   };

@@ -35,9 +35,6 @@ hoptune_add_test(sim_toe_contact_test
 hoptune_add_test(sim_control_sampler_test
   SOURCES control_sampler_test.cc
   LIBS hoptune_sim)
-hoptune_add_test(sim_atomic_file_test
-  SOURCES atomic_file_test.cc
-  LIBS hoptune_sim)
 hoptune_add_test(sim_four_bar_geometry_test
   SOURCES four_bar_geometry_test.cc
   LIBS hoptune_sim)
@@ -58,7 +55,4 @@ hoptune_add_test(sim_sampled_integrator_test
   LIBS hoptune_sim)
 hoptune_add_test(sim_accuracy_contract_test
   SOURCES accuracy_contract_test.cc
-  LIBS hoptune_sim)
-hoptune_add_test(sim_process_test
-  SOURCES process_test.cc
   LIBS hoptune_sim)

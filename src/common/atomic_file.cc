@@ -1,4 +1,4 @@
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace hoptune::sim {
+namespace hoptune::common {
 
 void writeFileAtomic(const std::string& path, const std::string& content) {
   // Unique per process and per call, so that threads never share a temporary.
@@ -37,4 +37,4 @@ void makeDirectories(const std::string& path) {
   if (ec) throw std::runtime_error(path + ": cannot create directory: " + ec.message());
 }
 
-}  // namespace hoptune::sim
+}  // namespace hoptune::common

@@ -1,11 +1,11 @@
-#include "controller/exact_number.h"
+#include "common/exact_number.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <system_error>
 
-namespace hoptune::controller {
+namespace hoptune::common {
 
 std::size_t formatExact(double value, char* buffer, std::size_t capacity) {
   if (capacity == 0) return 0;
@@ -52,4 +52,4 @@ bool parseExact(std::string_view text, double& value) {
   return result.ec == std::errc() && result.ptr == last;
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::common

@@ -1,4 +1,4 @@
-#include "sim/process.h"
+#include "common/process.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -11,7 +11,7 @@
 
 extern char** environ;
 
-namespace hoptune::sim {
+namespace hoptune::common {
 namespace {
 
 /// Spawns `run` with stdout on `stdout_fd` (−1: /dev/null); returns the pid
@@ -86,4 +86,4 @@ std::optional<std::string> captureProgram(const ProgramRun& run) {
   return out;
 }
 
-}  // namespace hoptune::sim
+}  // namespace hoptune::common

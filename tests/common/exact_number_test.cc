@@ -1,5 +1,5 @@
 // Exact decimal text: every double reads back bit for bit.
-#include "controller/exact_number.h"
+#include "common/exact_number.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-namespace hoptune::controller {
+namespace hoptune::common {
 namespace {
 
 std::uint64_t bitsOf(double v) {
@@ -18,7 +18,7 @@ std::uint64_t bitsOf(double v) {
   return b;
 }
 
-TEST(controller_exact_number, RandomBitPatternsRoundTrip) {
+TEST(common_exact_number, RandomBitPatternsRoundTrip) {
   std::mt19937_64 rng(6);  // fixed seed
   for (int i = 0; i < 100000; ++i) {
     const std::uint64_t bits = rng();
@@ -33,7 +33,7 @@ TEST(controller_exact_number, RandomBitPatternsRoundTrip) {
   }
 }
 
-TEST(controller_exact_number, ShortestFormsAndSpecialValues) {
+TEST(common_exact_number, ShortestFormsAndSpecialValues) {
   EXPECT_EQ(formatExact(0.0005), "0.0005");
   EXPECT_EQ(formatExact(0.1), "0.1");
   EXPECT_EQ(formatExact(-0.0), "-0");
@@ -49,14 +49,14 @@ TEST(controller_exact_number, ShortestFormsAndSpecialValues) {
   EXPECT_EQ(v, 1.5);
 }
 
-TEST(controller_exact_number, RefusesWhatIsNotOneNumber) {
+TEST(common_exact_number, RefusesWhatIsNotOneNumber) {
   double v = 0.0;
   for (const char* bad : {"", "+", "1.5x", " 1", "1 ", "0x1p3", "+-1", "1e", "--1", "1,5"}) {
     EXPECT_FALSE(parseExact(bad, v)) << "'" << bad << "'";
   }
 }
 
-TEST(controller_exact_number, BufferFormNeverOverflows) {
+TEST(common_exact_number, BufferFormNeverOverflows) {
   char small[4];
   const std::size_t n = formatExact(-1.2345678901234567e-300, small, sizeof small);
   EXPECT_EQ(n, 0u);  // does not fit: empty, still terminated
@@ -64,4 +64,4 @@ TEST(controller_exact_number, BufferFormNeverOverflows) {
 }
 
 }  // namespace
-}  // namespace hoptune::controller
+}  // namespace hoptune::common

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace hoptune::sim {
+namespace hoptune::common {
 
 /// Throws std::runtime_error naming the path if the write or rename fails.
 void writeFileAtomic(const std::string& path, const std::string& content);
@@ -14,4 +14,4 @@ void writeFileAtomic(const std::string& path, const std::string& content);
 /// Creates a directory and its parents; throws std::runtime_error on failure.
 void makeDirectories(const std::string& path);
 
-}  // namespace hoptune::sim
+}  // namespace hoptune::common

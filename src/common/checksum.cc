@@ -1,8 +1,8 @@
-#include "controller/checksum.h"
+#include "common/checksum.h"
 
 #include <array>
 
-namespace hoptune::controller {
+namespace hoptune::common {
 namespace {
 
 constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
@@ -57,4 +57,4 @@ std::string toHex64(std::uint64_t value) {
   return text;
 }
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::common

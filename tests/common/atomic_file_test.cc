@@ -1,6 +1,7 @@
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -8,12 +9,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "test_util.h"
-
-namespace hoptune::sim {
+namespace hoptune::common {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A path in GoogleTest's temporary folder, unique to this process.
+std::string tempPath(const std::string& name) {
+  return ::testing::TempDir() + "hoptune_common_test_" + std::to_string(::getpid()) + "_" + name;
+}
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -22,8 +26,8 @@ std::string readAll(const std::string& path) {
   return ss.str();
 }
 
-TEST(AtomicFileTest, WritesAndReplacesWithoutLeavingTemporaries) {
-  const std::string dir = test::tempPath("atomic_dir");
+TEST(common_atomic_file, WritesAndReplacesWithoutLeavingTemporaries) {
+  const std::string dir = tempPath("atomic_dir");
   fs::remove_all(dir);
   makeDirectories(dir + "/a/b");
   ASSERT_TRUE(fs::is_directory(dir + "/a/b"));
@@ -44,8 +48,8 @@ TEST(AtomicFileTest, WritesAndReplacesWithoutLeavingTemporaries) {
   fs::remove_all(dir);
 }
 
-TEST(AtomicFileTest, FailureNamesThePathAndKeepsTheOldFile) {
-  const std::string dir = test::tempPath("atomic_fail");
+TEST(common_atomic_file, FailureNamesThePathAndKeepsTheOldFile) {
+  const std::string dir = tempPath("atomic_fail");
   fs::remove_all(dir);
   makeDirectories(dir);
   // A directory in the way of the rename: the old content must stay whole.
@@ -73,4 +77,4 @@ TEST(AtomicFileTest, FailureNamesThePathAndKeepsTheOldFile) {
 }
 
 }  // namespace
-}  // namespace hoptune::sim
+}  // namespace hoptune::common

@@ -17,7 +17,7 @@
 #include <string>
 #include <string_view>
 
-namespace hoptune::controller {
+namespace hoptune::common {
 
 /// FNV-1a 64 of `size` bytes at `data`.
 std::uint64_t fnv1a64(const void* data, std::size_t size);
@@ -30,4 +30,4 @@ std::uint32_t crc32(const void* data, std::size_t size);
 /// `value` as 16 lowercase hexadecimal digits.
 std::string toHex64(std::uint64_t value);
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::common

@@ -1,4 +1,4 @@
-#include "sim/process.h"
+#include "common/process.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,10 +7,10 @@
 #include <fstream>
 #include <string>
 
-namespace hoptune::sim {
+namespace hoptune::common {
 namespace {
 
-TEST(ProcessTest, ArgumentsReachTheProgramUnparsed) {
+TEST(common_process, ArgumentsReachTheProgramUnparsed) {
   // Shell syntax in an argument is data: echo prints it, nothing runs it.
   const std::string marker = ::testing::TempDir() + "hoptune_process_" + std::to_string(::getpid());
   const std::string hostile = "x'; touch " + marker + "; echo '$(touch " + marker + ")";
@@ -20,7 +20,7 @@ TEST(ProcessTest, ArgumentsReachTheProgramUnparsed) {
   EXPECT_FALSE(std::ifstream(marker).good()) << "a shell ran part of the argument";
 }
 
-TEST(ProcessTest, ExitStatusDirectoryAndStderrFile) {
+TEST(common_process, ExitStatusDirectoryAndStderrFile) {
   EXPECT_EQ(runProgram({{"true"}}), 0);
   EXPECT_EQ(runProgram({{"false"}}), 1);
   EXPECT_EQ(runProgram({{"hoptune-no-such-program"}}), -1);
@@ -36,10 +36,10 @@ TEST(ProcessTest, ExitStatusDirectoryAndStderrFile) {
   std::remove(err.c_str());
 }
 
-TEST(ProcessTest, ProgramOnPath) {
+TEST(common_process, ProgramOnPath) {
   EXPECT_TRUE(programOnPath("sh"));
   EXPECT_FALSE(programOnPath("hoptune-no-such-program"));
 }
 
 }  // namespace
-}  // namespace hoptune::sim
+}  // namespace hoptune::common

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace hoptune::sim {
+namespace hoptune::common {
 
 struct ProgramRun {
   std::vector<std::string> argv;  ///< argv[0] is looked up on PATH.
@@ -27,4 +27,4 @@ int runProgram(const ProgramRun& run);
 /// could not be started or exited non-zero.
 std::optional<std::string> captureProgram(const ProgramRun& run);
 
-}  // namespace hoptune::sim
+}  // namespace hoptune::common

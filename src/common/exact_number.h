@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-namespace hoptune::controller {
+namespace hoptune::common {
 
 /// Longest text formatExact() can produce, without the terminating NUL.
 inline constexpr std::size_t kExactNumberMaxLength = 32;
@@ -32,4 +32,4 @@ std::size_t formatExact(double value, char* buffer, std::size_t capacity);
 /// text, trailing characters and hexadecimal.
 bool parseExact(std::string_view text, double& value);
 
-}  // namespace hoptune::controller
+}  // namespace hoptune::common
