@@ -27,6 +27,7 @@ add_subdirectory(src/common)
 add_subdirectory(src/controller)
 add_subdirectory(src/robot)
 add_subdirectory(src/sim)
+add_subdirectory(src/poincare)
 add_subdirectory(src/optimize)
 add_subdirectory(apps)
 

@@ -10,9 +10,9 @@
 
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
-#include "optimize/jacobian.h"
+#include "poincare/jacobian.h"
 #include "optimize/kenken_return_map.h"
-#include "optimize/map_pool.h"
+#include "poincare/map_pool.h"
 #include "optimize/study.h"
 #include "optimize/study_runner.h"
 #include "sim/fsm_source.h"
@@ -97,10 +97,10 @@ void benchJacobian(const sim::ModelParams& params, controller::FsmParams fsm) {
   std::vector<double> times;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    optimize::MapPool pool(
+    poincare::MapPool pool(
         [map, phase] { return std::make_unique<optimize::KenkenReturnMap>(map, phase); });
     const auto t0 = std::chrono::steady_clock::now();
-    const optimize::JacobianResult j = optimize::finiteDifferenceJacobian(pool, x, 1e-5);
+    const poincare::JacobianResult j = poincare::finiteDifferenceJacobian(pool, x, 1e-5);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     std::printf("%-28s %9.1f s on %d thread%s (%d strides at accuracy 1e-9, %s)\n",
                 "apex-map Jacobian", times.back(), threads, threads > 1 ? "s" : "",

@@ -14,10 +14,10 @@
 #include "controller/fsm_params.h"
 #include "hoptune/commands.h"
 #include "optimize/kenken_return_map.h"
-#include "optimize/map_pool.h"
-#include "optimize/poincare.h"
+#include "poincare/map_pool.h"
+#include "poincare/poincare.h"
 #include "optimize/gait_stability.h"
-#include "optimize/poincare_plots.h"
+#include "poincare/poincare_plots.h"
 #include "common/atomic_file.h"
 #include "sim/run_output.h"
 #include "sim/stride_map.h"
@@ -36,7 +36,7 @@ struct PoincareArgs {
   int newton = 3;
   std::string method = "newton";
   int orbit = 8;
-  optimize::RegressionOptions regression = optimize::GaitStabilityOptions::kenkenRegressionDefaults();
+  poincare::RegressionOptions regression = optimize::GaitStabilityOptions::kenkenRegressionDefaults();
   std::vector<double> amplitudes{0.2};  ///< --regression-amplitude: one, or a ladder
   int pairs_undecided = 0;              ///< --regression-pairs-undecided
   std::string sweep;
@@ -89,10 +89,10 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
   params.xdot_d = speed;
   auto map = std::make_shared<const sim::KenkenStrideMap>(model, params, a.accuracy);
   const double phase = g.start.clock_phase;
-  optimize::MapPool pool([map, phase] {
+  poincare::MapPool pool([map, phase] {
     return std::make_unique<optimize::KenkenReturnMap>(map, phase);
   });
-  optimize::BasinOptions bo;
+  poincare::BasinOptions bo;
   const int n = a.basin;
   bo.axes = {{"z", -0.03, 0.03, n}, {"xd", -0.3, 0.3, n}, {"phi", -0.1, 0.1, n | 1}};
   bo.max_strides = a.basin_strides;
@@ -102,17 +102,17 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
   bo.distance_states = a.basin_states;
   std::fprintf(stderr, "poincare: basin, %d x %d x %d starts, up to %d strides each\n", n, n,
                n | 1, bo.max_strides);
-  const optimize::BasinTable t = optimize::estimateBasin(pool, g.report.fixed_point.x, bo);
-  optimize::writeBasinCsv(t, a.out + "/basin.csv");
+  const poincare::BasinTable t = poincare::estimateBasin(pool, g.report.fixed_point.x, bo);
+  poincare::writeBasinCsv(t, a.out + "/basin.csv");
   common::writeFileAtomic(a.out + "/basin.json",
-                       optimize::toJson(t, sim::KenkenStrideMap::names()).dump(2) + "\n");
-  optimize::BasinTable slice = t;
+                       poincare::toJson(t, sim::KenkenStrideMap::names()).dump(2) + "\n");
+  poincare::BasinTable slice = t;
   slice.axes = {t.axes[0], t.axes[1]};
   slice.points.clear();
   for (const auto& p : t.points)
     if (std::abs(p.offsets[2]) < 1e-12) slice.points.push_back({{p.offsets[0], p.offsets[1]}, p.recovered, p.strides, p.final_distance, p.failure});
-  optimize::countOutcomes(slice);  // the slice's own counts, which the plot title reports
-  optimize::writeBasinPlot(slice, a.out, "basin",
+  poincare::countOutcomes(slice);  // the slice's own counts, which the plot title reports
+  poincare::writeBasinPlot(slice, a.out, "basin",
                            "Basin, zero pitch offset: recovered within " +
                                std::to_string(bo.max_strides) + " strides");
   std::printf("poincare: basin: %d of %zu starts recovered, %d fell\n", t.recovered,
@@ -147,7 +147,7 @@ int runPoincare(PoincareArgs a) {
       const optimize::GaitStability r = analyze(model, params, v, a, false);
       const double rho = r.ok ? r.report.floquet.spectral_radius : NAN;
       table << "| " << v << " | " << (r.ok ? std::to_string(rho) : "–") << " | "
-            << (r.ok ? optimize::toString(r.report.floquet.verdict) : "–") << " | "
+            << (r.ok ? poincare::toString(r.report.floquet.verdict) : "–") << " | "
             << (r.ok ? std::to_string(r.report.fixed_point.period) : "–") << " | "
             << (r.ok ? std::to_string(r.residual()) : "–") << " | "
             << (r.ok && !r.hasCycle(1e-3) && r.method != "regression"
@@ -179,7 +179,7 @@ int runPoincare(PoincareArgs a) {
                                  provenanceJson(a.model, model));
   if (r.ok) {
     std::printf("poincare: %s, spectral radius %.4f, period %.4f s, residual %.2g\n",
-                optimize::toString(r.report.floquet.verdict), r.report.floquet.spectral_radius,
+                poincare::toString(r.report.floquet.verdict), r.report.floquet.spectral_radius,
                 r.report.fixed_point.period, r.report.fixed_point.residual);
     if (r.method == "regression")
       std::printf("poincare: regression over %d strides: %.0f %% interval of the radius [%.4f, %.4f]\n",

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "optimize/kenken_return_map.h"
-#include "optimize/map_pool.h"
-#include "optimize/poincare_plots.h"
+#include "poincare/map_pool.h"
+#include "poincare/poincare_plots.h"
 #include "common/atomic_file.h"
 #include "sim/controller_state_json.h"
 
@@ -22,8 +22,8 @@ double GaitStability::spectral_radius() const {
 }
 double GaitStability::residual() const { return ok ? report.fixed_point.residual : std::nan(""); }
 
-RegressionOptions GaitStabilityOptions::kenkenRegressionDefaults() {
-  RegressionOptions r;
+poincare::RegressionOptions GaitStabilityOptions::kenkenRegressionDefaults() {
+  poincare::RegressionOptions r;
   r.states = {"z", "xd", "phi", "phid"};
   r.lead = 1;
   r.strides = 2;
@@ -72,27 +72,27 @@ nlohmann::json namesOf(const std::vector<int>& indices, const std::vector<std::s
 
 // The verdict a regression fit supports: none from an inadequate fit, else
 // from where its bootstrap interval of the radius lies against 1.
-Verdict regressionVerdict(const RegressionResult& g) {
-  return !g.fit_adequate      ? Verdict::kMarginal
-         : g.radius_upper < 1 ? Verdict::kStable
-         : g.radius_lower > 1 ? Verdict::kUnstable
-                              : Verdict::kMarginal;
+poincare::Verdict regressionVerdict(const poincare::RegressionResult& g) {
+  return !g.fit_adequate      ? poincare::Verdict::kMarginal
+         : g.radius_upper < 1 ? poincare::Verdict::kStable
+         : g.radius_lower > 1 ? poincare::Verdict::kUnstable
+                              : poincare::Verdict::kMarginal;
 }
 
 // The regression branch of analyzeGait: settle, average an orbit, fit.
-void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
+void analyzeByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
                          const GaitStabilityOptions& o, GaitStability& out) {
   if (o.orbit < 2 || o.orbit > 200)
     throw std::invalid_argument("stability option 'orbit' = " + std::to_string(o.orbit) +
                                 " is out of range; valid: [2, 200]");
-  LimitCycleReport& rep = out.report;
+  poincare::LimitCycleReport& rep = out.report;
   rep.names = pool.names();
   rep.scales = pool.scales();
   std::vector<::Eigen::VectorXd> points;
   std::vector<double> periods;
   ::Eigen::VectorXd x = settled;
   for (int k = 0; k < o.orbit; ++k) {
-    const MapResult r = pool.apply(x);
+    const poincare::MapResult r = pool.apply(x);
     if (!r.ok) {
       out.failure = "the settled gait failed on stride " + std::to_string(k + 1) +
                     " of the averaged orbit: " + r.failure;
@@ -112,7 +112,7 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   out.orbit_spread = spread;
   out.orbit_strides = o.orbit;
 
-  const std::vector<bool> held = constantCoordinates(points, rep.scales);
+  const std::vector<bool> held = poincare::constantCoordinates(points, rep.scales);
   const std::vector<double> ladder =
       o.amplitudes.empty() ? std::vector<double>{o.regression.amplitude} : o.amplitudes;
   checkAmplitudeLadder(ladder, "stability option 'amplitudes'");
@@ -120,15 +120,15 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
                    "stability option 'pairs_undecided'");
   // A second cloud starts with the first cloud's pairs (same centre, seed
   // and rungs), which the cache then serves instead of simulating again.
-  StrideCache cache;
+  poincare::StrideCache cache;
   auto runLadder = [&](int pairs) {
     out.amplitude_trials.clear();
     out.ladder_strides = 0;
     for (double a : ladder) {
-      RegressionOptions ro = o.regression;
+      poincare::RegressionOptions ro = o.regression;
       ro.amplitude = a;
       ro.pairs = pairs;
-      RegressionResult t = regressionJacobian(pool, center, held, ro, &cache);
+      poincare::RegressionResult t = poincare::regressionJacobian(pool, center, held, ro, &cache);
       out.ladder_strides += t.evaluations;
       // The least explained variance over the fitted states (a state that
       // does not vary has none and is skipped); NaN for a failed fit.
@@ -146,13 +146,13 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
   };
   runLadder(o.regression.pairs);
   {
-    const RegressionResult& first = out.regression;
+    const poincare::RegressionResult& first = out.regression;
     // Pairs 0 means "twice the fitted coordinates" (RegressionOptions).
     const int used = o.regression.pairs > 0 ? o.regression.pairs
                                             : 2 * static_cast<int>(first.fitted.size());
     // Undecided: an adequate fit whose interval contains 1.
     if (o.pairs_undecided > used && first.ok && first.fit_adequate &&
-        regressionVerdict(first) == Verdict::kMarginal) {
+        regressionVerdict(first) == poincare::Verdict::kMarginal) {
       out.first_pairs = used;
       out.first_radius = first.spectral_radius;
       out.first_lower = first.radius_lower;
@@ -160,7 +160,7 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
       runLadder(o.pairs_undecided);
     }
   }
-  const RegressionResult& g = out.regression;
+  const poincare::RegressionResult& g = out.regression;
   if (!g.ok) {
     out.failure = g.failure;
     return;
@@ -176,7 +176,7 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
     block_scales[a] = rep.scales[g.fitted[a]];
     block_names.push_back(rep.names[static_cast<size_t>(g.fitted[a])]);
   }
-  rep.floquet = floquetAnalysis(block, block_scales, block_names);
+  rep.floquet = poincare::floquetAnalysis(block, block_scales, block_names);
   if (!rep.floquet.ok) {
     out.failure = rep.floquet.failure;
     return;
@@ -189,7 +189,7 @@ void analyzeByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
     // roots (arguments only modulo 2π/h). Each multiplier's class is
     // unchanged, since |λ| < 1 exactly when |λʰ| < 1.
     const double inv_h = 1.0 / g.horizon;
-    for (Multiplier& mu : rep.floquet.multipliers) {
+    for (poincare::Multiplier& mu : rep.floquet.multipliers) {
       const bool real = std::abs(mu.value.imag()) <= 1e-12 * std::abs(mu.value);
       if (real) {
         const double x = mu.value.real();
@@ -232,7 +232,7 @@ void checkAmplitudeLadder(const std::vector<double>& amplitudes, const std::stri
                                   ") is not above the one before it");
 }
 
-GaitStability analyzeOrbitByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
+GaitStability analyzeOrbitByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
                                        const GaitStabilityOptions& options) {
   GaitStability out;
   out.method = "regression";
@@ -254,7 +254,7 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
     }
     out.start = settled.next;
     const double phase = settled.next.clock_phase;
-    MapPool pool([map, phase] { return std::make_unique<KenkenReturnMap>(map, phase); });
+    poincare::MapPool pool([map, phase] { return std::make_unique<KenkenReturnMap>(map, phase); });
     out.method = o.method;
     if (o.method == "regression") {
       analyzeByRegression(pool, toEigen(settled.next.x), o, out);
@@ -263,7 +263,7 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
     if (o.method != "newton")
       throw std::invalid_argument("stability method '" + o.method +
                                   "' is unknown; valid: newton, regression");
-    AnalysisOptions opt;
+    poincare::AnalysisOptions opt;
     opt.fixed_point.max_iterations = o.newton;
     opt.fixed_point.fd_epsilon = o.epsilon;
     // The map is only piecewise smooth (sampled controller): a residual at
@@ -276,7 +276,7 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
     opt.decay.amplitude = 1e-3;
     opt.decay.floor = 1e-6;
     opt.decay.strides = 8;
-    out.report = analyzeLimitCycle(pool, toEigen(settled.next.x), opt);
+    out.report = poincare::analyzeLimitCycle(pool, toEigen(settled.next.x), opt);
     out.ok = out.report.floquet.ok;
     if (!out.ok) out.failure = out.report.failure;
   } catch (const std::exception& e) {
@@ -300,9 +300,9 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
       "through zero, toe off the ground)";
   j["method"] = g.method;
   if (g.ok && g.method == "regression") {
-    const RegressionResult& r = g.regression;
+    const poincare::RegressionResult& r = g.regression;
     const auto& names = g.report.names;
-    auto named = [&](const ::Eigen::VectorXd& v) { return namedJson(v, names); };
+    auto named = [&](const ::Eigen::VectorXd& v) { return poincare::namedJson(v, names); };
     std::vector<int> held_indices;
     for (int i = 0; i < static_cast<int>(r.held.size()); ++i)
       if (r.held[static_cast<size_t>(i)]) held_indices.push_back(i);
@@ -334,7 +334,7 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
                        {"has_cycle", g.hasCycle(0)},
                        {"residual_rms", named(r.residual_rms)},
                        {"explained", named(r.explained)},
-                       {"scaled", matrixJson(r.scaled)}};
+                       {"scaled", poincare::matrixJson(r.scaled)}};
     nlohmann::json trials = nlohmann::json::array();
     for (const auto& [a, least] : g.amplitude_trials)
       trials.push_back({{"amplitude", a},
@@ -353,7 +353,7 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
 
 namespace {
 
-std::string multiplierTable(const FloquetResult& fl) {
+std::string multiplierTable(const poincare::FloquetResult& fl) {
   std::ostringstream md;
   md.precision(4);
   md << "| # | Re | Im | modulus | class | largest components |\n"
@@ -384,7 +384,7 @@ std::string fmtPercent(double f) {
 }
 
 std::string regressionMarkdown(const GaitStability& r, const std::string& params_file) {
-  const RegressionResult& g = r.regression;
+  const poincare::RegressionResult& g = r.regression;
   const auto& rep = r.report;
   std::ostringstream md;
   md.precision(4);
@@ -449,8 +449,8 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
                                 fmtPercent(g.min_explained) +
                                 " of some fitted state's variance, so the map is dominated by "
                                 "its jumps at this amplitude"
-         : rep.floquet.verdict == Verdict::kStable   ? std::string("the interval lies below 1")
-         : rep.floquet.verdict == Verdict::kUnstable ? std::string("the interval lies above 1")
+         : rep.floquet.verdict == poincare::Verdict::kStable   ? std::string("the interval lies below 1")
+         : rep.floquet.verdict == poincare::Verdict::kUnstable ? std::string("the interval lies above 1")
                                                      : std::string("the interval contains 1"))
      << ") |\n"
      << (g.horizon > 1 ? "| spectral radius per stride (the " + std::to_string(g.horizon) +
@@ -588,8 +588,8 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
   if (!g.ok) return;
   char title[96];
   std::snprintf(title, sizeof title, "Floquet multipliers, x_d = %.2f m/s", g.desired_speed);
-  writeMultiplierPlot(g.report.floquet, dir, "multipliers", title);
-  if (g.report.decay_done) writeDecayPlot(g.report.decay, dir);
+  poincare::writeMultiplierPlot(g.report.floquet, dir, "multipliers", title);
+  if (g.report.decay_done) poincare::writeDecayPlot(g.report.decay, dir);
   // The fixed point as a state file that `hoptune simulate --initial` reads.
   controller::FsmParams params = params_in;
   params.xdot_d = g.desired_speed;

@@ -18,8 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "controller/fsm_params.h"
-#include "optimize/poincare.h"
-#include "optimize/regression_jacobian.h"
+#include "poincare/poincare.h"
+#include "poincare/regression_jacobian.h"
 #include "sim/kenken_model.h"
 #include "sim/model_params.h"
 #include "sim/stride_map.h"
@@ -48,8 +48,8 @@ struct GaitStabilityOptions {
   /// T_s and the lift-off values fitted as well, the data made them nearly
   /// functions of the body state: condition number ≫ 30.) Two recorded pairs
   /// per start, 24 antithetic pairs (144 strides).
-  RegressionOptions regression = kenkenRegressionDefaults();
-  static RegressionOptions kenkenRegressionDefaults();
+  poincare::RegressionOptions regression = kenkenRegressionDefaults();
+  static poincare::RegressionOptions kenkenRegressionDefaults();
   /// Amplitude ladder of the regression (ascending; empty: only
   /// regression.amplitude). The fit is made at each amplitude in turn and the
   /// first whose fit is adequate (RegressionResult::fit_adequate) is kept, or
@@ -79,9 +79,9 @@ struct GaitStability {
   /// below 1, unstable if its lower end is above 1, marginal otherwise) and
   /// the centre, the fitted image and the mean stride period in
   /// `fixed_point` (no Newton iterations); no step-size study or decay check.
-  LimitCycleReport report;
+  poincare::LimitCycleReport report;
   std::string method = "newton";
-  RegressionResult regression;  ///< Filled by "regression".
+  poincare::RegressionResult regression;  ///< Filled by "regression".
   /// Each amplitude of the ladder tried, with the smallest explained
   /// variance over the fitted states of its fit (the last one is `regression`).
   std::vector<std::pair<double, double>> amplitude_trials;
@@ -138,7 +138,7 @@ void checkSecondCloud(int pairs, int pairs_undecided, const std::string& first,
 /// map around its mean (up the amplitude ladder, if one is given). Throws
 /// std::invalid_argument for invalid options; a failed stride is in
 /// `failure`.
-GaitStability analyzeOrbitByRegression(MapPool& pool, const ::Eigen::VectorXd& settled,
+GaitStability analyzeOrbitByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
                                        const GaitStabilityOptions& options);
 
 /// Writes stability.json, stability.md, multipliers.png, decay.png and

@@ -14,13 +14,13 @@ std::vector<double> fromEigen(const ::Eigen::VectorXd& v) {
 
 ::Eigen::VectorXd KenkenReturnMap::stateScales() const { return toEigen(map_->scales()); }
 
-MapResult KenkenReturnMap::apply(const ::Eigen::VectorXd& x) {
+poincare::MapResult KenkenReturnMap::apply(const ::Eigen::VectorXd& x) {
   sim::SectionPoint start;
   start.x = fromEigen(x);
   start.clock_phase = clock_phase_;
   const sim::StrideResult r = map_->apply(start);
-  if (!r.ok) return MapResult::failed(r.reason);
-  return MapResult::success(toEigen(r.next.x), r.period);
+  if (!r.ok) return poincare::MapResult::failed(r.reason);
+  return poincare::MapResult::success(toEigen(r.next.x), r.period);
 }
 
 }  // namespace hoptune::optimize

@@ -14,12 +14,12 @@
 
 #include <memory>
 
-#include "optimize/return_map.h"
+#include "poincare/return_map.h"
 #include "sim/stride_map.h"
 
 namespace hoptune::optimize {
 
-class KenkenReturnMap : public ReturnMap {
+class KenkenReturnMap : public poincare::ReturnMap {
  public:
   KenkenReturnMap(std::shared_ptr<const sim::KenkenStrideMap> map, double clock_phase)
       : map_(std::move(map)), clock_phase_(clock_phase) {}
@@ -27,7 +27,7 @@ class KenkenReturnMap : public ReturnMap {
   int dimension() const override { return map_->dimension(); }
   std::vector<std::string> stateNames() const override { return sim::KenkenStrideMap::names(); }
   ::Eigen::VectorXd stateScales() const override;
-  MapResult apply(const ::Eigen::VectorXd& x) override;
+  poincare::MapResult apply(const ::Eigen::VectorXd& x) override;
 
  private:
   // The stride map is immutable and builds its own Simbody system per call,

@@ -104,7 +104,7 @@ struct StabilitySpec {
   /// spectral_radius_max is applied to its upper end.
   std::string method = "newton";
   int orbit = 8;  ///< Strides averaged for the regression's centre, [2, 200].
-  RegressionOptions regression = GaitStabilityOptions::kenkenRegressionDefaults();
+  poincare::RegressionOptions regression = GaitStabilityOptions::kenkenRegressionDefaults();
   /// `amplitude` given as an ascending list: the ladder of
   /// GaitStabilityOptions::amplitudes (empty: regression.amplitude alone).
   std::vector<double> amplitudes;

@@ -1,56 +1,11 @@
-# Tests of src/optimize, one executable per concept.
-#
-# The validation models (rimless wheel, Garcia's simplest walker, a
-# conservative SLIP hopper) and their Dormand–Prince integrator are test
-# support, compiled once into a small static library.
-add_library(hoptune_optimize_validation STATIC
-  dormand_prince.h
-  dormand_prince.cc
-  test_maps.h
-  validation_models.h
-  validation_models.cc)
-hoptune_target_defaults(hoptune_optimize_validation)
-target_include_directories(hoptune_optimize_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hoptune_optimize_validation PUBLIC hoptune_optimize)
+# Tests of src/optimize (the Kenken studies and the search layer), one
+# executable per concept.
 
-# Library unit tests on closed-form maps (exact Jacobians and multipliers).
-hoptune_add_test(optimize_map_pool_test
-  SOURCES map_pool_test.cc
-  LIBS hoptune_optimize_validation)
-hoptune_add_test(optimize_fixed_point_test
-  SOURCES fixed_point_test.cc
-  LIBS hoptune_optimize_validation)
-hoptune_add_test(optimize_floquet_test
-  SOURCES floquet_test.cc
-  LIBS hoptune_optimize_validation)
-hoptune_add_test(optimize_poincare_test
-  SOURCES poincare_test.cc
-  LIBS hoptune_optimize_validation)
+# The Kenken gait-stability layer on closed-form maps (tests/poincare's
+# test_maps.h).
 hoptune_add_test(optimize_gait_stability_test
   SOURCES gait_stability_test.cc
-  LIBS hoptune_optimize_validation)
-hoptune_add_test(optimize_regression_jacobian_test
-  SOURCES regression_jacobian_test.cc
-  LIBS hoptune_optimize_validation)
-
-# The test-support integrator itself.
-hoptune_add_test(optimize_dormand_prince_test
-  SOURCES dormand_prince_test.cc
-  LIBS hoptune_optimize_validation)
-
-# Validation against published and analytic multipliers.
-hoptune_add_test(optimize_rimless_wheel_test
-  SOURCES rimless_wheel_test.cc
-  LIBS hoptune_optimize_validation)
-hoptune_add_test(optimize_simplest_walker_test
-  SOURCES simplest_walker_test.cc
-  LIBS hoptune_optimize_validation)
-hoptune_add_test(optimize_slip_test
-  SOURCES slip_test.cc
-  LIBS hoptune_optimize_validation)
-hoptune_add_test(optimize_determinism_test
-  SOURCES determinism_test.cc
-  LIBS hoptune_optimize_validation)
+  LIBS hoptune_optimize hoptune_poincare_validation)
 
 # The generic search layer on problems with known optima.
 hoptune_add_test(optimize_search_test

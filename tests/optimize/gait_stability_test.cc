@@ -19,23 +19,23 @@ namespace {
 // outputs (a sawtooth of 0.04 scaled units that changes every 1e-4 of x_0,
 // as a sampled controller's jumps): a small cloud sees mostly the jitter,
 // a large one the contraction.
-MapFactory jitteryContraction() {
-  return testing::functionFactory({"a", "b"}, ::Eigen::Vector2d(1, 1), [](const ::Eigen::VectorXd& x) {
+poincare::MapFactory jitteryContraction() {
+  return poincare::testing::functionFactory({"a", "b"}, ::Eigen::Vector2d(1, 1), [](const ::Eigen::VectorXd& x) {
     const double r = 0.7, w = 0.5;
     ::Eigen::Matrix2d S;
     S << r * std::cos(w), -r * std::sin(w), r * std::sin(w), r * std::cos(w);
     ::Eigen::VectorXd y = S * x;
     const double u = x[0] / 1e-4 + 0.3 * x[1] / 1e-4;
     y.array() += 0.04 * (u - std::floor(u) - 0.5);
-    return MapResult::success(y, 1.0);
+    return poincare::MapResult::success(y, 1.0);
   });
 }
 
 TEST(GaitStabilityTest, TheAmplitudeLadderKeepsTheFirstAdequateFit) {
-  MapPool pool(jitteryContraction());
+  poincare::MapPool pool(jitteryContraction());
   GaitStabilityOptions o;
   o.method = "regression";
-  o.regression = RegressionOptions{};
+  o.regression = poincare::RegressionOptions{};
   o.regression.pairs = 40;
   o.regression.lead = 1;
   o.regression.strides = 2;
@@ -69,10 +69,10 @@ TEST(GaitStabilityTest, TheAmplitudeLadderKeepsTheFirstAdequateFit) {
   EXPECT_FALSE(one.hasCycle(1e-3));
   // A rung whose cloud leaves the basin (here: any start beyond 0.3 falls)
   // ends the ladder, and the fit of the rung before it stands.
-  MapPool fragile(testing::functionFactory(
+  poincare::MapPool fragile(poincare::testing::functionFactory(
       {"a", "b"}, ::Eigen::Vector2d(1, 1),
-      [jittery = std::shared_ptr<ReturnMap>(jitteryContraction()())](const ::Eigen::VectorXd& x) {
-        if (x.cwiseAbs().maxCoeff() > 0.3) return MapResult::failed("fell");
+      [jittery = std::shared_ptr<poincare::ReturnMap>(jitteryContraction()())](const ::Eigen::VectorXd& x) {
+        if (x.cwiseAbs().maxCoeff() > 0.3) return poincare::MapResult::failed("fell");
         return jittery->apply(x);
       }));
   o.amplitudes = {0.005, 0.5};
@@ -89,8 +89,8 @@ TEST(GaitStabilityTest, TheAmplitudeLadderKeepsTheFirstAdequateFit) {
 // A contraction of 0.9 (and 0.5) plus a pseudo-random jitter of up to
 // ±0.06 scaled units, a deterministic hash of the start: a small cloud
 // cannot tell the radius from 1, a large one can.
-MapFactory noisyNearBoundary() {
-  return testing::functionFactory({"a", "b"}, ::Eigen::Vector2d(1, 1), [](const ::Eigen::VectorXd& x) {
+poincare::MapFactory noisyNearBoundary() {
+  return poincare::testing::functionFactory({"a", "b"}, ::Eigen::Vector2d(1, 1), [](const ::Eigen::VectorXd& x) {
     ::Eigen::Matrix2d S;
     S << 0.9, 0.0, 0.0, 0.5;
     ::Eigen::VectorXd y = S * x;
@@ -98,16 +98,16 @@ MapFactory noisyNearBoundary() {
       const double h = std::sin(x[0] * 12.9898 + x[1] * 78.233 + 37.719 * i) * 43758.5453;
       y[i] += 0.12 * (h - std::floor(h) - 0.5);
     }
-    return MapResult::success(y, 1.0);
+    return poincare::MapResult::success(y, 1.0);
   });
 }
 
 TEST(GaitStabilityTest, AnUndecidedVerdictIsRefittedWithTheLargerCloud) {
   constexpr int kSmall = 4, kLarge = 100;
-  MapPool pool(noisyNearBoundary());
+  poincare::MapPool pool(noisyNearBoundary());
   GaitStabilityOptions o;
   o.method = "regression";
-  o.regression = RegressionOptions{};
+  o.regression = poincare::RegressionOptions{};
   o.regression.amplitude = 0.2;
   o.regression.pairs = kSmall;
   o.regression.lead = 1;
@@ -130,9 +130,9 @@ TEST(GaitStabilityTest, AnUndecidedVerdictIsRefittedWithTheLargerCloud) {
   EXPECT_EQ(big.regression.pairs, kLarge);
   EXPECT_LT(big.regression.radius_upper, 1.0);
   EXPECT_NEAR(big.spectral_radius(), 0.9, 0.05);
-  EXPECT_EQ(big.report.floquet.verdict, Verdict::kStable);
+  EXPECT_EQ(big.report.floquet.verdict, poincare::Verdict::kStable);
   // A decided first cloud is kept: the contraction of 0.7 with little jitter.
-  MapPool clear(jitteryContraction());
+  poincare::MapPool clear(jitteryContraction());
   o.regression.pairs = 40;
   const GaitStability kept = analyzeOrbitByRegression(clear, ::Eigen::Vector2d(0, 0), o);
   ASSERT_TRUE(kept.ok) << kept.failure;
@@ -154,11 +154,11 @@ TEST(GaitStabilityTest, AHorizonReportsPerStrideMultipliers) {
   S(1, 1) = 0.3;
   S.bottomRightCorner<2, 2>() << 0.5 * std::cos(0.4), -0.5 * std::sin(0.4), 0.5 * std::sin(0.4),
       0.5 * std::cos(0.4);
-  MapPool pool(testing::affineFactory(S, ::Eigen::Vector4d::Zero(), {"a", "b", "c", "d"},
+  poincare::MapPool pool(poincare::testing::affineFactory(S, ::Eigen::Vector4d::Zero(), {"a", "b", "c", "d"},
                                       ::Eigen::Vector4d::Ones()));
   GaitStabilityOptions o;
   o.method = "regression";
-  o.regression = RegressionOptions{};
+  o.regression = poincare::RegressionOptions{};
   o.regression.pairs = 8;
   o.regression.horizon = 3;
   const GaitStability g = analyzeOrbitByRegression(pool, ::Eigen::Vector4d(0.01, 0.02, 0.03, -0.01), o);
@@ -172,7 +172,7 @@ TEST(GaitStabilityTest, AHorizonReportsPerStrideMultipliers) {
   EXPECT_NEAR(mu[1].modulus, 0.5, 1e-9);
   EXPECT_NEAR(std::abs(mu[1].value.imag()), 0.5 * std::sin(0.4), 1e-9);
   EXPECT_NEAR(mu[3].value.real(), 0.3, 1e-9);
-  EXPECT_EQ(g.report.floquet.verdict, Verdict::kStable);
+  EXPECT_EQ(g.report.floquet.verdict, poincare::Verdict::kStable);
 }
 
 TEST(GaitStabilityTest, NewtonCycleIsDecidedByTheResidual) {

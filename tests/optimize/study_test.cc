@@ -289,7 +289,7 @@ TEST(StudyTest, ToYamlRoundTripsTheRegressionSettings) {
       valid("stability: {method: regression, amplitude: 0.05, pairs: 7, seed: 9, lead: 2, "
             "strides: 3, horizon: 4, min_explained: 0, orbit: 5, states: [xd, phi]}\n"),
       kOrigin, sourceResolver());
-  const RegressionOptions& g = s.stability.regression;
+  const poincare::RegressionOptions& g = s.stability.regression;
   EXPECT_EQ(g.amplitude, 0.05);
   EXPECT_EQ(g.pairs, 7);
   EXPECT_EQ(g.lead, 2);

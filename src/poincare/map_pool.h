@@ -1,0 +1,73 @@
+#pragma once
+/// @file
+/// One return map per OpenMP thread, made by a factory, and the parallel loop
+/// that every analysis in this folder uses.
+///
+/// Threads and determinism (../shared/STYLE.md, "Determinism and threads"):
+/// - The pool calls the factory serially, on the calling thread, so the
+///   factory need not be thread-safe. It makes as many maps as the largest
+///   thread count used so far; map t is used only by OpenMP thread t.
+/// - `parallelFor` runs independent tasks i = 0 … count−1 with a dynamic
+///   schedule. Each task writes only its own output slot, and callers
+///   assemble results in index order, so a result does not depend on the
+///   number of threads or on the schedule, provided the maps are pure
+///   functions (return_map.h).
+/// - Exceptions are caught inside the parallel region (SimTK exceptions
+///   derive from std::exception) and returned per task.
+/// - Called from inside an active parallel region (an optimizer evaluating
+///   candidates in parallel, each with its own pool), the loop runs serially
+///   on map 0.
+/// - A MapPool itself is not thread-safe: use one pool per calling thread.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "poincare/return_map.h"
+
+namespace hoptune::poincare {
+
+class MapPool {
+ public:
+  /// Makes the first map to read the metadata. Throws std::invalid_argument
+  /// if the factory returns null, or the names are not unique and one per
+  /// coordinate, or a scale is not positive and finite.
+  explicit MapPool(MapFactory factory);
+
+  int dimension() const { return dimension_; }
+  const std::vector<std::string>& names() const { return names_; }
+  const ::Eigen::VectorXd& scales() const { return scales_; }
+  /// Index of a named coordinate; throws std::invalid_argument naming the
+  /// unknown name and the valid ones.
+  int indexOf(const std::string& name) const;
+
+  /// guardedApply on map 0, on the calling thread.
+  MapResult apply(const ::Eigen::VectorXd& x);
+
+  /// guardedApply at each point, in parallel; results in the order of `points`.
+  std::vector<MapResult> applyAll(const std::vector<::Eigen::VectorXd>& points);
+
+  /// Runs task(map, i) for i in [0, count) in parallel, each on the calling
+  /// thread's own map. Returns one message per task: empty, or the text of
+  /// the exception the task threw.
+  std::vector<std::string> parallelFor(int count,
+                                       const std::function<void(ReturnMap&, int)>& task);
+
+  /// Threads used by the last parallelFor (1 when it ran serially).
+  int lastThreadCount() const { return last_threads_; }
+  /// Maps made so far (for tests).
+  int mapCount() const { return static_cast<int>(maps_.size()); }
+
+ private:
+  void ensureMaps(int count);
+
+  MapFactory factory_;
+  std::vector<std::unique_ptr<ReturnMap>> maps_;
+  int dimension_ = 0;
+  std::vector<std::string> names_;
+  ::Eigen::VectorXd scales_;
+  int last_threads_ = 1;
+};
+
+}  // namespace hoptune::poincare

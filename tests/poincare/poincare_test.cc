@@ -1,0 +1,212 @@
+// Tests of poincare.h (the whole analysis and its JSON), decay_check.h,
+// basin.h and poincare_plots.h on closed-form maps.
+#include "poincare/poincare.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "poincare/poincare_plots.h"
+#include "test_maps.h"
+
+namespace hoptune::poincare::testing {
+namespace {
+
+// A contraction with a complex pair 0.8·e^{±0.7i} and a real 0.2, not normal
+// (so the state norm of a perturbation oscillates while its modal norm decays
+// exactly as 0.8^k), around x* = (1, −1, 0.5) with unequal scales.
+struct Spiral {
+  ::Eigen::Matrix3d A;
+  ::Eigen::Vector3d x_star{1.0, -1.0, 0.5};
+  ::Eigen::Vector3d scales{0.1, 1.0, 0.01};
+  Spiral() {
+    const double r = 0.8, w = 0.7;
+    ::Eigen::Matrix3d B;  // real block form
+    B << r * std::cos(w), -r * std::sin(w), 0, r * std::sin(w), r * std::cos(w), 0, 0, 0, 0.2;
+    ::Eigen::Matrix3d T;  // a change of basis, in scaled coordinates
+    T << 1, 0.5, 0.2, 0, 1, 0.3, 0.1, 0, 1;
+    A = scales.asDiagonal() * T * B * T.inverse() * scales.cwiseInverse().asDiagonal();
+  }
+  MapFactory factory() const { return affineFactory(A, x_star, {"a", "b", "c"}, scales); }
+};
+
+TEST(PoincareTest, AnalysisOfAnAffineSpiral) {
+  const Spiral spiral;
+  MapPool pool(spiral.factory());
+  AnalysisOptions options;
+  options.epsilon = 1e-4;
+  const LimitCycleReport r =
+      analyzeLimitCycle(pool, spiral.x_star + ::Eigen::Vector3d(0.05, 0.3, -0.004), options);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_TRUE(r.fixed_point.converged);
+  // Affine map: one Newton step is exact up to the FD round-off.
+  EXPECT_LT((r.fixed_point.x - spiral.x_star).cwiseQuotient(spiral.scales).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_NEAR(r.floquet.spectral_radius, 0.8, 1e-10);
+  EXPECT_NEAR(std::arg(r.floquet.multipliers[0].value), 0.7, 1e-10);
+  EXPECT_NEAR(r.floquet.multipliers[2].value.real(), 0.2, 1e-10);
+  EXPECT_EQ(r.floquet.verdict, Verdict::kStable);
+  ASSERT_TRUE(r.step_study_done);
+  // Linear map: only round-off differs between the two steps.
+  EXPECT_LT(r.step_study.matrix_disagreement, 1e-9);
+
+  ASSERT_TRUE(r.decay_done);
+  ASSERT_TRUE(r.decay.ok) << r.decay.failure;
+  EXPECT_TRUE(r.decay.modal);
+  EXPECT_NEAR(r.decay.predicted, 0.8, 1e-10);
+  // Exact for a linear map in the modal norm (round-off only)…
+  EXPECT_NEAR(r.decay.measured, 0.8, 1e-8);
+  EXPECT_NEAR(r.decay.fitted, 0.8, 1e-8);
+  // …while the state norm of a non-normal map only approximates it.
+  EXPECT_NEAR(r.decay.measured_state_norm, 0.8, 0.1);
+  EXPECT_EQ(r.decay.trajectories.size(), 2u);
+  EXPECT_EQ(r.decay.trajectories[0].strides_used, options.decay.strides);
+}
+
+TEST(PoincareTest, DecayCheckStopsAtTheCeilingWhenUnstable) {
+  // P(x) = 2x: growth 2 per stride, from 1e-4 to the ceiling 0.1 in 10 strides.
+  MapPool pool(affineFactory(::Eigen::MatrixXd::Constant(1, 1, 2.0), ::Eigen::VectorXd::Zero(1),
+                             {"q"}, ::Eigen::VectorXd::Ones(1)));
+  AnalysisOptions options;
+  options.decay.strides = 30;
+  const LimitCycleReport r = analyzeLimitCycle(pool, ::Eigen::VectorXd::Constant(1, 0.3), options);
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.floquet.verdict, Verdict::kUnstable);
+  ASSERT_TRUE(r.decay.ok);
+  EXPECT_NEAR(r.decay.measured, 2.0, 1e-9);
+  EXPECT_EQ(r.decay.trajectories[0].strides_used, 10);  // 1e-4·2^10 = 0.1024 ≥ ceiling
+}
+
+TEST(PoincareTest, JsonReportCarriesTheNumbers) {
+  const Spiral spiral;
+  MapPool pool(spiral.factory());
+  const LimitCycleReport r = analyzeLimitCycle(pool, spiral.x_star);
+  ASSERT_TRUE(r.ok);
+  const nlohmann::json j = toJson(r);
+  EXPECT_TRUE(j.at("ok").get<bool>());
+  EXPECT_DOUBLE_EQ(j.at("fixed_point").at("x").at("b").get<double>(), r.fixed_point.x[1]);
+  EXPECT_DOUBLE_EQ(j.at("period").get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j.at("residual").get<double>(), r.fixed_point.residual);
+  ASSERT_EQ(j.at("multipliers").size(), 3u);
+  EXPECT_DOUBLE_EQ(j.at("multipliers")[0].at("re").get<double>(), r.floquet.multipliers[0].value.real());
+  EXPECT_DOUBLE_EQ(j.at("multipliers")[0].at("im").get<double>(), r.floquet.multipliers[0].value.imag());
+  EXPECT_EQ(j.at("multipliers")[0].at("class").get<std::string>(), "stable");
+  EXPECT_DOUBLE_EQ(j.at("spectral_radius").get<double>(), r.floquet.spectral_radius);
+  EXPECT_EQ(j.at("verdict").get<std::string>(), "stable");
+  EXPECT_TRUE(j.at("dominant").at("eigenvector_scaled").contains("c"));
+  EXPECT_FALSE(j.at("dominant").at("largest_components").empty());
+  EXPECT_TRUE(j.at("step_size_study").contains("matrix_disagreement"));
+  EXPECT_TRUE(j.at("step_size_study").contains("multiplier_disagreement"));
+  EXPECT_DOUBLE_EQ(j.at("decay").at("predicted").get<double>(), r.decay.predicted);
+  EXPECT_DOUBLE_EQ(j.at("decay").at("measured").get<double>(), r.decay.measured);
+  EXPECT_EQ(j.at("states")[2].at("name").get<std::string>(), "c");
+}
+
+TEST(PoincareTest, FailedFixedPointIsAReport) {
+  MapPool pool(functionFactory({"q"}, ::Eigen::VectorXd::Ones(1), [](const ::Eigen::VectorXd&) {
+    return MapResult::failed("fell");
+  }));
+  const LimitCycleReport r = analyzeLimitCycle(pool, ::Eigen::VectorXd::Zero(1));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.failure.find("fell"), std::string::npos) << r.failure;
+  EXPECT_FALSE(toJson(r).at("ok").get<bool>());
+}
+
+// P(x) = x² + y·0, y ← 0.5 y: x* = (0, 0) attracts |x| < 1; |x| > 1 diverges
+// and the map "falls" once |x| > 2.
+MapFactory squareFactory() {
+  return functionFactory({"x", "y"}, ::Eigen::Vector2d(1.0, 1.0), [](const ::Eigen::VectorXd& p) {
+    if (std::abs(p[0]) > 2) return MapResult::failed("fell");
+    return MapResult::success(::Eigen::Vector2d(p[0] * p[0], 0.5 * p[1]), 1.0);
+  });
+}
+
+TEST(BasinTest, GridClassifiesRecoveredFailedAndStuck) {
+  MapPool pool(squareFactory());
+  BasinOptions options;
+  options.axes = {{"x", -1.5, 1.5, 7}, {"y", 0.0, 0.4, 2}};
+  options.max_strides = 30;
+  const BasinTable t = estimateBasin(pool, ::Eigen::Vector2d::Zero(), options);
+  ASSERT_EQ(t.points.size(), 14u);
+  // Last axis fastest: point 2·i + j has x = −1.5 + 0.5 i, y = 0.4 j.
+  for (int i = 0; i < 7; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const BasinPoint& p = t.points[static_cast<std::size_t>(2 * i + j)];
+      const double x = -1.5 + 0.5 * i;
+      EXPECT_DOUBLE_EQ(p.offsets[0], x);
+      EXPECT_DOUBLE_EQ(p.offsets[1], 0.4 * j);
+      EXPECT_EQ(p.recovered, std::abs(x) < 1) << "x = " << x;
+      // |x| = 1.5 → 2.25 → the next stride fails; |x| = 1 stays at 1 forever.
+      EXPECT_EQ(!p.failure.empty(), std::abs(x) > 1) << "x = " << x;
+    }
+  }
+  EXPECT_EQ(t.recovered, 6);
+  EXPECT_EQ(t.failed, 4);
+  // The start (0, 0) is at the fixed point already: recovered after 0 strides.
+  EXPECT_EQ(t.points[6].strides, 0);
+
+  const std::string csv = basinCsv(t);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "x,y,recovered,strides,final_distance,failure");
+  EXPECT_NE(csv.find("\"fell\""), std::string::npos);
+  const nlohmann::json j = toJson(t, pool.names());
+  EXPECT_EQ(j.at("recovered").get<int>(), 6);
+  EXPECT_EQ(j.at("points").size(), 14u);
+}
+
+TEST(BasinTest, RejectsBadAxes) {
+  MapPool pool(squareFactory());
+  BasinOptions options;
+  EXPECT_THROW(estimateBasin(pool, ::Eigen::Vector2d::Zero(), options), std::invalid_argument);
+  options.axes = {{"x", 0, 1, 2}, {"x", 0, 1, 2}};
+  EXPECT_THROW(estimateBasin(pool, ::Eigen::Vector2d::Zero(), options), std::invalid_argument);
+  options.axes = {{"z", 0, 1, 2}};
+  EXPECT_THROW(estimateBasin(pool, ::Eigen::Vector2d::Zero(), options), std::invalid_argument);
+  options.axes = {{"x", 1, 0, 2}};
+  EXPECT_THROW(estimateBasin(pool, ::Eigen::Vector2d::Zero(), options), std::invalid_argument);
+}
+
+// True if the file starts with the PNG signature.
+bool isPng(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  in.read(head, 8);
+  return in && std::string(head + 1, 3) == "PNG";
+}
+
+TEST(PlotTest, WritesMultiplierDecayAndBasinPngs) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const Spiral spiral;
+  MapPool pool(spiral.factory());
+  const LimitCycleReport r = analyzeLimitCycle(pool, spiral.x_star);
+  ASSERT_TRUE(r.ok);
+  char tmpl[] = "/tmp/hoptune_plot_test_XXXXXX";
+  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  const std::string dir = std::string(tmpl) + "/with 'quote";
+  const PlotResult m = writeMultiplierPlot(r.floquet, dir);
+  ASSERT_TRUE(m.ok) << m.message;
+  EXPECT_TRUE(isPng(m.png));
+  EXPECT_TRUE(std::ifstream(dir + "/multipliers.gp").good());
+  EXPECT_TRUE(std::ifstream(dir + "/multipliers.dat").good());
+  const PlotResult d = writeDecayPlot(r.decay, dir);
+  ASSERT_TRUE(d.ok) << d.message;
+  EXPECT_TRUE(isPng(d.png));
+
+  MapPool square(squareFactory());
+  BasinOptions options;
+  options.axes = {{"x", -1.5, 1.5, 7}, {"y", 0.0, 0.4, 2}};
+  const BasinTable t = estimateBasin(square, ::Eigen::Vector2d::Zero(), options);
+  const PlotResult b = writeBasinPlot(t, dir);
+  ASSERT_TRUE(b.ok) << b.message;
+  EXPECT_TRUE(isPng(b.png));
+  writeBasinCsv(t, dir + "/basin.csv");
+  EXPECT_TRUE(std::ifstream(dir + "/basin.csv").good());
+  std::system(("rm -rf '" + std::string(tmpl) + "'").c_str());
+}
+
+}  // namespace
+}  // namespace hoptune::poincare::testing
