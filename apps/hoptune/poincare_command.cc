@@ -34,7 +34,7 @@ struct PoincareArgs {
   double accuracy = 1e-9;
   double epsilon = 1e-5;
   int newton = 3;
-  std::string method = "newton";
+  std::string method = "newton";  ///< Checked by CLI11 against toString(StabilityMethod).
   int orbit = 8;
   poincare::RegressionOptions regression = optimize::GaitStabilityOptions::kenkenRegressionDefaults();
   std::vector<double> amplitudes{0.2};  ///< --regression-amplitude: one, or a ladder
@@ -55,7 +55,7 @@ optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
   o.newton = a.newton;
   o.step_study = full;
   o.check_decay = full;
-  o.method = a.method;
+  o.method = *optimize::parseStabilityMethod(a.method);
   o.orbit = a.orbit;
   o.regression = a.regression;
   o.regression.amplitude = a.amplitudes.front();
@@ -66,7 +66,7 @@ optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
 
 optimize::GaitStability analyze(const sim::ModelParams& model, const controller::FsmParams& params,
                                 double speed, const PoincareArgs& a, bool full) {
-  if (a.method == "regression")
+  if (*optimize::parseStabilityMethod(a.method) == optimize::StabilityMethod::kRegression)
     std::fprintf(stderr,
                  "poincare: x_d = %.2f m/s: settling (%d apexes), orbit (%d), regression cloud "
                  "(%s pairs, amplitude %g%s, %d threads)\n",
@@ -150,7 +150,7 @@ int runPoincare(PoincareArgs a) {
             << (r.ok ? poincare::toString(r.report.floquet.verdict) : "–") << " | "
             << (r.ok ? std::to_string(r.report.fixed_point.period) : "–") << " | "
             << (r.ok ? std::to_string(r.residual()) : "–") << " | "
-            << (r.ok && !r.hasCycle(1e-3) && r.method != "regression"
+            << (r.ok && !r.hasCycle(1e-3) && r.method != optimize::StabilityMethod::kRegression
                     ? r.noCycleReason(1e-3) + ": the radius is that of the last settled point"
                     : r.noCycleReason(1e-3))
             << " |\n";
@@ -181,7 +181,7 @@ int runPoincare(PoincareArgs a) {
     std::printf("poincare: %s, spectral radius %.4f, period %.4f s, residual %.2g\n",
                 poincare::toString(r.report.floquet.verdict), r.report.floquet.spectral_radius,
                 r.report.fixed_point.period, r.report.fixed_point.residual);
-    if (r.method == "regression")
+    if (r.method == optimize::StabilityMethod::kRegression)
       std::printf("poincare: regression over %d strides: %.0f %% interval of the radius [%.4f, %.4f]\n",
                   r.regression.evaluations, 100 * r.regression.confidence, r.regression.radius_lower,
                   r.regression.radius_upper);

@@ -341,7 +341,7 @@ int runBench(const Options& o, const robot::LoopConfig& config) {
     robot::encodeCommandFrame(reply, reply_bytes);
     const auto t1 = Clock::now();
     loop_us[k] = std::chrono::duration<double, std::micro>(t1 - t0).count();
-    ok += reply.status == robot::CommandStatus::OK;
+    ok += reply.status == robot::CommandStatus::kOk;
   }
   // controller::step() alone on the same readings.
   ctl::FsmState fsm;

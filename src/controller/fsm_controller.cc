@@ -26,9 +26,9 @@ void fire(Event event, double t, FsmState& state) {
 }
 
 void fall(FallReason reason, double t, FsmState& state) {
-  state.phase = Phase::FALLEN;
+  state.phase = Phase::kFallen;
   state.fall_reason = reason;
-  fire(Event::FALL, t, state);
+  fire(Event::kFall, t, state);
 }
 
 // Reset on entering a stance phase: the stance clock and the bottom guard.
@@ -54,19 +54,19 @@ void beginFlight(const SensorReading& s, const FsmParams& p, FsmState& state) {
 FallReason fallCheck(const SensorReading& s, const FsmParams& p,
                      const FsmState& state) {
   // hip too low: z < fall_z_min → FALLEN
-  if (s.z < p.fall_z_min) return FallReason::HIP_TOO_LOW;
+  if (s.z < p.fall_z_min) return FallReason::kHipTooLow;
   // pitch too large: |φ| > fall_phi_max → FALLEN
-  if (std::abs(s.phi) > p.fall_phi_max) return FallReason::PITCH_TOO_LARGE;
+  if (std::abs(s.phi) > p.fall_phi_max) return FallReason::kPitchTooLarge;
   // stance too long: in stance and t − t_td > fall_stance_max → FALLEN
   if (isStance(state.phase) && s.t - state.t_touchdown > p.fall_stance_max) {
-    return FallReason::STANCE_TOO_LONG;
+    return FallReason::kStanceTooLong;
   }
   // flight too long: in SWING and t − t_lo > fall_flight_max → FALLEN
-  if (state.phase == Phase::SWING &&
+  if (state.phase == Phase::kSwing &&
       s.t - state.t_lift_off > p.fall_flight_max) {
-    return FallReason::FLIGHT_TOO_LONG;
+    return FallReason::kFlightTooLong;
   }
-  return FallReason::NONE;
+  return FallReason::kNone;
 }
 
 // bottom: q̇3 ≥ 0 after q̇3 < 0, both at least bottom_min_time after touchdown.
@@ -85,45 +85,45 @@ void transition(const SensorReading& s, const FsmParams& p, FsmState& state) {
       s.t - state.t_touchdown >= p.switch_debounce_time) {
     // lift_off: sw = 0 → SWING (Table 2 lists POSE; any stance phase here)
     state.stance_time = s.t - state.t_touchdown;  // T_s of eq. (18)
-    state.phase = Phase::SWING;
-    fire(Event::LIFT_OFF, s.t, state);
+    state.phase = Phase::kSwing;
+    fire(Event::kLiftOff, s.t, state);
     beginFlight(s, p, state);
     return;
   }
   switch (state.phase) {
-    case Phase::SWING:
+    case Phase::kSwing:
       if (s.t - state.t_lift_off < p.switch_debounce_time) return;
       if (s.foot_switch && pitch_error > 0.0) {
         // td_pos: sw = 1 and φ − φ_d > 0 → HOLD (Table 2)
-        state.phase = Phase::HOLD;
-        fire(Event::TD_POS, s.t, state);
+        state.phase = Phase::kHold;
+        fire(Event::kTdPos, s.t, state);
         beginStance(s.t, state);
       } else if (s.foot_switch) {
         // td_neg: sw = 1 and φ − φ_d ≤ 0 → PITCH (Table 2)
-        state.phase = Phase::PITCH;
-        fire(Event::TD_NEG, s.t, state);
+        state.phase = Phase::kPitch;
+        fire(Event::kTdNeg, s.t, state);
         beginStance(s.t, state);
       }
       return;
-    case Phase::HOLD:
+    case Phase::kHold:
       if (pitch_error <= 0.0) {
         // phi_neg: φ − φ_d ≤ 0 → PITCH (Table 2)
-        state.phase = Phase::PITCH;
-        fire(Event::PHI_NEG, s.t, state);
+        state.phase = Phase::kPitch;
+        fire(Event::kPhiNeg, s.t, state);
       } else if (bottomGuard(s, p, state)) {
         // bottom before phi_neg: q̇3 ≥ 0 → EXTEND (our reading of Table 2)
-        state.phase = Phase::EXTEND;
-        fire(Event::BOTTOM, s.t, state);
+        state.phase = Phase::kExtend;
+        fire(Event::kBottom, s.t, state);
       }
       return;
-    case Phase::PITCH:
+    case Phase::kPitch:
       if (bottomGuard(s, p, state)) {
         // bottom: q̇3 ≥ 0 → EXTEND (Table 2)
-        state.phase = Phase::EXTEND;
-        fire(Event::BOTTOM, s.t, state);
+        state.phase = Phase::kExtend;
+        fire(Event::kBottom, s.t, state);
       }
       return;
-    case Phase::EXTEND: {
+    case Phase::kExtend: {
       const double r = measuredVirtualLeg(s.q1, s.q2, s.q3, p.link_length).r;
       // ext_max: r ≥ r_max or ż − ż_d > 0 → POSE (Table 2, with ż for z);
       // extension (ext_end_on_phidot = 1): r ≥ r_max or φ̇ ≤ phidot_ext.
@@ -132,13 +132,13 @@ void transition(const SensorReading& s, const FsmParams& p, FsmState& state) {
               ? state.estimator.rate.phi <= p.phidot_ext
               : state.estimator.rate.z - p.zdot_d > 0.0;
       if (r >= p.r_max || rate_guard) {
-        state.phase = Phase::POSE;
-        fire(Event::EXT_MAX, s.t, state);
+        state.phase = Phase::kPose;
+        fire(Event::kExtMax, s.t, state);
       }
       return;
     }
-    case Phase::POSE:    // leaves only through lift_off, handled above
-    case Phase::FALLEN:  // absorbing, never reaches here
+    case Phase::kPose:    // leaves only through lift_off, handled above
+    case Phase::kFallen:  // absorbing, never reaches here
       return;
   }
 }
@@ -180,8 +180,8 @@ double attitudeCommand(double phi, double phi_rate, bool one_sided,
 }
 
 bool isStance(Phase phase) {
-  return phase == Phase::HOLD || phase == Phase::PITCH ||
-         phase == Phase::EXTEND || phase == Phase::POSE;
+  return phase == Phase::kHold || phase == Phase::kPitch ||
+         phase == Phase::kExtend || phase == Phase::kPose;
 }
 
 double touchdownAngle(double xdot, double stance_time,
@@ -224,17 +224,17 @@ FsmState initialState(const FsmParams& params, Phase start) {
 CurrentCommand step(const SensorReading& s, const FsmParams& p,
                     FsmState& state) {
   // FALLEN is absorbing: zero currents and a frozen state.
-  if (state.phase == Phase::FALLEN) return CurrentCommand{};
+  if (state.phase == Phase::kFallen) return CurrentCommand{};
 
   // fall: a non-finite sensor value → FALLEN (checked before it can reach
   // the filter memory)
   if (!allFinite(s)) {
-    fall(FallReason::NON_FINITE_SENSOR, s.t, state);
+    fall(FallReason::kNonFiniteSensor, s.t, state);
     return CurrentCommand{};
   }
   // fall: t ≤ t_previous → FALLEN (the estimator assumes periodic samples)
   if (state.started && !(s.t > state.t_previous)) {
-    fall(FallReason::TIME_NOT_INCREASING, s.t, state);
+    fall(FallReason::kTimeNotIncreasing, s.t, state);
     return CurrentCommand{};
   }
 
@@ -243,12 +243,12 @@ CurrentCommand step(const SensorReading& s, const FsmParams& p,
   if (!state.started) {
     // First sample: start the clock of the initial phase.
     state.started = true;
-    if (state.phase == Phase::SWING) beginFlight(s, p, state);
+    if (state.phase == Phase::kSwing) beginFlight(s, p, state);
     if (isStance(state.phase)) beginStance(s.t, state);
   }
 
   const FallReason reason = fallCheck(s, p, state);
-  if (reason != FallReason::NONE) {
+  if (reason != FallReason::kNone) {
     fall(reason, s.t, state);
     return CurrentCommand{};
   }
@@ -265,39 +265,39 @@ CurrentCommand step(const SensorReading& s, const FsmParams& p,
   const double phi_rate = state.estimator.rate.phi;
   CurrentCommand command;
   switch (state.phase) {
-    case Phase::HOLD:
+    case Phase::kHold:
       // Table 2: i1 = 0, i2 = 0. Extension (hold_attitude = 1): the
       // two-sided attitude law of PITCH also acts in HOLD.
       if (p.hold_attitude != 0.0) {
         command.i1 = attitudeCommand(s.phi, phi_rate, false, p);
       }
       break;
-    case Phase::POSE:  // i1 = 0, i2 = 0
+    case Phase::kPose:  // i1 = 0, i2 = 0
       break;
-    case Phase::PITCH:
+    case Phase::kPitch:
       // Table 2: −K_p (φ − φ_d); extension: − K_d φ̇ (0 for K_d = 0)
       command.i1 = attitudeCommand(s.phi, phi_rate, false, p);
       break;
-    case Phase::EXTEND:
+    case Phase::kExtend:
       // eq. (15), one-sided; extension (pitch_two_sided = 1): both signs of
       // φ − φ_d; extension: − K_d φ̇ (0 for K_d = 0)
       command.i1 = attitudeCommand(s.phi, phi_rate, p.pitch_two_sided == 0.0, p);
       command.i2 = p.i_c;  // eq. (16)
       break;
-    case Phase::SWING: {
+    case Phase::kSwing: {
       const std::optional<CurrentCommand> swing = swingCommand(s, p, state);
       if (!swing) {
-        fall(FallReason::INVALID_COMMAND, s.t, state);
+        fall(FallReason::kInvalidCommand, s.t, state);
         return CurrentCommand{};
       }
       command = *swing;
       break;
     }
-    case Phase::FALLEN:  // unreachable: transition() never enters FALLEN
+    case Phase::kFallen:  // unreachable: transition() never enters FALLEN
       return CurrentCommand{};
   }
   if (!std::isfinite(command.i1) || !std::isfinite(command.i2)) {
-    fall(FallReason::INVALID_COMMAND, s.t, state);
+    fall(FallReason::kInvalidCommand, s.t, state);
     return CurrentCommand{};
   }
   // Saturation to the current limits, every sample.
@@ -308,40 +308,40 @@ CurrentCommand step(const SensorReading& s, const FsmParams& p,
 
 const char* toString(Phase phase) {
   switch (phase) {
-    case Phase::HOLD: return "HOLD";
-    case Phase::PITCH: return "PITCH";
-    case Phase::EXTEND: return "EXTEND";
-    case Phase::POSE: return "POSE";
-    case Phase::SWING: return "SWING";
-    case Phase::FALLEN: return "FALLEN";
+    case Phase::kHold: return "HOLD";
+    case Phase::kPitch: return "PITCH";
+    case Phase::kExtend: return "EXTEND";
+    case Phase::kPose: return "POSE";
+    case Phase::kSwing: return "SWING";
+    case Phase::kFallen: return "FALLEN";
   }
   return "unknown";
 }
 
 const char* toString(Event event) {
   switch (event) {
-    case Event::NONE: return "none";
-    case Event::TD_POS: return "td_pos";
-    case Event::TD_NEG: return "td_neg";
-    case Event::PHI_NEG: return "phi_neg";
-    case Event::BOTTOM: return "bottom";
-    case Event::EXT_MAX: return "ext_max";
-    case Event::LIFT_OFF: return "lift_off";
-    case Event::FALL: return "fall";
+    case Event::kNone: return "none";
+    case Event::kTdPos: return "td_pos";
+    case Event::kTdNeg: return "td_neg";
+    case Event::kPhiNeg: return "phi_neg";
+    case Event::kBottom: return "bottom";
+    case Event::kExtMax: return "ext_max";
+    case Event::kLiftOff: return "lift_off";
+    case Event::kFall: return "fall";
   }
   return "unknown";
 }
 
 const char* toString(FallReason reason) {
   switch (reason) {
-    case FallReason::NONE: return "none";
-    case FallReason::NON_FINITE_SENSOR: return "non_finite_sensor";
-    case FallReason::TIME_NOT_INCREASING: return "time_not_increasing";
-    case FallReason::HIP_TOO_LOW: return "hip_too_low";
-    case FallReason::PITCH_TOO_LARGE: return "pitch_too_large";
-    case FallReason::STANCE_TOO_LONG: return "stance_too_long";
-    case FallReason::FLIGHT_TOO_LONG: return "flight_too_long";
-    case FallReason::INVALID_COMMAND: return "invalid_command";
+    case FallReason::kNone: return "none";
+    case FallReason::kNonFiniteSensor: return "non_finite_sensor";
+    case FallReason::kTimeNotIncreasing: return "time_not_increasing";
+    case FallReason::kHipTooLow: return "hip_too_low";
+    case FallReason::kPitchTooLarge: return "pitch_too_large";
+    case FallReason::kStanceTooLong: return "stance_too_long";
+    case FallReason::kFlightTooLong: return "flight_too_long";
+    case FallReason::kInvalidCommand: return "invalid_command";
   }
   return "unknown";
 }

@@ -79,31 +79,31 @@
 namespace hoptune::controller {
 
 /// Discrete states of Table 2, plus the latched safe state FALLEN.
-enum class Phase { HOLD, PITCH, EXTEND, POSE, SWING, FALLEN };
+enum class Phase { kHold, kPitch, kExtend, kPose, kSwing, kFallen };
 
 /// Events of Table 2 (names as in the paper), plus `FALL` into FALLEN.
-enum class Event { NONE, TD_POS, TD_NEG, PHI_NEG, BOTTOM, EXT_MAX, LIFT_OFF, FALL };
+enum class Event { kNone, kTdPos, kTdNeg, kPhiNeg, kBottom, kExtMax, kLiftOff, kFall };
 
 /// Why the controller entered FALLEN.
 enum class FallReason {
-  NONE,                 ///< Not fallen (or started in FALLEN).
-  NON_FINITE_SENSOR,    ///< A field of the sensor reading is NaN or infinite.
-  TIME_NOT_INCREASING,  ///< The time stamp did not increase.
-  HIP_TOO_LOW,          ///< z < fall_z_min.
-  PITCH_TOO_LARGE,      ///< |φ| > fall_phi_max.
-  STANCE_TOO_LONG,      ///< Stance lasted longer than fall_stance_max.
-  FLIGHT_TOO_LONG,      ///< Flight lasted longer than fall_flight_max.
-  INVALID_COMMAND,      ///< Non-finite command or unreachable swing
+  kNone,               ///< Not fallen (or started in FALLEN).
+  kNonFiniteSensor,    ///< A field of the sensor reading is NaN or infinite.
+  kTimeNotIncreasing,  ///< The time stamp did not increase.
+  kHipTooLow,          ///< z < fall_z_min.
+  kPitchTooLarge,      ///< |φ| > fall_phi_max.
+  kStanceTooLong,      ///< Stance lasted longer than fall_stance_max.
+  kFlightTooLong,      ///< Flight lasted longer than fall_flight_max.
+  kInvalidCommand,     ///< Non-finite command or unreachable swing
                         ///< reference; only possible with parameters that
                         ///< were not validated.
 };
 
 /// The complete state of the controller.
 struct FsmState {
-  Phase phase = Phase::SWING;         ///< Current discrete state.
-  Event last_event = Event::NONE;     ///< Last event that fired.
+  Phase phase = Phase::kSwing;         ///< Current discrete state.
+  Event last_event = Event::kNone;     ///< Last event that fired.
   double last_event_time = 0.0;       ///< Time stamp of last_event [s].
-  FallReason fall_reason = FallReason::NONE;  ///< Set on entering FALLEN.
+  FallReason fall_reason = FallReason::kNone;  ///< Set on entering FALLEN.
   bool started = false;          ///< False until the first sample is seen.
   double t_previous = 0.0;       ///< Time stamp of the previous sample [s].
   double t_touchdown = 0.0;      ///< Start of the current/last stance [s].
@@ -123,7 +123,7 @@ struct FsmState {
 /// The first call to step() then starts the clock of that phase: for SWING
 /// it takes the lift-off values from the first reading (the robot is
 /// dropped, Section 5), for a stance phase it takes the touchdown time.
-FsmState initialState(const FsmParams& params, Phase start = Phase::SWING);
+FsmState initialState(const FsmParams& params, Phase start = Phase::kSwing);
 
 /// One controller sample. `params` must have passed validate() (step()
 /// does not re-check it). Returns the saturated servovalve currents.

@@ -47,7 +47,7 @@ class MonitoredFsm : public sim::InputSource {
   explicit MonitoredFsm(const controller::FsmParams& p) : fsm_(p) {}
   controller::CurrentCommand update(const controller::SensorReading& r) override {
     const controller::CurrentCommand c = fsm_.update(r);
-    if (fsm_.state().phase == controller::Phase::SWING)
+    if (fsm_.state().phase == controller::Phase::kSwing)
       leg_angle_max_ = std::max(leg_angle_max_, std::abs(fsm_.state().theta_touchdown));
     return c;
   }

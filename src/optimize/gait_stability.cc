@@ -31,16 +31,30 @@ poincare::RegressionOptions GaitStabilityOptions::kenkenRegressionDefaults() {
   return r;
 }
 
+const char* toString(StabilityMethod method) {
+  switch (method) {
+    case StabilityMethod::kNewton: return "newton";
+    case StabilityMethod::kRegression: return "regression";
+  }
+  return "unknown";
+}
+
+std::optional<StabilityMethod> parseStabilityMethod(std::string_view name) {
+  if (name == "newton") return StabilityMethod::kNewton;
+  if (name == "regression") return StabilityMethod::kRegression;
+  return std::nullopt;
+}
+
 bool GaitStability::hasCycle(double residual_max) const {
   if (!ok) return false;
-  if (method != "regression") return residual() <= residual_max;
+  if (method != StabilityMethod::kRegression) return residual() <= residual_max;
   return regression.fit_adequate && regression.fixed_point_inside;
 }
 
 std::string GaitStability::noCycleReason(double residual_max) const {
   if (!ok) return failure;
   if (hasCycle(residual_max)) return "";
-  if (method != "regression") {
+  if (method != StabilityMethod::kRegression) {
     char b[64];
     std::snprintf(b, sizeof b, "%.4g", residual());
     return std::string("no period-one cycle (residual ") + b + ")";
@@ -235,7 +249,7 @@ void checkAmplitudeLadder(const std::vector<double>& amplitudes, const std::stri
 GaitStability analyzeOrbitByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
                                        const GaitStabilityOptions& options) {
   GaitStability out;
-  out.method = "regression";
+  out.method = StabilityMethod::kRegression;
   analyzeByRegression(pool, settled, options, out);
   return out;
 }
@@ -256,13 +270,10 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
     const double phase = settled.next.clock_phase;
     poincare::MapPool pool([map, phase] { return std::make_unique<KenkenReturnMap>(map, phase); });
     out.method = o.method;
-    if (o.method == "regression") {
+    if (o.method == StabilityMethod::kRegression) {
       analyzeByRegression(pool, toEigen(settled.next.x), o, out);
       return out;
     }
-    if (o.method != "newton")
-      throw std::invalid_argument("stability method '" + o.method +
-                                  "' is unknown; valid: newton, regression");
     poincare::AnalysisOptions opt;
     opt.fixed_point.max_iterations = o.newton;
     opt.fixed_point.fd_epsilon = o.epsilon;
@@ -298,8 +309,8 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
   j["section"] =
       "the first 0.5 ms controller sample after the flight apex (hip vertical velocity falls "
       "through zero, toe off the ground)";
-  j["method"] = g.method;
-  if (g.ok && g.method == "regression") {
+  j["method"] = toString(g.method);
+  if (g.ok && g.method == StabilityMethod::kRegression) {
     const poincare::RegressionResult& r = g.regression;
     const auto& names = g.report.names;
     auto named = [&](const ::Eigen::VectorXd& v) { return poincare::namedJson(v, names); };
@@ -526,7 +537,7 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
     md << "**Analysis failed:** " << r.failure << "\n";
     return md.str();
   }
-  if (r.method == "regression") return md.str() + regressionMarkdown(r, params_file);
+  if (r.method == StabilityMethod::kRegression) return md.str() + regressionMarkdown(r, params_file);
   const auto& fl = rep.floquet;
   const auto& fp = rep.fixed_point;
   if (!(fp.residual <= 1e-3)) {

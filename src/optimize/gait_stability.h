@@ -11,7 +11,9 @@
 /// the stability report of a study's best set.
 
 #include <cmath>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -26,6 +28,21 @@
 
 namespace hoptune::optimize {
 
+/// How a gait's multipliers are computed. kNewton: Newton on P(x) − x,
+/// then a central-difference Jacobian at the point found (poincare.h).
+/// kRegression: the least-squares linearization over a cloud of perturbed
+/// strides (regression_jacobian.h), centred on the mean of `orbit` strides
+/// after settling, for gaits whose sampled controller makes the map jump by
+/// more than Newton can resolve.
+enum class StabilityMethod { kNewton, kRegression };
+
+/// "newton" or "regression": the name in study files, on the command line
+/// and in reports.
+const char* toString(StabilityMethod method);
+
+/// The method named `name` ("newton", "regression"), or std::nullopt.
+std::optional<StabilityMethod> parseStabilityMethod(std::string_view name);
+
 struct GaitStabilityOptions {
   double accuracy = 1e-9;  ///< Integrator accuracy of the map.
   int settle = 12;         ///< Apexes simulated before the analysis.
@@ -34,12 +51,7 @@ struct GaitStabilityOptions {
   bool step_study = true;  ///< Second Jacobian at 10 ε.
   bool check_decay = true;
   sim::InitialCondition initial;  ///< Where the settling run starts.
-  /// "newton": Newton on P(x) − x, then a central-difference Jacobian at the
-  /// point found (poincare.h). "regression": the least-squares linearization
-  /// over a cloud of perturbed strides (regression_jacobian.h), centred on the
-  /// mean of `orbit` strides after settling, for gaits whose sampled
-  /// controller makes the map jump by more than Newton can resolve.
-  std::string method = "newton";
+  StabilityMethod method = StabilityMethod::kNewton;
   int orbit = 8;  ///< Strides averaged for the regression's centre, [2, 200].
   /// Defaults for Kenken: the reduced map (regression_jacobian.h) on the
   /// body's apex state z, ẋ, φ, φ̇; the leg's joint states, the hydraulics,
@@ -80,8 +92,8 @@ struct GaitStability {
   /// the centre, the fitted image and the mean stride period in
   /// `fixed_point` (no Newton iterations); no step-size study or decay check.
   poincare::LimitCycleReport report;
-  std::string method = "newton";
-  poincare::RegressionResult regression;  ///< Filled by "regression".
+  StabilityMethod method = StabilityMethod::kNewton;
+  poincare::RegressionResult regression;  ///< Filled by kRegression.
   /// Each amplitude of the ladder tried, with the smallest explained
   /// variance over the fitted states of its fit (the last one is `regression`).
   std::vector<std::pair<double, double>> amplitude_trials;

@@ -346,7 +346,7 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
     st.newton = r.integer("newton", st.newton, 0, 20);
     st.no_cycle_radius = r.number("no_cycle_radius", st.no_cycle_radius, 1, 100);
     st.residual_max = r.number("residual_max", st.residual_max, 1e-12, 1);
-    st.method = r.choice("method", st.method, {"newton", "regression"});
+    st.method = *parseStabilityMethod(r.choice("method", toString(st.method), {"newton", "regression"}));
     st.orbit = r.integer("orbit", st.orbit, 2, 200);
     auto& g = st.regression;
     // One amplitude, or an ascending ladder (GaitStabilityOptions::amplitudes).
@@ -543,8 +543,8 @@ std::string toYaml(const Study& s) {
      << "\n  residual_max: " << num(st.residual_max) << "\n";
   // Written only when not the default, so that the checkpoint hash of a
   // Newton study is what it was before the regression method existed.
-  if (st.method != "newton") {
-    os << "  method: " << st.method << "\n  orbit: " << st.orbit
+  if (st.method != StabilityMethod::kNewton) {
+    os << "  method: " << toString(st.method) << "\n  orbit: " << st.orbit
        << "\n  amplitude: ";
     if (st.amplitudes.empty()) {
       os << num(st.regression.amplitude);

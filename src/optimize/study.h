@@ -99,10 +99,10 @@ struct StabilitySpec {
   double no_cycle_radius = 2.0;
   double residual_max = 1e-3;  ///< Scaled ∞-norm of P(x) − x, (0, 1].
   /// How the best set's report and `hoptune check` get the multipliers:
-  /// "newton" or "regression" (gait_stability.h). With "regression" the
+  /// kNewton or kRegression (gait_stability.h). With kRegression the
   /// recorded radius has a bootstrap interval, and acceptance's
   /// spectral_radius_max is applied to its upper end.
-  std::string method = "newton";
+  StabilityMethod method = StabilityMethod::kNewton;
   int orbit = 8;  ///< Strides averaged for the regression's centre, [2, 200].
   poincare::RegressionOptions regression = GaitStabilityOptions::kenkenRegressionDefaults();
   /// `amplitude` given as an ascending list: the ladder of

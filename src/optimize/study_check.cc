@@ -238,7 +238,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
         std::fprintf(stderr, "check %s: spectral radius at %s m/s\n", name.c_str(), it.label.c_str());
       const GaitStability g = analyzeGait(model, it.params, it.speed, gaitStabilityOptions(study, false));
       const double rho = g.spectral_radius();
-      const bool regression = g.method == "regression";
+      const bool regression = g.method == StabilityMethod::kRegression;
       if (ac.spectral_radius_max < kInf && !ac.radiusRequiredAt(it.speed)) {
         add(it.label,
             "spectral radius bound not required here (acceptance.spectral_radius_except)", "-",

@@ -683,7 +683,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
           const bool cycle = g.hasCycle(study.stability.residual_max);
           rho[k] = cycle ? g.spectral_radius() : NAN;
           rho_note[k] = g.noCycleReason(study.stability.residual_max);
-          if (k == 1 && cycle && g.method == "regression") {
+          if (k == 1 && cycle && g.method == StabilityMethod::kRegression) {
             rho_lo = g.regression.radius_lower;
             rho_hi = g.regression.radius_upper;
             // The undecided first cloud, when a larger one replaced it.
@@ -697,8 +697,8 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
             writeStabilityReport(g, model, best_params, gk, "best_params.yaml", study.model_file,
                                  dir + "/stability");
         }
-        summary["stability_method"] = study.stability.method;
-        if (study.stability.method == "regression") {
+        summary["stability_method"] = toString(study.stability.method);
+        if (study.stability.method == StabilityMethod::kRegression) {
           summary["spectral_radius_lower"] = nullable(rho_lo);
           summary["spectral_radius_upper"] = nullable(rho_hi);
           summary["spectral_radius_confidence"] = study.stability.regression.confidence;
@@ -746,7 +746,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       add("supply energy per hop [J]",
           m([](const sim::SpeedRun& r) { return r.metrics.supply_energy_per_hop; }, "%.0f"));
       if (opt.report_stability)
-        row("spectral radius" + std::string(study.stability.method == "regression"
+        row("spectral radius" + std::string(study.stability.method == StabilityMethod::kRegression
                                                 ? " (regression; tuned: with its bootstrap interval)"
                                                 : ""),
             rho_note[0].empty() ? fmt(rho[0]) : "– (" + rho_note[0] + ")",
@@ -786,7 +786,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
        << "). Acceptance runs of " << fmt(study.acceptance.duration, "%.0f") << " s.\n\n"
        << "| ẋ_d [m/s] | outcome | mean speed [m/s] | speed RMS [m/s] | period [s] | pitch [deg] "
           "| CoT | "
-       << (study.stability.method == "regression"
+       << (study.stability.method == StabilityMethod::kRegression
                ? "spectral radius [" + fmt(100 * study.stability.regression.confidence, "%.0f") +
                      " % interval], reduced map"
                : std::string("spectral radius"))
@@ -928,7 +928,7 @@ std::string checkpointHash(const Study& study) {
   // analysis settings (`--resume`).
   Study for_hash = study;
   if (!study.evaluatorUsesStability()) for_hash.stability = StabilitySpec{};
-  for_hash.stability.method = "newton";
+  for_hash.stability.method = StabilityMethod::kNewton;
   const std::string hashed = toYaml(for_hash);
   std::string evaluated = hashed.substr(0, hashed.find("\nacceptance:\n"));
   evaluated.erase(evaluated.find("\ndescription: "),

@@ -52,11 +52,11 @@ constexpr std::uint16_t kFootSwitchFlag = 1u;
 // Common header and trailer checks of a frame of `size_expected` bytes.
 DecodeError checkEnvelope(const std::uint8_t* data, std::size_t size, std::size_t size_expected,
                           std::uint32_t magic) {
-  if (data == nullptr || size != size_expected) return DecodeError::WRONG_SIZE;
-  if (getU32(data) != magic) return DecodeError::BAD_MAGIC;
-  if (getU16(data + 4) != kProtocolVersion) return DecodeError::BAD_VERSION;
-  if (getU32(data + size - 4) != common::crc32(data, size - 4)) return DecodeError::BAD_CRC;
-  return DecodeError::NONE;
+  if (data == nullptr || size != size_expected) return DecodeError::kWrongSize;
+  if (getU32(data) != magic) return DecodeError::kBadMagic;
+  if (getU16(data + 4) != kProtocolVersion) return DecodeError::kBadVersion;
+  if (getU32(data + size - 4) != common::crc32(data, size - 4)) return DecodeError::kBadCrc;
+  return DecodeError::kNone;
 }
 
 }  // namespace
@@ -95,9 +95,9 @@ void encodeCommandFrame(const CommandFrame& frame, CommandFrameBytes& out) {
 
 DecodeError decodeSensorFrame(const std::uint8_t* data, std::size_t size, SensorFrame& out) {
   const DecodeError envelope = checkEnvelope(data, size, kSensorFrameSize, kSensorFrameMagic);
-  if (envelope != DecodeError::NONE) return envelope;
+  if (envelope != DecodeError::kNone) return envelope;
   const std::uint16_t flags = getU16(data + 6);
-  if ((flags & ~kFootSwitchFlag) != 0) return DecodeError::BAD_FLAGS;
+  if ((flags & ~kFootSwitchFlag) != 0) return DecodeError::kBadFlags;
   out.seq = getU64(data + 8);
   controller::SensorReading& r = out.reading;
   r.foot_switch = (flags & kFootSwitchFlag) != 0;
@@ -108,15 +108,15 @@ DecodeError decodeSensorFrame(const std::uint8_t* data, std::size_t size, Sensor
   r.q1 = getF64(data + 48);
   r.q2 = getF64(data + 56);
   r.q3 = getF64(data + 64);
-  return DecodeError::NONE;
+  return DecodeError::kNone;
 }
 
 DecodeError decodeCommandFrame(const std::uint8_t* data, std::size_t size, CommandFrame& out) {
   const DecodeError envelope = checkEnvelope(data, size, kCommandFrameSize, kCommandFrameMagic);
-  if (envelope != DecodeError::NONE) return envelope;
-  if (data[6] > static_cast<std::uint8_t>(CommandStatus::SAFE) || data[41] != 0 || data[42] != 0 ||
+  if (envelope != DecodeError::kNone) return envelope;
+  if (data[6] > static_cast<std::uint8_t>(CommandStatus::kSafe) || data[41] != 0 || data[42] != 0 ||
       data[43] != 0) {
-    return DecodeError::BAD_STATUS;
+    return DecodeError::kBadStatus;
   }
   out.status = static_cast<CommandStatus>(data[6]);
   out.phase = data[7];
@@ -125,27 +125,27 @@ DecodeError decodeCommandFrame(const std::uint8_t* data, std::size_t size, Comma
   out.command.i1 = getF64(data + 24);
   out.command.i2 = getF64(data + 32);
   out.event = data[40];
-  return DecodeError::NONE;
+  return DecodeError::kNone;
 }
 
 const char* toString(DecodeError error) {
   switch (error) {
-    case DecodeError::NONE: return "none";
-    case DecodeError::WRONG_SIZE: return "wrong_size";
-    case DecodeError::BAD_MAGIC: return "bad_magic";
-    case DecodeError::BAD_VERSION: return "bad_version";
-    case DecodeError::BAD_CRC: return "bad_crc";
-    case DecodeError::BAD_FLAGS: return "bad_flags";
-    case DecodeError::BAD_STATUS: return "bad_status";
+    case DecodeError::kNone: return "none";
+    case DecodeError::kWrongSize: return "wrong_size";
+    case DecodeError::kBadMagic: return "bad_magic";
+    case DecodeError::kBadVersion: return "bad_version";
+    case DecodeError::kBadCrc: return "bad_crc";
+    case DecodeError::kBadFlags: return "bad_flags";
+    case DecodeError::kBadStatus: return "bad_status";
   }
   return "unknown";
 }
 
 const char* toString(CommandStatus status) {
   switch (status) {
-    case CommandStatus::OK: return "ok";
-    case CommandStatus::HELD: return "held";
-    case CommandStatus::SAFE: return "safe";
+    case CommandStatus::kOk: return "ok";
+    case CommandStatus::kHeld: return "held";
+    case CommandStatus::kSafe: return "safe";
   }
   return "unknown";
 }

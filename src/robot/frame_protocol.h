@@ -64,9 +64,9 @@ struct SensorFrame {
 
 /// What the controller did with a sensor frame.
 enum class CommandStatus : std::uint8_t {
-  OK = 0,    ///< Fresh FSM command for this frame.
-  HELD = 1,  ///< Frame refused; the last command is repeated.
-  SAFE = 2,  ///< Safe state: zero currents.
+  kOk = 0,    ///< Fresh FSM command for this frame.
+  kHeld = 1,  ///< Frame refused; the last command is repeated.
+  kSafe = 2,  ///< Safe state: zero currents.
 };
 
 /// One command as sent back by the controller.
@@ -74,20 +74,20 @@ struct CommandFrame {
   std::uint64_t seq = 0;  ///< Echo of the sensor frame's seq.
   double t = 0.0;         ///< Echo of the sensor frame's time stamp [s].
   controller::CurrentCommand command;
-  CommandStatus status = CommandStatus::OK;
+  CommandStatus status = CommandStatus::kOk;
   std::uint8_t phase = 0;  ///< controller::Phase of the FSM after the frame.
   std::uint8_t event = 0;  ///< SafetyEvent of this frame, 0 = none.
 };
 
 /// Why a datagram is not a valid frame.
 enum class DecodeError {
-  NONE,
-  WRONG_SIZE,
-  BAD_MAGIC,
-  BAD_VERSION,
-  BAD_CRC,
-  BAD_FLAGS,   ///< Reserved flag bits set (sensor frame).
-  BAD_STATUS,  ///< Unknown status or non-zero reserved bytes (command frame).
+  kNone,
+  kWrongSize,
+  kBadMagic,
+  kBadVersion,
+  kBadCrc,
+  kBadFlags,   ///< Reserved flag bits set (sensor frame).
+  kBadStatus,  ///< Unknown status or non-zero reserved bytes (command frame).
 };
 
 void encodeSensorFrame(const SensorFrame& frame, SensorFrameBytes& out);

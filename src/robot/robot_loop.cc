@@ -19,7 +19,7 @@ void push(LoopEvents& events, LoopState& state, const LoopEvent& event) {
 
 LoopEvent safetyEvent(SafetyEvent what, double now, const SensorFrame& frame) {
   LoopEvent e;
-  e.kind = LoopEvent::Kind::SAFETY;
+  e.kind = LoopEvent::Kind::kSafety;
   e.safety = what;
   e.now = now;
   e.seq = frame.seq;
@@ -29,7 +29,7 @@ LoopEvent safetyEvent(SafetyEvent what, double now, const SensorFrame& frame) {
 
 // The watchdog event: `value` is the time without a valid frame in ms.
 LoopEvent watchdogEvent(double now, const SensorFrame& frame, const SafetyState& safety) {
-  LoopEvent e = safetyEvent(SafetyEvent::WATCHDOG, now, frame);
+  LoopEvent e = safetyEvent(SafetyEvent::kWatchdog, now, frame);
   e.value = 1000.0 * (now - safety.last_valid_now);
   return e;
 }
@@ -61,7 +61,7 @@ CommandFrame reply(const SensorFrame& frame, const LoopState& state, CommandStat
 
 CommandFrame safeReply(const SensorFrame& frame, LoopState& state) {
   ++state.replies_safe;
-  return reply(frame, state, CommandStatus::SAFE, controller::CurrentCommand{}, state.safety.safe_reason);
+  return reply(frame, state, CommandStatus::kSafe, controller::CurrentCommand{}, state.safety.safe_reason);
 }
 
 }  // namespace
@@ -77,7 +77,7 @@ LoopConfig loopConfig(const HardwareParams& hardware, double watchdog, bool fram
 
 LoopState initialLoopState(const LoopConfig& config) {
   LoopState state;
-  state.fsm = initialState(config.params, controller::Phase::SWING);
+  state.fsm = initialState(config.params, controller::Phase::kSwing);
   return state;
 }
 
@@ -87,7 +87,7 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
   const FrameVerdict verdict = checkFrame(frame, now, config.limits, config.safety, state.safety);
   if (verdict.entered_safe) push(events, state, watchdogEvent(now, frame, state.safety));
   if (verdict.missing > 0) {
-    LoopEvent gap = safetyEvent(SafetyEvent::SEQUENCE_GAP, now, frame);
+    LoopEvent gap = safetyEvent(SafetyEvent::kSequenceGap, now, frame);
     gap.count = verdict.missing;
     push(events, state, gap);
   }
@@ -100,14 +100,14 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
     refused.value = verdict.value;
     push(events, state, refused);
     ++state.replies_held;
-    return reply(frame, state, CommandStatus::HELD, state.last_command, verdict.event);
+    return reply(frame, state, CommandStatus::kHeld, state.last_command, verdict.event);
   }
 
   const controller::Phase before = state.fsm.phase;
   const controller::CurrentCommand command = step(frame.reading, config.params, state.fsm);
   if (state.fsm.phase != before) {
     LoopEvent transition;
-    transition.kind = LoopEvent::Kind::FSM_TRANSITION;
+    transition.kind = LoopEvent::Kind::kFsmTransition;
     transition.now = now;
     transition.seq = frame.seq;
     transition.t = frame.reading.t;
@@ -116,18 +116,18 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
     transition.to = state.fsm.phase;
     push(events, state, transition);
   }
-  if (state.fsm.phase == controller::Phase::FALLEN) {
+  if (state.fsm.phase == controller::Phase::kFallen) {
     // fall detected by the FSM → safe state
-    enterSafeState(SafetyEvent::FALL, now, state.safety);
-    LoopEvent fall = safetyEvent(SafetyEvent::FALL, now, frame);
+    enterSafeState(SafetyEvent::kFall, now, state.safety);
+    LoopEvent fall = safetyEvent(SafetyEvent::kFall, now, frame);
     fall.fall = state.fsm.fall_reason;
     push(events, state, fall);
     return safeReply(frame, state);
   }
   state.last_command = saturate(command, config.params.i1_max, config.params.i2_max);
   ++state.replies_ok;
-  return reply(frame, state, CommandStatus::OK, state.last_command,
-               verdict.missing > 0 ? SafetyEvent::SEQUENCE_GAP : SafetyEvent::NONE);
+  return reply(frame, state, CommandStatus::kOk, state.last_command,
+               verdict.missing > 0 ? SafetyEvent::kSequenceGap : SafetyEvent::kNone);
 }
 
 bool handleDatagram(const std::uint8_t* data, std::size_t size, double now,
@@ -135,12 +135,12 @@ bool handleDatagram(const std::uint8_t* data, std::size_t size, double now,
                     LoopEvents& events) {
   SensorFrame frame;
   const DecodeError error = decodeSensorFrame(data, size, frame);
-  if (error != DecodeError::NONE) {
+  if (error != DecodeError::kNone) {
     if (config.frame_clock) now = tickFrameClock(std::nan(""), config, state);
     ++state.decode_errors;
     LoopEvent e;
-    e.kind = LoopEvent::Kind::SAFETY;
-    e.safety = SafetyEvent::DECODE_ERROR;
+    e.kind = LoopEvent::Kind::kSafety;
+    e.safety = SafetyEvent::kDecodeError;
     e.now = now;
     e.decode = error;
     e.count = size;
@@ -176,28 +176,28 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
   common::formatExact(event.t, t, sizeof t);
   common::formatExact(event.value, value, sizeof value);
   int n = 0;
-  if (event.kind == LoopEvent::Kind::FSM_TRANSITION) {
+  if (event.kind == LoopEvent::Kind::kFsmTransition) {
     n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s fsm %s %s->%s", event.now,
                       event.seq, t, toString(event.fsm_event), toString(event.from),
                       toString(event.to));
   } else {
     switch (event.safety) {
-      case SafetyEvent::SEQUENCE_GAP:
+      case SafetyEvent::kSequenceGap:
         n = std::snprintf(buffer, capacity,
                           "now=%.6f seq=%" PRIu64 " t=%s safety %s missing=%" PRIu64, event.now,
                           event.seq, t, toString(event.safety), event.count);
         break;
-      case SafetyEvent::WATCHDOG:
+      case SafetyEvent::kWatchdog:
         n = std::snprintf(buffer, capacity,
                           "now=%.6f seq=%" PRIu64
                           " t=%s safety %s no valid frame for %.3f ms -> SAFE",
                           event.now, event.seq, t, toString(event.safety), event.value);
         break;
-      case SafetyEvent::FALL:
+      case SafetyEvent::kFall:
         n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s safety %s %s -> SAFE",
                           event.now, event.seq, t, toString(event.safety), toString(event.fall));
         break;
-      case SafetyEvent::DECODE_ERROR:
+      case SafetyEvent::kDecodeError:
         n = std::snprintf(buffer, capacity,
                           "now=%.6f seq=- t=- safety %s %s (%" PRIu64 " bytes dropped)", event.now,
                           toString(event.safety), toString(event.decode), event.count);

@@ -71,21 +71,21 @@ LoopState initialLoopState(const LoopConfig& config);
 
 /// One line of the loop's log.
 struct LoopEvent {
-  enum class Kind : std::uint8_t { FSM_TRANSITION, SAFETY };
-  Kind kind = Kind::SAFETY;
+  enum class Kind : std::uint8_t { kFsmTransition, kSafety };
+  Kind kind = Kind::kSafety;
   double now = 0.0;       ///< Monitor clock [s].
   std::uint64_t seq = 0;  ///< seq of the frame, 0 if none.
   double t = 0.0;         ///< Time stamp of the frame [s].
   // FSM_TRANSITION
-  controller::Event fsm_event = controller::Event::NONE;
-  controller::Phase from = controller::Phase::SWING, to = controller::Phase::SWING;
+  controller::Event fsm_event = controller::Event::kNone;
+  controller::Phase from = controller::Phase::kSwing, to = controller::Phase::kSwing;
   // SAFETY
-  SafetyEvent safety = SafetyEvent::NONE;
-  SensorChannel channel = SensorChannel::NONE;
+  SafetyEvent safety = SafetyEvent::kNone;
+  SensorChannel channel = SensorChannel::kNone;
   double value = 0.0;       ///< Offending value, or ms without a valid frame.
   std::uint64_t count = 0;  ///< Frames missing (SEQUENCE_GAP), bytes (DECODE_ERROR).
-  DecodeError decode = DecodeError::NONE;
-  controller::FallReason fall = controller::FallReason::NONE;
+  DecodeError decode = DecodeError::kNone;
+  controller::FallReason fall = controller::FallReason::kNone;
 };
 
 /// The events of one pass; at most four can occur (watchdog, refusal, gap;

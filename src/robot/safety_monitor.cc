@@ -22,41 +22,41 @@ struct Channel {
 };
 
 constexpr Channel kChannels[] = {
-    {SensorChannel::T, &controller::SensorReading::t},   {SensorChannel::X, &controller::SensorReading::x},
-    {SensorChannel::Z, &controller::SensorReading::z},   {SensorChannel::PHI, &controller::SensorReading::phi},
-    {SensorChannel::Q1, &controller::SensorReading::q1}, {SensorChannel::Q2, &controller::SensorReading::q2},
-    {SensorChannel::Q3, &controller::SensorReading::q3},
+    {SensorChannel::kT, &controller::SensorReading::t},   {SensorChannel::kX, &controller::SensorReading::x},
+    {SensorChannel::kZ, &controller::SensorReading::z},   {SensorChannel::kPhi, &controller::SensorReading::phi},
+    {SensorChannel::kQ1, &controller::SensorReading::q1}, {SensorChannel::kQ2, &controller::SensorReading::q2},
+    {SensorChannel::kQ3, &controller::SensorReading::q3},
 };
 
 // Plausible range of a position channel (t has none).
 void rangeOf(SensorChannel c, const HardwareLimits& l, double& low, double& high) {
   switch (c) {
-    case SensorChannel::X:
+    case SensorChannel::kX:
       low = -l.x_abs_max;
       high = l.x_abs_max;
       return;
-    case SensorChannel::Z:
+    case SensorChannel::kZ:
       low = l.z_min;
       high = l.z_max;
       return;
-    case SensorChannel::PHI:
+    case SensorChannel::kPhi:
       low = -l.phi_abs_max;
       high = l.phi_abs_max;
       return;
-    case SensorChannel::Q1:
+    case SensorChannel::kQ1:
       low = l.hip_min - l.joint_margin;
       high = l.hip_max + l.joint_margin;
       return;
-    case SensorChannel::Q2:
+    case SensorChannel::kQ2:
       low = l.knee_min - l.joint_margin;
       high = l.knee_max + l.joint_margin;
       return;
-    case SensorChannel::Q3:
+    case SensorChannel::kQ3:
       low = l.ankle_min - l.joint_margin;
       high = l.ankle_max + l.joint_margin;
       return;
-    case SensorChannel::T:
-    case SensorChannel::NONE: break;
+    case SensorChannel::kT:
+    case SensorChannel::kNone: break;
   }
   low = -std::numeric_limits<double>::infinity();
   high = std::numeric_limits<double>::infinity();
@@ -65,14 +65,14 @@ void rangeOf(SensorChannel c, const HardwareLimits& l, double& low, double& high
 // Largest plausible rate of a position channel.
 double rateOf(SensorChannel c, const HardwareLimits& l) {
   switch (c) {
-    case SensorChannel::X:
-    case SensorChannel::Z: return l.linear_rate_max;
-    case SensorChannel::PHI: return l.pitch_rate_max;
-    case SensorChannel::Q1:
-    case SensorChannel::Q2:
-    case SensorChannel::Q3: return l.joint_rate_max;
-    case SensorChannel::T:
-    case SensorChannel::NONE: break;
+    case SensorChannel::kX:
+    case SensorChannel::kZ: return l.linear_rate_max;
+    case SensorChannel::kPhi: return l.pitch_rate_max;
+    case SensorChannel::kQ1:
+    case SensorChannel::kQ2:
+    case SensorChannel::kQ3: return l.joint_rate_max;
+    case SensorChannel::kT:
+    case SensorChannel::kNone: break;
   }
   return std::numeric_limits<double>::infinity();
 }
@@ -96,7 +96,7 @@ bool checkWatchdog(double now, const SafetyConfig& config, SafetyState& state) {
   if (state.safe || !state.have_valid || !(now - state.last_valid_now > config.watchdog)) {
     return false;
   }
-  enterSafeState(SafetyEvent::WATCHDOG, now, state);
+  enterSafeState(SafetyEvent::kWatchdog, now, state);
   return true;
 }
 
@@ -108,29 +108,29 @@ FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimi
 
   // 1. Sequence: a repeat or an older frame never reaches the FSM.
   if (state.have_seq && frame.seq == state.newest_seq) {
-    return refuse(SafetyEvent::STALE_SEQUENCE, SensorChannel::NONE, static_cast<double>(frame.seq),
+    return refuse(SafetyEvent::kStaleSequence, SensorChannel::kNone, static_cast<double>(frame.seq),
                   verdict, state);
   }
   if (state.have_seq && frame.seq < state.newest_seq) {
-    return refuse(SafetyEvent::OUT_OF_ORDER, SensorChannel::NONE, static_cast<double>(frame.seq),
+    return refuse(SafetyEvent::kOutOfOrder, SensorChannel::kNone, static_cast<double>(frame.seq),
                   verdict, state);
   }
   verdict.missing = state.have_seq ? frame.seq - state.newest_seq - 1 : 0;
   state.missing += verdict.missing;
   state.have_seq = true;
   state.newest_seq = frame.seq;
-  if (state.safe) return refuse(SafetyEvent::NONE, SensorChannel::NONE, 0.0, verdict, state);
+  if (state.safe) return refuse(SafetyEvent::kNone, SensorChannel::kNone, 0.0, verdict, state);
 
   const controller::SensorReading& r = frame.reading;
   // 2. Every value finite.
   for (const Channel& c : kChannels) {
     if (!std::isfinite(r.*(c.member))) {
-      return refuse(SafetyEvent::NON_FINITE, c.id, r.*(c.member), verdict, state);
+      return refuse(SafetyEvent::kNonFinite, c.id, r.*(c.member), verdict, state);
     }
   }
   // 3. Time stamps increase.
   if (state.have_valid && !(r.t > state.last_valid.t)) {
-    return refuse(SafetyEvent::TIME_NOT_INCREASING, SensorChannel::T, r.t, verdict, state);
+    return refuse(SafetyEvent::kTimeNotIncreasing, SensorChannel::kT, r.t, verdict, state);
   }
   // 4. Plausible ranges.
   for (const Channel& c : kChannels) {
@@ -138,7 +138,7 @@ FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimi
     rangeOf(c.id, limits, low, high);
     const double v = r.*(c.member);
     if (!(v >= low && v <= high)) {
-      return refuse(SafetyEvent::OUT_OF_RANGE, c.id, v, verdict, state);
+      return refuse(SafetyEvent::kOutOfRange, c.id, v, verdict, state);
     }
   }
   if (state.have_valid) {
@@ -146,21 +146,21 @@ FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimi
     // watchdog on the robot's clock: the time stamps say no valid frame for
     // more than `watchdog` → safe state
     if (dt > config.watchdog) {
-      enterSafeState(SafetyEvent::WATCHDOG, now, state);
+      enterSafeState(SafetyEvent::kWatchdog, now, state);
       verdict.entered_safe = true;
-      return refuse(SafetyEvent::NONE, SensorChannel::T, r.t, verdict, state);
+      return refuse(SafetyEvent::kNone, SensorChannel::kT, r.t, verdict, state);
     }
     // 5. Plausible change since the last valid frame: |Δy| ≤ rate_max · Δt.
     for (const Channel& c : kChannels) {
-      if (c.id == SensorChannel::T) continue;
+      if (c.id == SensorChannel::kT) continue;
       const double change = std::abs(r.*(c.member) - state.last_valid.*(c.member));
       if (!(change <= rateOf(c.id, limits) * dt)) {
-        return refuse(SafetyEvent::JUMP, c.id, r.*(c.member), verdict, state);
+        return refuse(SafetyEvent::kJump, c.id, r.*(c.member), verdict, state);
       }
     }
   }
   verdict.accept = true;
-  if (verdict.missing > 0) verdict.event = SafetyEvent::SEQUENCE_GAP;
+  if (verdict.missing > 0) verdict.event = SafetyEvent::kSequenceGap;
   state.have_valid = true;
   state.last_valid = r;
   state.last_valid_now = now;
@@ -177,31 +177,31 @@ controller::CurrentCommand saturate(const controller::CurrentCommand& command, d
 
 const char* toString(SafetyEvent event) {
   switch (event) {
-    case SafetyEvent::NONE: return "none";
-    case SafetyEvent::NON_FINITE: return "non_finite";
-    case SafetyEvent::OUT_OF_RANGE: return "out_of_range";
-    case SafetyEvent::JUMP: return "jump";
-    case SafetyEvent::STALE_SEQUENCE: return "stale_sequence";
-    case SafetyEvent::OUT_OF_ORDER: return "out_of_order";
-    case SafetyEvent::TIME_NOT_INCREASING: return "time_not_increasing";
-    case SafetyEvent::SEQUENCE_GAP: return "sequence_gap";
-    case SafetyEvent::WATCHDOG: return "watchdog";
-    case SafetyEvent::FALL: return "fall";
-    case SafetyEvent::DECODE_ERROR: return "decode_error";
+    case SafetyEvent::kNone: return "none";
+    case SafetyEvent::kNonFinite: return "non_finite";
+    case SafetyEvent::kOutOfRange: return "out_of_range";
+    case SafetyEvent::kJump: return "jump";
+    case SafetyEvent::kStaleSequence: return "stale_sequence";
+    case SafetyEvent::kOutOfOrder: return "out_of_order";
+    case SafetyEvent::kTimeNotIncreasing: return "time_not_increasing";
+    case SafetyEvent::kSequenceGap: return "sequence_gap";
+    case SafetyEvent::kWatchdog: return "watchdog";
+    case SafetyEvent::kFall: return "fall";
+    case SafetyEvent::kDecodeError: return "decode_error";
   }
   return "unknown";
 }
 
 const char* toString(SensorChannel channel) {
   switch (channel) {
-    case SensorChannel::NONE: return "-";
-    case SensorChannel::T: return "t";
-    case SensorChannel::X: return "x";
-    case SensorChannel::Z: return "z";
-    case SensorChannel::PHI: return "phi";
-    case SensorChannel::Q1: return "q1";
-    case SensorChannel::Q2: return "q2";
-    case SensorChannel::Q3: return "q3";
+    case SensorChannel::kNone: return "-";
+    case SensorChannel::kT: return "t";
+    case SensorChannel::kX: return "x";
+    case SensorChannel::kZ: return "z";
+    case SensorChannel::kPhi: return "phi";
+    case SensorChannel::kQ1: return "q1";
+    case SensorChannel::kQ2: return "q2";
+    case SensorChannel::kQ3: return "q3";
   }
   return "unknown";
 }

@@ -44,21 +44,21 @@ namespace hoptune::robot {
 
 /// Safety events; the values are sent in the command frame's event byte.
 enum class SafetyEvent : std::uint8_t {
-  NONE = 0,
-  NON_FINITE = 1,
-  OUT_OF_RANGE = 2,
-  JUMP = 3,
-  STALE_SEQUENCE = 4,
-  OUT_OF_ORDER = 5,
-  TIME_NOT_INCREASING = 6,
-  SEQUENCE_GAP = 7,
-  WATCHDOG = 8,
-  FALL = 9,
-  DECODE_ERROR = 10,
+  kNone = 0,
+  kNonFinite = 1,
+  kOutOfRange = 2,
+  kJump = 3,
+  kStaleSequence = 4,
+  kOutOfOrder = 5,
+  kTimeNotIncreasing = 6,
+  kSequenceGap = 7,
+  kWatchdog = 8,
+  kFall = 9,
+  kDecodeError = 10,
 };
 
 /// The sensor channel a refusal is about.
-enum class SensorChannel : std::uint8_t { NONE, T, X, Z, PHI, Q1, Q2, Q3 };
+enum class SensorChannel : std::uint8_t { kNone, kT, kX, kZ, kPhi, kQ1, kQ2, kQ3 };
 
 struct SafetyConfig {
   /// Longest time without a valid frame before the safe state [s].
@@ -67,7 +67,7 @@ struct SafetyConfig {
 
 struct SafetyState {
   bool safe = false;                            ///< Latched safe state.
-  SafetyEvent safe_reason = SafetyEvent::NONE;  ///< WATCHDOG or FALL.
+  SafetyEvent safe_reason = SafetyEvent::kNone;  ///< WATCHDOG or FALL.
   double safe_since = 0.0;                      ///< `now` on entering it [s].
   bool have_seq = false;                        ///< A frame has been seen.
   std::uint64_t newest_seq = 0;                 ///< Newest seq seen.
@@ -83,8 +83,8 @@ struct SafetyState {
 struct FrameVerdict {
   bool accept = false;                          ///< The frame may reach the FSM.
   bool entered_safe = false;                    ///< The safe state was entered on this frame.
-  SafetyEvent event = SafetyEvent::NONE;        ///< Why refused, or SEQUENCE_GAP.
-  SensorChannel channel = SensorChannel::NONE;  ///< Offending channel.
+  SafetyEvent event = SafetyEvent::kNone;        ///< Why refused, or SEQUENCE_GAP.
+  SensorChannel channel = SensorChannel::kNone;  ///< Offending channel.
   double value = 0.0;                           ///< Offending value.
   std::uint64_t missing = 0;                    ///< Frames missing before this one.
 };

@@ -165,7 +165,7 @@ std::string commandLogCsv(const std::vector<CommandFrame>& commands) {
     out += ',';
     out += toString(c.status);
     out += ',';
-    out += c.phase <= static_cast<std::uint8_t>(controller::Phase::FALLEN)
+    out += c.phase <= static_cast<std::uint8_t>(controller::Phase::kFallen)
                ? toString(static_cast<controller::Phase>(c.phase))
                : "unknown";
     out += ',';
@@ -197,7 +197,7 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
     if (!parseUnsigned(f[0], c.seq)) refuse(source, line, "column seq: not an unsigned integer");
     if (!common::parseExact(f[1], c.t)) refuse(source, line, "column t: not a number");
     bool status_known = false;
-    for (const CommandStatus s : {CommandStatus::OK, CommandStatus::HELD, CommandStatus::SAFE}) {
+    for (const CommandStatus s : {CommandStatus::kOk, CommandStatus::kHeld, CommandStatus::kSafe}) {
       if (f[2] == toString(s)) {
         c.status = s;
         status_known = true;
@@ -205,7 +205,7 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
     }
     if (!status_known) refuse(source, line, "column status: '" + std::string(f[2]) + "'");
     bool phase_known = false;
-    for (int p = 0; p <= static_cast<int>(controller::Phase::FALLEN); ++p) {
+    for (int p = 0; p <= static_cast<int>(controller::Phase::kFallen); ++p) {
       if (f[3] == toString(static_cast<controller::Phase>(p))) {
         c.phase = static_cast<std::uint8_t>(p);
         phase_known = true;
@@ -213,7 +213,7 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
     }
     if (!phase_known) refuse(source, line, "column phase: '" + std::string(f[3]) + "'");
     bool event_known = false;
-    for (int e = 0; e <= static_cast<int>(SafetyEvent::DECODE_ERROR); ++e) {
+    for (int e = 0; e <= static_cast<int>(SafetyEvent::kDecodeError); ++e) {
       if (f[4] == toString(static_cast<SafetyEvent>(e))) {
         c.event = static_cast<std::uint8_t>(e);
         event_known = true;

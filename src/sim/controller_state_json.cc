@@ -99,10 +99,10 @@ std::optional<ControllerSnapshot> parseControllerSnapshot(const nlohmann::json& 
   ControllerSnapshot out;
   controller::FsmState& s = out.fsm;
   out.last_sample_time = r.number(c, "last_sample_time");
-  s.phase = enumFromName(r.text(c, "phase"), Phase::FALLEN, path, "phase");
-  s.last_event = enumFromName(r.text(c, "last_event"), Event::FALL, path, "last_event");
+  s.phase = enumFromName(r.text(c, "phase"), Phase::kFallen, path, "phase");
+  s.last_event = enumFromName(r.text(c, "last_event"), Event::kFall, path, "last_event");
   s.last_event_time = r.number(c, "last_event_time");
-  s.fall_reason = enumFromName(r.text(c, "fall_reason"), FallReason::INVALID_COMMAND, path,
+  s.fall_reason = enumFromName(r.text(c, "fall_reason"), FallReason::kInvalidCommand, path,
                                "fall_reason");
   s.started = r.flag(c, "started");
   s.t_previous = r.number(c, "t_previous");

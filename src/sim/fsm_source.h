@@ -26,7 +26,7 @@ struct SensorNoise {
 class FsmSource : public InputSource {
  public:
   FsmSource(const controller::FsmParams& params, const SensorNoise& noise = {},
-            controller::Phase start = controller::Phase::SWING);
+            controller::Phase start = controller::Phase::kSwing);
 
   controller::CurrentCommand update(const controller::SensorReading& reading) override;
   int phase() const override { return static_cast<int>(state_.phase); }

@@ -234,7 +234,7 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
         break;
       }
       if (options.stop_on_controller_fall && source &&
-          source->phase() == static_cast<int>(controller::Phase::FALLEN)) {
+          source->phase() == static_cast<int>(controller::Phase::kFallen)) {
         finish(EndReason::kFell,
                "controller entered its safe state (FALLEN) at t = " + std::to_string(s.getTime()));
         break;

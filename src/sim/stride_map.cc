@@ -81,7 +81,7 @@ void KenkenStrideMap::unpack(const KenkenModel& model, const SectionPoint& p, Si
   // The last sample was at t = 0; the section is clock_phase later.
   s.setTime(p.clock_phase);
 
-  fsm = controller::initialState(params_, controller::Phase::SWING);
+  fsm = controller::initialState(params_, controller::Phase::kSwing);
   fsm.started = true;
   fsm.t_previous = 0.0;
   fsm.t_lift_off = p.clock_phase - x[21];
@@ -90,7 +90,7 @@ void KenkenStrideMap::unpack(const KenkenModel& model, const SectionPoint& p, Si
   fsm.theta_touchdown = x[24];
   fsm.stance_time = x[25];
   fsm.t_touchdown = fsm.t_lift_off - fsm.stance_time;
-  fsm.last_event = controller::Event::LIFT_OFF;
+  fsm.last_event = controller::Event::kLiftOff;
   fsm.last_event_time = fsm.t_lift_off;
   auto& e = fsm.estimator;
   e.initialized = true;
@@ -109,7 +109,7 @@ StrideResult KenkenStrideMap::finishAtSample(KenkenModel& model, FsmSource& sour
     if (run.summary.end == EndReason::kCompleted) r.reason = "no flight apex within the time limit";
     return r;
   }
-  if (source.state().phase != controller::Phase::SWING) {
+  if (source.state().phase != controller::Phase::kSwing) {
     r.reason = std::string("controller not in SWING at the apex (") +
                controller::toString(source.state().phase) + ")";
     return r;
@@ -145,7 +145,7 @@ StrideResult KenkenStrideMap::finishAtSample(KenkenModel& model, FsmSource& sour
     r.reason = "controller error at the section sample: " + model.sampler().error();
     return r;
   }
-  if (source.state().phase != controller::Phase::SWING) {
+  if (source.state().phase != controller::Phase::kSwing) {
     r.reason = std::string("controller not in SWING at the section sample (") +
                controller::toString(source.state().phase) + ")";
     return r;

@@ -37,13 +37,13 @@ controller::CurrentCommand UdpSource::update(const controller::SensorReading& re
     robot::CommandFrame reply;
     if (from.address != controller_.address || from.port != controller_.port ||
         robot::decodeCommandFrame(buffer, static_cast<std::size_t>(n), reply) !=
-            robot::DecodeError::NONE ||
+            robot::DecodeError::kNone ||
         reply.seq != frame.seq) {
       ++skipped_;
       continue;
     }
     phase_ = reply.phase;
-    if (reply.status == robot::CommandStatus::SAFE) ++safe_replies_;
+    if (reply.status == robot::CommandStatus::kSafe) ++safe_replies_;
     return reply.command;
   }
 }

@@ -60,7 +60,7 @@ class Robot {
     const long n = socket_.receive(buffer, sizeof buffer, timeout_s, from);
     if (n < 0) return std::nullopt;
     robot::CommandFrame c;
-    if (robot::decodeCommandFrame(buffer, static_cast<std::size_t>(n), c) != robot::DecodeError::NONE) {
+    if (robot::decodeCommandFrame(buffer, static_cast<std::size_t>(n), c) != robot::DecodeError::kNone) {
       ADD_FAILURE() << "undecodable reply";
       return std::nullopt;
     }
@@ -97,7 +97,7 @@ class ControllerBinaryTest : public ::testing::Test {
   void sendValid(int n) {
     for (int k = 0; k < n; ++k) {
       const robot::CommandFrame c = robot_->exchange(stream_[static_cast<std::size_t>(k)]);
-      ASSERT_EQ(c.status, robot::CommandStatus::OK) << k;
+      ASSERT_EQ(c.status, robot::CommandStatus::kOk) << k;
       last_ok_ = c;
     }
   }
@@ -179,7 +179,7 @@ TEST_F(ControllerBinaryTest, CurrentsAreSaturatedToTheFileLimits) {
     f.reading.t = k * kPeriod;
     f.reading.q1 = -0.4 + 0.008 * k;
     const robot::CommandFrame c = robot_->exchange(f);
-    ASSERT_EQ(c.status, robot::CommandStatus::OK);
+    ASSERT_EQ(c.status, robot::CommandStatus::kOk);
     expectSaturated(c);
     saturated += c.command.i1 == -0.010;
   }
@@ -196,21 +196,21 @@ TEST_F(ControllerBinaryTest, NanFramesAreHeldThenTheSafeStateWithinTenMillisecon
     f.reading.q2 = kNaN;
     const robot::CommandFrame c = robot_->exchange(f);
     expectSaturated(c);
-    if (c.status == robot::CommandStatus::SAFE) {
+    if (c.status == robot::CommandStatus::kSafe) {
       safe = true;
       EXPECT_LE(f.reading.t - last_valid, 0.010 + kPeriod + 1e-12);
       EXPECT_EQ(c.command.i1, 0.0);
       EXPECT_EQ(c.command.i2, 0.0);
     } else {
-      ASSERT_EQ(c.status, robot::CommandStatus::HELD);
-      EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::NON_FINITE));
+      ASSERT_EQ(c.status, robot::CommandStatus::kHeld);
+      EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kNonFinite));
       EXPECT_EQ(c.command.i1, last_ok_.command.i1);  // the last command, held
       EXPECT_EQ(c.command.i2, last_ok_.command.i2);
     }
   }
   EXPECT_TRUE(safe);
   // Latched.
-  EXPECT_EQ(robot_->exchange(stream_[200]).status, robot::CommandStatus::SAFE);
+  EXPECT_EQ(robot_->exchange(stream_[200]).status, robot::CommandStatus::kSafe);
   controller_.process->stop();
   const std::string text = log();
   EXPECT_NE(text.find("safety non_finite channel=q2 value=nan -> HELD"), std::string::npos) << text;
@@ -221,20 +221,20 @@ TEST_F(ControllerBinaryTest, StaleAndOutOfOrderFramesAreHeld) {
   start({"--clock", "frame"});
   sendValid(50);
   robot::CommandFrame c = robot_->exchange(stream_[49]);  // seq 50 again
-  EXPECT_EQ(c.status, robot::CommandStatus::HELD);
-  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::STALE_SEQUENCE));
+  EXPECT_EQ(c.status, robot::CommandStatus::kHeld);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kStaleSequence));
   EXPECT_EQ(c.command.i1, last_ok_.command.i1);
   c = robot_->exchange(stream_[20]);  // seq 21, long gone
-  EXPECT_EQ(c.status, robot::CommandStatus::HELD);
-  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::OUT_OF_ORDER));
+  EXPECT_EQ(c.status, robot::CommandStatus::kHeld);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kOutOfOrder));
   // A frame that overtook its predecessor is taken; the predecessor is then
   // out of order.
   c = robot_->exchange(stream_[51]);
-  EXPECT_EQ(c.status, robot::CommandStatus::OK);
-  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::SEQUENCE_GAP));
+  EXPECT_EQ(c.status, robot::CommandStatus::kOk);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kSequenceGap));
   c = robot_->exchange(stream_[50]);
-  EXPECT_EQ(c.status, robot::CommandStatus::HELD);
-  EXPECT_EQ(robot_->exchange(stream_[52]).status, robot::CommandStatus::OK);
+  EXPECT_EQ(c.status, robot::CommandStatus::kHeld);
+  EXPECT_EQ(robot_->exchange(stream_[52]).status, robot::CommandStatus::kOk);
   controller_.process->stop();
   const std::string text = log();
   EXPECT_NE(text.find("safety stale_sequence"), std::string::npos) << text;
@@ -252,11 +252,11 @@ TEST_F(ControllerBinaryTest, OutOfRangeFramesAreHeldThenTheSafeState) {
     f.reading.q1 = 2.0;  // far beyond the hip stop
     const robot::CommandFrame c = robot_->exchange(f);
     expectSaturated(c);
-    if (c.status == robot::CommandStatus::SAFE) {
+    if (c.status == robot::CommandStatus::kSafe) {
       safe = true;
       EXPECT_LE(f.reading.t - last_valid, 0.010 + kPeriod + 1e-12);
     } else {
-      EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::OUT_OF_RANGE));
+      EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kOutOfRange));
     }
   }
   EXPECT_TRUE(safe);
@@ -271,7 +271,7 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   const double waited =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_reply).count();
   ASSERT_TRUE(c.has_value()) << "no safe command without frames";
-  EXPECT_EQ(c->status, robot::CommandStatus::SAFE);
+  EXPECT_EQ(c->status, robot::CommandStatus::kSafe);
   EXPECT_EQ(c->seq, 20u);  // names the newest frame
   EXPECT_EQ(c->command.i1, 0.0);
   EXPECT_EQ(c->command.i2, 0.0);
@@ -282,7 +282,7 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   // the 10 ms are checked on the controller's own clock, in its log.
   EXPECT_GT(waited, 0.0);
   EXPECT_LT(waited, 0.5);
-  EXPECT_EQ(robot_->exchange(stream_[20]).status, robot::CommandStatus::SAFE);
+  EXPECT_EQ(robot_->exchange(stream_[20]).status, robot::CommandStatus::kSafe);
   controller_.process->stop();
   const std::string text = log();
   const std::string marker = "watchdog no valid frame for ";
@@ -297,7 +297,7 @@ TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {
   start({"--clock", "frame"});
   sendValid(100);
   const robot::CommandFrame c = robot_->exchange(stream_[99 + 21]);  // 10.5 ms later
-  EXPECT_EQ(c.status, robot::CommandStatus::SAFE);
+  EXPECT_EQ(c.status, robot::CommandStatus::kSafe);
   EXPECT_EQ(c.command.i1, 0.0);
 }
 
@@ -328,7 +328,7 @@ TEST_F(ControllerBinaryTest, UndecodableDatagramsAreDroppedAndTheLoopGoesOn) {
     }
     // The first reply after the garbage is the one for the valid frame.
     const robot::CommandFrame c = robot_->exchange(next);
-    ASSERT_EQ(c.status, robot::CommandStatus::OK) << round;
+    ASSERT_EQ(c.status, robot::CommandStatus::kOk) << round;
   }
   EXPECT_FALSE(robot_->receive(0.05).has_value());  // nothing else came back
   ASSERT_EQ(controller_.process->stop(), 0);

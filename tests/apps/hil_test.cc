@@ -165,7 +165,7 @@ TEST(apps_replay, ReplayOfALoggedSimulationReproducesTheLoggedCurrentsExactly) {
   for (std::size_t i = 0; i < logged.size(); ++i) {
     ASSERT_TRUE(logged[i].has_command);
     ASSERT_EQ(replayed[i].seq, logged[i].seq);
-    ASSERT_EQ(replayed[i].status, robot::CommandStatus::OK) << i;
+    ASSERT_EQ(replayed[i].status, robot::CommandStatus::kOk) << i;
     ASSERT_TRUE(sameBits(replayed[i].command.i1, logged[i].command.i1)) << i;
     ASSERT_TRUE(sameBits(replayed[i].command.i2, logged[i].command.i2)) << i;
     nonzero += logged[i].command.i1 != 0.0;

@@ -87,7 +87,7 @@ SensorReading flightReading() {
 // Feeds readings at the controller's sample period, t_k = k T.
 class Driver {
  public:
-  explicit Driver(const FsmParams& params, Phase start = Phase::SWING)
+  explicit Driver(const FsmParams& params, Phase start = Phase::kSwing)
       : params(params), state(initialState(params, start)) {}
 
   CurrentCommand step() {
@@ -114,7 +114,7 @@ void touchDownPositive(Driver& d) {
   d.steps(10);  // flight, estimator settles on a robot at rest
   d.reading.foot_switch = true;
   d.step();
-  ASSERT_EQ(d.state.phase, Phase::HOLD);
+  ASSERT_EQ(d.state.phase, Phase::kHold);
 }
 
 // Brings a driver from SWING to PITCH through td_neg.
@@ -123,7 +123,7 @@ void touchDownNegative(Driver& d) {
   d.reading.phi = d.params.phi_d - 0.1;
   d.reading.foot_switch = true;
   d.step();
-  ASSERT_EQ(d.state.phase, Phase::PITCH);
+  ASSERT_EQ(d.state.phase, Phase::kPitch);
 }
 
 // Moves q3 at `rate` for n samples (q̇3 of the spring's stretch or release).
@@ -138,7 +138,7 @@ void moveAnkle(Driver& d, double rate, int n) {
 // past bottom_min_time), then rises until the `bottom` event or 200 samples.
 void passBottom(Driver& d) {
   moveAnkle(d, -2.0, 60);
-  for (int i = 0; i < 200 && d.state.last_event != Event::BOTTOM; ++i) {
+  for (int i = 0; i < 200 && d.state.last_event != Event::kBottom; ++i) {
     moveAnkle(d, 2.0, 1);
   }
 }
@@ -148,36 +148,36 @@ void passBottom(Driver& d) {
 TEST(controller_fsm_controller, InitialState) {
   const FsmParams p = testParams();
   const FsmState s = initialState(p);
-  EXPECT_EQ(s.phase, Phase::SWING);
-  EXPECT_EQ(s.last_event, Event::NONE);
-  EXPECT_EQ(s.fall_reason, FallReason::NONE);
+  EXPECT_EQ(s.phase, Phase::kSwing);
+  EXPECT_EQ(s.last_event, Event::kNone);
+  EXPECT_EQ(s.fall_reason, FallReason::kNone);
   EXPECT_FALSE(s.started);
   EXPECT_EQ(s.stance_time, p.stance_time_initial);
   EXPECT_FALSE(s.estimator.initialized);
-  EXPECT_EQ(initialState(p, Phase::HOLD).phase, Phase::HOLD);
+  EXPECT_EQ(initialState(p, Phase::kHold).phase, Phase::kHold);
 }
 
 TEST(controller_fsm_controller, Names) {
-  EXPECT_STREQ(toString(Phase::HOLD), "HOLD");
-  EXPECT_STREQ(toString(Phase::PITCH), "PITCH");
-  EXPECT_STREQ(toString(Phase::EXTEND), "EXTEND");
-  EXPECT_STREQ(toString(Phase::POSE), "POSE");
-  EXPECT_STREQ(toString(Phase::SWING), "SWING");
-  EXPECT_STREQ(toString(Phase::FALLEN), "FALLEN");
-  EXPECT_STREQ(toString(Event::NONE), "none");
-  EXPECT_STREQ(toString(Event::TD_POS), "td_pos");
-  EXPECT_STREQ(toString(Event::TD_NEG), "td_neg");
-  EXPECT_STREQ(toString(Event::PHI_NEG), "phi_neg");
-  EXPECT_STREQ(toString(Event::BOTTOM), "bottom");
-  EXPECT_STREQ(toString(Event::EXT_MAX), "ext_max");
-  EXPECT_STREQ(toString(Event::LIFT_OFF), "lift_off");
-  EXPECT_STREQ(toString(Event::FALL), "fall");
-  EXPECT_STREQ(toString(FallReason::HIP_TOO_LOW), "hip_too_low");
-  EXPECT_STREQ(toString(FallReason::NON_FINITE_SENSOR), "non_finite_sensor");
-  EXPECT_TRUE(isStance(Phase::HOLD));
-  EXPECT_TRUE(isStance(Phase::POSE));
-  EXPECT_FALSE(isStance(Phase::SWING));
-  EXPECT_FALSE(isStance(Phase::FALLEN));
+  EXPECT_STREQ(toString(Phase::kHold), "HOLD");
+  EXPECT_STREQ(toString(Phase::kPitch), "PITCH");
+  EXPECT_STREQ(toString(Phase::kExtend), "EXTEND");
+  EXPECT_STREQ(toString(Phase::kPose), "POSE");
+  EXPECT_STREQ(toString(Phase::kSwing), "SWING");
+  EXPECT_STREQ(toString(Phase::kFallen), "FALLEN");
+  EXPECT_STREQ(toString(Event::kNone), "none");
+  EXPECT_STREQ(toString(Event::kTdPos), "td_pos");
+  EXPECT_STREQ(toString(Event::kTdNeg), "td_neg");
+  EXPECT_STREQ(toString(Event::kPhiNeg), "phi_neg");
+  EXPECT_STREQ(toString(Event::kBottom), "bottom");
+  EXPECT_STREQ(toString(Event::kExtMax), "ext_max");
+  EXPECT_STREQ(toString(Event::kLiftOff), "lift_off");
+  EXPECT_STREQ(toString(Event::kFall), "fall");
+  EXPECT_STREQ(toString(FallReason::kHipTooLow), "hip_too_low");
+  EXPECT_STREQ(toString(FallReason::kNonFiniteSensor), "non_finite_sensor");
+  EXPECT_TRUE(isStance(Phase::kHold));
+  EXPECT_TRUE(isStance(Phase::kPose));
+  EXPECT_FALSE(isStance(Phase::kSwing));
+  EXPECT_FALSE(isStance(Phase::kFallen));
 }
 
 TEST(controller_fsm_controller, FirstSampleStartsTheInitialFlight) {
@@ -186,7 +186,7 @@ TEST(controller_fsm_controller, FirstSampleStartsTheInitialFlight) {
   d.reading.q2 = -0.8;
   d.step();
   EXPECT_TRUE(d.state.started);
-  EXPECT_EQ(d.state.phase, Phase::SWING);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
   EXPECT_EQ(d.state.t_lift_off, 0.0);
   const VirtualLeg leg = idealForwardKinematics(LegJoints{0.2, -0.8}, 0.18);
   EXPECT_NEAR(d.state.theta_lift_off, leg.theta, kTol);
@@ -204,8 +204,8 @@ TEST(controller_fsm_controller, TdPosGoesToHold) {
   d.reading.foot_switch = true;
   d.reading.phi = d.params.phi_d + 1e-9;  // φ − φ_d > 0, just
   const CurrentCommand c = d.step();
-  EXPECT_EQ(d.state.phase, Phase::HOLD);
-  EXPECT_EQ(d.state.last_event, Event::TD_POS);
+  EXPECT_EQ(d.state.phase, Phase::kHold);
+  EXPECT_EQ(d.state.last_event, Event::kTdPos);
   EXPECT_EQ(d.state.last_event_time, d.now());
   EXPECT_EQ(d.state.t_touchdown, d.now());
   EXPECT_EQ(c.i1, 0.0);  // HOLD: i1 = 0, i2 = 0
@@ -218,8 +218,8 @@ TEST(controller_fsm_controller, TdNegGoesToPitch) {
   d.reading.foot_switch = true;
   d.reading.phi = d.params.phi_d;  // φ − φ_d = 0 ≤ 0
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::PITCH);
-  EXPECT_EQ(d.state.last_event, Event::TD_NEG);
+  EXPECT_EQ(d.state.phase, Phase::kPitch);
+  EXPECT_EQ(d.state.last_event, Event::kTdNeg);
   EXPECT_EQ(d.state.t_touchdown, d.now());
 }
 
@@ -227,8 +227,8 @@ TEST(controller_fsm_controller, NoTouchdownWithoutFootSwitch) {
   Driver d{testParams()};
   d.reading.phi = -0.3;
   d.steps(100);
-  EXPECT_EQ(d.state.phase, Phase::SWING);
-  EXPECT_EQ(d.state.last_event, Event::NONE);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
+  EXPECT_EQ(d.state.last_event, Event::kNone);
 }
 
 TEST(controller_fsm_controller, PhiNegGoesFromHoldToPitch) {
@@ -236,26 +236,26 @@ TEST(controller_fsm_controller, PhiNegGoesFromHoldToPitch) {
   touchDownPositive(d);
   d.reading.phi = d.params.phi_d + 0.01;
   d.steps(5);
-  EXPECT_EQ(d.state.phase, Phase::HOLD);
+  EXPECT_EQ(d.state.phase, Phase::kHold);
   d.reading.phi = d.params.phi_d;  // φ − φ_d ≤ 0
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::PITCH);
-  EXPECT_EQ(d.state.last_event, Event::PHI_NEG);
+  EXPECT_EQ(d.state.phase, Phase::kPitch);
+  EXPECT_EQ(d.state.last_event, Event::kPhiNeg);
 }
 
 TEST(controller_fsm_controller, BottomGoesFromPitchToExtend) {
   Driver d{testParams()};
   touchDownNegative(d);
   moveAnkle(d, -2.0, 60);
-  EXPECT_EQ(d.state.phase, Phase::PITCH);
+  EXPECT_EQ(d.state.phase, Phase::kPitch);
   EXPECT_TRUE(d.state.q3dot_was_negative);
   double previous_rate = d.state.estimator.rate.q3;
-  for (int i = 0; i < 200 && d.state.phase == Phase::PITCH; ++i) {
+  for (int i = 0; i < 200 && d.state.phase == Phase::kPitch; ++i) {
     previous_rate = d.state.estimator.rate.q3;
     moveAnkle(d, 2.0, 1);
   }
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
-  EXPECT_EQ(d.state.last_event, Event::BOTTOM);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
+  EXPECT_EQ(d.state.last_event, Event::kBottom);
   // It fired on the first sample with estimated q̇3 ≥ 0.
   EXPECT_GE(d.state.estimator.rate.q3, 0.0);
   EXPECT_LT(previous_rate, 0.0);
@@ -265,8 +265,8 @@ TEST(controller_fsm_controller, BottomBeforePhiNegGoesFromHoldToExtend) {
   Driver d{testParams()};
   touchDownPositive(d);  // φ = 0 > φ_d throughout
   passBottom(d);
-  EXPECT_EQ(d.state.phase, Phase::EXTEND);
-  EXPECT_EQ(d.state.last_event, Event::BOTTOM);
+  EXPECT_EQ(d.state.phase, Phase::kExtend);
+  EXPECT_EQ(d.state.last_event, Event::kBottom);
 }
 
 TEST(controller_fsm_controller, BottomNeedsTheSpringToStretchFirst) {
@@ -274,7 +274,7 @@ TEST(controller_fsm_controller, BottomNeedsTheSpringToStretchFirst) {
   Driver d{testParams()};
   touchDownNegative(d);
   d.steps(400);
-  EXPECT_EQ(d.state.phase, Phase::PITCH);
+  EXPECT_EQ(d.state.phase, Phase::kPitch);
   EXPECT_FALSE(d.state.q3dot_was_negative);
 }
 
@@ -289,18 +289,18 @@ TEST(controller_fsm_controller, BottomIgnoresRatesBeforeBottomMinTime) {
   ASSERT_GT(d.state.estimator.rate.q3, 0.0);
   ASSERT_LT(d.now() - d.state.t_touchdown, p.bottom_min_time);
   d.steps(30);
-  EXPECT_EQ(d.state.phase, Phase::PITCH);
+  EXPECT_EQ(d.state.phase, Phase::kPitch);
   EXPECT_FALSE(d.state.q3dot_was_negative);
   // The real stretch afterwards is detected.
   passBottom(d);
-  EXPECT_EQ(d.state.phase, Phase::EXTEND);
+  EXPECT_EQ(d.state.phase, Phase::kExtend);
 }
 
 TEST(controller_fsm_controller, ExtMaxOnLegLength) {
   Driver d{testParams()};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   // Ideal leg just short of r_max (the general FK sees the same r when
   // q3 = q2): no event.
   const double l = d.params.link_length;
@@ -312,7 +312,7 @@ TEST(controller_fsm_controller, ExtMaxOnLegLength) {
   d.reading.q2 = q.q2;
   d.reading.q3 = q.q2;
   d.step();
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   // Ideal leg a little longer than r_max: ext_max. (The jump of q3 makes
   // q̇3 > 0, which does not matter in EXTEND; ż stays 0 ≤ ż_d.)
   q = joints_at(d.params.r_max + 1e-4);
@@ -320,8 +320,8 @@ TEST(controller_fsm_controller, ExtMaxOnLegLength) {
   d.reading.q2 = q.q2;
   d.reading.q3 = q.q2;
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::POSE);
-  EXPECT_EQ(d.state.last_event, Event::EXT_MAX);
+  EXPECT_EQ(d.state.phase, Phase::kPose);
+  EXPECT_EQ(d.state.last_event, Event::kExtMax);
 }
 
 TEST(controller_fsm_controller, ExtMaxUsesTheMeasuredLegWithActualQ3) {
@@ -336,29 +336,29 @@ TEST(controller_fsm_controller, ExtMaxUsesTheMeasuredLegWithActualQ3) {
   Driver d{p};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   d.reading.q1 = 0.0;
   d.reading.q2 = q2;
   d.reading.q3 = q2 + 0.45;
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::POSE);
+  EXPECT_EQ(d.state.phase, Phase::kPose);
 }
 
 TEST(controller_fsm_controller, ExtMaxOnVerticalSpeed) {
   Driver d{testParams()};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   // The hip rises at 0.5 m/s > ż_d = 0.3 m/s; the event fires on the first
   // sample whose estimated ż exceeds ż_d.
   double previous_rate = 0.0;
-  for (int i = 0; i < 200 && d.state.phase == Phase::EXTEND; ++i) {
+  for (int i = 0; i < 200 && d.state.phase == Phase::kExtend; ++i) {
     previous_rate = d.state.estimator.rate.z;
     d.reading.z += 0.5 * d.params.sample_period;
     d.step();
   }
-  ASSERT_EQ(d.state.phase, Phase::POSE);
-  EXPECT_EQ(d.state.last_event, Event::EXT_MAX);
+  ASSERT_EQ(d.state.phase, Phase::kPose);
+  EXPECT_EQ(d.state.last_event, Event::kExtMax);
   EXPECT_GT(d.state.estimator.rate.z, d.params.zdot_d);
   EXPECT_LE(previous_rate, d.params.zdot_d);
 }
@@ -369,9 +369,9 @@ TEST(controller_fsm_controller, ExtMaxComparesSpeedNotHeight) {
   Driver d{testParams()};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   d.steps(100);
-  EXPECT_EQ(d.state.phase, Phase::EXTEND);
+  EXPECT_EQ(d.state.phase, Phase::kExtend);
 }
 
 TEST(controller_fsm_controller, LiftOffFromPoseRecordsLiftOffValues) {
@@ -379,21 +379,21 @@ TEST(controller_fsm_controller, LiftOffFromPoseRecordsLiftOffValues) {
   touchDownNegative(d);
   const double t_td = d.state.t_touchdown;
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   d.reading.q1 = 0.0;
   d.reading.q2 = 0.0;  // straight leg, r = 0.54 ≥ r_max
   d.reading.q3 = 0.0;
   d.step();
-  ASSERT_EQ(d.state.phase, Phase::POSE);
+  ASSERT_EQ(d.state.phase, Phase::kPose);
   d.steps(20);
-  EXPECT_EQ(d.state.phase, Phase::POSE);  // POSE waits for the lift-off
+  EXPECT_EQ(d.state.phase, Phase::kPose);  // POSE waits for the lift-off
   d.reading.q1 = -0.3;
   d.reading.q2 = -0.5;
   d.reading.q3 = -0.7;  // spring not at rest: the ideal leg is used anyway
   d.reading.foot_switch = false;
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::SWING);
-  EXPECT_EQ(d.state.last_event, Event::LIFT_OFF);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
+  EXPECT_EQ(d.state.last_event, Event::kLiftOff);
   EXPECT_EQ(d.state.t_lift_off, d.now());
   EXPECT_EQ(d.state.stance_time, d.now() - t_td);  // T_s, measured
   const VirtualLeg leg = idealForwardKinematics(LegJoints{-0.3, -0.5}, 0.18);
@@ -412,8 +412,8 @@ TEST(controller_fsm_controller, LiftOffFromEveryStancePhase) {
     touchDownPositive(d);
     d.reading.foot_switch = false;
     d.step();
-    EXPECT_EQ(d.state.phase, Phase::SWING);
-    EXPECT_EQ(d.state.last_event, Event::LIFT_OFF);
+    EXPECT_EQ(d.state.phase, Phase::kSwing);
+    EXPECT_EQ(d.state.last_event, Event::kLiftOff);
   }
   // PITCH
   {
@@ -421,19 +421,19 @@ TEST(controller_fsm_controller, LiftOffFromEveryStancePhase) {
     touchDownNegative(d);
     d.reading.foot_switch = false;
     d.step();
-    EXPECT_EQ(d.state.phase, Phase::SWING);
-    EXPECT_EQ(d.state.last_event, Event::LIFT_OFF);
+    EXPECT_EQ(d.state.phase, Phase::kSwing);
+    EXPECT_EQ(d.state.last_event, Event::kLiftOff);
   }
   // EXTEND
   {
     Driver d{testParams()};
     touchDownNegative(d);
     passBottom(d);
-    ASSERT_EQ(d.state.phase, Phase::EXTEND);
+    ASSERT_EQ(d.state.phase, Phase::kExtend);
     d.reading.foot_switch = false;
     d.step();
-    EXPECT_EQ(d.state.phase, Phase::SWING);
-    EXPECT_EQ(d.state.last_event, Event::LIFT_OFF);
+    EXPECT_EQ(d.state.phase, Phase::kSwing);
+    EXPECT_EQ(d.state.last_event, Event::kLiftOff);
   }
 }
 
@@ -444,8 +444,8 @@ TEST(controller_fsm_controller, LiftOffHasPriorityOverOtherEvents) {
   d.reading.phi = d.params.phi_d - 0.05;
   d.reading.foot_switch = false;
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::SWING);
-  EXPECT_EQ(d.state.last_event, Event::LIFT_OFF);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
+  EXPECT_EQ(d.state.last_event, Event::kLiftOff);
 }
 
 TEST(controller_fsm_controller, FullStrideVisitsTable2InOrder) {
@@ -480,11 +480,11 @@ TEST(controller_fsm_controller, FullStrideVisitsTable2InOrder) {
   d.reading.foot_switch = false;  // lift_off
   d.step();
   record();
-  const std::vector<Event> expected = {Event::TD_POS, Event::PHI_NEG,
-                                       Event::BOTTOM, Event::EXT_MAX,
-                                       Event::LIFT_OFF};
+  const std::vector<Event> expected = {Event::kTdPos, Event::kPhiNeg,
+                                       Event::kBottom, Event::kExtMax,
+                                       Event::kLiftOff};
   EXPECT_EQ(events, expected);
-  EXPECT_EQ(d.state.phase, Phase::SWING);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
 }
 
 // ---------------------------------------------------------- control laws
@@ -506,7 +506,7 @@ TEST(controller_fsm_controller, ExtendLawIsEquation15And16) {
   Driver d{testParams()};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   d.reading.phi = d.params.phi_d - 0.06;  // φ ≤ φ_d: i1 = −K_p (φ − φ_d)
   CurrentCommand c = d.step();
   EXPECT_NEAR(c.i1, 0.003, kTol);
@@ -529,7 +529,7 @@ TEST(controller_fsm_controller, HoldAndPoseCommandNothing) {
   d.reading.q2 = 0.0;
   d.reading.q3 = 0.0;
   d.step();
-  ASSERT_EQ(d.state.phase, Phase::POSE);
+  ASSERT_EQ(d.state.phase, Phase::kPose);
   c = d.step();
   EXPECT_EQ(c.i1, 0.0);
   EXPECT_EQ(c.i2, 0.0);
@@ -566,11 +566,11 @@ TEST(controller_fsm_controller, TouchdownAngleAtLiftOffUsesEstimatedSpeedAndStan
   d.reading.foot_switch = true;
   d.reading.phi = -0.15;
   advance(1);
-  ASSERT_EQ(d.state.phase, Phase::PITCH);
+  ASSERT_EQ(d.state.phase, Phase::kPitch);
   advance(299);
   d.reading.foot_switch = false;
   advance(1);
-  ASSERT_EQ(d.state.phase, Phase::SWING);
+  ASSERT_EQ(d.state.phase, Phase::kSwing);
   // T_s = 400 T − 100 T in doubles: rounding ~1e-17 s.
   EXPECT_NEAR(d.state.stance_time, 0.15, 1e-12);
   EXPECT_NEAR(d.state.theta_touchdown, 0.21135792079033078, 1e-9);
@@ -622,7 +622,7 @@ TEST(controller_fsm_controller, SwingLawHandValues) {
   s.q1 = 0.1;
   s.q2 = -1.0;
   const CurrentCommand c = step(s, p, state);
-  ASSERT_EQ(state.phase, Phase::SWING);
+  ASSERT_EQ(state.phase, Phase::kSwing);
   // θ̄ = −0.196946…, r̄ = 0.448541… (above); IK by hand:
   // q̄2 = −acos(((r̄/l)² − 5)/4), q̄1 = −θ̄ + atan2(sin q̄2, 2 + cos q̄2).
   const double q1_ref = -0.19557001007175717;
@@ -641,7 +641,7 @@ TEST(controller_fsm_controller, SwingStartsWithoutAJumpAndEndsAtTheTarget) {
   d.reading.q2 = -0.7;
   d.reading.foot_switch = false;
   const CurrentCommand c0 = d.step();
-  ASSERT_EQ(d.state.phase, Phase::SWING);
+  ASSERT_EQ(d.state.phase, Phase::kSwing);
   // q̄ = IK(FK(q)) = q at lift-off; the error is IK rounding (~1e-15 rad)
   // times K ≤ 1 A/rad.
   EXPECT_NEAR(c0.i1, 0.0, kTol);
@@ -673,7 +673,7 @@ TEST(controller_fsm_controller, SwingReferenceIsClampedToTheReach) {
   s.t = 0.5 / p.f_r;
   s.q2 = -3.0;
   const CurrentCommand c = step(s, p, state);
-  ASSERT_EQ(state.phase, Phase::SWING);
+  ASSERT_EQ(state.phase, Phase::kSwing);
   EXPECT_NEAR(c.i2, -p.k_2 * (-3.0 + kPi), kTol);
 }
 
@@ -691,7 +691,7 @@ TEST(controller_fsm_controller, CommandsAreSaturated) {
   EXPECT_EQ(d.step().i1, -0.004);
   d.reading.phi = -0.15;
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   EXPECT_EQ(d.step().i2, 0.005);  // i_c = 0.01 > i2_max
   // SWING: a large gain saturates both joints.
   FsmParams q = testParams();
@@ -710,10 +710,10 @@ TEST(controller_fsm_controller, CommandsAreSaturated) {
 // ------------------------------------------------------------- FALLEN
 
 void expectFallen(const Driver& d, FallReason reason, const CurrentCommand& c) {
-  EXPECT_EQ(d.state.phase, Phase::FALLEN);
+  EXPECT_EQ(d.state.phase, Phase::kFallen);
   EXPECT_EQ(d.state.fall_reason, reason)
       << toString(d.state.fall_reason) << " vs " << toString(reason);
-  EXPECT_EQ(d.state.last_event, Event::FALL);
+  EXPECT_EQ(d.state.last_event, Event::kFall);
   EXPECT_EQ(c.i1, 0.0);
   EXPECT_EQ(c.i2, 0.0);
 }
@@ -723,9 +723,9 @@ TEST(controller_fsm_controller, FallsWhenHipTooLow) {
   d.steps(10);
   d.reading.z = d.params.fall_z_min;  // not below: still fine
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::SWING);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
   d.reading.z = d.params.fall_z_min - 1e-6;
-  expectFallen(d, FallReason::HIP_TOO_LOW, d.step());
+  expectFallen(d, FallReason::kHipTooLow, d.step());
 }
 
 TEST(controller_fsm_controller, FallsWhenPitchTooLarge) {
@@ -734,9 +734,9 @@ TEST(controller_fsm_controller, FallsWhenPitchTooLarge) {
     touchDownPositive(d);
     d.reading.phi = sign * d.params.fall_phi_max;  // at the limit: fine
     d.step();
-    EXPECT_NE(d.state.phase, Phase::FALLEN);
+    EXPECT_NE(d.state.phase, Phase::kFallen);
     d.reading.phi = sign * (d.params.fall_phi_max + 1e-6);
-    expectFallen(d, FallReason::PITCH_TOO_LARGE, d.step());
+    expectFallen(d, FallReason::kPitchTooLarge, d.step());
   }
 }
 
@@ -744,8 +744,8 @@ TEST(controller_fsm_controller, FallsWhenStanceTooLong) {
   Driver d{testParams()};
   touchDownNegative(d);
   const long k_td = d.k - 1;
-  while (d.state.phase != Phase::FALLEN && d.k < 10000) d.step();
-  expectFallen(d, FallReason::STANCE_TOO_LONG, CurrentCommand{});
+  while (d.state.phase != Phase::kFallen && d.k < 10000) d.step();
+  expectFallen(d, FallReason::kStanceTooLong, CurrentCommand{});
   // fall_stance_max = 0.5 s = 1000 samples; the first sample with
   // t − t_td > 0.5 is the 1001st (1000th if k T rounds up).
   const long samples = (d.k - 1) - k_td;
@@ -755,8 +755,8 @@ TEST(controller_fsm_controller, FallsWhenStanceTooLong) {
 
 TEST(controller_fsm_controller, FallsWhenFlightTooLong) {
   Driver d{testParams()};  // SWING from the first sample, t_lo = 0
-  while (d.state.phase != Phase::FALLEN && d.k < 10000) d.step();
-  expectFallen(d, FallReason::FLIGHT_TOO_LONG, CurrentCommand{});
+  while (d.state.phase != Phase::kFallen && d.k < 10000) d.step();
+  expectFallen(d, FallReason::kFlightTooLong, CurrentCommand{});
   // fall_flight_max = 1 s = 2000 samples (± one sample of rounding).
   EXPECT_GE(d.k - 1, 2000);
   EXPECT_LE(d.k - 1, 2001);
@@ -775,7 +775,7 @@ TEST(controller_fsm_controller, FallsOnNonFiniteSensorValues) {
       d.steps(5);
       d.reading.*field = value;
       const CurrentCommand c = d.step();
-      expectFallen(d, FallReason::NON_FINITE_SENSOR, c);
+      expectFallen(d, FallReason::kNonFiniteSensor, c);
       // The bad value never reached the filter memory.
       EXPECT_TRUE(std::isfinite(d.state.estimator.previous.x));
       EXPECT_TRUE(std::isfinite(d.state.estimator.rate.q3));
@@ -786,8 +786,8 @@ TEST(controller_fsm_controller, FallsOnNonFiniteSensorValues) {
     SensorReading s = flightReading();
     s.t = value;
     const CurrentCommand c = step(s, p, state);
-    EXPECT_EQ(state.phase, Phase::FALLEN);
-    EXPECT_EQ(state.fall_reason, FallReason::NON_FINITE_SENSOR);
+    EXPECT_EQ(state.phase, Phase::kFallen);
+    EXPECT_EQ(state.fall_reason, FallReason::kNonFiniteSensor);
     EXPECT_EQ(c.i1, 0.0);
   }
 }
@@ -798,10 +798,10 @@ TEST(controller_fsm_controller, FallsWhenTimeDoesNotIncrease) {
   SensorReading s = flightReading();
   s.t = 0.1;
   step(s, p, state);
-  ASSERT_EQ(state.phase, Phase::SWING);
+  ASSERT_EQ(state.phase, Phase::kSwing);
   const CurrentCommand c = step(s, p, state);  // same time stamp
-  EXPECT_EQ(state.phase, Phase::FALLEN);
-  EXPECT_EQ(state.fall_reason, FallReason::TIME_NOT_INCREASING);
+  EXPECT_EQ(state.phase, Phase::kFallen);
+  EXPECT_EQ(state.fall_reason, FallReason::kTimeNotIncreasing);
   EXPECT_EQ(c.i1, 0.0);
   EXPECT_EQ(c.i2, 0.0);
 }
@@ -811,7 +811,7 @@ TEST(controller_fsm_controller, FallenIsLatched) {
   touchDownNegative(d);
   d.reading.z = 0.1;
   d.step();
-  ASSERT_EQ(d.state.phase, Phase::FALLEN);
+  ASSERT_EQ(d.state.phase, Phase::kFallen);
   const FsmState frozen = d.state;
   // Perfectly good readings, touchdowns and lift-offs change nothing.
   d.reading = flightReading();
@@ -821,18 +821,18 @@ TEST(controller_fsm_controller, FallenIsLatched) {
     EXPECT_EQ(c.i1, 0.0);
     EXPECT_EQ(c.i2, 0.0);
   }
-  EXPECT_EQ(d.state.phase, Phase::FALLEN);
-  EXPECT_EQ(d.state.fall_reason, FallReason::HIP_TOO_LOW);
+  EXPECT_EQ(d.state.phase, Phase::kFallen);
+  EXPECT_EQ(d.state.fall_reason, FallReason::kHipTooLow);
   EXPECT_EQ(d.state.last_event_time, frozen.last_event_time);
   EXPECT_EQ(d.state.t_previous, frozen.t_previous);
 }
 
 TEST(controller_fsm_controller, StartingFallenCommandsNothing) {
   FsmParams p = testParams();
-  FsmState state = initialState(p, Phase::FALLEN);
+  FsmState state = initialState(p, Phase::kFallen);
   const CurrentCommand c = step(flightReading(), p, state);
-  EXPECT_EQ(state.phase, Phase::FALLEN);
-  EXPECT_EQ(state.fall_reason, FallReason::NONE);
+  EXPECT_EQ(state.phase, Phase::kFallen);
+  EXPECT_EQ(state.fall_reason, FallReason::kNone);
   EXPECT_EQ(c.i1, 0.0);
   EXPECT_EQ(c.i2, 0.0);
 }
@@ -844,8 +844,8 @@ TEST(controller_fsm_controller, UnvalidatedParametersCannotProduceNonFiniteCurre
   p.k_1 = std::numeric_limits<double>::quiet_NaN();
   FsmState state = initialState(p);
   const CurrentCommand c = step(flightReading(), p, state);
-  EXPECT_EQ(state.phase, Phase::FALLEN);
-  EXPECT_EQ(state.fall_reason, FallReason::INVALID_COMMAND);
+  EXPECT_EQ(state.phase, Phase::kFallen);
+  EXPECT_EQ(state.fall_reason, FallReason::kInvalidCommand);
   EXPECT_EQ(c.i1, 0.0);
   EXPECT_EQ(c.i2, 0.0);
 }
@@ -928,13 +928,13 @@ TEST(controller_fsm_controller, SyntheticStridesRunTheWholeCycle) {
   for (long k = 0; k < 10 * 1000 + 10; ++k) {  // ten strides of 0.5 s
     step(gen.sample(k), p, state);
     visited.insert(state.phase);
-    if (state.last_event == Event::LIFT_OFF && state.last_event_time == k * 0.0005) {
+    if (state.last_event == Event::kLiftOff && state.last_event_time == k * 0.0005) {
       ++lift_offs;
     }
   }
-  EXPECT_NE(state.phase, Phase::FALLEN) << toString(state.fall_reason);
-  EXPECT_EQ(visited, (std::set<Phase>{Phase::HOLD, Phase::PITCH, Phase::EXTEND,
-                                      Phase::POSE, Phase::SWING}));
+  EXPECT_NE(state.phase, Phase::kFallen) << toString(state.fall_reason);
+  EXPECT_EQ(visited, (std::set<Phase>{Phase::kHold, Phase::kPitch, Phase::kExtend,
+                                      Phase::kPose, Phase::kSwing}));
   EXPECT_EQ(lift_offs, 10);
 }
 
@@ -959,7 +959,7 @@ TEST(controller_fsm_controller, DeterministicBitForBit) {
   }
   EXPECT_TRUE(sameState(a, b));
   EXPECT_TRUE(sameState(a, c));
-  EXPECT_NE(a.phase, Phase::FALLEN) << toString(a.fall_reason);
+  EXPECT_NE(a.phase, Phase::kFallen) << toString(a.fall_reason);
 }
 
 TEST(controller_fsm_controller, StepDoesNotAllocate) {
@@ -1042,7 +1042,7 @@ TEST(controller_fsm_controller, PitchLawWithRateDamping) {
   Driver d{p};
   touchDownNegative(d);  // φ = φ_d − 0.1
   const CurrentCommand c = turnBody(d, 1.0, 150);
-  ASSERT_EQ(d.state.phase, Phase::PITCH);
+  ASSERT_EQ(d.state.phase, Phase::kPitch);
   // φ̇ estimate after 150 samples of a 1 rad/s ramp (and the touchdown step
   // of φ before it), both transients decayed like a^150 ≈ 6e-11.
   EXPECT_NEAR(d.state.estimator.rate.phi, 1.0, 1e-8);
@@ -1059,7 +1059,7 @@ TEST(controller_fsm_controller, PitchLawDefaultIgnoresTheRate) {
   Driver d{testParams()};  // K_d = 0
   touchDownNegative(d);
   const CurrentCommand c = turnBody(d, 1.0, 100);
-  ASSERT_EQ(d.state.phase, Phase::PITCH);
+  ASSERT_EQ(d.state.phase, Phase::kPitch);
   EXPECT_EQ(c.i1, -d.params.k_p * (d.reading.phi - d.params.phi_d));
 }
 
@@ -1069,7 +1069,7 @@ TEST(controller_fsm_controller, TwoSidedExtendLaw) {
   Driver d{p};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   d.reading.phi = p.phi_d + 0.06;  // φ > φ_d: now −K_p (φ − φ_d) = −0.003 A
   CurrentCommand c = d.step();
   EXPECT_NEAR(c.i1, -0.003, kTol);
@@ -1085,10 +1085,10 @@ TEST(controller_fsm_controller, OneSidedExtendLawWithRateDamping) {
   Driver d{p};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   d.reading.phi = p.phi_d - 0.06;
   CurrentCommand c = turnBody(d, -1.0, 100);  // φ̇ → −1 rad/s, φ ≤ φ_d
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   // −0.05 · (−0.06 − 0.05) − 0.002 · (−1) = 0.0055 + 0.002 = 0.0075 A.
   EXPECT_NEAR(c.i1, 0.0075, 1e-8);
   d.reading.phi = p.phi_d + 0.06;  // φ > φ_d: eq. (15) switch, i1 = 0
@@ -1102,7 +1102,7 @@ TEST(controller_fsm_controller, HoldAttitudeExtension) {
   Driver d{p};
   touchDownPositive(d);  // φ = 0 > φ_d
   const CurrentCommand c = d.step();
-  ASSERT_EQ(d.state.phase, Phase::HOLD);
+  ASSERT_EQ(d.state.phase, Phase::kHold);
   // −K_p (φ − φ_d) = −0.05 · 0.1 = −0.005 A (Table 2's HOLD: 0).
   EXPECT_NEAR(c.i1, -0.005, kTol);
   EXPECT_EQ(c.i2, 0.0);
@@ -1115,22 +1115,22 @@ TEST(controller_fsm_controller, ExtMaxOnPitchRateExtension) {
   Driver d{p};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   // ż = 0.5 m/s > ż_d no longer ends the thrust.
   for (int i = 0; i < 100; ++i) {
     d.reading.z += 0.5 * p.sample_period;
     d.step();
   }
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   // φ̇ = −1 rad/s: fires on the first sample with estimated φ̇ ≤ −0.5.
   double previous_rate = 0.0;
-  for (int i = 0; i < 200 && d.state.phase == Phase::EXTEND; ++i) {
+  for (int i = 0; i < 200 && d.state.phase == Phase::kExtend; ++i) {
     previous_rate = d.state.estimator.rate.phi;
     d.reading.phi -= 1.0 * p.sample_period;
     d.step();
   }
-  ASSERT_EQ(d.state.phase, Phase::POSE);
-  EXPECT_EQ(d.state.last_event, Event::EXT_MAX);
+  ASSERT_EQ(d.state.phase, Phase::kPose);
+  EXPECT_EQ(d.state.last_event, Event::kExtMax);
   EXPECT_LE(d.state.estimator.rate.phi, -0.5);
   EXPECT_GT(previous_rate, -0.5);
 }
@@ -1142,12 +1142,12 @@ TEST(controller_fsm_controller, ExtMaxOnPitchRateKeepsTheLegLengthGuard) {
   Driver d{p};
   touchDownNegative(d);
   passBottom(d);
-  ASSERT_EQ(d.state.phase, Phase::EXTEND);
+  ASSERT_EQ(d.state.phase, Phase::kExtend);
   d.reading.q2 = 0.0;  // straight leg, r = 3 l = 0.54 ≥ r_max
   d.reading.q3 = 0.0;
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::POSE);
-  EXPECT_EQ(d.state.last_event, Event::EXT_MAX);
+  EXPECT_EQ(d.state.phase, Phase::kPose);
+  EXPECT_EQ(d.state.last_event, Event::kExtMax);
 }
 
 TEST(controller_fsm_controller, NeutralAngleGainExtension) {
@@ -1173,32 +1173,32 @@ TEST(controller_fsm_controller, SwitchDebounceExtension) {
   d.steps(100);  // 50 ms of flight from the first sample: past the debounce
   d.reading.foot_switch = true;
   d.step();
-  ASSERT_EQ(d.state.phase, Phase::HOLD);
+  ASSERT_EQ(d.state.phase, Phase::kHold);
   const double t_td = d.now();
   // The toe bounces off for one sample 5 ms after touchdown: no lift-off.
   d.steps(9);
   d.reading.foot_switch = false;
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::HOLD);
-  EXPECT_EQ(d.state.last_event, Event::TD_POS);
+  EXPECT_EQ(d.state.phase, Phase::kHold);
+  EXPECT_EQ(d.state.last_event, Event::kTdPos);
   d.reading.foot_switch = true;
   d.steps(29);  // t − t_td = 19.5 ms
   d.reading.foot_switch = false;
   d.step();  // 20 ms ≥ 19.75 ms: lift_off allowed
-  EXPECT_EQ(d.state.phase, Phase::SWING);
-  EXPECT_EQ(d.state.last_event, Event::LIFT_OFF);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
+  EXPECT_EQ(d.state.last_event, Event::kLiftOff);
   EXPECT_NEAR(d.state.stance_time, 0.02, kTol);
   EXPECT_NEAR(d.now() - t_td, 0.02, kTol);
   // The toe drags 10 ms after lift-off: no touchdown until 20 ms.
   d.steps(19);
   d.reading.foot_switch = true;
   d.step();
-  EXPECT_EQ(d.state.phase, Phase::SWING);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
   d.steps(19);  // 19.5 ms
-  EXPECT_EQ(d.state.phase, Phase::SWING);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
   d.step();  // 20 ms
-  EXPECT_EQ(d.state.phase, Phase::HOLD);
-  EXPECT_EQ(d.state.last_event, Event::TD_POS);
+  EXPECT_EQ(d.state.phase, Phase::kHold);
+  EXPECT_EQ(d.state.last_event, Event::kTdPos);
 }
 
 TEST(controller_fsm_controller, NoDebounceByDefault) {
@@ -1206,10 +1206,10 @@ TEST(controller_fsm_controller, NoDebounceByDefault) {
   touchDownPositive(d);
   d.reading.foot_switch = false;
   d.step();  // one sample after touchdown
-  EXPECT_EQ(d.state.phase, Phase::SWING);
+  EXPECT_EQ(d.state.phase, Phase::kSwing);
   d.reading.foot_switch = true;
   d.step();  // one sample after lift-off
-  EXPECT_EQ(d.state.phase, Phase::HOLD);
+  EXPECT_EQ(d.state.phase, Phase::kHold);
 }
 
 // A flight reading at t = 1.3 s, 0.3 s after lift-off: θ̄ = θ_f (t ≥ 1/(2 f_s))
@@ -1228,7 +1228,7 @@ CurrentCommand swingAtTarget(const FsmParams& p, double phi) {
   s.q1 = 0.1;
   s.q2 = -1.0;
   const CurrentCommand c = step(s, p, state);
-  EXPECT_EQ(state.phase, Phase::SWING);
+  EXPECT_EQ(state.phase, Phase::kSwing);
   return c;
 }
 

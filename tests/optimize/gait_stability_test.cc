@@ -34,7 +34,7 @@ poincare::MapFactory jitteryContraction() {
 TEST(GaitStabilityTest, TheAmplitudeLadderKeepsTheFirstAdequateFit) {
   poincare::MapPool pool(jitteryContraction());
   GaitStabilityOptions o;
-  o.method = "regression";
+  o.method = StabilityMethod::kRegression;
   o.regression = poincare::RegressionOptions{};
   o.regression.pairs = 40;
   o.regression.lead = 1;
@@ -106,7 +106,7 @@ TEST(GaitStabilityTest, AnUndecidedVerdictIsRefittedWithTheLargerCloud) {
   constexpr int kSmall = 4, kLarge = 100;
   poincare::MapPool pool(noisyNearBoundary());
   GaitStabilityOptions o;
-  o.method = "regression";
+  o.method = StabilityMethod::kRegression;
   o.regression = poincare::RegressionOptions{};
   o.regression.amplitude = 0.2;
   o.regression.pairs = kSmall;
@@ -157,7 +157,7 @@ TEST(GaitStabilityTest, AHorizonReportsPerStrideMultipliers) {
   poincare::MapPool pool(poincare::testing::affineFactory(S, ::Eigen::Vector4d::Zero(), {"a", "b", "c", "d"},
                                       ::Eigen::Vector4d::Ones()));
   GaitStabilityOptions o;
-  o.method = "regression";
+  o.method = StabilityMethod::kRegression;
   o.regression = poincare::RegressionOptions{};
   o.regression.pairs = 8;
   o.regression.horizon = 3;
@@ -188,7 +188,7 @@ TEST(GaitStabilityTest, NewtonCycleIsDecidedByTheResidual) {
 TEST(GaitStabilityTest, RegressionReasonNamesWhichConditionFailed) {
   GaitStability g;
   g.ok = true;
-  g.method = "regression";
+  g.method = StabilityMethod::kRegression;
   g.report.fixed_point.residual = 10;  // ignored by the regression's verdict
   g.regression.min_explained = 0.5;
   g.regression.fit_adequate = false;

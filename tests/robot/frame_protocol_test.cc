@@ -53,7 +53,7 @@ TEST(robot_frame_protocol, CommandFrameByteLayout) {
   c.seq = 42;
   c.t = 1.5;
   c.command = {0.01, -0.005};
-  c.status = CommandStatus::HELD;
+  c.status = CommandStatus::kHeld;
   c.phase = 4;
   c.event = 3;
   CommandFrameBytes b;
@@ -63,9 +63,9 @@ TEST(robot_frame_protocol, CommandFrameByteLayout) {
   EXPECT_EQ(b[40], 3);
   EXPECT_EQ(b[41] | b[42] | b[43], 0);
   CommandFrame back;
-  ASSERT_EQ(decodeCommandFrame(b.data(), b.size(), back), DecodeError::NONE);
+  ASSERT_EQ(decodeCommandFrame(b.data(), b.size(), back), DecodeError::kNone);
   EXPECT_EQ(back.seq, 42u);
-  EXPECT_EQ(back.status, CommandStatus::HELD);
+  EXPECT_EQ(back.status, CommandStatus::kHeld);
   EXPECT_EQ(back.phase, 4);
   EXPECT_EQ(back.event, 3);
   EXPECT_TRUE(sameBits(back.command.i1, 0.01));
@@ -81,7 +81,7 @@ TEST(robot_frame_protocol, RoundTripKeepsEveryBitEvenOfNonFiniteValues) {
   SensorFrameBytes b;
   encodeSensorFrame(f, b);
   SensorFrame back;
-  ASSERT_EQ(decodeSensorFrame(b.data(), b.size(), back), DecodeError::NONE);
+  ASSERT_EQ(decodeSensorFrame(b.data(), b.size(), back), DecodeError::kNone);
   EXPECT_EQ(back.seq, f.seq);
   EXPECT_EQ(back.reading.foot_switch, true);
   for (double controller::SensorReading::*m :
@@ -95,8 +95,8 @@ TEST(robot_frame_protocol, EachDecodeError) {
   SensorFrameBytes good;
   encodeSensorFrame(sampleFrame(), good);
   SensorFrame out;
-  EXPECT_EQ(decodeSensorFrame(good.data(), 75, out), DecodeError::WRONG_SIZE);
-  EXPECT_EQ(decodeSensorFrame(nullptr, 76, out), DecodeError::WRONG_SIZE);
+  EXPECT_EQ(decodeSensorFrame(good.data(), 75, out), DecodeError::kWrongSize);
+  EXPECT_EQ(decodeSensorFrame(nullptr, 76, out), DecodeError::kWrongSize);
   auto resealed = [](SensorFrameBytes b) {
     const std::uint32_t crc = common::crc32(b.data(), 72);
     for (int i = 0; i < 4; ++i) b[72 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
@@ -104,22 +104,22 @@ TEST(robot_frame_protocol, EachDecodeError) {
   };
   SensorFrameBytes b = good;
   b[0] = 'X';
-  EXPECT_EQ(decodeSensorFrame(resealed(b).data(), 76, out), DecodeError::BAD_MAGIC);
+  EXPECT_EQ(decodeSensorFrame(resealed(b).data(), 76, out), DecodeError::kBadMagic);
   b = good;
   b[4] = 2;
-  EXPECT_EQ(decodeSensorFrame(resealed(b).data(), 76, out), DecodeError::BAD_VERSION);
+  EXPECT_EQ(decodeSensorFrame(resealed(b).data(), 76, out), DecodeError::kBadVersion);
   b = good;
   b[6] = 0x03;
-  EXPECT_EQ(decodeSensorFrame(resealed(b).data(), 76, out), DecodeError::BAD_FLAGS);
+  EXPECT_EQ(decodeSensorFrame(resealed(b).data(), 76, out), DecodeError::kBadFlags);
   b = good;
   b[20] ^= 0x10;
-  EXPECT_EQ(decodeSensorFrame(b.data(), 76, out), DecodeError::BAD_CRC);
+  EXPECT_EQ(decodeSensorFrame(b.data(), 76, out), DecodeError::kBadCrc);
   // A command frame is not a sensor frame, and vice versa.
   CommandFrameBytes c;
   encodeCommandFrame(CommandFrame{}, c);
-  EXPECT_EQ(decodeSensorFrame(c.data(), c.size(), out), DecodeError::WRONG_SIZE);
+  EXPECT_EQ(decodeSensorFrame(c.data(), c.size(), out), DecodeError::kWrongSize);
   CommandFrame cout;
-  EXPECT_EQ(decodeCommandFrame(good.data(), 48, cout), DecodeError::BAD_MAGIC);
+  EXPECT_EQ(decodeCommandFrame(good.data(), 48, cout), DecodeError::kBadMagic);
 }
 
 // Every single corrupted byte at every position is caught: CRC-32 detects
@@ -132,7 +132,7 @@ TEST(robot_frame_protocol, EverySingleByteCorruptionIsRefused) {
     for (int x = 1; x < 256; ++x) {
       SensorFrameBytes b = good;
       b[i] = static_cast<std::uint8_t>(b[i] ^ x);
-      ASSERT_NE(decodeSensorFrame(b.data(), b.size(), out), DecodeError::NONE) << i << " " << x;
+      ASSERT_NE(decodeSensorFrame(b.data(), b.size(), out), DecodeError::kNone) << i << " " << x;
     }
   }
 }
@@ -165,7 +165,7 @@ TEST(robot_frame_protocol, FuzzedDatagramsAreRefusedCleanly) {
     SensorFrame out;
     out.seq = 777;
     const DecodeError e = decodeSensorFrame(data.data(), data.size(), out);
-    if (e == DecodeError::NONE) {
+    if (e == DecodeError::kNone) {
       ++accepted;
       SensorFrameBytes again;
       encodeSensorFrame(out, again);

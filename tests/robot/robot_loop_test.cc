@@ -74,7 +74,7 @@ class RobotLoopTest : public ::testing::Test {
   void sendValid(int n) {
     for (int k = 0; k < n; ++k) {
       ASSERT_TRUE(send(stream_[static_cast<std::size_t>(sent_)]));
-      ASSERT_EQ(reply_.status, CommandStatus::OK) << sent_;
+      ASSERT_EQ(reply_.status, CommandStatus::kOk) << sent_;
       ++sent_;
     }
   }
@@ -105,14 +105,14 @@ TEST_F(RobotLoopTest, ValidFramesGiveExactlyTheControllersCommands) {
     const controller::CurrentCommand expected = step(f.reading, config_.params, direct);
     transitions += direct.phase != before;
     ASSERT_TRUE(send(f));
-    ASSERT_EQ(reply_.status, CommandStatus::OK) << f.seq;
+    ASSERT_EQ(reply_.status, CommandStatus::kOk) << f.seq;
     ASSERT_EQ(reply_.seq, f.seq);
     ASSERT_TRUE(sameBits(reply_.t, f.reading.t));
     ASSERT_TRUE(sameBits(reply_.command.i1, expected.i1)) << f.seq;
     ASSERT_TRUE(sameBits(reply_.command.i2, expected.i2)) << f.seq;
     ASSERT_EQ(reply_.phase, static_cast<std::uint8_t>(direct.phase));
   }
-  EXPECT_NE(direct.phase, controller::Phase::FALLEN);
+  EXPECT_NE(direct.phase, controller::Phase::kFallen);
   // Every transition is one log line, e.g. "... fsm td_pos SWING->HOLD".
   EXPECT_GE(transitions, 8);
   EXPECT_EQ(static_cast<int>(log_.size()), transitions);
@@ -124,7 +124,7 @@ TEST_F(RobotLoopTest, SingleBadFramesAreHeldWithTheLastSaturatedCommand) {
   sendValid(100);
   const CommandFrame last_ok = reply_;
   auto expectHeld = [&](SafetyEvent event, const char* text) {
-    EXPECT_EQ(reply_.status, CommandStatus::HELD) << text;
+    EXPECT_EQ(reply_.status, CommandStatus::kHeld) << text;
     EXPECT_EQ(reply_.event, static_cast<std::uint8_t>(event)) << text;
     EXPECT_TRUE(sameBits(reply_.command.i1, last_ok.command.i1)) << text;
     EXPECT_TRUE(sameBits(reply_.command.i2, last_ok.command.i2)) << text;
@@ -133,24 +133,24 @@ TEST_F(RobotLoopTest, SingleBadFramesAreHeldWithTheLastSaturatedCommand) {
   };
   ASSERT_TRUE(send(stream_[99]));  // seq 100 again
   EXPECT_EQ(reply_.seq, 100u);     // the echo names the frame answered
-  expectHeld(SafetyEvent::STALE_SEQUENCE, "safety stale_sequence");
+  expectHeld(SafetyEvent::kStaleSequence, "safety stale_sequence");
   SensorFrame nan_frame = stream_[100];
   nan_frame.reading.q1 = kNaN;
   ASSERT_TRUE(send(nan_frame));
-  expectHeld(SafetyEvent::NON_FINITE, "safety non_finite channel=q1 value=nan -> HELD");
+  expectHeld(SafetyEvent::kNonFinite, "safety non_finite channel=q1 value=nan -> HELD");
   ASSERT_TRUE(send(stream_[49]));
-  expectHeld(SafetyEvent::OUT_OF_ORDER, "safety out_of_order");
+  expectHeld(SafetyEvent::kOutOfOrder, "safety out_of_order");
   SensorFrame range = stream_[101];
   range.reading.z = 2.0;
   ASSERT_TRUE(send(range));
-  expectHeld(SafetyEvent::OUT_OF_RANGE, "safety out_of_range channel=z value=2 -> HELD");
+  expectHeld(SafetyEvent::kOutOfRange, "safety out_of_range channel=z value=2 -> HELD");
   SensorFrame jump = stream_[102];
   jump.reading.phi += 0.5;
   ASSERT_TRUE(send(jump));
-  expectHeld(SafetyEvent::JUMP, "safety jump channel=phi");
+  expectHeld(SafetyEvent::kJump, "safety jump channel=phi");
   // The stream resumes.
   ASSERT_TRUE(send(stream_[103]));
-  EXPECT_EQ(reply_.status, CommandStatus::OK);
+  EXPECT_EQ(reply_.status, CommandStatus::kOk);
   EXPECT_FALSE(state_.safety.safe);
 }
 
@@ -177,21 +177,21 @@ TEST_F(RobotLoopTest, PersistentFaultsReachTheSafeStateWithinTenMilliseconds) {
       }
       ASSERT_TRUE(send(f));
       expectSaturated(reply_);
-      if (reply_.status == CommandStatus::SAFE) {
+      if (reply_.status == CommandStatus::kSafe) {
         safe_at = fault == kMissing ? f.reading.t : last_valid + k * kPeriod;
       } else {
-        EXPECT_EQ(reply_.status, CommandStatus::HELD);
+        EXPECT_EQ(reply_.status, CommandStatus::kHeld);
       }
     }
     ASSERT_GT(safe_at, 0.0) << "never reached the safe state";
     EXPECT_LE(safe_at - last_valid, 0.010 + kPeriod + 1e-12);
-    EXPECT_EQ(state_.safety.safe_reason, SafetyEvent::WATCHDOG);
+    EXPECT_EQ(state_.safety.safe_reason, SafetyEvent::kWatchdog);
     EXPECT_TRUE(logged("safety watchdog no valid frame for"));
     EXPECT_EQ(reply_.command.i1, 0.0);
     EXPECT_EQ(reply_.command.i2, 0.0);
     // Latched: valid frames now get zero currents too.
     ASSERT_TRUE(send(stream_[1000]));
-    EXPECT_EQ(reply_.status, CommandStatus::SAFE);
+    EXPECT_EQ(reply_.status, CommandStatus::kSafe);
     EXPECT_EQ(reply_.command.i1, 0.0);
   }
 }
@@ -208,7 +208,7 @@ TEST(robot_robot_loop, WallClockWatchdogBetweenFramesSendsASafeCommand) {
   EXPECT_FALSE(handleIdle(last + 0.009, config, state, reply, events));
   events.size = 0;
   ASSERT_TRUE(handleIdle(last + 0.0101, config, state, reply, events));
-  EXPECT_EQ(reply.status, CommandStatus::SAFE);
+  EXPECT_EQ(reply.status, CommandStatus::kSafe);
   EXPECT_EQ(reply.seq, stream.back().seq);
   EXPECT_EQ(reply.command.i1, 0.0);
   EXPECT_EQ(reply.command.i2, 0.0);
@@ -227,9 +227,9 @@ TEST_F(RobotLoopTest, FallDetectedByTheControllerIsTheSafeState) {
     ASSERT_TRUE(send(f));
   }
   ASSERT_TRUE(state_.safety.safe);
-  EXPECT_EQ(state_.safety.safe_reason, SafetyEvent::FALL);
-  EXPECT_EQ(reply_.status, CommandStatus::SAFE);
-  EXPECT_EQ(reply_.phase, static_cast<std::uint8_t>(controller::Phase::FALLEN));
+  EXPECT_EQ(state_.safety.safe_reason, SafetyEvent::kFall);
+  EXPECT_EQ(reply_.status, CommandStatus::kSafe);
+  EXPECT_EQ(reply_.phase, static_cast<std::uint8_t>(controller::Phase::kFallen));
   EXPECT_TRUE(logged("fsm fall "));
   EXPECT_TRUE(logged("safety fall hip_too_low -> SAFE"));
 }

@@ -52,10 +52,10 @@ TEST_F(SafetyMonitorTest, NonFiniteValuesAreRefusedAndNamed) {
     double controller::SensorReading::*member;
     SensorChannel channel;
   } channels[] = {
-      {&controller::SensorReading::t, SensorChannel::T},   {&controller::SensorReading::x, SensorChannel::X},
-      {&controller::SensorReading::z, SensorChannel::Z},   {&controller::SensorReading::phi, SensorChannel::PHI},
-      {&controller::SensorReading::q1, SensorChannel::Q1}, {&controller::SensorReading::q2, SensorChannel::Q2},
-      {&controller::SensorReading::q3, SensorChannel::Q3}};
+      {&controller::SensorReading::t, SensorChannel::kT},   {&controller::SensorReading::x, SensorChannel::kX},
+      {&controller::SensorReading::z, SensorChannel::kZ},   {&controller::SensorReading::phi, SensorChannel::kPhi},
+      {&controller::SensorReading::q1, SensorChannel::kQ1}, {&controller::SensorReading::q2, SensorChannel::kQ2},
+      {&controller::SensorReading::q3, SensorChannel::kQ3}};
   std::uint64_t seq = 10;
   for (const auto& c : channels) {
     for (const double bad : {kNaN, std::numeric_limits<double>::infinity()}) {
@@ -64,7 +64,7 @@ TEST_F(SafetyMonitorTest, NonFiniteValuesAreRefusedAndNamed) {
       f.reading.*(c.member) = bad;
       const FrameVerdict v = checkFrame(f, 0.0046, limits_, config_, state_);
       EXPECT_FALSE(v.accept);
-      EXPECT_EQ(v.event, SafetyEvent::NON_FINITE);
+      EXPECT_EQ(v.event, SafetyEvent::kNonFinite);
       EXPECT_EQ(v.channel, c.channel);
     }
   }
@@ -77,16 +77,16 @@ TEST_F(SafetyMonitorTest, StaleAndOutOfOrderSequenceNumbersAreRefused) {
   SensorFrame repeat = stream_[9];
   FrameVerdict v = checkFrame(repeat, 0.0046, limits_, config_, state_);
   EXPECT_FALSE(v.accept);
-  EXPECT_EQ(v.event, SafetyEvent::STALE_SEQUENCE);
+  EXPECT_EQ(v.event, SafetyEvent::kStaleSequence);
   SensorFrame late = stream_[4];
   v = checkFrame(late, 0.0047, limits_, config_, state_);
   EXPECT_FALSE(v.accept);
-  EXPECT_EQ(v.event, SafetyEvent::OUT_OF_ORDER);
+  EXPECT_EQ(v.event, SafetyEvent::kOutOfOrder);
   // A newer seq with an old time stamp is out of order too.
   SensorFrame old_time = stream_[4];
   old_time.seq = 11;
   v = checkFrame(old_time, 0.0048, limits_, config_, state_);
-  EXPECT_EQ(v.event, SafetyEvent::TIME_NOT_INCREASING);
+  EXPECT_EQ(v.event, SafetyEvent::kTimeNotIncreasing);
   // The stream goes on.
   SensorFrame f = stream_[11];
   f.seq = 12;
@@ -99,13 +99,13 @@ TEST_F(SafetyMonitorTest, OutOfRangeValuesAreRefused) {
     double controller::SensorReading::*member;
     double value;
     SensorChannel channel;
-  } cases[] = {{&controller::SensorReading::x, 2000.0, SensorChannel::X},
-               {&controller::SensorReading::z, -0.2, SensorChannel::Z},
-               {&controller::SensorReading::z, 1.6, SensorChannel::Z},
-               {&controller::SensorReading::phi, 3.2, SensorChannel::PHI},
-               {&controller::SensorReading::q1, 0.5236 + 0.31, SensorChannel::Q1},
-               {&controller::SensorReading::q2, 0.0, SensorChannel::Q2},  // knee_max −0.58 + 0.3
-               {&controller::SensorReading::q3, -3.0, SensorChannel::Q3}};
+  } cases[] = {{&controller::SensorReading::x, 2000.0, SensorChannel::kX},
+               {&controller::SensorReading::z, -0.2, SensorChannel::kZ},
+               {&controller::SensorReading::z, 1.6, SensorChannel::kZ},
+               {&controller::SensorReading::phi, 3.2, SensorChannel::kPhi},
+               {&controller::SensorReading::q1, 0.5236 + 0.31, SensorChannel::kQ1},
+               {&controller::SensorReading::q2, 0.0, SensorChannel::kQ2},  // knee_max −0.58 + 0.3
+               {&controller::SensorReading::q3, -3.0, SensorChannel::kQ3}};
   std::uint64_t seq = 10;
   for (const auto& c : cases) {
     SensorFrame f = next(10);
@@ -113,7 +113,7 @@ TEST_F(SafetyMonitorTest, OutOfRangeValuesAreRefused) {
     f.reading.*(c.member) = c.value;
     const FrameVerdict v = checkFrame(f, 0.005, limits_, config_, state_);
     EXPECT_FALSE(v.accept);
-    EXPECT_EQ(v.event, SafetyEvent::OUT_OF_RANGE);
+    EXPECT_EQ(v.event, SafetyEvent::kOutOfRange);
     EXPECT_EQ(v.channel, c.channel);
     EXPECT_EQ(v.value, c.value);
   }
@@ -125,21 +125,21 @@ TEST_F(SafetyMonitorTest, ImpossibleJumpsAreRefused) {
   // 0.2 rad in 0.5 ms is 400 rad/s, twice the joint_rate_max.
   f.reading.q2 = state_.last_valid.q2 + 0.2;
   FrameVerdict v = checkFrame(f, f.reading.t, limits_, config_, state_);
-  EXPECT_EQ(v.event, SafetyEvent::JUMP);
-  EXPECT_EQ(v.channel, SensorChannel::Q2);
+  EXPECT_EQ(v.event, SafetyEvent::kJump);
+  EXPECT_EQ(v.channel, SensorChannel::kQ2);
   // 0.05 rad is plausible after two periods (100 rad/s).
   f = stream_[11];
   f.reading.q2 = state_.last_valid.q2 + 0.05;
   v = checkFrame(f, f.reading.t, limits_, config_, state_);
   EXPECT_TRUE(v.accept);
-  EXPECT_EQ(v.event, SafetyEvent::NONE);  // frame 11 came, it was refused: no gap
+  EXPECT_EQ(v.event, SafetyEvent::kNone);  // frame 11 came, it was refused: no gap
 }
 
 TEST_F(SafetyMonitorTest, GapsAreCountedAndAccepted) {
   feedValid(10);
   const FrameVerdict v = checkFrame(stream_[13], stream_[13].reading.t, limits_, config_, state_);
   EXPECT_TRUE(v.accept);
-  EXPECT_EQ(v.event, SafetyEvent::SEQUENCE_GAP);
+  EXPECT_EQ(v.event, SafetyEvent::kSequenceGap);
   EXPECT_EQ(v.missing, 3u);
   EXPECT_EQ(state_.missing, 3u);
 }
@@ -152,7 +152,7 @@ TEST_F(SafetyMonitorTest, WatchdogTripsAfterTenMillisecondsWithoutAValidFrame) {
   EXPECT_FALSE(checkWatchdog(last + 0.0099, config_, state_));
   EXPECT_TRUE(checkWatchdog(last + 0.0101, config_, state_));
   EXPECT_TRUE(state_.safe);
-  EXPECT_EQ(state_.safe_reason, SafetyEvent::WATCHDOG);
+  EXPECT_EQ(state_.safe_reason, SafetyEvent::kWatchdog);
   EXPECT_TRUE(std::isinf(watchdogDeadline(config_, state_)));
   // Latched: a valid frame does not bring the robot back.
   EXPECT_FALSE(checkFrame(stream_[10], last + 0.011, limits_, config_, state_).accept);
@@ -186,7 +186,7 @@ TEST_F(SafetyMonitorTest, TimeStampGapBeyondTheWatchdogIsTheSafeState) {
   const FrameVerdict v = checkFrame(f, stream_[9].reading.t, limits_, config_, state_);
   EXPECT_FALSE(v.accept);
   EXPECT_TRUE(v.entered_safe);
-  EXPECT_EQ(state_.safe_reason, SafetyEvent::WATCHDOG);
+  EXPECT_EQ(state_.safe_reason, SafetyEvent::kWatchdog);
   EXPECT_EQ(v.missing, 20u);
 }
 

@@ -53,15 +53,15 @@ TEST(robot_stream_log, SensorLogRoundTripsExactly) {
 
 TEST(robot_stream_log, CommandLogRoundTripsExactly) {
   std::vector<CommandFrame> commands(3);
-  commands[0] = {1, 0.0, {1.0 / 3.0 * 1e-2, -1e-17}, CommandStatus::OK, 4, 0};
-  commands[1] = {2, 0.0005, {0.001, 0.002}, CommandStatus::HELD, 4, 1};
-  commands[2] = {3, 0.001, {0.0, 0.0}, CommandStatus::SAFE, 5, 9};
+  commands[0] = {1, 0.0, {1.0 / 3.0 * 1e-2, -1e-17}, CommandStatus::kOk, 4, 0};
+  commands[1] = {2, 0.0005, {0.001, 0.002}, CommandStatus::kHeld, 4, 1};
+  commands[2] = {3, 0.001, {0.0, 0.0}, CommandStatus::kSafe, 5, 9};
   const std::string text = commandLogCsv(commands);
   EXPECT_NE(text.find("2,0.0005,held,SWING,non_finite,0.001,0.002"), std::string::npos) << text;
   const std::vector<CommandFrame> back = parseCommandLog(text, "cmd.csv");
   ASSERT_EQ(back.size(), 3u);
   EXPECT_TRUE(sameBits(back[0].command.i1, commands[0].command.i1));
-  EXPECT_EQ(back[2].status, CommandStatus::SAFE);
+  EXPECT_EQ(back[2].status, CommandStatus::kSafe);
   EXPECT_EQ(back[2].phase, 5);
   EXPECT_EQ(back[2].event, 9);
 }

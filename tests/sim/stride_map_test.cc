@@ -138,10 +138,10 @@ TEST(StrideMapTest, ControllerSnapshotRoundTripsEveryField) {
   ControllerSnapshot a;
   a.last_sample_time = 1.25e-4;
   controller::FsmState& s = a.fsm;
-  s.phase = controller::Phase::EXTEND;
-  s.last_event = controller::Event::BOTTOM;
+  s.phase = controller::Phase::kExtend;
+  s.last_event = controller::Event::kBottom;
   s.last_event_time = 0.1234567890123;
-  s.fall_reason = controller::FallReason::NONE;
+  s.fall_reason = controller::FallReason::kNone;
   s.started = true;
   s.t_previous = 0.3;
   s.t_touchdown = 0.2;

@@ -48,7 +48,7 @@ TEST(UdpSourceTest, ExactReadingOutAndMatchingReplyIn) {
     UdpPeer from;
     const long n = responder.receive(buffer, sizeof buffer, 5.0, from);
     ASSERT_EQ(robot::decodeSensorFrame(buffer, static_cast<std::size_t>(n), received),
-              robot::DecodeError::NONE);
+              robot::DecodeError::kNone);
     robot::CommandFrame reply;
     reply.seq = received.seq - 1;  // a late reply to an earlier frame
     reply.command = {0.009, 0.009};
@@ -61,7 +61,7 @@ TEST(UdpSourceTest, ExactReadingOutAndMatchingReplyIn) {
     reply.t = received.reading.t;
     reply.command = {-0.001, 0.002};
     reply.phase = 2;
-    reply.status = robot::CommandStatus::OK;
+    reply.status = robot::CommandStatus::kOk;
     robot::encodeCommandFrame(reply, bytes);
     responder.send(bytes.data(), bytes.size(), from);
   });
