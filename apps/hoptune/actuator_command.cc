@@ -5,6 +5,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "common/gnuplot.h"
+#include "common/text.h"
 #include "hoptune/commands.h"
 #include "sim/actuator_rig.h"
 #include "common/atomic_file.h"
@@ -73,9 +75,9 @@ int runActuator(ActuatorArgs a) {
     const std::string f = a.out + "/actuator.csv";
     std::string gp =
         "set datafile separator ','\nset terminal pngcairo size 900,900 font 'Sans,9'\n"
-        "set output '" + a.out + "/actuator.png'\nset grid\n"
-        "set multiplot layout 4,1 title 'Servo-actuator bench (" + a.mode + ")'\n"
-        "set lmargin 12\nf='" + f + "'\n"
+        "set output " + common::gnuplotQuoted(a.out + "/actuator.png") + "\nset grid\n"
+        "set multiplot layout 4,1 title " + common::gnuplotQuoted("Servo-actuator bench (" + a.mode + ")") + "\n"
+        "set lmargin 12\nf=" + common::gnuplotQuoted(f) + "\n"
         "plot f u 't':(column('x')*1000) w l lw 1.5 t 'x1 [mm]', f u 't':(column('x_ref')*1000) "
         "w l dt 2 t 'reference [mm]'\n"
         "plot f u 't':'xdot' w l lw 1.5 t 'x1D [m/s]'\n"
@@ -83,7 +85,7 @@ int runActuator(ActuatorArgs a) {
         "set xlabel 't [s]'\nplot f u 't':(column('current')*1000) w steps lw 1.5 t 'i1 [mA]'\n"
         "unset multiplot\n";
     std::string err;
-    if (!sim::runGnuplot(gp, a.out + "/actuator.gp", &err))
+    if (!common::runGnuplotScript(gp, a.out + "/actuator.gp", &err))
       std::cerr << "actuator: plot skipped: " << err << "\n";
   }
   std::printf("actuator: %s; max |v| = %.3f m/s, max |F| = %.0f N%s\n",

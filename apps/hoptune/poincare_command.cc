@@ -11,6 +11,8 @@
 
 #include <omp.h>
 
+#include "common/gnuplot.h"
+#include "common/text.h"
 #include "controller/fsm_params.h"
 #include "hoptune/commands.h"
 #include "optimize/kenken_return_map.h"
@@ -164,12 +166,12 @@ int runPoincare(PoincareArgs a) {
     common::writeFileAtomic(a.out + "/sweep.json", rows.dump(2) + "\n");
     common::writeFileAtomic(a.out + "/sweep.dat", dat.str());
     std::string err;
-    const std::string gp = "set terminal pngcairo size 700,450 font 'Sans,10'\nset output '" +
-                           a.out + "/sweep.png'\nset grid\nset xlabel 'desired speed [m/s]'\n"
+    const std::string gp = "set terminal pngcairo size 700,450 font 'Sans,10'\nset output " +
+                           common::gnuplotQuoted(a.out + "/sweep.png") + "\nset grid\nset xlabel 'desired speed [m/s]'\n"
                            "set ylabel 'spectral radius'\nset arrow from graph 0, first 1 to "
-                           "graph 1, first 1 nohead dt 2\nplot '" + a.out +
-                           "/sweep.dat' w lp pt 7 lw 2 t 'spectral radius'\n";
-    if (!sim::runGnuplot(gp, a.out + "/sweep.gp", &err)) std::cerr << "poincare: " << err << "\n";
+                           "graph 1, first 1 nohead dt 2\nplot " + common::gnuplotQuoted(a.out + "/sweep.dat") +
+                           " w lp pt 7 lw 2 t 'spectral radius'\n";
+    if (!common::runGnuplotScript(gp, a.out + "/sweep.gp", &err)) std::cerr << "poincare: " << err << "\n";
     std::printf("%s", table.str().c_str());
     return 0;
   }

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <system_error>
 
@@ -50,6 +52,30 @@ bool parseExact(std::string_view text, double& value) {
   if (first == last) return false;
   const auto result = std::from_chars(first, last, value, std::chars_format::general);
   return result.ec == std::errc() && result.ptr == last;
+}
+
+std::string formatExactPlain(double value) {
+  char buffer[400];  // fixed notation of a value just below 1e9 with 17 digits
+  const double magnitude = std::abs(value);
+  const auto result = magnitude >= 1e-3 && magnitude < 1e9
+                          ? std::to_chars(buffer, buffer + sizeof buffer, value,
+                                          std::chars_format::fixed)
+                          : std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string formatExactG(double value) {
+  char buffer[64];
+  if (value == std::floor(value) && std::abs(value) < 1e15) {
+    std::snprintf(buffer, sizeof buffer, "%.0f", value);
+    return buffer;
+  }
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) return buffer;
+  }
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
 }
 
 }  // namespace hoptune::common

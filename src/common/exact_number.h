@@ -27,6 +27,16 @@ std::string formatExact(double value);
 /// can use it.
 std::size_t formatExact(double value, char* buffer, std::size_t capacity);
 
+/// Shortest round-trip text in plain digits for magnitudes in [1e-3, 1e9)
+/// ("14000000", "0.0025"), otherwise std::to_chars' shortest form ("1e-05",
+/// "2.5e+09"). Model files are written with it.
+std::string formatExactPlain(double value);
+
+/// Whole numbers of magnitude below 1e15 in plain digits ("128"); any other
+/// value through printf's %g at the fewest significant digits that read back
+/// to the same double ("0.05", "1e-09"). Study files are written with it.
+std::string formatExactG(double value);
+
 /// Parses the whole of `text` as one decimal number (a leading '+' is
 /// allowed, as in YAML). Returns false for anything else, including empty
 /// text, trailing characters and hexadecimal.

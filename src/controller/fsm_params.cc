@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "controller/four_bar.h"
+#include "common/exact_number.h"
 
 namespace hoptune::controller {
 
@@ -21,26 +22,8 @@ static_assert(sizeof(FsmParams) == kFsmParamFields.size() * sizeof(double),
 
 namespace {
 
-// Shortest decimal text that reads back to exactly `value`: plain notation
-// (0.0005) for ordinary magnitudes, otherwise scientific with a decimal point
-// in the mantissa (1.0e-05), which YAML 1.1 readers also take as a float.
-std::string formatNumber(double value) {
-  char buffer[64];
-  const double magnitude = std::abs(value);
-  const bool plain = value == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
-  const auto result = std::to_chars(
-      buffer, buffer + sizeof(buffer), value,
-      plain ? std::chars_format::fixed : std::chars_format::scientific);
-  std::string text(buffer, result.ec == std::errc() ? result.ptr : buffer);
-  const auto e = text.find('e');
-  if (e != std::string::npos && text.find('.') == std::string::npos) {
-    text.insert(e, ".0");
-  }
-  return text;
-}
-
 std::string formatRange(const FsmParamField& field) {
-  return "[" + formatNumber(field.min) + ", " + formatNumber(field.max) +
+  return "[" + common::formatExact(field.min) + ", " + common::formatExact(field.max) +
          "] " + field.unit;
 }
 
@@ -65,7 +48,7 @@ std::string where(const std::string& source, const YAML::Mark& mark) {
                                   const std::string& range,
                                   const char* why = nullptr) {
   std::string message = source + ": key '" + field.key + "': value " +
-                        formatNumber(value) +
+                        common::formatExact(value) +
                         " is outside the valid range " + range;
   if (why != nullptr) message += std::string(" (") + why + ")";
   throw ParamError(message);
@@ -168,8 +151,8 @@ void validate(const FsmParams& params, const std::string& source) {
   // Leg lengths must be reachable by the ideal four-bar, r ∈ [l, 3 l].
   const double reach_min = minReach(params.link_length);
   const double reach_max = maxReach(params.link_length);
-  const std::string reach_range = "[" + formatNumber(reach_min) + ", " +
-                                  formatNumber(reach_max) + "] m";
+  const std::string reach_range = "[" + common::formatExact(reach_min) + ", " +
+                                  common::formatExact(reach_max) + "] m";
   for (const char* key : {"r_max", "r_0", "r_ret"}) {
     const FsmParamField& field = *findFsmParamField(key);
     const double value = params.*(field.member);
@@ -183,8 +166,8 @@ void validate(const FsmParams& params, const std::string& source) {
   if (!(params.rate_cutoff_frequency < nyquist)) {
     const FsmParamField& field = *findFsmParamField("rate_cutoff_frequency");
     throwOutOfRange(source, field, params.rate_cutoff_frequency,
-                    "[" + formatNumber(field.min) + ", " +
-                        formatNumber(nyquist) + ") Hz",
+                    "[" + common::formatExact(field.min) + ", " +
+                        common::formatExact(nyquist) + ") Hz",
                     "below the Nyquist frequency 1/(2 sample_period)");
   }
   // Switches of the extensions: exactly 0 (the paper's law) or 1.
@@ -224,7 +207,7 @@ std::string fsmParamsToYaml(const FsmParams& params) {
   for (const FsmParamField& field : kFsmParamFields) {
     text += field.key;
     text += ": ";
-    text += formatNumber(params.*(field.member));
+    text += common::formatExact(params.*(field.member));
     text += "  # ";
     text += formatRange(field);
     text += "\n";

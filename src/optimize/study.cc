@@ -13,49 +13,19 @@
 
 #include "optimize/search/search.h"
 #include "sim/stride_map.h"
+#include "common/exact_number.h"
+#include "common/text.h"
 
 namespace hoptune::optimize {
 namespace {
 
 constexpr double kInf = 1e300;
 
+// Study-file text of a number: the ±1e300 that stand for "no bound" as inf.
 std::string num(double v) {
   if (v >= kInf) return "inf";
   if (v <= -kInf) return "-inf";
-  if (v == std::floor(v) && std::abs(v) < 1e15) {
-    std::ostringstream t;
-    t << std::fixed << std::setprecision(0) << v;
-    return t.str();
-  }
-  std::ostringstream os;
-  os.precision(std::numeric_limits<double>::max_digits10);
-  os << v;
-  // Shortest form that reads back exactly.
-  for (int p = 1; p <= 17; ++p) {
-    std::ostringstream t;
-    t.precision(p);
-    t << v;
-    if (std::stod(t.str()) == v) return t.str();
-  }
-  return os.str();
-}
-
-/// A YAML double-quoted scalar.
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (c == '\n') {
-      o += "\\n";
-    } else if (c == '\t') {
-      o += "\\t";
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
+  return common::formatExactG(v);
 }
 
 /// Strict reader of one YAML map: every key read is remembered, and
@@ -511,9 +481,9 @@ std::string toYaml(const Study& s) {
   std::ostringstream os;
   os << "# Resolved study (every default filled in), written by hoptune study.\n"
      << "name: " << s.name << "\n"
-     << "description: " << quoted(s.description) << "\n"
-     << "model: " << quoted(s.model_file) << "\n"
-     << "start: " << quoted(s.start_file) << "\n"
+     << "description: " << common::yamlQuoted(s.description) << "\n"
+     << "model: " << common::yamlQuoted(s.model_file) << "\n"
+     << "start: " << common::yamlQuoted(s.start_file) << "\n"
      << "parameters:\n";
   for (const auto& p : s.parameters)
     os << "  " << p.key << ": {lower: " << num(p.lower) << ", upper: " << num(p.upper)

@@ -15,6 +15,7 @@
 #include "optimize/study.h"
 #include "optimize/study_runner.h"
 #include "sim/speed_sweep.h"
+#include "common/text.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -23,12 +24,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 constexpr double kInf = 1e300;
 
-std::string fmt(double v) {
-  if (!std::isfinite(v)) return "–";
-  char b[48];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+// A number in the check table: six significant digits, "–" when not finite.
+std::string cell(double v) { return common::tableNumber(v, "%.6g"); }
 
 json readJson(const std::string& path) {
   std::ifstream in(path);
@@ -149,7 +146,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
       if (const double* hit = findStudySpeed(study, v))
         speeds.push_back(*hit);
       else
-        add(fmt(v), "speed is one of the study's", "[" + studySpeedList(study) + "]",
+        add(cell(v), "speed is one of the study's", "[" + studySpeedList(study) + "]",
             "not in the study", false);
     }
   }
@@ -197,25 +194,25 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
     const double rms = speedRms(it.run.result.summary, it.speed, study.window);
     const bool required = it.speed <= ac.no_fall_up_to;
     add(it.label,
-        "no fall in " + fmt(ac.duration) + " s" + (required ? "" : " (not required above " +
-                                                                       fmt(ac.no_fall_up_to) + " m/s)"),
+        "no fall in " + cell(ac.duration) + " s" + (required ? "" : " (not required above " +
+                                                                       cell(ac.no_fall_up_to) + " m/s)"),
         "-", m.fell ? "fell: " + m.fall_detail : "no fall", !m.fell || !required);
     auto crit = [&](const std::string& what, double value, bool ok) {
-      add(it.label, what, "-", fmt(value), ok && std::isfinite(value));
+      add(it.label, what, "-", cell(value), ok && std::isfinite(value));
     };
     // Beyond the stated reach a fall is allowed, and only reproduction is checked.
     if (required || !m.fell) {
       if (ac.speed_error_max < kInf)
-        crit("speed error <= " + fmt(ac.speed_error_max) + " m/s", m.speed_error,
+        crit("speed error <= " + cell(ac.speed_error_max) + " m/s", m.speed_error,
              m.speed_error <= ac.speed_error_max);
       if (ac.speed_rms_max < kInf)
-        crit("speed RMS <= " + fmt(ac.speed_rms_max) + " m/s", rms, rms <= ac.speed_rms_max);
+        crit("speed RMS <= " + cell(ac.speed_rms_max) + " m/s", rms, rms <= ac.speed_rms_max);
       if (ac.pitch_max < kInf)
-        crit("pitch max <= " + fmt(ac.pitch_max) + " rad", m.pitch_max, m.pitch_max <= ac.pitch_max);
+        crit("pitch max <= " + cell(ac.pitch_max) + " rad", m.pitch_max, m.pitch_max <= ac.pitch_max);
       if (ac.pitch_min > -kInf)
-        crit("pitch min >= " + fmt(ac.pitch_min) + " rad", m.pitch_min, m.pitch_min >= ac.pitch_min);
+        crit("pitch min >= " + cell(ac.pitch_min) + " rad", m.pitch_min, m.pitch_min >= ac.pitch_min);
       if (ac.period_min > 0 || ac.period_max < kInf)
-        crit("period in [" + fmt(ac.period_min) + ", " + fmt(ac.period_max) + "] s", m.mean_period,
+        crit("period in [" + cell(ac.period_min) + ", " + cell(ac.period_max) + "] s", m.mean_period,
              m.mean_period >= ac.period_min && m.mean_period <= ac.period_max);
     }
     // Recorded numbers reproduce.
@@ -228,7 +225,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
           {"hops", static_cast<double>(m.hops)}, {"duration", m.duration}};
       for (const auto& [key, value] : now) {
         const double r = num(rec, key);
-        add(it.label, std::string("reproduces: ") + key, fmt(r), fmt(value), reproduces(r, value));
+        add(it.label, std::string("reproduces: ") + key, cell(r), cell(value), reproduces(r, value));
       }
     }
     const double rho_rec = num(it.summary, "spectral_radius");
@@ -242,7 +239,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
       if (ac.spectral_radius_max < kInf && !ac.radiusRequiredAt(it.speed)) {
         add(it.label,
             "spectral radius bound not required here (acceptance.spectral_radius_except)", "-",
-            g.ok ? (regression ? fmt(g.regression.radius_upper) + " (90 % upper bound)" : fmt(rho))
+            g.ok ? (regression ? cell(g.regression.radius_upper) + " (90 % upper bound)" : cell(rho))
                  : g.failure,
             true);
       } else if (ac.spectral_radius_max < kInf) {
@@ -253,21 +250,21 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
               g.hasCycle(0) ? "yes" : g.noCycleReason(0),
               g.hasCycle(0));
           crit("spectral radius, " + std::to_string(static_cast<int>(std::lround(100 * g.regression.confidence))) +
-                   " % upper bound < " + fmt(ac.spectral_radius_max),
+                   " % upper bound < " + cell(ac.spectral_radius_max),
                g.ok ? g.regression.radius_upper : NAN,
                g.ok && g.regression.radius_upper < ac.spectral_radius_max);
         } else {
-          crit("spectral radius < " + fmt(ac.spectral_radius_max), rho,
+          crit("spectral radius < " + cell(ac.spectral_radius_max), rho,
                g.ok && rho < ac.spectral_radius_max);
         }
       }
       if (std::isfinite(rho_rec))
-        add(it.label, "reproduces: spectral_radius", fmt(rho_rec), g.ok ? fmt(rho) : g.failure,
+        add(it.label, "reproduces: spectral_radius", cell(rho_rec), g.ok ? cell(rho) : g.failure,
             g.ok && reproduces(rho_rec, rho));
       const double upper_rec = num(it.summary, "spectral_radius_upper");
       if (regression && std::isfinite(upper_rec))
-        add(it.label, "reproduces: spectral_radius_upper", fmt(upper_rec),
-            g.ok ? fmt(g.regression.radius_upper) : g.failure,
+        add(it.label, "reproduces: spectral_radius_upper", cell(upper_rec),
+            g.ok ? cell(g.regression.radius_upper) : g.failure,
             g.ok && reproduces(upper_rec, g.regression.radius_upper));
     }
   }

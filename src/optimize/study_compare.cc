@@ -1,3 +1,5 @@
+#include "common/gnuplot.h"
+#include "common/text.h"
 #include "optimize/study_compare.h"
 
 #include <cmath>
@@ -56,13 +58,6 @@ History readHistory(const std::string& dir) {
   return h;
 }
 
-std::string fmt(double v, const char* f = "%.4g") {
-  if (!std::isfinite(v)) return "–";
-  char b[48];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
 }  // namespace
 
 std::string compareConvergence(const std::vector<std::string>& dirs, const std::vector<int>& marks,
@@ -83,10 +78,10 @@ std::string compareConvergence(const std::vector<std::string>& dirs, const std::
     size_t k = 0;
     for (int m : marks) {
       for (; k < h.penalized.size() && static_cast<int>(k) < m; ++k) best = std::min(best, h.penalized[k]);
-      md << " " << (static_cast<int>(h.penalized.size()) >= m ? fmt(best) : "–") << " |";
+      md << " " << (static_cast<int>(h.penalized.size()) >= m ? common::tableNumber(best) : "–") << " |";
     }
     for (; k < h.penalized.size(); ++k) best = std::min(best, h.penalized[k]);
-    md << " " << fmt(best) << " |\n";
+    md << " " << common::tableNumber(best) << " |\n";
   }
   // Best-so-far curves, one data block per run.
   std::ostringstream dat, plot;
@@ -97,17 +92,17 @@ std::string compareConvergence(const std::vector<std::string>& dirs, const std::
       dat << k + 1 << " " << best << "\n";
     }
     dat << "\n\n";
-    plot << (r ? ", " : "plot ") << "'" << out_stem << ".dat' index " << r
-         << " w steps lw 2 t '" << hs[r].name << "'";
+    plot << (r ? ", " : "plot ") << common::gnuplotQuoted(out_stem + ".dat") << " index " << r
+         << " w steps lw 2 t " << common::gnuplotQuoted(hs[r].name);
   }
   common::writeFileAtomic(out_stem + ".dat", dat.str());
   common::writeFileAtomic(out_stem + ".md", md.str());
-  const std::string gp = "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" +
-                         out_stem + ".png'\nset grid\nset logscale y\nset key noenhanced\n"
+  const std::string gp = "set terminal pngcairo size 800,480 font 'Sans,10'\nset output " +
+                         common::gnuplotQuoted(out_stem + ".png") + "\nset grid\nset logscale y\nset key noenhanced\n"
                          "set xlabel 'evaluation'\nset ylabel 'best cost so far (penalized)'\n" +
                          plot.str() + "\n";
   std::string err;
-  if (!sim::runGnuplot(gp, out_stem + ".gp", &err))
+  if (!common::runGnuplotScript(gp, out_stem + ".gp", &err))
     std::fprintf(stderr, "compare: plot: %s\n", err.c_str());
   return md.str();
 }
@@ -124,7 +119,7 @@ std::string compareHeldOut(const std::string& held_out_study, const std::vector<
   std::ostringstream md;
   md << "Held-out ensemble of `" << held_out_study << "`: " << study.held_out.members
      << " models (seed " << study.held_out.seed << "), " << study.duration
-     << " s runs at ẋ_d = " << fmt(study.speeds.front(), "%.2f")
+     << " s runs at ẋ_d = " << common::tableNumber(study.speeds.front(), "%.2f")
      << " m/s, the study's objective over the last " << study.window << " hops.\n\n"
      << "| tuned set | mean cost | worst cost | falls | mean speed RMS [m/s] | mean pitch max [deg] |\n"
      << "|---|---|---|---|---|---|\n";
@@ -151,9 +146,9 @@ std::string compareHeldOut(const std::string& held_out_study, const std::vector<
       }
     }
     const double mean = sum / (falls + ok);
-    md << "| `" << dir << "` | " << fmt(mean) << " | " << fmt(worst) << " | " << falls << " of "
-       << falls + ok << " | " << fmt(ok ? rms / ok : NAN, "%.3f") << " | "
-       << fmt(ok ? pmax / ok * 180 / M_PI : NAN, "%.1f") << " |\n";
+    md << "| `" << dir << "` | " << common::tableNumber(mean) << " | " << common::tableNumber(worst) << " | " << falls << " of "
+       << falls + ok << " | " << common::tableNumber(ok ? rms / ok : NAN, "%.3f") << " | "
+       << common::tableNumber(ok ? pmax / ok * 180 / M_PI : NAN, "%.1f") << " |\n";
   }
   common::writeFileAtomic(out_md, md.str());
   return md.str();

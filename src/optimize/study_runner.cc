@@ -1,3 +1,5 @@
+#include "common/gnuplot.h"
+#include "common/text.h"
 #include "optimize/study_runner.h"
 
 #include <omp.h>
@@ -19,6 +21,7 @@
 #include "sim/run_output.h"
 #include "sim/speed_sweep.h"
 #include "common/process.h"
+#include "common/json_number.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -52,13 +55,6 @@ std::string hms(double s) {
     std::snprintf(b, sizeof b, "%dh%02dm%02ds", t / 3600, t / 60 % 60, t % 60);
   else
     std::snprintf(b, sizeof b, "%dm%02ds", t / 60, t % 60);
-  return b;
-}
-
-std::string fmt(double v, const char* f = "%.4g") {
-  if (!std::isfinite(v)) return "–";
-  char b[48];
-  std::snprintf(b, sizeof b, f, v);
   return b;
 }
 
@@ -113,7 +109,6 @@ Record toRecord(const std::vector<double>& u, const CandidateScore& c, double w)
   return r;
 }
 
-json nullable(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 double fromNullable(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
 
 json toJson(const Record& r) {
@@ -123,13 +118,13 @@ json toJson(const Record& r) {
           {"constraints", r.constraints},
           {"failed", r.failed},
           {"reason", r.reason},
-          {"speed_rms", nullable(r.speed_rms)},
-          {"mean_speed", nullable(r.mean_speed)},
-          {"period", nullable(r.period)},
-          {"pitch_min", nullable(r.pitch_min)},
-          {"pitch_max", nullable(r.pitch_max)},
-          {"cost_of_transport", nullable(r.cost_of_transport)},
-          {"spectral_radius", nullable(r.spectral_radius)}};
+          {"speed_rms", common::jsonNumber(r.speed_rms)},
+          {"mean_speed", common::jsonNumber(r.mean_speed)},
+          {"period", common::jsonNumber(r.period)},
+          {"pitch_min", common::jsonNumber(r.pitch_min)},
+          {"pitch_max", common::jsonNumber(r.pitch_max)},
+          {"cost_of_transport", common::jsonNumber(r.cost_of_transport)},
+          {"spectral_radius", common::jsonNumber(r.spectral_radius)}};
 }
 
 Record fromJson(const json& j) {
@@ -235,7 +230,7 @@ class Progress {
                            : (done >= budget_ ? 0.0 : NAN);
     if (!tty_ && done % 10 != 0 && done != budget_) return;
     std::fprintf(stderr, "%sstudy %s: eval %d/%d | best %s | failed %d | %s elapsed, ETA %s%s",
-                 tty_ ? "\r" : "", label_.c_str(), done, budget_, fmt(best, "%.5g").c_str(), failed,
+                 tty_ ? "\r" : "", label_.c_str(), done, budget_, common::tableNumber(best, "%.5g").c_str(), failed,
                  hms(el).c_str(), hms(eta).c_str(), tty_ ? "   " : "\n");
     std::fflush(stderr);
   }
@@ -253,7 +248,7 @@ class Progress {
 
 json metricsOf(const sim::SpeedRun& r, int window) {
   json j = sim::metricsJson(r.metrics);
-  j["speed_rms"] = nullable(speedRms(r.result.summary, r.desired_speed, window));
+  j["speed_rms"] = common::jsonNumber(speedRms(r.result.summary, r.desired_speed, window));
   return j;
 }
 
@@ -294,15 +289,15 @@ void convergencePlot(const std::string& dir, const std::vector<Record>& history,
   }
   common::writeFileAtomic(dir + "/convergence.dat", dat.str());
   const std::string gp =
-      "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" + dir +
-      "/convergence.png'\nset title '" + title +
-      "' noenhanced\nset grid\nset logscale y\nset xlabel 'evaluation'\n"
+      "set terminal pngcairo size 800,480 font 'Sans,10'\nset output " +
+      common::gnuplotQuoted(dir + "/convergence.png") + "\nset title " + common::gnuplotQuoted(title) +
+      " noenhanced\nset grid\nset logscale y\nset xlabel 'evaluation'\n"
       "set ylabel 'cost (penalized)'\nset key top right\n"
-      "plot '" + dir + "/convergence.dat' u 1:($4==0?$2:1/0) w p pt 7 ps 0.6 lc rgb '#7f7f7f' "
+      "plot " + common::gnuplotQuoted(dir + "/convergence.dat") + " u 1:($4==0?$2:1/0) w p pt 7 ps 0.6 lc rgb '#7f7f7f' "
       "t 'candidate', '' u 1:($4==1?$2:1/0) w p pt 2 ps 0.8 lc rgb '#d62728' t 'failed (fell)', "
       "'' u 1:3 w steps lw 2 lc rgb '#1f77b4' t 'best so far'\n";
   std::string err;
-  if (!sim::runGnuplot(gp, dir + "/convergence.gp", &err))
+  if (!common::runGnuplotScript(gp, dir + "/convergence.gp", &err))
     std::fprintf(stderr, "study: convergence plot: %s\n", err.c_str());
 }
 
@@ -389,7 +384,7 @@ std::string gitRevision(const std::string& dir) {
   // git without a shell: `dir` is one argument, never parsed.
   auto run = [&](std::vector<std::string> args) {
     args.insert(args.begin(), {"git", "-C", dir});
-    std::string out = common::captureProgram({args}).value_or("");
+    std::string out = common::captureProgram({args, "", ""}).value_or("");
     while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
     return out;
   };
@@ -437,7 +432,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
                        previous_info.value("model_hash", "") + "; run the study again");
     for (double v : opt.report_speeds)
       if (!findStudySpeed(study, v))
-        throw StudyError("--speed " + fmt(v) + ": not a speed of the study (its speeds: " +
+        throw StudyError("--speed " + common::tableNumber(v) + ": not a speed of the study (its speeds: " +
                          studySpeedList(study) + ")");
     // Every speed's record, and each re-reported best set, is read once here
     // so that a bad one is refused before anything is rewritten.
@@ -699,34 +694,34 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
         }
         summary["stability_method"] = toString(study.stability.method);
         if (study.stability.method == StabilityMethod::kRegression) {
-          summary["spectral_radius_lower"] = nullable(rho_lo);
-          summary["spectral_radius_upper"] = nullable(rho_hi);
+          summary["spectral_radius_lower"] = common::jsonNumber(rho_lo);
+          summary["spectral_radius_upper"] = common::jsonNumber(rho_hi);
           summary["spectral_radius_confidence"] = study.stability.regression.confidence;
         }
-        summary["spectral_radius"] = nullable(rho[1]);
+        summary["spectral_radius"] = common::jsonNumber(rho[1]);
         summary["spectral_radius_note"] = rho_note[1];
-        summary["start_spectral_radius"] = nullable(rho[0]);
+        summary["start_spectral_radius"] = common::jsonNumber(rho[0]);
         summary["start_spectral_radius_note"] = rho_note[0];
       }
       // comparison.md
       std::ostringstream md;
-      md << "# " << study.name << " at ẋ_d = " << fmt(speed, "%.2f")
+      md << "# " << study.name << " at ẋ_d = " << common::tableNumber(speed, "%.2f")
          << " m/s: start set against the tuned set\n\n"
          << "Start set `" << study.start_file << "`; tuned set `best_params.yaml` (evaluation "
          << best_eval << " of " << so.evaluations << ", " << study.algorithm.name << ", seed "
-         << study.algorithm.seed << "). Runs of " << fmt(study.acceptance.duration, "%.0f")
+         << study.algorithm.seed << "). Runs of " << common::tableNumber(study.acceptance.duration, "%.0f")
          << " s on the nominal model from the study's initial condition; metrics over the last "
          << study.window << " hops.\n\n| | start | tuned |\n|---|---|---|\n";
       auto row = [&](const std::string& name, const std::string& a, const std::string& b) {
         md << "| " << name << " | " << a << " | " << b << " |\n";
       };
-      row("study cost (penalized)", fmt(start_penalized), fmt(best_penalized));
+      row("study cost (penalized)", common::tableNumber(start_penalized), common::tableNumber(best_penalized));
       auto outcome = [](const sim::SpeedRun& r) {
         return r.metrics.fell ? "fell: " + r.metrics.fall_detail : std::string("no fall");
       };
       row("outcome", outcome(runs[0]), outcome(runs[1]));
       auto m = [&](auto get, const char* f) {
-        return std::make_pair(fmt(get(runs[0]), f), fmt(get(runs[1]), f));
+        return std::make_pair(common::tableNumber(get(runs[0]), f), common::tableNumber(get(runs[1]), f));
       };
       auto add = [&](const std::string& n, std::pair<std::string, std::string> p) {
         row(n, p.first, p.second);
@@ -749,17 +744,17 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
         row("spectral radius" + std::string(study.stability.method == StabilityMethod::kRegression
                                                 ? " (regression; tuned: with its bootstrap interval)"
                                                 : ""),
-            rho_note[0].empty() ? fmt(rho[0]) : "– (" + rho_note[0] + ")",
-            rho_note[1].empty() ? fmt(rho[1]) + (std::isfinite(rho_hi) ? " [" + fmt(rho_lo) + ", " +
-                                                                             fmt(rho_hi) + "]"
+            rho_note[0].empty() ? common::tableNumber(rho[0]) : "– (" + rho_note[0] + ")",
+            rho_note[1].empty() ? common::tableNumber(rho[1]) + (std::isfinite(rho_hi) ? " [" + common::tableNumber(rho_lo) + ", " +
+                                                                             common::tableNumber(rho_hi) + "]"
                                                                        : "")
                                 : "– (" + rho_note[1] + ")");
       md << "\n## Tuned values\n\n| parameter | start | tuned | bounds | scale |\n|---|---|---|---|---|\n";
       for (size_t i = 0; i < study.parameters.size(); ++i) {
         const auto& p = study.parameters[i];
-        md << "| " << p.key << " | " << fmt(start.*(field(p.key).member), "%.5g") << " | "
-           << fmt(so.best_values[i], "%.5g") << " | [" << fmt(p.lower, "%.4g") << ", "
-           << fmt(p.upper, "%.4g") << "] | " << (p.log_scale ? "log" : "linear") << " |\n";
+        md << "| " << p.key << " | " << common::tableNumber(start.*(field(p.key).member), "%.5g") << " | "
+           << common::tableNumber(so.best_values[i], "%.5g") << " | [" << common::tableNumber(p.lower, "%.4g") << ", "
+           << common::tableNumber(p.upper, "%.4g") << "] | " << (p.log_scale ? "log" : "linear") << " |\n";
       }
       md << "\n![convergence](convergence.png)\n";
       if (opt.report_stability) md << "\nStability report: [stability/stability.md](stability/stability.md)\n";
@@ -783,11 +778,11 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
        << study.algorithm.name << ", " << study.algorithm.max_evaluations
        << " evaluations each"
        << (study.warm_start ? ", each speed started from the best set of the nearest speed tuned before it" : "")
-       << "). Acceptance runs of " << fmt(study.acceptance.duration, "%.0f") << " s.\n\n"
+       << "). Acceptance runs of " << common::tableNumber(study.acceptance.duration, "%.0f") << " s.\n\n"
        << "| ẋ_d [m/s] | outcome | mean speed [m/s] | speed RMS [m/s] | period [s] | pitch [deg] "
           "| CoT | "
        << (study.stability.method == StabilityMethod::kRegression
-               ? "spectral radius [" + fmt(100 * study.stability.regression.confidence, "%.0f") +
+               ? "spectral radius [" + common::tableNumber(100 * study.stability.regression.confidence, "%.0f") +
                      " % interval], reduced map"
                : std::string("spectral radius"))
        << " | folder |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -797,14 +792,14 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       auto g = [&](const char* k) { return a.is_object() ? fromNullable(a[k]) : NAN; };
       const bool fell = a.is_object() && a.value("fell", true);
       const double rho = s.summary.contains("spectral_radius") ? fromNullable(s.summary["spectral_radius"]) : NAN;
-      md << "| " << fmt(s.speed, "%.2f") << " | " << (a.is_object() ? (fell ? "fell" : "no fall") : "–")
-         << " | " << fmt(g("mean_speed"), "%.3f") << " | " << fmt(g("speed_rms"), "%.3f") << " | "
-         << fmt(g("mean_period"), "%.3f") << " | " << fmt(g("pitch_min") * 180 / M_PI, "%.1f")
-         << " … " << fmt(g("pitch_max") * 180 / M_PI, "%.1f") << " | "
-         << fmt(g("cost_of_transport"), "%.2f") << " | " << fmt(rho, "%.3f")
+      md << "| " << common::tableNumber(s.speed, "%.2f") << " | " << (a.is_object() ? (fell ? "fell" : "no fall") : "–")
+         << " | " << common::tableNumber(g("mean_speed"), "%.3f") << " | " << common::tableNumber(g("speed_rms"), "%.3f") << " | "
+         << common::tableNumber(g("mean_period"), "%.3f") << " | " << common::tableNumber(g("pitch_min") * 180 / M_PI, "%.1f")
+         << " … " << common::tableNumber(g("pitch_max") * 180 / M_PI, "%.1f") << " | "
+         << common::tableNumber(g("cost_of_transport"), "%.2f") << " | " << common::tableNumber(rho, "%.3f")
          << (s.summary.contains("spectral_radius_upper") && std::isfinite(rho)
-                 ? " [" + fmt(fromNullable(s.summary["spectral_radius_lower"]), "%.2f") + ", " +
-                       fmt(fromNullable(s.summary["spectral_radius_upper"]), "%.2f") + "]"
+                 ? " [" + common::tableNumber(fromNullable(s.summary["spectral_radius_lower"]), "%.2f") + ", " +
+                       common::tableNumber(fromNullable(s.summary["spectral_radius_upper"]), "%.2f") + "]"
                  : std::string())
          << (s.summary.contains("spectral_radius_first_cloud") && std::isfinite(rho) ? " ¹" : "")
          << " | ["
@@ -825,9 +820,9 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     for (const SpeedOutcome* sp : by_speed) {
       if (!sp->summary.contains("spectral_radius_first_cloud")) continue;
       const json& f = sp->summary["spectral_radius_first_cloud"];
-      second += (second.empty() ? "" : "; ") + fmt(sp->speed, "%.2f") + " m/s: " +
-                fmt(fromNullable(f["spectral_radius"]), "%.3f") + " [" +
-                fmt(fromNullable(f["lower"]), "%.2f") + ", " + fmt(fromNullable(f["upper"]), "%.2f") +
+      second += (second.empty() ? "" : "; ") + common::tableNumber(sp->speed, "%.2f") + " m/s: " +
+                common::tableNumber(fromNullable(f["spectral_radius"]), "%.3f") + " [" +
+                common::tableNumber(fromNullable(f["lower"]), "%.2f") + ", " + common::tableNumber(fromNullable(f["upper"]), "%.2f") +
                 "] with " + std::to_string(f["pairs"].get<int>()) + " pairs";
     }
     if (!second.empty())
@@ -854,11 +849,11 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
         fastest_rms = fromNullable(a["speed_rms"]);
       }
     }
-    md << "\n**Reach:** every desired speed up to " << fmt(reach, "%.2f")
-       << " m/s hops for " << fmt(study.acceptance.duration, "%.0f")
+    md << "\n**Reach:** every desired speed up to " << common::tableNumber(reach, "%.2f")
+       << " m/s hops for " << common::tableNumber(study.acceptance.duration, "%.0f")
        << " s without falling; the fastest achieved mean speed of a gait that did not fall is "
-       << fmt(fastest, "%.2f") << " m/s (at ẋ_d = " << fmt(fastest_at, "%.2f")
-       << " m/s, per-hop RMS error " << fmt(fastest_rms, "%.2f") << " m/s).\n";
+       << common::tableNumber(fastest, "%.2f") << " m/s (at ẋ_d = " << common::tableNumber(fastest_at, "%.2f")
+       << " m/s, per-hop RMS error " << common::tableNumber(fastest_rms, "%.2f") << " m/s).\n";
     md << "\n![library](library.png)\n";
     common::writeFileAtomic(opt.out + "/library.md", md.str());
     common::writeFileAtomic(opt.out + "/library.dat", dat.str());
@@ -867,10 +862,10 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     // right axis where a speed has a period-one cycle, with its interval as
     // bars when it has one, against the line ρ = 1. The key goes below the
     // plot, clear of the points.
-    const std::string d = "'" + opt.out + "/library.dat'";
+    const std::string d = common::gnuplotQuoted(opt.out + "/library.dat");
     std::string gp =
-        "set terminal pngcairo size 800,480 font 'Sans,10'\nset output '" + opt.out +
-        "/library.png'\nset grid\nset key below horizontal noenhanced\nset xlabel 'desired speed [m/s]'\n"
+        "set terminal pngcairo size 800,480 font 'Sans,10'\nset output " +
+        common::gnuplotQuoted(opt.out + "/library.png") + "\nset grid\nset key below horizontal noenhanced\nset xlabel 'desired speed [m/s]'\n"
         "set ylabel 'achieved mean speed [m/s]'\nset xrange [-0.1:*]\nset yrange [*:*]\n";
     std::string plot = "plot x w l dt 2 lc rgb '#7f7f7f' t 'achieved = desired', " + d +
                        " u 1:($4==0?$2:1/0):3 w yerrorbars pt 7 lc rgb '#1f77b4' "
@@ -884,7 +879,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
       plot += ", 1 axes x1y2 w l dt 3 lc rgb '#2ca02c' t 'radius 1'";
     }
     std::string err;
-    if (!sim::runGnuplot(gp + plot + "\n", opt.out + "/library.gp", &err))
+    if (!common::runGnuplotScript(gp + plot + "\n", opt.out + "/library.gp", &err))
       std::fprintf(stderr, "study: library plot: %s\n", err.c_str());
   }
   if (!opt.report_only) {  // a re-report leaves the search's checkpoint and timings alone

@@ -1,4 +1,5 @@
 #include "poincare/poincare.h"
+#include "common/json_number.h"
 
 #include <cmath>
 #include <utility>
@@ -9,21 +10,20 @@ namespace {
 
 using nlohmann::json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json complexJson(const std::complex<double>& z) {
-  return {{"re", number(z.real())}, {"im", number(z.imag())}};
+  return {{"re", common::jsonNumber(z.real())}, {"im", common::jsonNumber(z.imag())}};
 }
 
 json vectorJson(const ::Eigen::VectorXd& v) {
   json a = json::array();
-  for (int i = 0; i < v.size(); ++i) a.push_back(number(v[i]));
+  for (int i = 0; i < v.size(); ++i) a.push_back(common::jsonNumber(v[i]));
   return a;
 }
 
 json doublesJson(const std::vector<double>& v) {
   json a = json::array();
-  for (double d : v) a.push_back(number(d));
+  for (double d : v) a.push_back(common::jsonNumber(d));
   return a;
 }
 
@@ -36,11 +36,11 @@ json multiplierJson(const Multiplier& m, const std::vector<std::string>& names) 
   }
   json largest = json::array();
   for (const auto& c : m.largest)
-    largest.push_back({{"name", c.name}, {"re", number(c.value.real())},
-                       {"im", number(c.value.imag())}, {"abs", number(std::abs(c.value))}});
-  return {{"re", number(m.value.real())},
-          {"im", number(m.value.imag())},
-          {"modulus", number(m.modulus)},
+    largest.push_back({{"name", c.name}, {"re", common::jsonNumber(c.value.real())},
+                       {"im", common::jsonNumber(c.value.imag())}, {"abs", common::jsonNumber(std::abs(c.value))}});
+  return {{"re", common::jsonNumber(m.value.real())},
+          {"im", common::jsonNumber(m.value.imag())},
+          {"modulus", common::jsonNumber(m.modulus)},
           {"class", m.label},
           {"eigenvector_scaled", vec},
           {"eigenvector", vec_units},
@@ -52,7 +52,7 @@ json multiplierJson(const Multiplier& m, const std::vector<std::string>& names) 
 json namedJson(const ::Eigen::VectorXd& v, const std::vector<std::string>& names) {
   json o = json::object();
   for (int i = 0; i < v.size() && i < static_cast<int>(names.size()); ++i)
-    o[names[static_cast<std::size_t>(i)]] = number(v[i]);
+    o[names[static_cast<std::size_t>(i)]] = common::jsonNumber(v[i]);
   return o;
 }
 
@@ -107,7 +107,7 @@ json toJson(const LimitCycleReport& r) {
   json states = json::array();
   for (std::size_t i = 0; i < r.names.size(); ++i)
     states.push_back({{"name", r.names[i]},
-                      {"scale", number(i < static_cast<std::size_t>(r.scales.size())
+                      {"scale", common::jsonNumber(i < static_cast<std::size_t>(r.scales.size())
                                            ? r.scales[static_cast<int>(i)]
                                            : NAN)}});
   j["states"] = states;
@@ -120,17 +120,17 @@ json toJson(const LimitCycleReport& r) {
                       {"message", fp.message},
                       {"x", namedJson(fp.x, r.names)},
                       {"image", namedJson(fp.image, r.names)},
-                      {"residual", number(fp.residual)},
+                      {"residual", common::jsonNumber(fp.residual)},
                       {"residual_history", doublesJson(fp.residual_history)},
                       {"pre_iterations", fp.pre_iterations},
                       {"newton_iterations", fp.iterations},
                       {"map_evaluations", fp.evaluations},
                       {"held", fp.held}};
-  j["period"] = number(fp.period);
-  j["residual"] = number(fp.residual);
+  j["period"] = common::jsonNumber(fp.period);
+  j["residual"] = common::jsonNumber(fp.residual);
 
   if (r.jacobian.ok) {
-    j["jacobian"] = {{"epsilon", number(r.jacobian.epsilon)},
+    j["jacobian"] = {{"epsilon", common::jsonNumber(r.jacobian.epsilon)},
                      {"steps", namedJson(r.jacobian.steps, r.names)},
                      {"matrix", matrixJson(r.jacobian.jacobian)},
                      {"scaled", matrixJson(r.jacobian.scaled)},
@@ -141,12 +141,12 @@ json toJson(const LimitCycleReport& r) {
     json mult = json::array();
     for (const auto& m : f.multipliers) mult.push_back(multiplierJson(m, r.names));
     j["multipliers"] = mult;
-    j["spectral_radius"] = number(f.spectral_radius);
-    j["spectral_radius_excluding_neutral"] = number(f.spectral_radius_excluding_neutral);
+    j["spectral_radius"] = common::jsonNumber(f.spectral_radius);
+    j["spectral_radius_excluding_neutral"] = common::jsonNumber(f.spectral_radius_excluding_neutral);
     j["verdict"] = toString(f.verdict);
     j["neutral_expected"] = f.neutral_expected;
     j["neutral_found"] = f.neutral_found;
-    j["modal_condition"] = number(f.modal_condition);
+    j["modal_condition"] = common::jsonNumber(f.modal_condition);
     j["warnings"] = f.warnings;
     j["dominant"] = f.dominant >= 0
                         ? multiplierJson(f.multipliers[static_cast<std::size_t>(f.dominant)], r.names)
@@ -158,11 +158,11 @@ json toJson(const LimitCycleReport& r) {
     for (const auto& z : s.large_multipliers) large.push_back(complexJson(z));
     j["step_size_study"] = {{"ok", s.ok},
                             {"failure", s.failure},
-                            {"epsilon_small", number(s.small.epsilon)},
-                            {"epsilon_large", number(s.large.epsilon)},
-                            {"matrix_disagreement", number(s.matrix_disagreement)},
-                            {"multiplier_disagreement", number(s.multiplier_disagreement)},
-                            {"spectral_radius_disagreement", number(s.spectral_radius_disagreement)},
+                            {"epsilon_small", common::jsonNumber(s.small.epsilon)},
+                            {"epsilon_large", common::jsonNumber(s.large.epsilon)},
+                            {"matrix_disagreement", common::jsonNumber(s.matrix_disagreement)},
+                            {"multiplier_disagreement", common::jsonNumber(s.multiplier_disagreement)},
+                            {"spectral_radius_disagreement", common::jsonNumber(s.spectral_radius_disagreement)},
                             {"multipliers_large_step", large}};
   }
   if (r.decay_done) {
@@ -173,18 +173,18 @@ json toJson(const LimitCycleReport& r) {
                       {"ok", t.ok},
                       {"failure", t.failure},
                       {"strides_used", t.strides_used},
-                      {"measured", number(t.measured)},
-                      {"measured_state_norm", number(t.measured_state_norm)},
+                      {"measured", common::jsonNumber(t.measured)},
+                      {"measured_state_norm", common::jsonNumber(t.measured_state_norm)},
                       {"deviation", doublesJson(t.deviation)},
                       {"modal_deviation", doublesJson(t.modal_deviation)}});
     j["decay"] = {{"ok", d.ok},
                   {"failure", d.failure},
                   {"dominant", complexJson(d.dominant)},
-                  {"predicted", number(d.predicted)},
-                  {"measured", number(d.measured)},
-                  {"measured_state_norm", number(d.measured_state_norm)},
-                  {"fitted", number(d.fitted)},
-                  {"relative_error", number(d.relative_error)},
+                  {"predicted", common::jsonNumber(d.predicted)},
+                  {"measured", common::jsonNumber(d.measured)},
+                  {"measured_state_norm", common::jsonNumber(d.measured_state_norm)},
+                  {"fitted", common::jsonNumber(d.fitted)},
+                  {"relative_error", common::jsonNumber(d.relative_error)},
                   {"modal_norm", d.modal},
                   {"perturbation", namedJson(d.direction, r.names)},
                   {"trajectories", traj}};
@@ -198,11 +198,11 @@ json toJson(const BasinTable& t, const std::vector<std::string>& names) {
     points.push_back({{"offsets", doublesJson(p.offsets)},
                       {"recovered", p.recovered},
                       {"strides", p.strides},
-                      {"final_distance", number(p.final_distance)},
+                      {"final_distance", common::jsonNumber(p.final_distance)},
                       {"failure", p.failure}});
   return {{"axes", t.axes},
           {"fixed_point", namedJson(t.fixed_point, names)},
-          {"tolerance", number(t.tolerance)},
+          {"tolerance", common::jsonNumber(t.tolerance)},
           {"max_strides", t.max_strides},
           {"starts", t.points.size()},
           {"recovered", t.recovered},

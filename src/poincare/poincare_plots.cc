@@ -10,18 +10,12 @@
 #include <sstream>
 
 #include "common/atomic_file.h"
-#include "common/process.h"
+#include "common/gnuplot.h"
+#include "common/text.h"
 
 namespace hoptune::poincare {
 
 namespace {
-
-// Quoting for a gnuplot single-quoted string ('' is a literal quote).
-std::string gnuplotQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
 
 // Writes the data and the script, then runs gnuplot from `dir` so that the
 // script refers to its files by name only.
@@ -36,17 +30,9 @@ PlotResult render(const std::string& dir, const std::string& stem, const std::st
     r.message = e.what();
     return r;
   }
-  if (!common::programOnPath("gnuplot")) {
-    r.message = "gnuplot is not installed (apt-get install gnuplot-nox)";
-    return r;
-  }
-  const std::string log = stem + ".gp.log";
-  // No shell: gnuplot starts in `dir` with the script's name as its argument.
-  if (common::runProgram({{"gnuplot", stem + ".gp"}, dir, dir + "/" + log}) != 0) {
-    r.message = "gnuplot failed, see " + dir + "/" + log;
-    return r;
-  }
-  std::remove((dir + "/" + log).c_str());
+  // gnuplot starts in `dir`, so the script names its files without a path.
+  r.message = common::runGnuplot(stem + ".gp", dir);
+  if (!r.message.empty()) return r;
   r.png = dir + "/" + stem + ".png";
   struct stat st {};
   if (stat(r.png.c_str(), &st) != 0 || st.st_size == 0) {
@@ -80,11 +66,11 @@ PlotResult writeMultiplierPlot(const FloquetResult& floquet, const std::string& 
          << classIndex(m.kind) << "\n";
     extent = std::max(extent, 1.1 * m.modulus);
   }
-  const std::string f = gnuplotQuote(stem + ".dat");
+  const std::string f = common::gnuplotQuoted(stem + ".dat");
   std::ostringstream gp;
   gp << "set terminal pngcairo size 700,700 font 'Sans,10'\n"
-     << "set output " << gnuplotQuote(stem + ".png") << "\n"
-     << "set title " << gnuplotQuote(title + " (spectral radius excl. neutral " +
+     << "set output " << common::gnuplotQuoted(stem + ".png") << "\n"
+     << "set title " << common::gnuplotQuoted(title + " (spectral radius excl. neutral " +
                                      std::to_string(floquet.spectral_radius_excluding_neutral) +
                                      ", " + toString(floquet.verdict) + ")")
      << "\n"
@@ -115,11 +101,11 @@ PlotResult writeDecayPlot(const DecayCheck& decay, const std::string& dir,
     }
     data << "\n\n";
   }
-  const std::string f = gnuplotQuote(stem + ".dat");
+  const std::string f = common::gnuplotQuoted(stem + ".dat");
   std::ostringstream gp;
   gp << "set terminal pngcairo size 800,550 font 'Sans,10'\n"
-     << "set output " << gnuplotQuote(stem + ".png") << "\n"
-     << "set title " << gnuplotQuote(title + ": predicted |lambda| " + std::to_string(decay.predicted) +
+     << "set output " << common::gnuplotQuoted(stem + ".png") << "\n"
+     << "set title " << common::gnuplotQuoted(title + ": predicted |lambda| " + std::to_string(decay.predicted) +
                                      ", measured " + std::to_string(decay.measured))
      << "\n"
      << "set logscale y\nset format y '10^{%L}'\nset grid\nset xlabel 'stride k'\n"
@@ -147,13 +133,13 @@ PlotResult writeBasinPlot(const BasinTable& table, const std::string& dir,
     if (table.axes.size() == 1) data << "0 ";
     data << (p.recovered ? 0 : (p.failure.empty() ? 1 : 2)) << "\n";
   }
-  const std::string f = gnuplotQuote(stem + ".dat");
-  const std::string x = gnuplotQuote("offset of " + table.axes[0]);
-  const std::string y = table.axes.size() > 1 ? gnuplotQuote("offset of " + table.axes[1]) : "''";
+  const std::string f = common::gnuplotQuoted(stem + ".dat");
+  const std::string x = common::gnuplotQuoted("offset of " + table.axes[0]);
+  const std::string y = table.axes.size() > 1 ? common::gnuplotQuoted("offset of " + table.axes[1]) : "''";
   std::ostringstream gp;
   gp << "set terminal pngcairo size 750,650 font 'Sans,10'\n"
-     << "set output " << gnuplotQuote(stem + ".png") << "\n"
-     << "set title " << gnuplotQuote(title + " (" + std::to_string(table.recovered) + "/" +
+     << "set output " << common::gnuplotQuoted(stem + ".png") << "\n"
+     << "set title " << common::gnuplotQuoted(title + " (" + std::to_string(table.recovered) + "/" +
                                      std::to_string(table.points.size()) + " recovered)")
      << "\n"
      << "set xlabel " << x << "\nset ylabel " << y << "\nset grid\nset key outside bottom center horizontal\n"

@@ -8,6 +8,7 @@
 
 #include "common/checksum.h"
 #include "common/exact_number.h"
+#include "common/text.h"
 
 namespace hoptune::robot {
 namespace {
@@ -43,15 +44,6 @@ void checkMetadata(const std::string& key, const std::string& value, const std::
       refuse(source, "field '" + key + "' contains a control character");
     }
   }
-}
-
-std::string quoted(const std::string& value) {
-  std::string text = "\"";
-  for (const char c : value) {
-    if (c == '"' || c == '\\') text += '\\';
-    text += c;
-  }
-  return text + "\"";
 }
 
 // One {value, unit} entry of the limits or params section.
@@ -254,22 +246,22 @@ std::string hardwareParamsToText(const HardwareParams& hw) {
       "# Do not edit: the checksum on the last line covers every byte above it.\n"
       "# SI units; each value is the shortest decimal that reads back exactly.\n";
   text += "schema_version: " + std::to_string(kHardwareSchemaVersion) + "\n";
-  text += "robot_model: " + quoted(hw.robot_model) + "\n";
-  text += "model_file: " + quoted(hw.model_file) + "\n";
-  text += "model_hash: " + quoted(hw.model_hash) + "\n";
-  text += "source_study: " + quoted(hw.source_study) + "\n";
-  text += "git_revision: " + quoted(hw.git_revision) + "\n";
+  text += "robot_model: " + common::yamlQuoted(hw.robot_model) + "\n";
+  text += "model_file: " + common::yamlQuoted(hw.model_file) + "\n";
+  text += "model_hash: " + common::yamlQuoted(hw.model_hash) + "\n";
+  text += "source_study: " + common::yamlQuoted(hw.source_study) + "\n";
+  text += "git_revision: " + common::yamlQuoted(hw.git_revision) + "\n";
   text += "limits:\n";
   for (const HardwareLimitField& field : kHardwareLimitFields) {
     text += std::string("  ") + field.key + ": {value: " + common::formatExact(hw.limits.*(field.member)) +
-            ", unit: " + quoted(field.unit) + "}\n";
+            ", unit: " + common::yamlQuoted(field.unit) + "}\n";
   }
   text += "params:\n";
   for (const controller::FsmParamField& field : controller::kFsmParamFields) {
     text += std::string("  ") + field.key + ": {value: " + common::formatExact(hw.params.*(field.member)) +
-            ", unit: " + quoted(field.unit) + "}\n";
+            ", unit: " + common::yamlQuoted(field.unit) + "}\n";
   }
-  text += std::string(kChecksumKey) + quoted(hardwareChecksum(text)) + "\n";
+  text += std::string(kChecksumKey) + common::yamlQuoted(hardwareChecksum(text)) + "\n";
   return text;
 }
 

@@ -1,4 +1,5 @@
 #include "sim/model_params.h"
+#include "common/exact_number.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -133,17 +134,6 @@ std::string choiceList(const Choice& c) {
   return list;
 }
 
-/// Shortest decimal form that reads back to the same double.
-std::string formatNumber(double v) {
-  char buf[400];
-  const double a = std::abs(v);
-  // Plain digits for everyday magnitudes (14000000, not 1.4e+07).
-  const auto r = (a >= 1e-3 && a < 1e9)
-                     ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)
-                     : std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 std::string rangeText(const Field& f) {
   std::ostringstream os;
   os << (f.lo_open ? "(" : "[") << f.lo << ", " << f.hi << (f.hi_open ? ")" : "]")
@@ -166,21 +156,21 @@ void checkRules(const ModelParams& p, const std::string& origin) {
   const auto& h = p.hydraulics;
   const auto& l = p.leg;
   if (h.rod_diameter >= h.bore_diameter)
-    fail(origin, "key 'hydraulics.rod_diameter' = " + formatNumber(h.rod_diameter) +
+    fail(origin, "key 'hydraulics.rod_diameter' = " + common::formatExactPlain(h.rod_diameter) +
                      " must be smaller than hydraulics.bore_diameter = " +
-                     formatNumber(h.bore_diameter));
+                     common::formatExactPlain(h.bore_diameter));
   if (h.relief_pressure <= h.supply_pressure)
-    fail(origin, "key 'hydraulics.relief_pressure' = " + formatNumber(h.relief_pressure) +
+    fail(origin, "key 'hydraulics.relief_pressure' = " + common::formatExactPlain(h.relief_pressure) +
                      " must exceed hydraulics.supply_pressure = " +
-                     formatNumber(h.supply_pressure));
+                     common::formatExactPlain(h.supply_pressure));
   if (h.vapour_pressure >= h.tank_pressure)
-    fail(origin, "key 'hydraulics.vapour_pressure' = " + formatNumber(h.vapour_pressure) +
+    fail(origin, "key 'hydraulics.vapour_pressure' = " + common::formatExactPlain(h.vapour_pressure) +
                      " must be below hydraulics.tank_pressure = " +
-                     formatNumber(h.tank_pressure));
+                     common::formatExactPlain(h.tank_pressure));
   auto checkOrder = [&](const char* lo_key, double lo, const char* hi_key, double hi) {
     if (lo >= hi)
-      fail(origin, std::string("key 'leg.") + lo_key + "' = " + formatNumber(lo) +
-                       " must be below leg." + hi_key + " = " + formatNumber(hi));
+      fail(origin, std::string("key 'leg.") + lo_key + "' = " + common::formatExactPlain(lo) +
+                       " must be below leg." + hi_key + " = " + common::formatExactPlain(hi));
   };
   checkOrder("hip_min", l.hip_min, "hip_max", l.hip_max);
   checkOrder("knee_min", l.knee_min, "knee_max", l.knee_max);
@@ -189,8 +179,8 @@ void checkRules(const ModelParams& p, const std::string& origin) {
   auto checkStroke = [&](const char* joint, double range) {
     const double need = h.moment_arm * range + 2 * h.stroke_margin;
     if (need > h.stroke)
-      fail(origin, std::string("key 'hydraulics.stroke' = ") + formatNumber(h.stroke) +
-                       " is shorter than the " + joint + " travel needs (" + formatNumber(need) +
+      fail(origin, std::string("key 'hydraulics.stroke' = ") + common::formatExactPlain(h.stroke) +
+                       " is shorter than the " + joint + " travel needs (" + common::formatExactPlain(need) +
                        " m = moment_arm * joint range + 2 * stroke_margin)");
   };
   checkStroke("hip", l.hip_max - l.hip_min);
@@ -198,8 +188,8 @@ void checkRules(const ModelParams& p, const std::string& origin) {
   // The body's inertia about its CM must stay positive (parallel-axis theorem).
   const double c2 = p.body.com_x * p.body.com_x + p.body.com_z * p.body.com_z;
   if (p.body.inertia_about_hip <= p.body.mass * c2)
-    fail(origin, "key 'body.inertia_about_hip' = " + formatNumber(p.body.inertia_about_hip) +
-                     " must exceed body.mass * |com|^2 = " + formatNumber(p.body.mass * c2));
+    fail(origin, "key 'body.inertia_about_hip' = " + common::formatExactPlain(p.body.inertia_about_hip) +
+                     " must exceed body.mass * |com|^2 = " + common::formatExactPlain(p.body.mass * c2));
 }
 
 }  // namespace
@@ -217,7 +207,7 @@ double HydraulicParams::flowGain() const {
 void validate(const ModelParams& params, const std::string& origin) {
   forEachField(const_cast<ModelParams&>(params), [&](const Field& f, double& v) {
     if (!inRange(f, v))
-      fail(origin, std::string("key '") + f.section + "." + f.key + "' = " + formatNumber(v) +
+      fail(origin, std::string("key '") + f.section + "." + f.key + "' = " + common::formatExactPlain(v) +
                        " is outside the valid range " + rangeText(f));
   });
   checkRules(params, origin);
@@ -286,7 +276,7 @@ ModelParams parseModelParams(const std::string& yaml_text, const std::string& or
                        "' is not a number (valid range " + rangeText(f) + ")");
     }
     if (!inRange(f, v))
-      fail(origin, "key '" + full + "' = " + formatNumber(v) + " is outside the valid range " +
+      fail(origin, "key '" + full + "' = " + common::formatExactPlain(v) + " is outside the valid range " +
                        rangeText(f));
   });
   checkRules(p, origin);
@@ -313,7 +303,7 @@ std::string toYaml(const ModelParams& params) {
         if (section == c.section) os << "  " << c.key << ": " << c.names.at(index) << "\n";
       });
     }
-    os << "  " << f.key << ": " << formatNumber(v) << "  # " << f.unit << "\n";
+    os << "  " << f.key << ": " << common::formatExactPlain(v) << "  # " << f.unit << "\n";
   });
   return os.str();
 }

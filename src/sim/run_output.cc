@@ -1,13 +1,14 @@
 #include "sim/run_output.h"
 
-#include "common/process.h"
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
 #include "common/atomic_file.h"
+#include "common/gnuplot.h"
+#include "common/json_number.h"
+#include "common/text.h"
 
 namespace hoptune::sim {
 namespace {
@@ -72,9 +73,6 @@ const Column kColumns[] = {
     {"phase", [](const Sample& s) { return static_cast<double>(s.phase); }},
 };
 
-nlohmann::json numberOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 }  // namespace
 
@@ -112,19 +110,19 @@ nlohmann::json summaryJson(const RunSummary& sum) {
   j["realtime_factor"] = sum.realtime_factor;
   nlohmann::json hops = nlohmann::json::array();
   for (const auto& h : sum.hops) {
-    hops.push_back({{"touchdown", numberOrNull(h.touchdown)},
-                    {"bottom", numberOrNull(h.bottom)},
-                    {"lift_off", numberOrNull(h.lift_off)},
-                    {"apex", numberOrNull(h.apex)},
-                    {"next_touchdown", numberOrNull(h.next_touchdown)},
-                    {"apex_height", numberOrNull(h.apex_height)},
-                    {"bottom_height", numberOrNull(h.bottom_height)},
-                    {"period", numberOrNull(h.period())},
-                    {"stance_time", numberOrNull(h.stance_time())},
-                    {"forward_speed", numberOrNull(h.forward_speed)},
-                    {"pitch_min", numberOrNull(h.pitch_min)},
-                    {"pitch_max", numberOrNull(h.pitch_max)},
-                    {"supply_energy", numberOrNull(h.supply_energy)}});
+    hops.push_back({{"touchdown", common::jsonNumber(h.touchdown)},
+                    {"bottom", common::jsonNumber(h.bottom)},
+                    {"lift_off", common::jsonNumber(h.lift_off)},
+                    {"apex", common::jsonNumber(h.apex)},
+                    {"next_touchdown", common::jsonNumber(h.next_touchdown)},
+                    {"apex_height", common::jsonNumber(h.apex_height)},
+                    {"bottom_height", common::jsonNumber(h.bottom_height)},
+                    {"period", common::jsonNumber(h.period())},
+                    {"stance_time", common::jsonNumber(h.stance_time())},
+                    {"forward_speed", common::jsonNumber(h.forward_speed)},
+                    {"pitch_min", common::jsonNumber(h.pitch_min)},
+                    {"pitch_max", common::jsonNumber(h.pitch_max)},
+                    {"supply_energy", common::jsonNumber(h.supply_energy)}});
   }
   j["per_hop"] = hops;
   j["apex_times"] = sum.apex_times;
@@ -137,15 +135,15 @@ nlohmann::json metricsJson(const GaitMetrics& m) {
           {"end_reason", m.end_reason},
           {"fall_detail", m.fall_detail},
           {"duration", m.duration},
-          {"mean_speed", numberOrNull(m.mean_speed)},
-          {"speed_error", numberOrNull(m.speed_error)},
-          {"mean_period", numberOrNull(m.mean_period)},
-          {"mean_stance_time", numberOrNull(m.mean_stance_time)},
-          {"mean_apex_height", numberOrNull(m.mean_apex_height)},
-          {"pitch_min", numberOrNull(m.pitch_min)},
-          {"pitch_max", numberOrNull(m.pitch_max)},
-          {"supply_energy_per_hop", numberOrNull(m.supply_energy_per_hop)},
-          {"cost_of_transport", numberOrNull(m.cost_of_transport)},
+          {"mean_speed", common::jsonNumber(m.mean_speed)},
+          {"speed_error", common::jsonNumber(m.speed_error)},
+          {"mean_period", common::jsonNumber(m.mean_period)},
+          {"mean_stance_time", common::jsonNumber(m.mean_stance_time)},
+          {"mean_apex_height", common::jsonNumber(m.mean_apex_height)},
+          {"pitch_min", common::jsonNumber(m.pitch_min)},
+          {"pitch_max", common::jsonNumber(m.pitch_max)},
+          {"supply_energy_per_hop", common::jsonNumber(m.supply_energy_per_hop)},
+          {"cost_of_transport", common::jsonNumber(m.cost_of_transport)},
           {"steady", m.steady},
           {"hops_to_converge", m.hops_to_converge}};
 }
@@ -160,32 +158,16 @@ nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
   return j;
 }
 
-bool runGnuplot(const std::string& script, const std::string& script_path, std::string* error) {
-  if (!common::programOnPath("gnuplot")) {
-    if (error) *error = "gnuplot is not installed (apt-get install gnuplot-nox)";
-    return false;
-  }
-  common::writeFileAtomic(script_path, script);
-  // No shell: the script's path goes to gnuplot as one argument.
-  if (common::runProgram({{"gnuplot", script_path}, "", script_path + ".log"}) != 0) {
-    if (error) *error = "gnuplot failed, see " + script_path + ".log";
-    return false;
-  }
-  std::remove((script_path + ".log").c_str());
-  std::remove(script_path.c_str());
-  return true;
-}
-
 bool writeRunPlots(const std::string& dir, const std::string& title, std::string* error) {
   // Layout of the paper's Fig. 21: one column of states against time.
   std::ostringstream gp;
   gp << "set datafile separator ','\n"
      << "set terminal pngcairo size 900,1500 font 'Sans,9' noenhanced\n"
-     << "set output '" << dir << "/states.png'\n"
-     << "set multiplot layout 9,1 title '" << title << "'\n"
+     << "set output " << common::gnuplotQuoted(dir + "/states.png") << "\n"
+     << "set multiplot layout 9,1 title " << common::gnuplotQuoted(title) << "\n"
      << "set lmargin 12; set rmargin 3; set tmargin 0.5; set bmargin 1.5\n"
      << "set grid; set key right top horizontal\n"
-     << "f = '" << dir << "/timeseries.csv'\n"
+     << "f = " << common::gnuplotQuoted(dir + "/timeseries.csv") << "\n"
      << "plot f using 't':'x' with lines lw 1.5 title 'x [m]'\n"
      << "plot f using 't':'xd' with lines lw 1.5 title 'XD [m/s]'\n"
      << "plot f using 't':'z' with lines lw 1.5 title 'z [m]'\n"
@@ -202,9 +184,9 @@ bool writeRunPlots(const std::string& dir, const std::string& title, std::string
         "f using 't':(column('i2')*1000) with steps lw 1.5 title 'i2 [mA]'\n"
      << "unset multiplot\n"
      << "set terminal pngcairo size 900,900 font 'Sans,9' noenhanced\n"
-     << "set output '" << dir << "/hydraulics.png'\n"
+     << "set output " << common::gnuplotQuoted(dir + "/hydraulics.png") << "\n"
      << "unset xlabel\n"
-     << "set multiplot layout 4,1 title '" << title << ": actuators'\n"
+     << "set multiplot layout 4,1 title " << common::gnuplotQuoted(title + ": actuators") << "\n"
      << "plot f using 't':(column('hip_P1')/1e6) with lines title 'hip P1 [MPa]', "
         "f using 't':(column('hip_P2')/1e6) with lines title 'hip P2 [MPa]', "
         "f using 't':(column('knee_P1')/1e6) with lines title 'knee P1 [MPa]', "
@@ -218,7 +200,7 @@ bool writeRunPlots(const std::string& dir, const std::string& title, std::string
         "with lines title 'supply energy [J]', f using 't':'mechanical_energy' with lines "
         "title 'mechanical energy [J]'\n"
      << "unset multiplot\n";
-  return runGnuplot(gp.str(), dir + "/plots.gp", error);
+  return common::runGnuplotScript(gp.str(), dir + "/plots.gp", error);
 }
 
 bool writeStickFigures(const std::string& png_path, const ModelParams& params,
@@ -265,7 +247,7 @@ bool writeStickFigures(const std::string& png_path, const ModelParams& params,
          << tx + s.grf_x / 4000.0 << " " << tz + s.grf_z / 4000.0 << "\n\n\n";
     char label[64];
     std::snprintf(label, sizeof label, "t = %.2f s", s.t);
-    plots << "set title '" << label << "'\n"
+    plots << "set title " << common::gnuplotQuoted(label) << "\n"
           << "set xrange [" << hx - 0.45 << ":" << hx + 0.75 << "]\n"
           << "plot f index " << panel << " every :::0::0 w l lw 4 lc rgb '#444444' notitle, "
           << "f index " << panel << " every :::1::1 w lp lw 3 pt 7 ps 0.6 lc rgb '#1f77b4' notitle, "
@@ -278,12 +260,12 @@ bool writeStickFigures(const std::string& png_path, const ModelParams& params,
   common::writeFileAtomic(data_path, data.str());
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << 260 * panel << ",420 font 'Sans,9' noenhanced\n"
-     << "set output '" << png_path << "'\n"
-     << "set multiplot layout 1," << panel << " title '" << title << "'\n"
+     << "set output " << common::gnuplotQuoted(png_path) << "\n"
+     << "set multiplot layout 1," << panel << " title " << common::gnuplotQuoted(title) << "\n"
      << "set size ratio -1; unset key; set yrange [-0.05:0.95]; set xtics 0.3; set ytics 0.3\n"
-     << "f = '" << data_path << "'\n"
+     << "f = " << common::gnuplotQuoted(data_path) << "\n"
      << plots.str() << "unset multiplot\n";
-  const bool ok = runGnuplot(gp.str(), png_path + ".gp", error);
+  const bool ok = common::runGnuplotScript(gp.str(), png_path + ".gp", error);
   std::remove(data_path.c_str());
   std::remove((png_path + ".gp").c_str());
   return ok;

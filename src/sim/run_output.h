@@ -40,8 +40,4 @@ bool writeStickFigures(const std::string& png_path, const ModelParams& params,
                        const std::vector<Sample>& samples, const std::vector<double>& times,
                        const std::string& title, std::string* error);
 
-/// Runs a gnuplot script; shared by every plot writer. Returns false and
-/// fills `error` when gnuplot is not installed or fails.
-bool runGnuplot(const std::string& script, const std::string& script_path, std::string* error);
-
 }  // namespace hoptune::sim

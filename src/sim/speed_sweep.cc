@@ -6,6 +6,7 @@
 
 #include "sim/fsm_source.h"
 #include "sim/kenken_model.h"
+#include "common/text.h"
 
 namespace hoptune::sim {
 
@@ -28,15 +29,6 @@ SpeedRun runAtSpeed(const ModelParams& model_params, controller::FsmParams param
   return out;
 }
 
-namespace {
-std::string num(double v, const char* fmt) {
-  if (!std::isfinite(v)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
-}  // namespace
-
 std::string speedTable(const std::vector<SpeedRun>& runs) {
   std::ostringstream os;
   os << "| ẋ_d [m/s] | outcome | time [s] | hops | mean ẋ [m/s] | error [m/s] | hops to ±0.1 | "
@@ -46,14 +38,14 @@ std::string speedTable(const std::vector<SpeedRun>& runs) {
     const GaitMetrics& m = r.metrics;
     const std::string outcome =
         m.fell ? "fell: " + m.fall_detail : (m.steady ? "steady" : "no fall, not steady");
-    os << "| " << num(r.desired_speed, "%.2f") << " | " << outcome << " | "
-       << num(m.duration, "%.1f") << " | " << m.hops << " | " << num(m.mean_speed, "%.3f") << " | "
-       << num(m.speed_error, "%.3f") << " | "
+    os << "| " << common::tableNumber(r.desired_speed, "%.2f") << " | " << outcome << " | "
+       << common::tableNumber(m.duration, "%.1f") << " | " << m.hops << " | " << common::tableNumber(m.mean_speed, "%.3f") << " | "
+       << common::tableNumber(m.speed_error, "%.3f") << " | "
        << (m.hops_to_converge >= 0 ? std::to_string(m.hops_to_converge) : "never") << " | "
-       << num(m.mean_period, "%.3f") << " | " << num(m.mean_stance_time, "%.3f") << " | "
-       << num(m.mean_apex_height, "%.3f") << " | "
-       << num(m.pitch_min * 180 / M_PI, "%.1f") << " … " << num(m.pitch_max * 180 / M_PI, "%.1f")
-       << " | " << num(m.cost_of_transport, "%.2f") << " |\n";
+       << common::tableNumber(m.mean_period, "%.3f") << " | " << common::tableNumber(m.mean_stance_time, "%.3f") << " | "
+       << common::tableNumber(m.mean_apex_height, "%.3f") << " | "
+       << common::tableNumber(m.pitch_min * 180 / M_PI, "%.1f") << " … " << common::tableNumber(m.pitch_max * 180 / M_PI, "%.1f")
+       << " | " << common::tableNumber(m.cost_of_transport, "%.2f") << " |\n";
   }
   return os.str();
 }

@@ -12,3 +12,6 @@ hoptune_add_test(common_atomic_file_test
 hoptune_add_test(common_process_test
   SOURCES process_test.cc
   LIBS hoptune_common)
+hoptune_add_test(common_text_test
+  SOURCES text_test.cc
+  LIBS hoptune_common yaml-cpp)

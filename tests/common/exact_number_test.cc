@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -61,6 +62,23 @@ TEST(common_exact_number, BufferFormNeverOverflows) {
   const std::size_t n = formatExact(-1.2345678901234567e-300, small, sizeof small);
   EXPECT_EQ(n, 0u);  // does not fit: empty, still terminated
   EXPECT_EQ(small[0], '\0');
+}
+
+TEST(common_exact_number, PlainAndGFormsRoundTripInTheirNotation) {
+  // Plain digits inside [1e-3, 1e9), to_chars' shortest form outside.
+  EXPECT_EQ(formatExactPlain(14000000.0), "14000000");
+  EXPECT_EQ(formatExactPlain(0.0025), "0.0025");
+  EXPECT_EQ(formatExactPlain(1e-5), "1e-05");
+  EXPECT_EQ(formatExactPlain(2.5e9), "2.5e+09");
+  // Whole numbers plain; otherwise %g at the fewest round-trip digits.
+  EXPECT_EQ(formatExactG(128.0), "128");
+  EXPECT_EQ(formatExactG(0.05), "0.05");
+  EXPECT_EQ(formatExactG(1e-9), "1e-09");
+  EXPECT_EQ(formatExactG(1e20), "1e+20");
+  for (const double v : {0.1, 1.0 / 3.0, -2.718281828459045, 6.02214076e23, 5e-324}) {
+    EXPECT_EQ(std::strtod(formatExactPlain(v).c_str(), nullptr), v) << v;
+    EXPECT_EQ(std::strtod(formatExactG(v).c_str(), nullptr), v) << v;
+  }
 }
 
 }  // namespace

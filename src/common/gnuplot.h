@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// Running gnuplot on a script file, without a shell. The plots of runs,
+/// Poincaré reports and studies all go through runGnuplot(); the strings
+/// they paste into a script go through gnuplotQuoted() (common/text.h).
+
+#include <string>
+
+namespace hoptune::common {
+
+/// Runs `gnuplot <script>` with `dir` as its working directory ("" for the
+/// current one), gnuplot's messages going to `<script>.log` in that
+/// directory. Returns "" on success (the log is removed), otherwise why it
+/// failed: gnuplot not installed, or its exit status with the log's path
+/// (the log is kept).
+std::string runGnuplot(const std::string& script, const std::string& dir = "");
+
+/// Writes `script` (atomically) to `script_path` and runs gnuplot on it from
+/// the current directory; on success removes the script and its log. Returns
+/// false with the reason in `error` (if given) when the script cannot be
+/// written or gnuplot is missing or fails.
+bool runGnuplotScript(const std::string& script, const std::string& script_path,
+                      std::string* error);
+
+}  // namespace hoptune::common
