@@ -1,8 +1,8 @@
 # hoptune_common: small pieces every layer shares and none owns: exact
 # (shortest round-trip) numbers, checksums, atomic file writes, starting
 # programs without a shell and the one gnuplot runner, table cells and
-# quoting, and the JSON number. Standard library, POSIX and nlohmann_json
-# (header-only, for json_number.h).
+# quoting, the JSON number, and the one strict YAML reader of every input
+# file. Standard library, POSIX, nlohmann_json (header-only) and yaml-cpp.
 add_library(hoptune_common
   atomic_file.h
   atomic_file.cc
@@ -16,8 +16,10 @@ add_library(hoptune_common
   process.h
   process.cc
   text.h
-  text.cc)
+  text.cc
+  yaml_reader.h
+  yaml_reader.cc)
 add_library(hoptune::common ALIAS hoptune_common)
 hoptune_target_defaults(hoptune_common)
 target_include_directories(hoptune_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hoptune_common PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(hoptune_common PUBLIC nlohmann_json::nlohmann_json yaml-cpp)

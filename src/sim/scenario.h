@@ -5,9 +5,9 @@
 /// characteristic-dynamics studies of the paper's sections 3.3 and 4.1 live
 /// under studies/ and are rerun by `hoptune simulate --scenario FILE`.
 
-#include <stdexcept>
 #include <string>
 
+#include "common/yaml_reader.h"
 #include "sim/input_schedule.h"
 #include "sim/simulation.h"
 
@@ -25,13 +25,16 @@ struct Scenario {
   std::vector<double> snapshots;
 };
 
-class ScenarioError : public std::runtime_error {
+/// A scenario file that cannot be used; what() names the file, the key path,
+/// the value and the valid range (common/yaml_reader.h).
+class ScenarioError : public common::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using common::InputError::InputError;
 };
 
-/// Reads a scenario; unknown keys, missing required keys, wrong types and
-/// out-of-range values throw ScenarioError naming the file and key.
+/// Reads a scenario with the strict reader of common/yaml_reader.h: unknown,
+/// duplicate and missing required keys, wrong types, numbers that are not
+/// plain and out-of-range values throw ScenarioError.
 Scenario loadScenario(const std::string& path);
 
 }  // namespace hoptune::sim

@@ -14,4 +14,7 @@ hoptune_add_test(common_process_test
   LIBS hoptune_common)
 hoptune_add_test(common_text_test
   SOURCES text_test.cc
-  LIBS hoptune_common yaml-cpp)
+  LIBS hoptune_common)
+hoptune_add_test(common_yaml_reader_test
+  SOURCES yaml_reader_test.cc
+  LIBS hoptune_common)

@@ -56,3 +56,7 @@ hoptune_add_test(sim_sampled_integrator_test
 hoptune_add_test(sim_accuracy_contract_test
   SOURCES accuracy_contract_test.cc
   LIBS hoptune_sim)
+# Scenario files through the strict reader (common/yaml_reader.h).
+hoptune_add_test(sim_scenario_test
+  SOURCES scenario_test.cc
+  LIBS hoptune_sim)
