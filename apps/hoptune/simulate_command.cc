@@ -1,4 +1,7 @@
 // `hoptune simulate`: one run of the Kenken model.
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -120,9 +123,18 @@ int runSimulate(const SimulateArgs& a) {
   ResolvedRun run = a.scenario.empty() ? fromFlags(a) : fromScenario(a);
   const sim::ModelParams params = sim::loadModelParams(resolveDataPath(run.model));
   sim::KenkenModel model(params);
+  // On a terminal one line rewrites itself; in a log, a line per tenth of
+  // the run (at least 1 s of simulated time apart).
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  double next_line = 0.0;
   if (!a.quiet)
     run.options.progress = [&](double t) {
-      std::fprintf(stderr, "\rsimulate: t = %6.2f / %.2f s", t, run.options.duration);
+      if (tty) {
+        std::fprintf(stderr, "\rsimulate: t = %6.2f / %.2f s", t, run.options.duration);
+      } else if (t >= next_line) {
+        std::fprintf(stderr, "simulate: t = %6.2f / %.2f s\n", t, run.options.duration);
+        next_line = t + std::max(1.0, run.options.duration / 10.0);
+      }
     };
 
   std::unique_ptr<sim::FsmSource> fsm;
@@ -172,7 +184,7 @@ int runSimulate(const SimulateArgs& a) {
   }
   const sim::RunResult result = sim::runSimulation(model, source, run.options);
   if (recorder) sim::writeSensorLog(a.sensor_log, recorder->rows());
-  if (!a.quiet) std::fprintf(stderr, "\n");
+  if (!a.quiet && tty) std::fprintf(stderr, "\n");
   extra["title"] = run.title;
   extra.update(provenanceJson(run.model, params));  // command, model_file, model_hash, git_revision
   extra["input"] = run.input_kind;
