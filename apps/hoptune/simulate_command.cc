@@ -195,6 +195,7 @@ int runSimulate(const SimulateArgs& a) {
       result.summary, model.totalMass(), params.simulation.gravity, mo);
   extra["metrics"] = sim::metricsJson(metrics);
   sim::writeRunOutputs(run.out, result, extra);
+  sim::removeRunPlots(run.out);  // the plots below are of this run, or there are none
   if (run.plot) {
     std::string err;
     if (!sim::writeRunPlots(run.out, run.title, &err))

@@ -106,6 +106,7 @@ int runSweep(const SweepArgs& a) {
     extra["model_hash"] = sim::modelHash(model);
     extra["metrics"] = sim::metricsJson(r.metrics);
     sim::writeRunOutputs(dir, r.result, extra);
+    sim::removeRunPlots(dir);  // the plots below are of this run, or there are none
     if (a.plot) {
       std::string err;
       if (!sim::writeRunPlots(dir, "FSM controller, desired speed " + std::string(name).substr(6) + " m/s", &err))

@@ -150,12 +150,27 @@ nlohmann::json metricsJson(const GaitMetrics& m) {
 
 nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
                                const nlohmann::json& extra) {
-  common::makeDirectories(dir);
   nlohmann::json j = summaryJson(result.summary);
   j.update(extra);
-  common::writeFileAtomic(dir + "/timeseries.csv", timeSeriesCsv(result.samples));
-  common::writeFileAtomic(dir + "/summary.json", j.dump(2) + "\n");
+  // Text that is not valid UTF-8 (a title from a file) is written with
+  // U+FFFD in its place rather than losing the summary.
+  const std::string summary =
+      j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  try {
+    common::makeDirectories(dir);
+    // Both files or neither: a failure never leaves a time series without
+    // its summary, or a new one beside an old one.
+    common::writeFilesTogether(
+        {{dir + "/timeseries.csv", timeSeriesCsv(result.samples)}, {dir + "/summary.json", summary}});
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("cannot write the run's outputs: ") + e.what());
+  }
   return j;
+}
+
+void removeRunPlots(const std::string& dir) {
+  for (const char* name : {"states.png", "hydraulics.png", "stick_figures.png"})
+    std::remove((dir + "/" + name).c_str());
 }
 
 bool writeRunPlots(const std::string& dir, const std::string& title, std::string* error) {

@@ -23,10 +23,17 @@ nlohmann::json summaryJson(const RunSummary& summary);
 /// The metrics as JSON (non-finite values as null).
 nlohmann::json metricsJson(const GaitMetrics& m);
 
-/// Writes `timeseries.csv` and `summary.json` into `dir` (created if needed)
-/// and merges `extra` into the summary. Returns the summary written.
+/// Writes `timeseries.csv` and `summary.json` into `dir` (created if needed),
+/// together or not at all (common::writeFilesTogether), and merges `extra`
+/// into the summary. Returns the summary written. Throws
+/// std::runtime_error ("cannot write the run's outputs: <file>: <why>").
 nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
                                const nlohmann::json& extra = nlohmann::json::object());
+
+/// Removes the plots a run writes (states.png, hydraulics.png,
+/// stick_figures.png) from `dir`, so that a rerun without plots leaves no
+/// stale picture beside its new data.
+void removeRunPlots(const std::string& dir);
 
 /// Renders `dir/timeseries.csv` into `dir/states.png` (Fig. 21 layout) and
 /// `dir/hydraulics.png`. Returns false, with the reason in `error`, when

@@ -63,3 +63,10 @@ hoptune_add_test(apps_check_runs_cli_test
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_check_runs_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_check_runs_cli_test hoptune)
+
+# simulate's outputs: together or not at all, non-UTF-8 titles, stale plots.
+hoptune_add_test(apps_simulate_outputs_cli_test
+  SOURCES simulate_outputs_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_simulate_outputs_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_simulate_outputs_cli_test hoptune)

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -73,6 +74,35 @@ TEST(common_atomic_file, FailureNamesThePathAndKeepsTheOldFile) {
   const std::string file = dir + "/plain";
   writeFileAtomic(file, "x");
   EXPECT_THROW(makeDirectories(file + "/sub"), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+// Several files appear together or not at all: when one target cannot be
+// replaced, none of the others changes and no temporary is left behind.
+TEST(common_atomic_file, FilesTogetherAllOrNothing) {
+  const std::string dir = tempPath("together");
+  fs::remove_all(dir);
+  fs::create_directories(dir + "/summary.json");  // a directory where a file is due
+  {
+    std::ofstream old(dir + "/timeseries.csv");
+    old << "old\n";
+  }
+  EXPECT_THROW(writeFilesTogether({{dir + "/timeseries.csv", "new\n"}, {dir + "/summary.json", "{}"}}),
+               std::runtime_error);
+  std::ifstream in(dir + "/timeseries.csv");
+  std::stringstream kept;
+  kept << in.rdbuf();
+  EXPECT_EQ(kept.str(), "old\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);  // no temporaries
+
+  fs::remove_all(dir + "/summary.json");
+  writeFilesTogether({{dir + "/timeseries.csv", "new\n"}, {dir + "/summary.json", "{}"}});
+  std::ifstream a(dir + "/timeseries.csv"), b(dir + "/summary.json");
+  std::stringstream ta, tb;
+  ta << a.rdbuf();
+  tb << b.rdbuf();
+  EXPECT_EQ(ta.str(), "new\n");
+  EXPECT_EQ(tb.str(), "{}");
   fs::remove_all(dir);
 }
 

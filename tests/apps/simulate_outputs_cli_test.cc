@@ -1,0 +1,70 @@
+// `hoptune simulate`'s outputs appear together or not at all: an unwritable
+// summary leaves no time series without it and exits non-zero with a
+// labelled message; a title that is not UTF-8 still gets its summary; a
+// rerun without --plot leaves no stale plot beside its new data.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "child_process.h"
+
+namespace hoptune::apps::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string writeScenario(const std::string& name, const std::string& title,
+                          const std::string& out) {
+  const std::string path = tempPath(name);
+  std::ofstream f(path, std::ios::binary);
+  f << "title: \"" << title << "\"\noutput: " << out << "\nduration: 0.05\n";
+  return path;
+}
+
+TEST(simulate_outputs_cli, UnwritableSummaryLeavesNoHalfSet) {
+  const std::string out = tempPath("half_set");
+  fs::remove_all(out);
+  fs::create_directories(out + "/summary.json");  // a directory where the summary is due
+  const ProcessResult r = runProcess(
+      {HOPTUNE_BINARY, "simulate", "--scenario", writeScenario("half.yaml", "drop", out), "--quiet"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("cannot write the run's outputs: " + out + "/summary.json"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out + "/timeseries.csv"));
+  fs::remove_all(out);
+}
+
+TEST(simulate_outputs_cli, TitleThatIsNotUtf8StillGetsItsSummary) {
+  const std::string out = tempPath("latin1");
+  fs::remove_all(out);
+  const ProcessResult r = runProcess(
+      {HOPTUNE_BINARY, "simulate", "--scenario", writeScenario("latin1.yaml", "caf\xe9", out), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  EXPECT_EQ(summary["title"], "caf\xef\xbf\xbd");  // U+FFFD in place of the stray byte
+  EXPECT_TRUE(fs::exists(out + "/timeseries.csv"));
+  fs::remove_all(out);
+}
+
+TEST(simulate_outputs_cli, RerunWithoutPlotsRemovesStalePlots) {
+  const std::string out = tempPath("stale");
+  fs::remove_all(out);
+  fs::create_directories(out);
+  for (const char* name : {"states.png", "hydraulics.png", "stick_figures.png"})
+    std::ofstream(out + "/" + name) << "old picture";
+  const ProcessResult r = runProcess({HOPTUNE_BINARY, "simulate", "--duration", "0.05", "--out",
+                                      out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out + "/summary.json"));
+  for (const char* name : {"states.png", "hydraulics.png", "stick_figures.png"})
+    EXPECT_FALSE(fs::exists(out + "/" + name)) << name;
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace hoptune::apps::test
