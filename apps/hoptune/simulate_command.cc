@@ -123,6 +123,9 @@ int runSimulate(const SimulateArgs& a) {
   ResolvedRun run = a.scenario.empty() ? fromFlags(a) : fromScenario(a);
   const sim::ModelParams params = sim::loadModelParams(resolveDataPath(run.model));
   sim::KenkenModel model(params);
+  // A bad state file is refused here, exit 2, before any output is written.
+  if (run.options.initial.kind == sim::InitialCondition::Kind::kFile)
+    sim::checkStateFile(model, run.options.initial.state_file);
   // On a terminal one line rewrites itself; in a log, a line per tenth of
   // the run (at least 1 s of simulated time apart).
   const bool tty = ::isatty(STDERR_FILENO) != 0;

@@ -349,45 +349,119 @@ void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::s
   common::writeFileAtomic(path, j.dump(2) + "\n");
 }
 
-void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string& path) {
-  const nlohmann::json j = readStateFileJson(path);
-  auto num = [&](const nlohmann::json& node, const std::string& group, const std::string& key) {
-    if (!node.contains(key) || !node[key].is_number())
-      throw std::runtime_error(path + ": missing or non-numeric '" + group + "." + key + "'");
-    return node[key].get<double>();
+namespace {
+
+// The plausible range of each state-file number (checkStateFile()).
+struct Plausible {
+  const char* group;
+  const char* key;
+  double lo, hi;
+  const char* why;
+};
+
+std::vector<Plausible> plausibleRanges(const ModelParams& p) {
+  constexpr double kStopMargin = 0.2;  // [rad] past a stop: the stops are compliant
+  const double ps = p.hydraulics.supply_pressure;
+  const double c_lo = p.hydraulics.vapour_pressure / ps - 0.5;
+  const double c_hi = p.hydraulics.relief_pressure / ps + 0.5;
+  std::vector<Plausible> r = {
+      {"q", "phi", -M_PI, M_PI, "rad, a pitch within ±π"},
+      {"q", "x", -1e3, 1e3, "m"},
+      {"q", "z", -0.1, 10.0, "m"},
+      {"q", "q1", p.leg.hip_min - kStopMargin, p.leg.hip_max + kStopMargin, "rad, the hip stops ± 0.2 rad"},
+      {"q", "q2", p.leg.knee_min - kStopMargin, p.leg.knee_max + kStopMargin, "rad, the knee stops ± 0.2 rad"},
+      {"q", "q3", p.leg.ankle_min - kStopMargin, p.leg.ankle_max + kStopMargin, "rad, the ankle stops ± 0.2 rad"},
+      {"u", "phi", -200, 200, "rad/s"},
+      {"u", "x", -20, 20, "m/s"},
+      {"u", "z", -20, 20, "m/s"},
+      {"u", "q1", -200, 200, "rad/s"},
+      {"u", "q2", -200, 200, "rad/s"},
+      {"u", "q3", -200, 200, "rad/s"}};
+  for (const char* a : {"hip", "knee"}) {
+    r.push_back({a, "spool", -2, 2, "rated openings"});
+    r.push_back({a, "spool_rate", -1e3, 1e3, "1/ω_n"});
+    r.push_back({a, "c1", c_lo, c_hi, "P/P_s, vapour to relief pressure ± 0.5"});
+    r.push_back({a, "c2", c_lo, c_hi, "P/P_s, vapour to relief pressure ± 0.5"});
+    r.push_back({a, "current", -0.1, 0.1, "A"});
+  }
+  return r;
+}
+
+// `value`, the state file's entry at `key`, checked against [lo, hi].
+double checkedNumber(const nlohmann::json& value, const std::string& key, double lo, double hi,
+                     const char* why, const std::string& path) {
+  const auto fail = [&](const std::string& what) {
+    throw StateFileError(path + ": key '" + key + "' " + what);
   };
-  for (const char* g : {"q", "u", "hip", "knee"})
-    if (!j.contains(g) || !j[g].is_object())
-      throw std::runtime_error(path + ": missing object '" + std::string(g) + "'");
+  if (value.is_null()) fail("is missing");
+  if (!value.is_number()) fail("= " + value.dump() + " is not a number");
+  const double v = value.get<double>();
+  if (!(v >= lo && v <= hi))
+    fail("= " + value.dump() + " is outside the plausible range " + common::rangeText(lo, hi) +
+         " (" + why + ")");
+  return v;
+}
+
+// The number at group.key of the state file, checked against its range.
+double stateNumber(const nlohmann::json& j, const Plausible& r, const std::string& path) {
+  if (!j.contains(r.group) || !j[r.group].is_object())
+    throw StateFileError(path + ": key '" + r.group + "' must be an object of numbers");
+  const nlohmann::json& group = j[r.group];
+  return checkedNumber(group.contains(r.key) ? group[r.key] : nlohmann::json(),
+                       std::string(r.group) + "." + r.key, r.lo, r.hi, r.why, path);
+}
+
+// The state file's JSON, its format and every number checked.
+nlohmann::json checkedStateJson(const KenkenModel& model, const std::string& path) {
+  nlohmann::json j;
+  try {
+    j = readStateFileJson(path);
+  } catch (const std::exception& e) {
+    throw StateFileError(e.what());
+  }
+  if (!j.is_object()) throw StateFileError(path + ": a state file is a JSON object");
+  if (j.value("format", std::string()) != "hoptune-state-1")
+    throw StateFileError(path + ": key 'format' must be \"hoptune-state-1\" (a file written by "
+                         "simulate --save-state or poincare)");
+  for (const Plausible& r : plausibleRanges(model.params())) stateNumber(j, r, path);
+  if (j.contains("toe")) stateNumber(j, {"toe", "deflection", -0.1, 0.1, "m"}, path);
+  if (j.contains("t")) checkedNumber(j["t"], "t", -1e6, 1e6, "s", path);
+  return j;
+}
+
+}  // namespace
+
+void checkStateFile(const KenkenModel& model, const std::string& path) {
+  checkedStateJson(model, path);
+}
+
+void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string& path) {
+  const nlohmann::json j = checkedStateJson(model, path);
+  const auto num = [&](const char* group, const char* key) { return j[group][key].get<double>(); };
   Configuration c;
-  c.phi = num(j["q"], "q", "phi");
-  c.x = num(j["q"], "q", "x");
-  c.z = num(j["q"], "q", "z");
-  c.q1 = num(j["q"], "q", "q1");
-  c.q2 = num(j["q"], "q", "q2");
-  c.q3 = num(j["q"], "q", "q3");
+  c.phi = num("q", "phi");
+  c.x = num("q", "x");
+  c.z = num("q", "z");
+  c.q1 = num("q", "q1");
+  c.q2 = num("q", "q2");
+  c.q3 = num("q", "q3");
   Velocity v;
-  v.phid = num(j["u"], "u", "phi");
-  v.xd = num(j["u"], "u", "x");
-  v.zd = num(j["u"], "u", "z");
-  v.q1d = num(j["u"], "u", "q1");
-  v.q2d = num(j["u"], "u", "q2");
-  v.q3d = num(j["u"], "u", "q3");
+  v.phid = num("u", "phi");
+  v.xd = num("u", "x");
+  v.zd = num("u", "z");
+  v.q1d = num("u", "q1");
+  v.q2d = num("u", "q2");
+  v.q3d = num("u", "q3");
   model.setConfiguration(s, c);
   model.setVelocity(s, v);
-  auto act = [&](const HydraulicForce& a, const char* name) {
-    const auto& node = j[name];
-    a.setActuatorState(s, ActuatorState{num(node, name, "spool"), num(node, name, "spool_rate"),
-                                        num(node, name, "c1"), num(node, name, "c2")});
-    a.setCurrent(s, num(node, name, "current"));
-  };
-  act(model.hip(), "hip");
-  act(model.knee(), "knee");
-  // Optional: a file from before the stiction model starts on its anchor.
-  if (j.contains("toe")) {
-    if (!j["toe"].is_object()) throw std::runtime_error(path + ": 'toe' must be an object");
-    model.contact().setDeflection(s, num(j["toe"], "toe", "deflection"));
+  for (const auto& [actuator, name] : {std::pair<const HydraulicForce*, const char*>{&model.hip(), "hip"},
+                                       {&model.knee(), "knee"}}) {
+    actuator->setActuatorState(s, ActuatorState{num(name, "spool"), num(name, "spool_rate"),
+                                                num(name, "c1"), num(name, "c2")});
+    actuator->setCurrent(s, num(name, "current"));
   }
+  // Optional: a file from before the stiction model starts on its anchor.
+  if (j.contains("toe")) model.contact().setDeflection(s, num("toe", "deflection"));
   s.setTime(j.value("t", 0.0));
 }
 

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 
+#include "common/yaml_reader.h"
 #include "controller/controller_io.h"
 #include "sim/hydraulic_force.h"
 #include "sim/leg_spring.h"
@@ -165,7 +166,25 @@ class KenkenModel {
 /// (sim/controller_state_json.h), so a run can continue the same stride.
 void saveStateJson(const KenkenModel& model, const SimTK::State& s, const std::string& path,
                    const ControllerSnapshot* controller = nullptr);
-/// Reads a state written by saveStateJson(). Throws std::runtime_error.
+/// A state file that cannot be used: what() names the file, the key, the
+/// value and the plausible range.
+class StateFileError : public common::InputError {
+ public:
+  using common::InputError::InputError;
+};
+
+/// Checks a state file written by saveStateJson() without loading it:
+/// `format` "hoptune-state-1", every group (q, u, hip, knee; toe optional)
+/// an object of numbers, and each value plausible for this model: joint
+/// angles within their stops ± 0.2 rad, pitch within ±π, hip height in
+/// [−0.1, 10] m, |x| ≤ 1e3 m, |ẋ|, |ż| ≤ 20 m/s, joint and pitch rates
+/// within ±200 rad/s, spool within ±2, chamber states within those of the
+/// vapour and relief pressures ± 0.5, currents within ±0.1 A, toe
+/// deflection within ±0.1 m, |t| ≤ 1e6 s. Throws StateFileError.
+void checkStateFile(const KenkenModel& model, const std::string& path);
+
+/// Reads a state written by saveStateJson(), after checkStateFile().
+/// Throws StateFileError.
 void loadStateJson(const KenkenModel& model, SimTK::State& s, const std::string& path);
 
 }  // namespace hoptune::sim

@@ -1,7 +1,8 @@
 // `hoptune simulate`'s outputs appear together or not at all: an unwritable
 // summary leaves no time series without it and exits non-zero with a
 // labelled message; a title that is not UTF-8 still gets its summary; a
-// rerun without --plot leaves no stale plot beside its new data.
+// rerun without --plot leaves no stale plot beside its new data; a bad
+// state file is refused before anything is written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,6 +65,20 @@ TEST(simulate_outputs_cli, RerunWithoutPlotsRemovesStalePlots) {
   for (const char* name : {"states.png", "hydraulics.png", "stick_figures.png"})
     EXPECT_FALSE(fs::exists(out + "/" + name)) << name;
   fs::remove_all(out);
+}
+
+// A state file that cannot be used ends the command with exit 2 before any
+// output is written (it used to "complete" as an integrator failure).
+TEST(simulate_outputs_cli, BadStateFileExitsTwoWithoutOutputs) {
+  const std::string out = tempPath("bad_state_out");
+  fs::remove_all(out);
+  const std::string state = tempPath("bad_state.json");
+  std::ofstream(state) << R"({"format": "hoptune-state-1", "t": 0, "q": {"phi": 0}})";
+  const ProcessResult r = runProcess({HOPTUNE_BINARY, "simulate", "--initial", state, "--duration",
+                                      "0.05", "--out", out, "--quiet"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(state + ": key 'q.x' is missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -60,3 +60,7 @@ hoptune_add_test(sim_accuracy_contract_test
 hoptune_add_test(sim_scenario_test
   SOURCES scenario_test.cc
   LIBS hoptune_sim)
+# State files: format, types and plausibility before a run.
+hoptune_add_test(sim_state_file_test
+  SOURCES state_file_test.cc
+  LIBS hoptune_sim)
