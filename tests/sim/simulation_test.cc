@@ -202,7 +202,7 @@ TEST(SimulationTest, StateJsonErrorsNameFileAndEntry) {
   SimTK::State s = model.defaultState();
   const std::string missing_key = test::writeTemp(
       "state_missing.json",
-      R"({"q": {"phi": 0, "x": 0, "z": 0.5, "q1": 0, "q2": -1, "q3": -1},
+      R"({"format": "hoptune-state-1", "q": {"phi": 0, "x": 0, "z": 0.5, "q1": 0, "q2": -1, "q3": -1},
           "u": {"phi": 0, "x": 0, "z": 0, "q1": 0, "q2": 0},
           "hip": {"spool": 0, "spool_rate": 0, "p1": 0.4, "p2": 0.6, "current": 0},
           "knee": {"spool": 0, "spool_rate": 0, "p1": 0.4, "p2": 0.6, "current": 0}})");
