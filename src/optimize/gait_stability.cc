@@ -93,40 +93,79 @@ poincare::Verdict regressionVerdict(const poincare::RegressionResult& g) {
                               : poincare::Verdict::kMarginal;
 }
 
-// The regression branch of analyzeGait: settle, average an orbit, fit.
-void analyzeByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
-                         const GaitStabilityOptions& o, GaitStability& out) {
-  if (o.orbit < 2 || o.orbit > 200)
-    throw std::invalid_argument("stability option 'orbit' = " + std::to_string(o.orbit) +
-                                " is out of range; valid: [2, 200]");
-  poincare::LimitCycleReport& rep = out.report;
-  rep.names = pool.names();
-  rep.scales = pool.scales();
-  std::vector<::Eigen::VectorXd> points;
-  std::vector<double> periods;
+// The settled orbit whose mean is the regression's centre: `strides`
+// strides from the settled point.
+struct AveragedOrbit {
+  std::vector<::Eigen::VectorXd> points;  // x_1 … x_K
+  std::vector<double> periods;            // their stride periods [s]
+  ::Eigen::VectorXd center;               // x̄ = Σ x_k / K
+  double spread = 0;                      // max_k ‖D⁻¹(x_k − x̄)‖_∞
+  std::string failure;                    // "" or the stride that failed
+};
+
+AveragedOrbit averagedOrbit(poincare::MapPool& pool, const ::Eigen::VectorXd& settled, int strides) {
+  AveragedOrbit orbit;
   ::Eigen::VectorXd x = settled;
-  for (int k = 0; k < o.orbit; ++k) {
+  for (int k = 0; k < strides; ++k) {
     const poincare::MapResult r = pool.apply(x);
     if (!r.ok) {
-      out.failure = "the settled gait failed on stride " + std::to_string(k + 1) +
-                    " of the averaged orbit: " + r.failure;
-      return;
+      orbit.failure = "the settled gait failed on stride " + std::to_string(k + 1) +
+                      " of the averaged orbit: " + r.failure;
+      return orbit;
     }
     x = r.next;
-    points.push_back(x);
-    periods.push_back(r.period);
+    orbit.points.push_back(x);
+    orbit.periods.push_back(r.period);
   }
-  ::Eigen::VectorXd center = ::Eigen::VectorXd::Zero(settled.size());
-  for (const auto& p : points) center += p;
-  center /= static_cast<double>(points.size());
-  double spread = 0, period = 0;
-  for (const auto& p : points)
-    spread = std::max(spread, (p - center).cwiseQuotient(rep.scales).cwiseAbs().maxCoeff());
-  for (double t : periods) period += t;
-  out.orbit_spread = spread;
-  out.orbit_strides = o.orbit;
+  orbit.center = ::Eigen::VectorXd::Zero(settled.size());
+  for (const auto& p : orbit.points) orbit.center += p;
+  orbit.center /= static_cast<double>(orbit.points.size());
+  for (const auto& p : orbit.points)
+    orbit.spread = std::max(
+        orbit.spread, (p - orbit.center).cwiseQuotient(pool.scales()).cwiseAbs().maxCoeff());
+  return orbit;
+}
 
-  const std::vector<bool> held = poincare::constantCoordinates(points, rep.scales);
+// The least explained variance over the fitted states of a fit (a state
+// that does not vary has none and is skipped); NaN for a failed fit.
+double leastExplained(const poincare::RegressionResult& t) {
+  double least = std::nan("");
+  if (t.ok)
+    for (int i : t.fitted)
+      if (std::isfinite(t.explained[i]) && !(t.explained[i] >= least)) least = t.explained[i];
+  return least;
+}
+
+// Climbs the amplitude ladder with clouds of `pairs` pairs around `center`:
+// the first adequate fit, or the last, becomes out.regression, and every
+// rung tried is recorded in out.amplitude_trials and out.ladder_strides.
+void runLadder(poincare::MapPool& pool, const ::Eigen::VectorXd& center,
+               const std::vector<bool>& held, const std::vector<double>& ladder,
+               const poincare::RegressionOptions& regression, int pairs,
+               poincare::StrideCache& cache, GaitStability& out) {
+  out.amplitude_trials.clear();
+  out.ladder_strides = 0;
+  for (double a : ladder) {
+    poincare::RegressionOptions ro = regression;
+    ro.amplitude = a;
+    ro.pairs = pairs;
+    poincare::RegressionResult t = poincare::regressionJacobian(pool, center, held, ro, &cache);
+    out.ladder_strides += t.evaluations;
+    out.amplitude_trials.emplace_back(a, leastExplained(t));
+    // A rung whose cloud leaves the basin ends the ladder (a larger cloud
+    // would too); the fit of the rung before it, if any, stands.
+    if (!t.ok && out.amplitude_trials.size() > 1) break;
+    out.regression = std::move(t);
+    if (!out.regression.ok || out.regression.fit_adequate) break;
+  }
+}
+
+// The regression's fits around `center`: the amplitude ladder, and, when its
+// kept fit is undecided (adequate, with an interval that contains 1) and
+// o.pairs_undecided is above the pairs used, the ladder again with that
+// many pairs; the first cloud's radius and interval are then kept in `out`.
+void fitLadders(poincare::MapPool& pool, const ::Eigen::VectorXd& center,
+                const std::vector<bool>& held, const GaitStabilityOptions& o, GaitStability& out) {
   const std::vector<double> ladder =
       o.amplitudes.empty() ? std::vector<double>{o.regression.amplitude} : o.amplitudes;
   checkAmplitudeLadder(ladder, "stability option 'amplitudes'");
@@ -135,94 +174,99 @@ void analyzeByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settl
   // A second cloud starts with the first cloud's pairs (same centre, seed
   // and rungs), which the cache then serves instead of simulating again.
   poincare::StrideCache cache;
-  auto runLadder = [&](int pairs) {
-    out.amplitude_trials.clear();
-    out.ladder_strides = 0;
-    for (double a : ladder) {
-      poincare::RegressionOptions ro = o.regression;
-      ro.amplitude = a;
-      ro.pairs = pairs;
-      poincare::RegressionResult t = poincare::regressionJacobian(pool, center, held, ro, &cache);
-      out.ladder_strides += t.evaluations;
-      // The least explained variance over the fitted states (a state that
-      // does not vary has none and is skipped); NaN for a failed fit.
-      double least = std::nan("");
-      if (t.ok)
-        for (int i : t.fitted)
-          if (std::isfinite(t.explained[i]) && !(t.explained[i] >= least)) least = t.explained[i];
-      out.amplitude_trials.emplace_back(a, least);
-      // A rung whose cloud leaves the basin ends the ladder (a larger cloud
-      // would too); the fit of the rung before it, if any, stands.
-      if (!t.ok && out.amplitude_trials.size() > 1) break;
-      out.regression = std::move(t);
-      if (!out.regression.ok || out.regression.fit_adequate) break;
-    }
-  };
-  runLadder(o.regression.pairs);
-  {
-    const poincare::RegressionResult& first = out.regression;
-    // Pairs 0 means "twice the fitted coordinates" (RegressionOptions).
-    const int used = o.regression.pairs > 0 ? o.regression.pairs
-                                            : 2 * static_cast<int>(first.fitted.size());
-    // Undecided: an adequate fit whose interval contains 1.
-    if (o.pairs_undecided > used && first.ok && first.fit_adequate &&
-        regressionVerdict(first) == poincare::Verdict::kMarginal) {
-      out.first_pairs = used;
-      out.first_radius = first.spectral_radius;
-      out.first_lower = first.radius_lower;
-      out.first_upper = first.radius_upper;
-      runLadder(o.pairs_undecided);
-    }
+  runLadder(pool, center, held, ladder, o.regression, o.regression.pairs, cache, out);
+  const poincare::RegressionResult& first = out.regression;
+  // Pairs 0 means "twice the fitted coordinates" (RegressionOptions).
+  const int used = o.regression.pairs > 0 ? o.regression.pairs
+                                          : 2 * static_cast<int>(first.fitted.size());
+  if (o.pairs_undecided > used && first.ok && first.fit_adequate &&
+      regressionVerdict(first) == poincare::Verdict::kMarginal) {
+    out.first_pairs = used;
+    out.first_radius = first.spectral_radius;
+    out.first_lower = first.radius_lower;
+    out.first_upper = first.radius_upper;
+    runLadder(pool, center, held, ladder, o.regression, o.pairs_undecided, cache, out);
   }
-  const poincare::RegressionResult& g = out.regression;
-  if (!g.ok) {
-    out.failure = g.failure;
-    return;
-  }
-  // The multipliers and eigenvectors of the fitted block, named after its
-  // states (the other coordinates only add zero multipliers).
+}
+
+// The multipliers and eigenvectors of the fit's block on its fitted states,
+// named after them (the other coordinates only add zero multipliers).
+poincare::FloquetResult fittedBlockFloquet(const poincare::RegressionResult& g,
+                                           const std::vector<std::string>& names,
+                                           const ::Eigen::VectorXd& scales) {
   const int m = static_cast<int>(g.fitted.size());
   ::Eigen::MatrixXd block(m, m);
   ::Eigen::VectorXd block_scales(m);
   std::vector<std::string> block_names;
   for (int a = 0; a < m; ++a) {
     for (int b = 0; b < m; ++b) block(a, b) = g.scaled(g.fitted[a], g.fitted[b]);
-    block_scales[a] = rep.scales[g.fitted[a]];
-    block_names.push_back(rep.names[static_cast<size_t>(g.fitted[a])]);
+    block_scales[a] = scales[g.fitted[a]];
+    block_names.push_back(names[static_cast<size_t>(g.fitted[a])]);
   }
-  rep.floquet = poincare::floquetAnalysis(block, block_scales, block_names);
+  return poincare::floquetAnalysis(block, block_scales, block_names);
+}
+
+// The per-stride multipliers of a fit of Pʰ, whose multipliers are μ = λʰ
+// with the eigenvectors of the one-stride map: the h-th roots. A real μ gets
+// the real root for odd h (sign kept) and the positive one for even h (the
+// sign of λ is lost); a complex pair gets its principal roots (arguments
+// only modulo 2π/h). Each multiplier's class is unchanged, since |λ| < 1
+// exactly when |λʰ| < 1.
+void perStrideMultipliers(int horizon, poincare::FloquetResult& floquet) {
+  const double inv_h = 1.0 / horizon;
+  for (poincare::Multiplier& mu : floquet.multipliers) {
+    const bool real = std::abs(mu.value.imag()) <= 1e-12 * std::abs(mu.value);
+    if (real) {
+      const double x = mu.value.real();
+      const double root = std::pow(std::abs(x), inv_h);
+      mu.value = {horizon % 2 == 1 && x < 0 ? -root : root, 0.0};
+    } else {
+      mu.value = std::pow(mu.value, inv_h);
+    }
+    mu.modulus = std::abs(mu.value);
+  }
+  floquet.spectral_radius = std::pow(floquet.spectral_radius, inv_h);
+  floquet.spectral_radius_excluding_neutral =
+      std::pow(floquet.spectral_radius_excluding_neutral, inv_h);
+}
+
+// The regression branch of analyzeGait: average an orbit from the settled
+// point, fit the map around its mean, and report the fit's multipliers.
+void analyzeByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
+                         const GaitStabilityOptions& o, GaitStability& out) {
+  if (o.orbit < 2 || o.orbit > 200)
+    throw std::invalid_argument("stability option 'orbit' = " + std::to_string(o.orbit) +
+                                " is out of range; valid: [2, 200]");
+  poincare::LimitCycleReport& rep = out.report;
+  rep.names = pool.names();
+  rep.scales = pool.scales();
+  const AveragedOrbit orbit = averagedOrbit(pool, settled, o.orbit);
+  if (!orbit.failure.empty()) {
+    out.failure = orbit.failure;
+    return;
+  }
+  out.orbit_spread = orbit.spread;
+  out.orbit_strides = o.orbit;
+  const ::Eigen::VectorXd& center = orbit.center;
+  fitLadders(pool, center, poincare::constantCoordinates(orbit.points, rep.scales), o, out);
+  const poincare::RegressionResult& g = out.regression;
+  if (!g.ok) {
+    out.failure = g.failure;
+    return;
+  }
+  rep.floquet = fittedBlockFloquet(g, rep.names, rep.scales);
   if (!rep.floquet.ok) {
     out.failure = rep.floquet.failure;
     return;
   }
-  if (g.horizon > 1) {
-    // The fit is of Pʰ, whose multipliers are λʰ with the eigenvectors of
-    // the one-stride map: report per-stride values, the h-th roots. A real
-    // μ = λʰ gets the real root for odd h (sign kept) and the positive one
-    // for even h (the sign of λ is lost); a complex pair gets its principal
-    // roots (arguments only modulo 2π/h). Each multiplier's class is
-    // unchanged, since |λ| < 1 exactly when |λʰ| < 1.
-    const double inv_h = 1.0 / g.horizon;
-    for (poincare::Multiplier& mu : rep.floquet.multipliers) {
-      const bool real = std::abs(mu.value.imag()) <= 1e-12 * std::abs(mu.value);
-      if (real) {
-        const double x = mu.value.real();
-        const double root = std::pow(std::abs(x), inv_h);
-        mu.value = {g.horizon % 2 == 1 && x < 0 ? -root : root, 0.0};
-      } else {
-        mu.value = std::pow(mu.value, inv_h);
-      }
-      mu.modulus = std::abs(mu.value);
-    }
-    rep.floquet.spectral_radius = std::pow(rep.floquet.spectral_radius, inv_h);
-    rep.floquet.spectral_radius_excluding_neutral =
-        std::pow(rep.floquet.spectral_radius_excluding_neutral, inv_h);
-  }
+  if (g.horizon > 1) perStrideMultipliers(g.horizon, rep.floquet);
   rep.floquet.verdict = regressionVerdict(g);
   rep.fixed_point.x = center;
   rep.fixed_point.image = g.image_center;
   rep.fixed_point.residual = fittedDistance(g.image_center, center, g.fitted, rep.scales);
-  rep.fixed_point.period = period / static_cast<double>(periods.size());
+  double period = 0;
+  for (double t : orbit.periods) period += t;
+  rep.fixed_point.period = period / static_cast<double>(orbit.periods.size());
   rep.fixed_point.message = "regression: no Newton iterations; centre = mean of the orbit";
   rep.threads = pool.lastThreadCount();
   rep.ok = true;
