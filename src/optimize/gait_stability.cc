@@ -438,7 +438,9 @@ std::string fmtPercent(double f) {
   return b;
 }
 
-std::string regressionMarkdown(const GaitStability& r, const std::string& params_file) {
+// The regression report's first paragraph, up to the bootstrap: what was
+// fitted, to which cloud, and whether the map is reduced.
+std::string regressionCloudText(const GaitStability& r) {
   const poincare::RegressionResult& g = r.regression;
   const auto& rep = r.report;
   std::ostringstream md;
@@ -479,6 +481,15 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
   else if (held > 0)
     md << " " << held << " coordinates that the section fixes are not perturbed; they add zero "
           "multipliers.";
+  return md.str();
+}
+
+// The rest of the regression report's first paragraph: the bootstrap, the
+// amplitude ladder (when it had several rungs) and a second cloud.
+std::string regressionLadderText(const GaitStability& r) {
+  const poincare::RegressionResult& g = r.regression;
+  std::ostringstream md;
+  md.precision(4);
   md << " The radius interval is a bootstrap over the pairs (" << g.bootstrap
      << " resamples).";
   if (r.amplitude_trials.size() > 1) {
@@ -497,17 +508,42 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
        << r.first_radius << ", interval [" << r.first_lower << ", " << r.first_upper
        << "] contains 1), so the ladder was run again with the larger cloud above; every value "
           "below is the larger cloud's.";
-  md << "\n\n";
+  return md.str();
+}
+
+// Why the regression report's verdict is what it is, for its table.
+std::string regressionVerdictReason(const poincare::RegressionResult& g, poincare::Verdict verdict) {
+  if (!g.fit_adequate)
+    return "undecided: the linear map explains less than " + fmtPercent(g.min_explained) +
+           " of some fitted state's variance, so the map is dominated by its jumps at this "
+           "amplitude";
+  return verdict == poincare::Verdict::kStable     ? "the interval lies below 1"
+         : verdict == poincare::Verdict::kUnstable ? "the interval lies above 1"
+                                                   : "the interval contains 1";
+}
+
+// What the fitted fixed point's position says about a cycle, for the
+// regression report's table.
+std::string regressionFixedPointNote(const GaitStability& r) {
+  const int h = r.regression.horizon;
+  if (!r.hasCycle(0))
+    return " (outside the range of the fitted data: no period-one cycle where the fit holds)";
+  if (h > 1)
+    return " (inside the range of the fitted data: a fixed point of the averaged " +
+           std::to_string(h) + "-stride map, a cycle of period one or a divisor of " +
+           std::to_string(h) + ")";
+  return " (inside the range of the fitted data: a period-one cycle of the averaged map)";
+}
+
+// The regression report's table of results.
+std::string regressionTable(const GaitStability& r) {
+  const poincare::RegressionResult& g = r.regression;
+  const auto& rep = r.report;
+  std::ostringstream md;
+  md.precision(4);
   md << "| quantity | value |\n|---|---|\n"
      << "| verdict | **" << toString(rep.floquet.verdict) << "** ("
-     << (!g.fit_adequate ? "undecided: the linear map explains less than " +
-                                fmtPercent(g.min_explained) +
-                                " of some fitted state's variance, so the map is dominated by "
-                                "its jumps at this amplitude"
-         : rep.floquet.verdict == poincare::Verdict::kStable   ? std::string("the interval lies below 1")
-         : rep.floquet.verdict == poincare::Verdict::kUnstable ? std::string("the interval lies above 1")
-                                                     : std::string("the interval contains 1"))
-     << ") |\n"
+     << regressionVerdictReason(g, rep.floquet.verdict) << ") |\n"
      << (g.horizon > 1 ? "| spectral radius per stride (the " + std::to_string(g.horizon) +
                              "th root of the fit's) | "
                        : std::string("| spectral radius of the fit | "))
@@ -523,16 +559,7 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
   if (g.fixed_point.size() == g.center.size())
     md << "| fitted fixed point's distance from the centre (scaled ∞-norm, fitted states) | "
        << fittedDistance(g.fixed_point, g.center, g.fitted, rep.scales)
-       << (r.hasCycle(0) ? (g.horizon > 1
-                                ? " (inside the range of the fitted data: a fixed point of the "
-                                  "averaged " + std::to_string(g.horizon) +
-                                      "-stride map, a cycle of period one or a divisor of " +
-                                      std::to_string(g.horizon) + ")"
-                                : std::string(" (inside the range of the fitted data: a "
-                                              "period-one cycle of the averaged map)"))
-                         : " (outside the range of the fitted data: no period-one cycle where "
-                           "the fit holds)")
-       << " |\n";
+       << regressionFixedPointNote(r) << " |\n";
   md << "| condition number of the fitted inputs | " << g.design_condition << " |\n"
      << "| strides simulated | " << g.evaluations
      << (r.amplitude_trials.size() > 1
@@ -540,7 +567,15 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
                    std::to_string(r.amplitude_trials.size()) + " rungs"
              : std::string())
      << " |\n";
-  // How well the fit predicts each fitted state, and the worst of the rest.
+  return md.str();
+}
+
+// How well the fit predicts each fitted state, and the four worst of the
+// states neither fitted nor held.
+std::string explainedTable(const GaitStability& r) {
+  const poincare::RegressionResult& g = r.regression;
+  std::ostringstream md;
+  md.precision(4);
   md << "\n## What the linear map explains\n\nRMS of the fit's residual per state, in units of "
         "its scale (the sampled controller's jumps and the map's curvature at this amplitude), "
         "and the fraction of the state's variance over the data that the fit explains:\n\n"
@@ -553,14 +588,18 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
   std::stable_sort(rest.begin(), rest.end(),
                    [&](int a, int b) { return g.residual_rms[a] > g.residual_rms[b]; });
   auto line = [&](int i, bool fit) {
-    md << "| " << rep.names[static_cast<size_t>(i)] << " | " << (fit ? "yes" : "no") << " | "
+    md << "| " << r.report.names[static_cast<size_t>(i)] << " | " << (fit ? "yes" : "no") << " | "
        << g.residual_rms[i] << " | " << g.explained[i] << " |\n";
   };
   for (int i : g.fitted) line(i, true);
   for (size_t k = 0; k < rest.size() && k < 4; ++k) line(rest[k], false);
-  md << "\n## Multipliers\n\n" << multiplierTable(rep.floquet)
-     << "\n![multipliers](multipliers.png)\n" << rerunLine(r, params_file);
   return md.str();
+}
+
+std::string regressionMarkdown(const GaitStability& r, const std::string& params_file) {
+  return regressionCloudText(r) + regressionLadderText(r) + "\n\n" + regressionTable(r) +
+         explainedTable(r) + "\n## Multipliers\n\n" + multiplierTable(r.report.floquet) +
+         "\n![multipliers](multipliers.png)\n" + rerunLine(r, params_file);
 }
 
 std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o,
