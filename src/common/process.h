@@ -20,7 +20,9 @@ struct ProgramRun {
 bool programOnPath(const std::string& name);
 
 /// Runs the program to its end with stdin and stdout on /dev/null; returns
-/// its exit status, or −1 if it could not be started or was killed.
+/// its exit status, 128 + the signal's number if a signal ended it (as a
+/// shell reports it: 139 for a segmentation fault), or −1 if it could not
+/// be started or waited for.
 int runProgram(const ProgramRun& run);
 
 /// Runs the program and returns its standard output, or nothing if it

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -24,6 +25,8 @@ TEST(common_process, ExitStatusDirectoryAndStderrFile) {
   EXPECT_EQ(runProgram({{"true"}}), 0);
   EXPECT_EQ(runProgram({{"false"}}), 1);
   EXPECT_EQ(runProgram({{"hoptune-no-such-program"}}), -1);
+  // A child ended by a signal reports 128 + its number, as a shell does.
+  EXPECT_EQ(runProgram({{"sh", "-c", "kill -KILL $$"}, "", ""}), 128 + SIGKILL);
   EXPECT_FALSE(captureProgram({{"false"}}).has_value());
   // The child starts in the given directory.
   EXPECT_EQ(captureProgram({{"pwd"}, "/"}).value_or(""), "/\n");
