@@ -1,10 +1,5 @@
 #include "optimize/run_check.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -14,13 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "common/process.h"
 #include "sim/model_params.h"
-
-extern char** environ;
 
 namespace hoptune::optimize {
 namespace {
@@ -298,44 +293,7 @@ void compareFile(const json& rec, const json& now, const std::string& name, cons
     compareRecorded(a[i], b[i], name, rel, runSpeed(a[i]), tol, rep);
 }
 
-// ---- the re-run ------------------------------------------------------------
-
-struct SpawnResult {
-  int exit_code = -1;  ///< 128 + signal for a killed child; -1: not started.
-  std::string error;
-};
-
-SpawnResult spawnAndWait(const std::vector<std::string>& args, const std::string& out_log,
-                         const std::string& err_log) {
-  SpawnResult r;
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out_log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err_log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = ::posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) {
-    r.error = "cannot start " + args[0] + ": " + std::strerror(rc);
-    return r;
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      r.error = std::string("waitpid: ") + std::strerror(errno);
-      return r;
-    }
-  }
-  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) r.exit_code = 128 + WTERMSIG(status);
-  return r;
-}
+// ---- command lines and logs ----------------------------------------------
 
 std::string lastLines(const std::string& path, int n) {
   std::ifstream in(path);
@@ -434,6 +392,138 @@ std::string regenerateHint(const std::string& dir, const std::string& file, cons
   return "hoptune simulate [options]" + out;
 }
 
+// ---- the check of one folder ----------------------------------------------
+
+// The rows of one folder's check, each labelled with the folder's name.
+struct FolderRows {
+  CheckReport& report;
+  std::string name;
+  void add(const std::string& speed, const std::string& what, const std::string& recorded,
+           const std::string& now, bool pass) const {
+    report.rows.push_back({name, speed, cell(what), cell(recorded), cell(now), pass});
+  }
+};
+
+// The recorded command line: "command" as an array of at least two strings
+// (the program and its subcommand), or nothing when it is not one.
+std::optional<std::vector<std::string>> commandOf(const json& cmd) {
+  if (!cmd.is_array() || cmd.size() < 2) return std::nullopt;
+  std::vector<std::string> command;
+  for (const auto& a : cmd) {
+    if (!a.is_string()) return std::nullopt;
+    command.push_back(a.get<std::string>());
+  }
+  return command;
+}
+
+// The row comparing the recorded model hash with the hash of the current
+// model file: the recorded "model_file", else the command's --model, else
+// the commands' default.
+void addModelHashRow(const json& rec, const std::optional<std::vector<std::string>>& command,
+                     const CheckOptions& opt, const FolderRows& rows) {
+  std::string model_file = rec.value("model_file", json()).is_string() ? rec["model_file"].get<std::string>() : "";
+  if (model_file.empty() && command) model_file = flagValue(*command, "--model");
+  if (model_file.empty()) model_file = opt.default_model;
+  const std::string hash_then =
+      rec.contains("model_hash") && rec["model_hash"].is_string() ? rec["model_hash"].get<std::string>() : "";
+  std::string hash_now;
+  bool hash_read = true;
+  try {
+    hash_now = sim::modelHash(sim::loadModelParams(opt.resolve ? opt.resolve(model_file) : model_file));
+  } catch (const std::exception& e) {
+    hash_now = e.what();
+    hash_read = false;
+  }
+  rows.add("-", "model hash unchanged (" + model_file + ")", hash_then.empty() ? "not recorded" : hash_then,
+           hash_now, hash_read && hash_then == hash_now);
+}
+
+// The failing row of a record without "command": one speed of a sweep
+// points to the sweep's folder, any other record says how to regenerate it.
+void addMissingCommandRow(const std::string& dir, const std::string& file, const json& rec,
+                          const FolderRows& rows) {
+  const fs::path parent = fs::path(dir).lexically_normal().parent_path();
+  if (file == "summary.json" && isFile(parent / "sweep.json"))
+    rows.add("-", "recorded command (" + file + " \"command\")", "-",
+             "none: this folder is one speed of the sweep in " + parent.string() +
+                 "; check that folder",
+             false);
+  else
+    rows.add("-", "recorded command (" + file + " \"command\")", "-",
+             "missing: " + file +
+                 " does not record the command that wrote it; regenerate this folder with that "
+                 "command, which now records its command line, model hash and git revision, e.g. `" +
+                 regenerateHint(dir, file, rec) + "`",
+             false);
+}
+
+// Runs the re-run `argv` (its stderr into `scratch`) and adds its row for the
+// recorded `command`. True when it ended with exit status 0 or 1 (1: a run
+// that ended as recorded results say, an actuator error or a failed Poincaré
+// analysis, whose files are compared like any other) and wrote `file` into
+// `out`.
+bool rerun(const std::vector<std::string>& argv, const std::vector<std::string>& command,
+           const std::string& scratch, const std::string& out, const std::string& file,
+           const FolderRows& rows) {
+  const std::string err_log = scratch + "/stderr.txt";
+  const int exit_code = common::runProgram({argv, "", err_log});
+  const bool wrote = isFile(fs::path(out) / file);
+  const bool ran = (exit_code == 0 || exit_code == 1) && wrote;
+  std::string status = exit_code < 0 ? "cannot start " + argv[0] : "exit " + std::to_string(exit_code);
+  if (!ran) {
+    if (exit_code >= 0 && !wrote) status += ", no " + file + " written";
+    const std::string tail = lastLines(err_log, 3);
+    if (!tail.empty()) status += ": " + tail;
+  }
+  rows.add("-", "re-run of the recorded command", join(command), status, ran);
+  return ran;
+}
+
+// Compares every JSON file the re-run wrote into `out` with the recorded
+// file of the same name in `dir`; a file only one of them has is a failing
+// row.
+void compareRunFiles(const std::string& dir, const std::string& out, double tol,
+                     const FolderRows& rows) {
+  const std::vector<std::string> now_files = runJsonFiles(out);
+  const std::vector<std::string> rec_files = runJsonFiles(dir);
+  for (const std::string& rel : now_files) {
+    if (!std::binary_search(rec_files.begin(), rec_files.end(), rel)) {
+      rows.add(fileSpeed(rel, json()), "recorded file " + rel, "missing", "written by the re-run", false);
+      continue;
+    }
+    try {
+      compareFile(readJson(dir + "/" + rel), readJson(out + "/" + rel), rows.name, rel, tol,
+                  rows.report);
+    } catch (const std::exception& e) {
+      rows.add(fileSpeed(rel, json()), "recorded file " + rel + " readable", "-", e.what(), false);
+    }
+  }
+  for (const std::string& rel : rec_files)
+    if (!std::binary_search(now_files.begin(), now_files.end(), rel))
+      rows.add(fileSpeed(rel, json()), "re-run writes " + rel, "recorded", "not written", false);
+}
+
+// Re-runs the recorded `command` into a scratch folder (removed afterwards)
+// and, if it ran, compares what it wrote with the recorded files.
+void rerunAndCompare(const std::string& dir, const std::string& file,
+                     const std::vector<std::string>& command, const CheckOptions& opt,
+                     const FolderRows& rows) {
+  std::string tmpl = (fs::temp_directory_path() / "hoptune-check-XXXXXX").string();
+  if (!::mkdtemp(tmpl.data())) {
+    rows.add("-", "re-run of the recorded command", join(command),
+             std::string("cannot make a scratch folder: ") + std::strerror(errno), false);
+    return;
+  }
+  const std::string scratch = tmpl;
+  const std::string out = scratch + "/out";
+  const std::vector<std::string> argv = rerunCommand(command, opt.hoptune_binary, out);
+  if (opt.progress)
+    std::fprintf(stderr, "check %s: re-running %s\n", rows.name.c_str(), join(command).c_str());
+  if (rerun(argv, command, scratch, out, file, rows)) compareRunFiles(dir, out, opt.run_rel_tol, rows);
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+}
+
 }  // namespace
 
 std::string recordFileOf(const std::string& dir) {
@@ -522,12 +612,7 @@ void compareRecorded(const json& recorded, const json& now, const std::string& n
 
 CheckReport checkRecordedRun(const std::string& dir, const CheckOptions& opt) {
   CheckReport rep;
-  auto resolve = [&](const std::string& p) { return opt.resolve ? opt.resolve(p) : p; };
-  const std::string name = displayName(dir);
-  auto add = [&](const std::string& speed, const std::string& what, const std::string& recorded,
-                 const std::string& now, bool pass) {
-    rep.rows.push_back({name, speed, cell(what), cell(recorded), cell(now), pass});
-  };
+  const FolderRows rows{rep, displayName(dir)};
   const std::string file = recordFileOf(dir);
   json rec;
   try {
@@ -535,112 +620,30 @@ CheckReport checkRecordedRun(const std::string& dir, const CheckOptions& opt) {
       throw std::runtime_error(dir + ": no sweep.json, stability.json or summary.json");
     rec = readJson(dir + "/" + file);
   } catch (const std::exception& e) {
-    add("-", "recorded run readable", "-", e.what(), false);
+    rows.add("-", "recorded run readable", "-", e.what(), false);
     return rep;
   }
   if (!rec.is_object()) rec = json{{"runs", rec}};  // a sweep.json from before the record
 
-  // Model hash of the current model file.
   const json* cmd_json = rec.contains("command") ? &rec["command"] : nullptr;
-  std::vector<std::string> command;
-  bool command_ok = cmd_json && cmd_json->is_array() && cmd_json->size() >= 2;
-  if (command_ok)
-    for (const auto& a : *cmd_json) {
-      if (!a.is_string()) {
-        command_ok = false;
-        break;
-      }
-      command.push_back(a.get<std::string>());
-    }
-  std::string model_file = rec.value("model_file", json()).is_string() ? rec["model_file"].get<std::string>() : "";
-  if (model_file.empty() && command_ok) model_file = flagValue(command, "--model");
-  if (model_file.empty()) model_file = opt.default_model;
-  const std::string hash_then =
-      rec.contains("model_hash") && rec["model_hash"].is_string() ? rec["model_hash"].get<std::string>() : "";
-  std::string hash_now;
-  bool hash_read = true;
-  try {
-    hash_now = sim::modelHash(sim::loadModelParams(resolve(model_file)));
-  } catch (const std::exception& e) {
-    hash_now = e.what();
-    hash_read = false;
-  }
-  add("-", "model hash unchanged (" + model_file + ")", hash_then.empty() ? "not recorded" : hash_then,
-      hash_now, hash_read && hash_then == hash_now);
-
-  // The recorded command.
+  const std::optional<std::vector<std::string>> command =
+      cmd_json ? commandOf(*cmd_json) : std::nullopt;
+  addModelHashRow(rec, command, opt, rows);
   if (!cmd_json) {
-    const fs::path parent = fs::path(dir).lexically_normal().parent_path();
-    if (file == "summary.json" && isFile(parent / "sweep.json"))
-      add("-", "recorded command (" + file + " \"command\")", "-",
-          "none: this folder is one speed of the sweep in " + parent.string() +
-              "; check that folder",
-          false);
-    else
-      add("-", "recorded command (" + file + " \"command\")", "-",
-          "missing: " + file +
-              " does not record the command that wrote it; regenerate this folder with that "
-              "command, which now records its command line, model hash and git revision, e.g. `" +
-              regenerateHint(dir, file, rec) + "`",
-          false);
+    addMissingCommandRow(dir, file, rec, rows);
     return rep;
   }
-  if (!command_ok || !kRecordedCommands.count(command[1])) {
-    add("-", "recorded command is hoptune simulate, actuator, sweep or poincare", "-",
-        cmd_json->dump(), false);
+  if (!command || !kRecordedCommands.count((*command)[1])) {
+    rows.add("-", "recorded command is hoptune simulate, actuator, sweep or poincare", "-",
+             cmd_json->dump(), false);
     return rep;
   }
   if (opt.hoptune_binary.empty()) {
-    add("-", "re-run of the recorded command", join(command), "no hoptune binary to run it with",
-        false);
+    rows.add("-", "re-run of the recorded command", join(*command),
+             "no hoptune binary to run it with", false);
     return rep;
   }
-
-  // Re-run into a scratch folder.
-  std::string tmpl = (fs::temp_directory_path() / "hoptune-check-XXXXXX").string();
-  if (!::mkdtemp(tmpl.data())) {
-    add("-", "re-run of the recorded command", join(command),
-        std::string("cannot make a scratch folder: ") + std::strerror(errno), false);
-    return rep;
-  }
-  const std::string scratch = tmpl;
-  const std::string out = scratch + "/out";
-  const std::vector<std::string> argv = rerunCommand(command, opt.hoptune_binary, out);
-  if (opt.progress)
-    std::fprintf(stderr, "check %s: re-running %s\n", name.c_str(), join(command).c_str());
-  const SpawnResult run = spawnAndWait(argv, scratch + "/stdout.txt", scratch + "/stderr.txt");
-  const bool wrote = isFile(fs::path(out) / file);
-  // Exit 1 is a run that ended as recorded results say (an actuator error, a
-  // failed Poincaré analysis); its files are compared like any other.
-  const bool ran = (run.exit_code == 0 || run.exit_code == 1) && wrote;
-  std::string status = !run.error.empty() ? run.error : "exit " + std::to_string(run.exit_code);
-  if (!ran) {
-    if (run.error.empty() && !wrote) status += ", no " + file + " written";
-    const std::string tail = lastLines(scratch + "/stderr.txt", 3);
-    if (!tail.empty()) status += ": " + tail;
-  }
-  add("-", "re-run of the recorded command", join(command), status, ran);
-  if (ran) {
-    const std::vector<std::string> now_files = runJsonFiles(out);
-    const std::vector<std::string> rec_files = runJsonFiles(dir);
-    for (const std::string& rel : now_files) {
-      if (!std::binary_search(rec_files.begin(), rec_files.end(), rel)) {
-        add(fileSpeed(rel, json()), "recorded file " + rel, "missing", "written by the re-run", false);
-        continue;
-      }
-      try {
-        compareFile(readJson(dir + "/" + rel), readJson(out + "/" + rel), name, rel,
-                    opt.run_rel_tol, rep);
-      } catch (const std::exception& e) {
-        add(fileSpeed(rel, json()), "recorded file " + rel + " readable", "-", e.what(), false);
-      }
-    }
-    for (const std::string& rel : rec_files)
-      if (!std::binary_search(now_files.begin(), now_files.end(), rel))
-        add(fileSpeed(rel, json()), "re-run writes " + rel, "recorded", "not written", false);
-  }
-  std::error_code ec;
-  fs::remove_all(scratch, ec);
+  rerunAndCompare(dir, file, *command, opt, rows);
   return rep;
 }
 

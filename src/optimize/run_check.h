@@ -9,8 +9,9 @@
 /// (sim::modelHash) and "git_revision". The check of such a folder
 /// - compares the recorded model hash with the current model file's;
 /// - re-runs the recorded command line with its --out redirected to a
-///   scratch folder, by starting the hoptune binary directly (posix_spawn of
-///   CheckOptions::hoptune_binary with the recorded argv; no shell);
+///   scratch folder, by starting the hoptune binary directly
+///   (common::runProgram of CheckOptions::hoptune_binary with the recorded
+///   argv; no shell);
 /// - compares every JSON file the re-run writes with the recorded file of
 ///   the same name (a sweep's speed_*/summary.json too): numbers within a
 ///   relative tolerance (CheckOptions::run_rel_tol, 1e-9: the runs are

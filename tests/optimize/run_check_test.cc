@@ -4,7 +4,8 @@
 // and both values), the re-run's command line (--out redirected), which
 // folders are found, and the refusals: a record without a command (with
 // the message to regenerate it) or with a command that is not one of the
-// recorded commands. The re-runs themselves are tested end to end in
+// recorded commands; the re-run's rows with a stub script in place of the
+// hoptune binary. The re-runs of hoptune itself are tested end to end in
 // tests/apps/check_runs_cli_test.cc.
 #include "optimize/run_check.h"
 
@@ -262,6 +263,68 @@ TEST(RunCheckFolderTest, ABinaryThatCannotStartIsAFailingRow) {
   ASSERT_NE(r, nullptr) << rep.table();
   EXPECT_FALSE(r->pass);
   EXPECT_EQ(r->recorded, "hoptune simulate --duration 0.1");
+  EXPECT_EQ(r->now, "cannot start /nonexistent/hoptune");
+}
+
+// A stand-in for the hoptune binary: a script that writes `record` as
+// summary.json into the folder its --out names, then runs `then` (shell
+// text of this test, not of any record).
+std::string stubBinary(const ScratchDir& scratch, const std::string& record,
+                       const std::string& then = "") {
+  const std::string path = scratch / "hoptune-stub";
+  writeFile(path,
+            "#!/bin/sh\n"
+            "while [ $# -gt 0 ]; do [ \"$1\" = --out ] && out=$2; shift; done\n"
+            "mkdir -p \"$out\" && printf '%s' '" + record + "' > \"$out/summary.json\"\n" + then +
+                "\n");
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+TEST(RunCheckFolderTest, TheReRunsFilesAreComparedWithTheRecordedOnes) {
+  ScratchDir scratch("run-check-stub");
+  const std::string dir = scratch / "run";
+  fs::create_directories(dir);
+  const std::string recorded =
+      R"({"command": ["hoptune", "simulate", "--out", "run"], "metrics": {"mean_speed": 0.5}})";
+  writeFile(dir + "/summary.json", recorded);
+  CheckOptions o = options();
+  o.hoptune_binary = stubBinary(scratch, recorded);
+  const CheckReport same = checkRecordedRun(dir, o);
+  const CheckRow* ran = row(same, "re-run of the recorded command");
+  ASSERT_NE(ran, nullptr) << same.table();
+  EXPECT_TRUE(ran->pass) << ran->now;
+  EXPECT_EQ(ran->now, "exit 0");
+  const CheckRow* speed = row(same, "reproduces: summary.json metrics.mean_speed");
+  ASSERT_NE(speed, nullptr) << same.table();
+  EXPECT_TRUE(speed->pass);
+
+  // Another number fails its row; an exit status of 1 still compares.
+  o.hoptune_binary = stubBinary(
+      scratch, R"({"command": ["hoptune", "simulate", "--out", "run"], "metrics": {"mean_speed": 0.6}})",
+      "exit 1");
+  const CheckReport other = checkRecordedRun(dir, o);
+  const CheckRow* ran_1 = row(other, "re-run of the recorded command");
+  ASSERT_NE(ran_1, nullptr) << other.table();
+  EXPECT_TRUE(ran_1->pass);
+  EXPECT_EQ(ran_1->now, "exit 1");
+  const CheckRow* differs = row(other, "reproduces: summary.json metrics.mean_speed");
+  ASSERT_NE(differs, nullptr) << other.table();
+  EXPECT_FALSE(differs->pass);
+}
+
+TEST(RunCheckFolderTest, AReRunEndedByASignalSaysWhichWithItsLastError) {
+  ScratchDir scratch("run-check-signal");
+  const std::string dir = scratch / "run";
+  fs::create_directories(dir);
+  writeFile(dir + "/summary.json", R"({"command": ["hoptune", "simulate", "--out", "run"]})");
+  CheckOptions o = options();
+  o.hoptune_binary = stubBinary(scratch, "{}", "echo 'stopping' >&2; kill -TERM $$");
+  const CheckReport rep = checkRecordedRun(dir, o);
+  const CheckRow* r = row(rep, "re-run of the recorded command");
+  ASSERT_NE(r, nullptr) << rep.table();
+  EXPECT_FALSE(r->pass);
+  EXPECT_EQ(r->now, "exit 143: stopping");  // 128 + SIGTERM, as a shell reports it
 }
 
 }  // namespace
