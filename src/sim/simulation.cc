@@ -4,6 +4,8 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "sim/apex_watcher.h"
 #include "controller/fsm_controller.h"
@@ -142,6 +144,122 @@ class SampledStepper final : public Stepper {
   SampledIntegrator::Status status_ = SampledIntegrator::Status::kReached;
 };
 
+/// The scheme simulation.integrator names, at `accuracy`.
+std::unique_ptr<Stepper> makeStepper(KenkenModel& model, double accuracy) {
+  if (model.params().simulation.integrator == IntegratorScheme::kSampled)
+    return std::make_unique<SampledStepper>(model, accuracy);
+  return std::make_unique<RkmStepper>(model, accuracy);
+}
+
+/// Why no integrator can honour these settings (a start time of 1e300 s
+/// from a state file, a NaN duration, an accuracy out of range), or "".
+std::string refusedSettings(double start_time, double duration, double accuracy) {
+  if (!std::isfinite(start_time) || std::abs(start_time) > kMaxStartTime)
+    return "start time " + std::to_string(start_time) + " s is outside [-1e6, 1e6] s";
+  if (!(duration > 0) || !std::isfinite(duration) || duration > kMaxStartTime)
+    return "duration " + std::to_string(duration) + " s is outside (0, 1e6] s";
+  if (!(accuracy > 0 && accuracy <= 0.1))
+    return "accuracy " + std::to_string(accuracy) + " is outside (0, 0.1]";
+  return "";
+}
+
+/// How a run ends, and why in words.
+struct RunEnd {
+  EndReason reason;
+  std::string detail;
+};
+
+/// The end of the run at `s`, checked before `s` is recorded: the
+/// controller failed, or the state is not finite.
+std::optional<RunEnd> brokenState(const ControlSampler& sampler, const SimTK::State& s) {
+  if (!sampler.error().empty()) return RunEnd{EndReason::kControllerError, sampler.error()};
+  if (!finiteState(s))
+    return RunEnd{EndReason::kNonFinite, "non-finite state at t = " + std::to_string(s.getTime())};
+  return std::nullopt;
+}
+
+/// The end of the run at the stepper's state, checked after it is
+/// recorded, in this order: the requested apex, an integrator that stopped
+/// before t_end (`reached` false), the controller's safe state (with
+/// options.stop_on_controller_fall), a fall (with options.stop_on_fall).
+std::optional<RunEnd> stopAt(KenkenModel& model, const InputSource* source, const Stepper& stepper,
+                             bool reached, double t_end, const RunOptions& options) {
+  const SimTK::State& s = stepper.state();
+  if (model.apex().stopped()) return RunEnd{EndReason::kSection, ""};
+  if (!reached && s.getTime() < t_end - 1e-12) {
+    const std::string why = stepper.failure();
+    return RunEnd{EndReason::kIntegratorFailure,
+                  why.empty() ? "integrator stopped at t = " + std::to_string(s.getTime()) : why};
+  }
+  if (options.stop_on_controller_fall && source &&
+      source->phase() == static_cast<int>(controller::Phase::kFallen))
+    return RunEnd{EndReason::kFell,
+                  "controller entered its safe state (FALLEN) at t = " + std::to_string(s.getTime())};
+  if (options.stop_on_fall) {
+    model.system().realize(s, SimTK::Stage::Position);
+    if (auto why = model.fallReason(s))
+      return RunEnd{EndReason::kFell, *why + " at t = " + std::to_string(s.getTime())};
+  }
+  return std::nullopt;
+}
+
+/// Integrates from `state` until t0 + options.duration or an end (see
+/// brokenState and stopAt), recording every output interval into `result`
+/// and `hops`; an exception ends the run as an integrator failure. Returns
+/// whether the stepper was initialized.
+bool integrate(KenkenModel& model, InputSource* source, SimTK::State& state,
+               const RunOptions& options, Stepper& stepper, HopDetector& hops, RunResult& result) {
+  ControlSampler& sampler = model.sampler();
+  const double output_interval = model.params().simulation.output_interval;
+  const double t0 = state.getTime();
+  const double t_end = t0 + options.duration;
+  auto finish = [&](const RunEnd& end) {
+    result.summary.end = end.reason;
+    result.summary.detail = end.detail;
+  };
+  bool started = false;
+  try {
+    // The first sample at t0; the sampler takes the later ones.
+    if (options.sample_at_start) {
+      sampler.sampleNow(state);
+    } else {
+      sampler.markSampled(options.last_sample_time);
+    }
+    stepper.initialize(state);
+    started = true;
+    auto record = [&](const SimTK::State& s) {
+      const Sample smp = options.record ? model.sample(s) : model.hopSample(s);
+      hops.add(smp);
+      if (options.record) result.samples.push_back(smp);
+    };
+    record(stepper.state());
+    double next_progress = t0 + 0.1;
+    long k = 0;
+    while (true) {
+      const double t_next = std::min(t_end, t0 + (++k) * output_interval);
+      const bool reached = stepper.stepTo(t_next);
+      const SimTK::State& s = stepper.state();
+      if (const auto end = brokenState(sampler, s)) {
+        finish(*end);
+        break;
+      }
+      record(s);
+      if (const auto end = stopAt(model, source, stepper, reached, t_end, options)) {
+        finish(*end);
+        break;
+      }
+      if (options.progress && s.getTime() >= next_progress) {
+        options.progress(s.getTime());
+        next_progress += 0.1;
+      }
+      if (s.getTime() >= t_end - 1e-12) break;
+    }
+  } catch (const std::exception& e) {
+    finish({EndReason::kIntegratorFailure, e.what()});
+  }
+  return started;
+}
+
 }  // namespace
 
 RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::State state,
@@ -158,20 +276,11 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
   sampler.reset();
   model.apex().reset();
   model.apex().stopAfter(options.stop_at_apex, state.getTime() + options.apex_after);
-  HopDetector hops;
 
   // Settings no integrator can honour end the run at once, with the reason,
-  // instead of hanging or overflowing the sample clock (a start time of
-  // 1e300 s from a state file, a NaN duration, an accuracy out of range).
+  // instead of hanging or overflowing the sample clock.
   const double accuracy = options.accuracy > 0 ? options.accuracy : sp.accuracy;
-  std::string refused;
-  if (!std::isfinite(state.getTime()) || std::abs(state.getTime()) > kMaxStartTime)
-    refused = "start time " + std::to_string(state.getTime()) + " s is outside [-1e6, 1e6] s";
-  else if (!(options.duration > 0) || !std::isfinite(options.duration) ||
-           options.duration > kMaxStartTime)
-    refused = "duration " + std::to_string(options.duration) + " s is outside (0, 1e6] s";
-  else if (!(accuracy > 0 && accuracy <= 0.1))
-    refused = "accuracy " + std::to_string(accuracy) + " is outside (0, 0.1]";
+  const std::string refused = refusedSettings(state.getTime(), options.duration, accuracy);
   if (!refused.empty()) {
     sum.end = EndReason::kIntegratorFailure;
     sum.detail = "refused before integrating: " + refused;
@@ -179,84 +288,10 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
     sampler.setSource(nullptr);
     return result;
   }
-  std::unique_ptr<Stepper> stepper;
-  if (sp.integrator == IntegratorScheme::kSampled)
-    stepper = std::make_unique<SampledStepper>(model, accuracy);
-  else
-    stepper = std::make_unique<RkmStepper>(model, accuracy);
-
+  const std::unique_ptr<Stepper> stepper = makeStepper(model, accuracy);
+  HopDetector hops;
   const double t0 = state.getTime();
-  const double t_end = t0 + options.duration;
-  auto finish = [&](EndReason why, const std::string& detail) {
-    sum.end = why;
-    sum.detail = detail;
-  };
-  bool started = false;
-
-  try {
-    // The first sample at t0; the sampler takes the later ones.
-    if (options.sample_at_start) {
-      sampler.sampleNow(state);
-    } else {
-      sampler.markSampled(options.last_sample_time);
-    }
-    stepper->initialize(state);
-    started = true;
-    auto record = [&](const SimTK::State& s) {
-      const Sample smp = options.record ? model.sample(s) : model.hopSample(s);
-      hops.add(smp);
-      if (options.record) result.samples.push_back(smp);
-    };
-    record(stepper->state());
-    double next_progress = t0 + 0.1;
-    long k = 0;
-    while (true) {
-      const double t_next = std::min(t_end, t0 + (++k) * sp.output_interval);
-      const bool reached = stepper->stepTo(t_next);
-      const SimTK::State& s = stepper->state();
-      if (!sampler.error().empty()) {
-        finish(EndReason::kControllerError, sampler.error());
-        break;
-      }
-      if (!finiteState(s)) {
-        finish(EndReason::kNonFinite, "non-finite state at t = " + std::to_string(s.getTime()));
-        break;
-      }
-      record(s);
-      if (model.apex().stopped()) {
-        finish(EndReason::kSection, "");
-        break;
-      }
-      if (!reached && s.getTime() < t_end - 1e-12) {
-        const std::string why = stepper->failure();
-        finish(EndReason::kIntegratorFailure,
-               why.empty() ? "integrator stopped at t = " + std::to_string(s.getTime()) : why);
-        break;
-      }
-      if (options.stop_on_controller_fall && source &&
-          source->phase() == static_cast<int>(controller::Phase::kFallen)) {
-        finish(EndReason::kFell,
-               "controller entered its safe state (FALLEN) at t = " + std::to_string(s.getTime()));
-        break;
-      }
-      if (options.stop_on_fall) {
-        model.system().realize(s, SimTK::Stage::Position);
-        if (auto why = model.fallReason(s)) {
-          finish(EndReason::kFell, *why + " at t = " + std::to_string(s.getTime()));
-          break;
-        }
-      }
-      if (options.progress && s.getTime() >= next_progress) {
-        options.progress(s.getTime());
-        next_progress += 0.1;
-      }
-      if (s.getTime() >= t_end - 1e-12) break;
-    }
-  } catch (const std::exception& e) {
-    finish(EndReason::kIntegratorFailure, e.what());
-  }
-
-  if (started) {
+  if (integrate(model, source, state, options, *stepper, hops, result)) {
     result.final_state = stepper->state();
     sum.duration_simulated = result.final_state.getTime() - t0;
   } else {
