@@ -6,10 +6,11 @@
 ///
 /// The truncation error is O(h²) and the round-off/integrator noise term is
 /// O(noise/h), so ε has an optimum that depends on how smooth the map is. For
-/// a simulated hybrid map the useful window is narrow (integrator accuracy
-/// near 1e-9 and relative steps between 1e-7 and 1e-5 for an apex map,
-/// ../shared/DEPENDENCIES.md): always look at a step-size study
-/// (step_size_study.h) before trusting the multipliers.
+/// a simulated hybrid map the useful window is narrow (on a hopping robot's
+/// apex map the slope was stable only with integrator accuracy near 1e-9
+/// and relative steps between 1e-7 and 1e-5, and useless with fixed steps):
+/// always look at a step-size study (step_size_study.h) before trusting the
+/// multipliers.
 ///
 /// All 2n evaluations (and 2n per extra ε) form one parallel batch; each
 /// column is assembled from its own two results, in index order, so the

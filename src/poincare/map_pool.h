@@ -3,7 +3,8 @@
 /// One return map per OpenMP thread, made by a factory, and the parallel loop
 /// that every analysis in this folder uses.
 ///
-/// Threads and determinism (../shared/STYLE.md, "Determinism and threads"):
+/// Threads and determinism (a result depends only on its inputs, never on
+/// the thread count or the schedule):
 /// - The pool calls the factory serially, on the calling thread, so the
 ///   factory need not be thread-safe. It makes as many maps as the largest
 ///   thread count used so far; map t is used only by OpenMP thread t.

@@ -5,13 +5,14 @@
 /// Jacobian, Floquet multipliers, decay check and basin estimate.
 ///
 /// A return map P takes a state x on a Poincaré section Σ (for Kenken: the
-/// reduced state at the flight apex), simulates the system from there to the
-/// next crossing of Σ and returns the state there, P(x), with the time taken
-/// (the stride period). A periodic gait is a fixed point x* = P(x*); its
-/// Floquet multipliers are the eigenvalues of ∂P/∂x at x*.
+/// state at the first controller sample after a flight apex), simulates the
+/// system from there to the next crossing of Σ and returns the state there,
+/// P(x), with the time taken (the stride period). A periodic gait is a fixed
+/// point x* = P(x*); its Floquet multipliers are the eigenvalues of ∂P/∂x at
+/// x*.
 ///
-/// Contract for implementations (what a Kenken map must provide)
-/// -------------------------------------------------------------
+/// Contract for implementations (what every map must provide)
+/// -----------------------------------------------------------
 /// - `dimension()`, `stateNames()` and `stateScales()` are constant for the
 ///   life of the object and equal for every object the same factory makes.
 ///   Names are unique and identify the coordinates in reports, in the held
@@ -43,32 +44,27 @@
 ///   The period is the time from x to P(x) in seconds.
 ///
 /// `apply` is deliberately not `const`: the object *is* the mutable,
-/// per-thread part (Pinocchio's model/data split, ../shared/STYLE.md). The
+/// per-thread part (as Pinocchio's Data is to its shared Model). The
 /// analysis never shares one ReturnMap between threads; it makes one per
 /// thread with a MapFactory (map_pool.h). The factory captures only
 /// immutable data (model and controller parameters, the reference orbit)
 /// by value, and each map builds its own Simbody system from it.
 ///
-/// Notes for the Kenken apex map (not written yet)
-/// -----------------------------------------------
-/// - Section: the flight apex (vertical hip velocity crossing zero from
-///   above, accepted only in flight: the same crossing happens in stance).
-///   The forward position x is dropped (the dynamics are translation
-///   invariant), so it is not a state.
-/// - Controller clock: the 0.5 ms sampler's phase at the apex is part of the
-///   true state. Either restart the sampler at the section (phase 0 by
-///   definition: smooth map, a documented modelling choice), or carry the
-///   phase as a state; say which. A step-size study (step_size_study.h)
-///   shows the kink if the choice leaks into the Jacobian.
-/// - Integrator accuracy near 1e-9 and relative FD steps 1e-7…1e-5 were the
-///   working window for an apex map (../shared/DEPENDENCIES.md); pick the
-///   scales so that ε·scale_i lands there.
-/// - States that are fast and strongly damped (spool positions, chamber
-///   pressures) may be set from a rule (e.g. their value on the reference
-///   orbit at the apex) rather than carried; their multipliers would be ~0.
-/// - A gait whose energy is not regulated by the controller would show a
-///   multiplier near 1; that is information about the controller, so do not
-///   declare it neutral (floquet.h) unless the model really conserves it.
+/// Implementations
+/// ---------------
+/// Kenken's apex-to-apex stride map is src/optimize/kenken_return_map.h, over
+/// src/sim/stride_map.h, which documents its section, the phase of the
+/// controller clock there and the coordinates it carries. The validation
+/// maps (rimless wheel, simplest walker, SLIP) are in
+/// tests/poincare/validation_models.h. For any simulated map:
+/// - finite differences need a tight integrator accuracy and steps well
+///   above its noise (jacobian.h): pick the scales so that ε·scale_i lands in
+///   that window;
+/// - states that are fast and strongly damped may be set by a rule instead
+///   of carried; carried, their multipliers are near 0;
+/// - a multiplier near 1 of a gait whose energy the controller does not
+///   regulate is information about the controller: declare it neutral
+///   (floquet.h) only if the model really conserves that quantity.
 
 #include <functional>
 #include <limits>

@@ -9,7 +9,8 @@
 /// map is not smooth at that scale: integrator noise (ε too small), a kink of
 /// a piecewise-smooth map, such as a saturating valve or the 0.5 ms controller
 /// clock (ε too large), or a nearby switching surface. Then neither Jacobian
-/// should be trusted (../shared/DEPENDENCIES.md, the Poincaré-map notes).
+/// should be trusted; a decay check (decay_check.h) confirms or refutes the
+/// multipliers by direct simulation.
 ///
 /// Measures (S = D⁻¹ J D, the scaled Jacobians):
 /// - matrix_disagreement = max_ij |S(ε)_ij − S(kε)_ij| / max_ij |S(ε)_ij|;
