@@ -93,40 +93,79 @@ poincare::Verdict regressionVerdict(const poincare::RegressionResult& g) {
                               : poincare::Verdict::kMarginal;
 }
 
-// The regression branch of analyzeGait: settle, average an orbit, fit.
-void analyzeByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
-                         const GaitStabilityOptions& o, GaitStability& out) {
-  if (o.orbit < 2 || o.orbit > 200)
-    throw std::invalid_argument("stability option 'orbit' = " + std::to_string(o.orbit) +
-                                " is out of range; valid: [2, 200]");
-  poincare::LimitCycleReport& rep = out.report;
-  rep.names = pool.names();
-  rep.scales = pool.scales();
-  std::vector<::Eigen::VectorXd> points;
-  std::vector<double> periods;
+// The settled orbit whose mean is the regression's centre: `strides`
+// strides from the settled point.
+struct AveragedOrbit {
+  std::vector<::Eigen::VectorXd> points;  // x_1 … x_K
+  std::vector<double> periods;            // their stride periods [s]
+  ::Eigen::VectorXd center;               // x̄ = Σ x_k / K
+  double spread = 0;                      // max_k ‖D⁻¹(x_k − x̄)‖_∞
+  std::string failure;                    // "" or the stride that failed
+};
+
+AveragedOrbit averagedOrbit(poincare::MapPool& pool, const ::Eigen::VectorXd& settled, int strides) {
+  AveragedOrbit orbit;
   ::Eigen::VectorXd x = settled;
-  for (int k = 0; k < o.orbit; ++k) {
+  for (int k = 0; k < strides; ++k) {
     const poincare::MapResult r = pool.apply(x);
     if (!r.ok) {
-      out.failure = "the settled gait failed on stride " + std::to_string(k + 1) +
-                    " of the averaged orbit: " + r.failure;
-      return;
+      orbit.failure = "the settled gait failed on stride " + std::to_string(k + 1) +
+                      " of the averaged orbit: " + r.failure;
+      return orbit;
     }
     x = r.next;
-    points.push_back(x);
-    periods.push_back(r.period);
+    orbit.points.push_back(x);
+    orbit.periods.push_back(r.period);
   }
-  ::Eigen::VectorXd center = ::Eigen::VectorXd::Zero(settled.size());
-  for (const auto& p : points) center += p;
-  center /= static_cast<double>(points.size());
-  double spread = 0, period = 0;
-  for (const auto& p : points)
-    spread = std::max(spread, (p - center).cwiseQuotient(rep.scales).cwiseAbs().maxCoeff());
-  for (double t : periods) period += t;
-  out.orbit_spread = spread;
-  out.orbit_strides = o.orbit;
+  orbit.center = ::Eigen::VectorXd::Zero(settled.size());
+  for (const auto& p : orbit.points) orbit.center += p;
+  orbit.center /= static_cast<double>(orbit.points.size());
+  for (const auto& p : orbit.points)
+    orbit.spread = std::max(
+        orbit.spread, (p - orbit.center).cwiseQuotient(pool.scales()).cwiseAbs().maxCoeff());
+  return orbit;
+}
 
-  const std::vector<bool> held = poincare::constantCoordinates(points, rep.scales);
+// The least explained variance over the fitted states of a fit (a state
+// that does not vary has none and is skipped); NaN for a failed fit.
+double leastExplained(const poincare::RegressionResult& t) {
+  double least = std::nan("");
+  if (t.ok)
+    for (int i : t.fitted)
+      if (std::isfinite(t.explained[i]) && !(t.explained[i] >= least)) least = t.explained[i];
+  return least;
+}
+
+// Climbs the amplitude ladder with clouds of `pairs` pairs around `center`:
+// the first adequate fit, or the last, becomes out.regression, and every
+// rung tried is recorded in out.amplitude_trials and out.ladder_strides.
+void runLadder(poincare::MapPool& pool, const ::Eigen::VectorXd& center,
+               const std::vector<bool>& held, const std::vector<double>& ladder,
+               const poincare::RegressionOptions& regression, int pairs,
+               poincare::StrideCache& cache, GaitStability& out) {
+  out.amplitude_trials.clear();
+  out.ladder_strides = 0;
+  for (double a : ladder) {
+    poincare::RegressionOptions ro = regression;
+    ro.amplitude = a;
+    ro.pairs = pairs;
+    poincare::RegressionResult t = poincare::regressionJacobian(pool, center, held, ro, &cache);
+    out.ladder_strides += t.evaluations;
+    out.amplitude_trials.emplace_back(a, leastExplained(t));
+    // A rung whose cloud leaves the basin ends the ladder (a larger cloud
+    // would too); the fit of the rung before it, if any, stands.
+    if (!t.ok && out.amplitude_trials.size() > 1) break;
+    out.regression = std::move(t);
+    if (!out.regression.ok || out.regression.fit_adequate) break;
+  }
+}
+
+// The regression's fits around `center`: the amplitude ladder, and, when its
+// kept fit is undecided (adequate, with an interval that contains 1) and
+// o.pairs_undecided is above the pairs used, the ladder again with that
+// many pairs; the first cloud's radius and interval are then kept in `out`.
+void fitLadders(poincare::MapPool& pool, const ::Eigen::VectorXd& center,
+                const std::vector<bool>& held, const GaitStabilityOptions& o, GaitStability& out) {
   const std::vector<double> ladder =
       o.amplitudes.empty() ? std::vector<double>{o.regression.amplitude} : o.amplitudes;
   checkAmplitudeLadder(ladder, "stability option 'amplitudes'");
@@ -135,94 +174,99 @@ void analyzeByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settl
   // A second cloud starts with the first cloud's pairs (same centre, seed
   // and rungs), which the cache then serves instead of simulating again.
   poincare::StrideCache cache;
-  auto runLadder = [&](int pairs) {
-    out.amplitude_trials.clear();
-    out.ladder_strides = 0;
-    for (double a : ladder) {
-      poincare::RegressionOptions ro = o.regression;
-      ro.amplitude = a;
-      ro.pairs = pairs;
-      poincare::RegressionResult t = poincare::regressionJacobian(pool, center, held, ro, &cache);
-      out.ladder_strides += t.evaluations;
-      // The least explained variance over the fitted states (a state that
-      // does not vary has none and is skipped); NaN for a failed fit.
-      double least = std::nan("");
-      if (t.ok)
-        for (int i : t.fitted)
-          if (std::isfinite(t.explained[i]) && !(t.explained[i] >= least)) least = t.explained[i];
-      out.amplitude_trials.emplace_back(a, least);
-      // A rung whose cloud leaves the basin ends the ladder (a larger cloud
-      // would too); the fit of the rung before it, if any, stands.
-      if (!t.ok && out.amplitude_trials.size() > 1) break;
-      out.regression = std::move(t);
-      if (!out.regression.ok || out.regression.fit_adequate) break;
-    }
-  };
-  runLadder(o.regression.pairs);
-  {
-    const poincare::RegressionResult& first = out.regression;
-    // Pairs 0 means "twice the fitted coordinates" (RegressionOptions).
-    const int used = o.regression.pairs > 0 ? o.regression.pairs
-                                            : 2 * static_cast<int>(first.fitted.size());
-    // Undecided: an adequate fit whose interval contains 1.
-    if (o.pairs_undecided > used && first.ok && first.fit_adequate &&
-        regressionVerdict(first) == poincare::Verdict::kMarginal) {
-      out.first_pairs = used;
-      out.first_radius = first.spectral_radius;
-      out.first_lower = first.radius_lower;
-      out.first_upper = first.radius_upper;
-      runLadder(o.pairs_undecided);
-    }
+  runLadder(pool, center, held, ladder, o.regression, o.regression.pairs, cache, out);
+  const poincare::RegressionResult& first = out.regression;
+  // Pairs 0 means "twice the fitted coordinates" (RegressionOptions).
+  const int used = o.regression.pairs > 0 ? o.regression.pairs
+                                          : 2 * static_cast<int>(first.fitted.size());
+  if (o.pairs_undecided > used && first.ok && first.fit_adequate &&
+      regressionVerdict(first) == poincare::Verdict::kMarginal) {
+    out.first_pairs = used;
+    out.first_radius = first.spectral_radius;
+    out.first_lower = first.radius_lower;
+    out.first_upper = first.radius_upper;
+    runLadder(pool, center, held, ladder, o.regression, o.pairs_undecided, cache, out);
   }
-  const poincare::RegressionResult& g = out.regression;
-  if (!g.ok) {
-    out.failure = g.failure;
-    return;
-  }
-  // The multipliers and eigenvectors of the fitted block, named after its
-  // states (the other coordinates only add zero multipliers).
+}
+
+// The multipliers and eigenvectors of the fit's block on its fitted states,
+// named after them (the other coordinates only add zero multipliers).
+poincare::FloquetResult fittedBlockFloquet(const poincare::RegressionResult& g,
+                                           const std::vector<std::string>& names,
+                                           const ::Eigen::VectorXd& scales) {
   const int m = static_cast<int>(g.fitted.size());
   ::Eigen::MatrixXd block(m, m);
   ::Eigen::VectorXd block_scales(m);
   std::vector<std::string> block_names;
   for (int a = 0; a < m; ++a) {
     for (int b = 0; b < m; ++b) block(a, b) = g.scaled(g.fitted[a], g.fitted[b]);
-    block_scales[a] = rep.scales[g.fitted[a]];
-    block_names.push_back(rep.names[static_cast<size_t>(g.fitted[a])]);
+    block_scales[a] = scales[g.fitted[a]];
+    block_names.push_back(names[static_cast<size_t>(g.fitted[a])]);
   }
-  rep.floquet = poincare::floquetAnalysis(block, block_scales, block_names);
+  return poincare::floquetAnalysis(block, block_scales, block_names);
+}
+
+// The per-stride multipliers of a fit of Pʰ, whose multipliers are μ = λʰ
+// with the eigenvectors of the one-stride map: the h-th roots. A real μ gets
+// the real root for odd h (sign kept) and the positive one for even h (the
+// sign of λ is lost); a complex pair gets its principal roots (arguments
+// only modulo 2π/h). Each multiplier's class is unchanged, since |λ| < 1
+// exactly when |λʰ| < 1.
+void perStrideMultipliers(int horizon, poincare::FloquetResult& floquet) {
+  const double inv_h = 1.0 / horizon;
+  for (poincare::Multiplier& mu : floquet.multipliers) {
+    const bool real = std::abs(mu.value.imag()) <= 1e-12 * std::abs(mu.value);
+    if (real) {
+      const double x = mu.value.real();
+      const double root = std::pow(std::abs(x), inv_h);
+      mu.value = {horizon % 2 == 1 && x < 0 ? -root : root, 0.0};
+    } else {
+      mu.value = std::pow(mu.value, inv_h);
+    }
+    mu.modulus = std::abs(mu.value);
+  }
+  floquet.spectral_radius = std::pow(floquet.spectral_radius, inv_h);
+  floquet.spectral_radius_excluding_neutral =
+      std::pow(floquet.spectral_radius_excluding_neutral, inv_h);
+}
+
+// The regression branch of analyzeGait: average an orbit from the settled
+// point, fit the map around its mean, and report the fit's multipliers.
+void analyzeByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
+                         const GaitStabilityOptions& o, GaitStability& out) {
+  if (o.orbit < 2 || o.orbit > 200)
+    throw std::invalid_argument("stability option 'orbit' = " + std::to_string(o.orbit) +
+                                " is out of range; valid: [2, 200]");
+  poincare::LimitCycleReport& rep = out.report;
+  rep.names = pool.names();
+  rep.scales = pool.scales();
+  const AveragedOrbit orbit = averagedOrbit(pool, settled, o.orbit);
+  if (!orbit.failure.empty()) {
+    out.failure = orbit.failure;
+    return;
+  }
+  out.orbit_spread = orbit.spread;
+  out.orbit_strides = o.orbit;
+  const ::Eigen::VectorXd& center = orbit.center;
+  fitLadders(pool, center, poincare::constantCoordinates(orbit.points, rep.scales), o, out);
+  const poincare::RegressionResult& g = out.regression;
+  if (!g.ok) {
+    out.failure = g.failure;
+    return;
+  }
+  rep.floquet = fittedBlockFloquet(g, rep.names, rep.scales);
   if (!rep.floquet.ok) {
     out.failure = rep.floquet.failure;
     return;
   }
-  if (g.horizon > 1) {
-    // The fit is of Pʰ, whose multipliers are λʰ with the eigenvectors of
-    // the one-stride map: report per-stride values, the h-th roots. A real
-    // μ = λʰ gets the real root for odd h (sign kept) and the positive one
-    // for even h (the sign of λ is lost); a complex pair gets its principal
-    // roots (arguments only modulo 2π/h). Each multiplier's class is
-    // unchanged, since |λ| < 1 exactly when |λʰ| < 1.
-    const double inv_h = 1.0 / g.horizon;
-    for (poincare::Multiplier& mu : rep.floquet.multipliers) {
-      const bool real = std::abs(mu.value.imag()) <= 1e-12 * std::abs(mu.value);
-      if (real) {
-        const double x = mu.value.real();
-        const double root = std::pow(std::abs(x), inv_h);
-        mu.value = {g.horizon % 2 == 1 && x < 0 ? -root : root, 0.0};
-      } else {
-        mu.value = std::pow(mu.value, inv_h);
-      }
-      mu.modulus = std::abs(mu.value);
-    }
-    rep.floquet.spectral_radius = std::pow(rep.floquet.spectral_radius, inv_h);
-    rep.floquet.spectral_radius_excluding_neutral =
-        std::pow(rep.floquet.spectral_radius_excluding_neutral, inv_h);
-  }
+  if (g.horizon > 1) perStrideMultipliers(g.horizon, rep.floquet);
   rep.floquet.verdict = regressionVerdict(g);
   rep.fixed_point.x = center;
   rep.fixed_point.image = g.image_center;
   rep.fixed_point.residual = fittedDistance(g.image_center, center, g.fitted, rep.scales);
-  rep.fixed_point.period = period / static_cast<double>(periods.size());
+  double period = 0;
+  for (double t : orbit.periods) period += t;
+  rep.fixed_point.period = period / static_cast<double>(orbit.periods.size());
   rep.fixed_point.message = "regression: no Newton iterations; centre = mean of the orbit";
   rep.threads = pool.lastThreadCount();
   rep.ok = true;
@@ -394,7 +438,9 @@ std::string fmtPercent(double f) {
   return b;
 }
 
-std::string regressionMarkdown(const GaitStability& r, const std::string& params_file) {
+// The regression report's first paragraph, up to the bootstrap: what was
+// fitted, to which cloud, and whether the map is reduced.
+std::string regressionCloudText(const GaitStability& r) {
   const poincare::RegressionResult& g = r.regression;
   const auto& rep = r.report;
   std::ostringstream md;
@@ -435,6 +481,15 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
   else if (held > 0)
     md << " " << held << " coordinates that the section fixes are not perturbed; they add zero "
           "multipliers.";
+  return md.str();
+}
+
+// The rest of the regression report's first paragraph: the bootstrap, the
+// amplitude ladder (when it had several rungs) and a second cloud.
+std::string regressionLadderText(const GaitStability& r) {
+  const poincare::RegressionResult& g = r.regression;
+  std::ostringstream md;
+  md.precision(4);
   md << " The radius interval is a bootstrap over the pairs (" << g.bootstrap
      << " resamples).";
   if (r.amplitude_trials.size() > 1) {
@@ -453,17 +508,42 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
        << r.first_radius << ", interval [" << r.first_lower << ", " << r.first_upper
        << "] contains 1), so the ladder was run again with the larger cloud above; every value "
           "below is the larger cloud's.";
-  md << "\n\n";
+  return md.str();
+}
+
+// Why the regression report's verdict is what it is, for its table.
+std::string regressionVerdictReason(const poincare::RegressionResult& g, poincare::Verdict verdict) {
+  if (!g.fit_adequate)
+    return "undecided: the linear map explains less than " + fmtPercent(g.min_explained) +
+           " of some fitted state's variance, so the map is dominated by its jumps at this "
+           "amplitude";
+  return verdict == poincare::Verdict::kStable     ? "the interval lies below 1"
+         : verdict == poincare::Verdict::kUnstable ? "the interval lies above 1"
+                                                   : "the interval contains 1";
+}
+
+// What the fitted fixed point's position says about a cycle, for the
+// regression report's table.
+std::string regressionFixedPointNote(const GaitStability& r) {
+  const int h = r.regression.horizon;
+  if (!r.hasCycle(0))
+    return " (outside the range of the fitted data: no period-one cycle where the fit holds)";
+  if (h > 1)
+    return " (inside the range of the fitted data: a fixed point of the averaged " +
+           std::to_string(h) + "-stride map, a cycle of period one or a divisor of " +
+           std::to_string(h) + ")";
+  return " (inside the range of the fitted data: a period-one cycle of the averaged map)";
+}
+
+// The regression report's table of results.
+std::string regressionTable(const GaitStability& r) {
+  const poincare::RegressionResult& g = r.regression;
+  const auto& rep = r.report;
+  std::ostringstream md;
+  md.precision(4);
   md << "| quantity | value |\n|---|---|\n"
      << "| verdict | **" << toString(rep.floquet.verdict) << "** ("
-     << (!g.fit_adequate ? "undecided: the linear map explains less than " +
-                                fmtPercent(g.min_explained) +
-                                " of some fitted state's variance, so the map is dominated by "
-                                "its jumps at this amplitude"
-         : rep.floquet.verdict == poincare::Verdict::kStable   ? std::string("the interval lies below 1")
-         : rep.floquet.verdict == poincare::Verdict::kUnstable ? std::string("the interval lies above 1")
-                                                     : std::string("the interval contains 1"))
-     << ") |\n"
+     << regressionVerdictReason(g, rep.floquet.verdict) << ") |\n"
      << (g.horizon > 1 ? "| spectral radius per stride (the " + std::to_string(g.horizon) +
                              "th root of the fit's) | "
                        : std::string("| spectral radius of the fit | "))
@@ -479,16 +559,7 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
   if (g.fixed_point.size() == g.center.size())
     md << "| fitted fixed point's distance from the centre (scaled ∞-norm, fitted states) | "
        << fittedDistance(g.fixed_point, g.center, g.fitted, rep.scales)
-       << (r.hasCycle(0) ? (g.horizon > 1
-                                ? " (inside the range of the fitted data: a fixed point of the "
-                                  "averaged " + std::to_string(g.horizon) +
-                                      "-stride map, a cycle of period one or a divisor of " +
-                                      std::to_string(g.horizon) + ")"
-                                : std::string(" (inside the range of the fitted data: a "
-                                              "period-one cycle of the averaged map)"))
-                         : " (outside the range of the fitted data: no period-one cycle where "
-                           "the fit holds)")
-       << " |\n";
+       << regressionFixedPointNote(r) << " |\n";
   md << "| condition number of the fitted inputs | " << g.design_condition << " |\n"
      << "| strides simulated | " << g.evaluations
      << (r.amplitude_trials.size() > 1
@@ -496,7 +567,15 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
                    std::to_string(r.amplitude_trials.size()) + " rungs"
              : std::string())
      << " |\n";
-  // How well the fit predicts each fitted state, and the worst of the rest.
+  return md.str();
+}
+
+// How well the fit predicts each fitted state, and the four worst of the
+// states neither fitted nor held.
+std::string explainedTable(const GaitStability& r) {
+  const poincare::RegressionResult& g = r.regression;
+  std::ostringstream md;
+  md.precision(4);
   md << "\n## What the linear map explains\n\nRMS of the fit's residual per state, in units of "
         "its scale (the sampled controller's jumps and the map's curvature at this amplitude), "
         "and the fraction of the state's variance over the data that the fit explains:\n\n"
@@ -509,14 +588,18 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
   std::stable_sort(rest.begin(), rest.end(),
                    [&](int a, int b) { return g.residual_rms[a] > g.residual_rms[b]; });
   auto line = [&](int i, bool fit) {
-    md << "| " << rep.names[static_cast<size_t>(i)] << " | " << (fit ? "yes" : "no") << " | "
+    md << "| " << r.report.names[static_cast<size_t>(i)] << " | " << (fit ? "yes" : "no") << " | "
        << g.residual_rms[i] << " | " << g.explained[i] << " |\n";
   };
   for (int i : g.fitted) line(i, true);
   for (size_t k = 0; k < rest.size() && k < 4; ++k) line(rest[k], false);
-  md << "\n## Multipliers\n\n" << multiplierTable(rep.floquet)
-     << "\n![multipliers](multipliers.png)\n" << rerunLine(r, params_file);
   return md.str();
+}
+
+std::string regressionMarkdown(const GaitStability& r, const std::string& params_file) {
+  return regressionCloudText(r) + regressionLadderText(r) + "\n\n" + regressionTable(r) +
+         explainedTable(r) + "\n## Multipliers\n\n" + multiplierTable(r.report.floquet) +
+         "\n![multipliers](multipliers.png)\n" + rerunLine(r, params_file);
 }
 
 std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o,
