@@ -242,12 +242,20 @@ int runListen(const Options& o, const robot::LoopConfig& config, EventLog& log) 
         robot::encodeCommandFrame(reply, reply_bytes);
         socket.send(reply_bytes.data(), reply_bytes.size(), peer);
       }
-    } else if (robot::handleDatagram(buffer, static_cast<std::size_t>(n), now, config, state, reply,
-                                   events)) {
-      robot::encodeCommandFrame(reply, reply_bytes);
-      socket.send(reply_bytes.data(), reply_bytes.size(), from);
-      peer = from;
-      have_peer = true;
+    } else {
+      const std::uint64_t undecodable = state.decode_errors;
+      const bool send = robot::handleDatagram(buffer, static_cast<std::size_t>(n), now, config,
+                                              state, reply, events);
+      if (state.decode_errors == undecodable) {
+        peer = from;  // a frame: answered to its sender
+        have_peer = true;
+      }
+      // An undecodable datagram gets a reply only when the watchdog tripped
+      // on it: the safe frame, for the robot, not for the datagram's sender.
+      if (send && have_peer) {
+        robot::encodeCommandFrame(reply, reply_bytes);
+        socket.send(reply_bytes.data(), reply_bytes.size(), peer);
+      }
     }
     log.write(events);
   }

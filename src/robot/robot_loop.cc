@@ -145,14 +145,17 @@ bool handleDatagram(const std::uint8_t* data, std::size_t size, double now,
     e.decode = error;
     e.count = size;
     push(events, state, e);
-    // The watchdog still runs: garbage is not a valid frame.
+    // The watchdog still runs: garbage is not a valid frame. When it trips
+    // here, this pass is the only one that can tell the robot (the next
+    // datagram finds the loop already safe, and a socket kept busy by
+    // garbage never goes idle), so the safe command goes out now.
     SensorFrame newest;
     newest.seq = state.safety.newest_seq;
     newest.reading = state.safety.last_valid;
-    if (checkWatchdog(now, config.safety, state.safety)) {
-      push(events, state, watchdogEvent(now, newest, state.safety));
-    }
-    return false;
+    if (!checkWatchdog(now, config.safety, state.safety)) return false;
+    push(events, state, watchdogEvent(now, newest, state.safety));
+    out = safeReply(newest, state);
+    return true;
   }
   out = handleFrame(frame, now, config, state, events);
   return true;

@@ -7,7 +7,9 @@
 ///            ─saturate─▶ CommandFrame (echoing seq and t)
 ///
 ///  - A datagram that does not decode (size, magic, version, CRC, flags) is
-///    dropped without a reply: its seq cannot be trusted. It is logged.
+///    dropped without a reply: its seq cannot be trusted. It is logged. The
+///    watchdog still runs on it, and when it trips there the pass gives the
+///    safe command, which goes to the robot (not to the datagram's sender).
 ///  - A refused frame (safety_monitor.h) gets status HELD and the last
 ///    command, which is already saturated; the FSM does not see the frame.
 ///  - In the safe state every frame gets status SAFE and zero currents. The
@@ -97,7 +99,9 @@ struct LoopEvents {
 };
 
 /// One received datagram at monitor time `now`. Returns true when `reply`
-/// holds a command to send (every decoded frame gets one).
+/// holds a command to send: every decoded frame gets one (its answer), and
+/// a datagram that does not decode gets one only when the watchdog tripped
+/// on it (the SAFE command of handleIdle(), for the robot).
 bool handleDatagram(const std::uint8_t* data, std::size_t size, double now,
                     const LoopConfig& config, LoopState& state, CommandFrame& reply,
                     LoopEvents& events);

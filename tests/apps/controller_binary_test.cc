@@ -4,6 +4,7 @@
 // lead to saturated (held) commands or to the safe state within 10 ms.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -291,6 +292,34 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   const double ms = std::strtod(text.c_str() + at + marker.size(), nullptr);
   EXPECT_GT(ms, 10.0) << text;
   EXPECT_LT(ms, 500.0) << text;
+}
+
+// Finding 2 of issue 18: the robot's frames stop while undecodable
+// datagrams keep the controller's socket busy, so the watchdog deadline
+// passes while garbage is being handled. The safe frame must still reach
+// the robot (before, it never came in 2 of 5 trials).
+TEST_F(ControllerBinaryTest, WatchdogTripDuringAGarbageFloodStillSendsTheSafeFrame) {
+  start({});  // the robot's clock: receive time
+  sendValid(20);
+  std::atomic<bool> flooding{true};
+  std::thread flood([&] {
+    std::vector<std::uint8_t> garbage(robot::kSensorFrameSize, 0x5A);  // bad magic
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(400);
+    while (flooding && std::chrono::steady_clock::now() < end) {
+      for (int i = 0; i < 20; ++i) robot_->sendRaw(garbage);
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+  });
+  // Generous: the watchdog is 10 ms; the flood lasts 400 ms.
+  const std::optional<robot::CommandFrame> c = robot_->receive(1.0);
+  flooding = false;
+  flood.join();
+  ASSERT_TRUE(c.has_value()) << "no safe frame while garbage was being handled";
+  EXPECT_EQ(c->status, robot::CommandStatus::kSafe);
+  EXPECT_EQ(c->seq, 20u);
+  EXPECT_EQ(c->event, static_cast<std::uint8_t>(robot::SafetyEvent::kWatchdog));
+  EXPECT_EQ(c->command.i1, 0.0);
+  EXPECT_EQ(c->command.i2, 0.0);
 }
 
 TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {

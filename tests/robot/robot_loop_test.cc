@@ -218,6 +218,59 @@ TEST(robot_robot_loop, WallClockWatchdogBetweenFramesSendsASafeCommand) {
   EXPECT_FALSE(handleIdle(last + 1.0, config, state, reply, events));  // once
 }
 
+// The watchdog can trip while an undecodable datagram is being handled (a
+// stream of garbage that keeps the socket busy past the deadline): the
+// safe command must still go out, on that pass, since no idle pass may
+// follow.
+TEST(robot_robot_loop, WatchdogTrippingOnAnUndecodableDatagramSendsTheSafeCommand) {
+  const LoopConfig config = loopConfig(baselineHardware(), 0.010, false);
+  LoopState state = initialLoopState(config);
+  LoopEvents events;
+  CommandFrame reply;
+  const std::vector<SensorFrame> stream = hoppingStream(10);
+  for (const SensorFrame& f : stream) handleFrame(f, 5.0 + f.reading.t, config, state, events);
+  const double last = 5.0 + stream.back().reading.t;
+  const std::uint8_t garbage[7] = {1, 2, 3, 4, 5, 6, 7};
+  events.size = 0;
+  EXPECT_FALSE(handleDatagram(garbage, sizeof garbage, last + 0.009, config, state, reply, events));
+  events.size = 0;
+  ASSERT_TRUE(handleDatagram(garbage, sizeof garbage, last + 0.0101, config, state, reply, events));
+  EXPECT_EQ(reply.status, CommandStatus::kSafe);
+  EXPECT_EQ(reply.seq, stream.back().seq);  // the newest seq, the t of the last valid frame
+  EXPECT_EQ(reply.t, stream.back().reading.t);
+  EXPECT_EQ(reply.event, static_cast<std::uint8_t>(SafetyEvent::kWatchdog));
+  EXPECT_EQ(reply.command.i1, 0.0);
+  EXPECT_EQ(reply.command.i2, 0.0);
+  EXPECT_EQ(state.replies_safe, 1u);
+  ASSERT_EQ(events.size, 2u);
+  EXPECT_NE(line(events.items[1]).find("watchdog no valid frame for 10.1"), std::string::npos)
+      << line(events.items[1]);
+  // Once: later garbage is dropped without a reply again.
+  EXPECT_FALSE(handleDatagram(garbage, sizeof garbage, last + 0.02, config, state, reply, events));
+}
+
+TEST_F(RobotLoopTest, FrameClockWatchdogTrippingOnGarbageSendsTheSafeCommand) {
+  sendValid(10);
+  // On the frame clock each undecodable datagram is one 0.5 ms period: the
+  // 20th after the last valid frame is at exactly 10 ms, a sum of twenty
+  // 0.5 ms steps that rounding may put either side of the strict "more
+  // than 10 ms", so the 20th or the 21st trips the watchdog.
+  const std::uint8_t garbage[3] = {0xAB, 0xCD, 0xEF};
+  int replies = 0;
+  for (int k = 1; k <= 30; ++k) {
+    events_.size = 0;
+    if (handleDatagram(garbage, sizeof garbage, 0.0, config_, state_, reply_, events_)) {
+      ++replies;
+      EXPECT_GE(k, 20);
+      EXPECT_LE(k, 21);
+      EXPECT_EQ(reply_.status, CommandStatus::kSafe);
+      EXPECT_EQ(reply_.seq, 10u);
+    }
+  }
+  EXPECT_EQ(replies, 1);
+  EXPECT_TRUE(state_.safety.safe);
+}
+
 TEST_F(RobotLoopTest, FallDetectedByTheControllerIsTheSafeState) {
   sendValid(100);
   // The hip sinks at 1 m/s until z < fall_z_min.
