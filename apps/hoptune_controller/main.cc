@@ -1,9 +1,8 @@
 // hoptune-controller: the lean robot-side program. It loads a hardware
-// parameter file (src/controller/hardware_params.h) and runs the 2 kHz loop
-// of src/controller/robot_loop.h over the UDP frame protocol
+// parameter file (src/robot/hardware_params.h) and runs the 2 kHz loop of
+// src/robot/robot_loop.h over the UDP frame protocol
 // (docs/robot_protocol.md), replays a recorded sensor stream, or benchmarks
-// the loop. It links hoptune_controller only.
-#include <fcntl.h>
+// the loop. It links hoptune_robot only.
 #include <signal.h>
 #include <unistd.h>
 
@@ -19,6 +18,7 @@
 #include <vector>
 
 #include "common/atomic_file.h"
+#include "robot/event_log.h"
 #include "robot/frame_protocol.h"
 #include "robot/hardware_params.h"
 #include "robot/robot_loop.h"
@@ -133,85 +133,57 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
-// Log lines go straight to a file descriptor: formatEvent() fills a stack
-// buffer and write(2) sends it, so logging in the loop never allocates.
-class EventLog {
- public:
-  explicit EventLog(const std::string& path) {
-    if (path.empty()) return;
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd_ < 0) {
-      throw std::runtime_error(path + ": cannot open the log: " + std::strerror(errno));
-    }
-    owned_ = true;
-  }
-  EventLog(const EventLog&) = delete;
-  EventLog& operator=(const EventLog&) = delete;
-  ~EventLog() {
-    if (owned_) ::close(fd_);
-  }
-
-  void write(const robot::LoopEvents& events) {
-    for (std::size_t i = 0; i < events.size; ++i) {
-      char line[256];
-      std::size_t n = robot::formatEvent(events.items[i], line, sizeof line - 1);
-      line[n++] = '\n';
-      writeAll(line, n);
-    }
-  }
-  void line(const std::string& text) {
-    writeAll(text.data(), text.size());
-    writeAll("\n", 1);
-  }
-
- private:
-  void writeAll(const char* data, std::size_t size) {
-    while (size > 0) {
-      const ssize_t n = ::write(fd_, data, size);
-      if (n <= 0) {
-        if (n < 0 && errno == EINTR) continue;
-        return;  // a full disk must not stop the loop
-      }
-      data += n;
-      size -= static_cast<std::size_t>(n);
-    }
-  }
-  int fd_ = STDERR_FILENO;
-  bool owned_ = false;
-};
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The stop signal that came (SIGINT, SIGTERM), 0 while none.
 volatile sig_atomic_t g_stop = 0;
-void onSignal(int) { g_stop = 1; }
+void onSignal(int signal) { g_stop = signal; }
 
-void installSignalHandlers() {
+// SIGINT and SIGTERM set g_stop. They stay blocked in this thread except
+// while it waits for a datagram: the returned mask, for the wait (ppoll),
+// unblocks them. So a stop signal ends the wait at once, also one that came
+// while a frame was handled (it waits, pending, for the next wait), and
+// never interrupts anything else. The logger thread blocks every signal
+// (event_log.h), so no signal goes astray there.
+sigset_t installStopSignals() {
   struct sigaction action {};
   action.sa_handler = onSignal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = 0;  // no SA_RESTART: ppoll returns EINTR
   ::sigaction(SIGINT, &action, nullptr);
   ::sigaction(SIGTERM, &action, nullptr);
+  sigset_t stop, wait_mask;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGINT);
+  sigaddset(&stop, SIGTERM);
+  ::pthread_sigmask(SIG_BLOCK, &stop, &wait_mask);
+  sigdelset(&wait_mask, SIGINT);
+  sigdelset(&wait_mask, SIGTERM);
+  return wait_mask;
 }
 
-void printStats(const char* mode, const robot::LoopState& s, std::uint64_t allocations) {
+void printStats(const char* mode, const robot::LoopState& s, const robot::LogStats& log,
+                std::uint64_t allocations) {
   std::printf("hoptune-controller: %s: %" PRIu64 " frames: %" PRIu64 " ok, %" PRIu64
               " held, %" PRIu64 " safe; %" PRIu64 " undecodable, %" PRIu64
-              " missing; state %s%s%s; heap allocations in the loop: %" PRIu64 "\n",
+              " missing; state %s%s%s; log lines: %" PRIu64 " written, %" PRIu64
+              " suppressed, %" PRIu64 " dropped; heap allocations in the loop: %" PRIu64 "\n",
               mode, s.safety.frames, s.replies_ok, s.replies_held, s.replies_safe, s.decode_errors,
               s.safety.missing, s.safety.safe ? "SAFE (" : "running",
               s.safety.safe ? robot::toString(s.safety.safe_reason) : "", s.safety.safe ? ")" : "",
-              allocations);
+              log.written, log.suppressed, log.dropped, allocations);
   std::fflush(stdout);
 }
 
-constexpr double kMaxWait = 0.1;  // [s]
+// The longest wait for a datagram [s]; nothing needs the loop sooner when
+// the watchdog is not armed (a stop signal ends the wait at once).
+constexpr double kMaxWait = 0.1;
 
-int runListen(const Options& o, const robot::LoopConfig& config, EventLog& log) {
+int runListen(const Options& o, const robot::LoopConfig& config, robot::EventLog& log) {
   robot::UdpSocket socket(robot::parseEndpoint(o.listen));
-  installSignalHandlers();
+  const sigset_t wait_mask = installStopSignals();
   std::printf("hoptune-controller: listening on %s (watchdog %g ms, clock %s)\n",
               robot::toString(socket.local()).c_str(), o.watchdog_ms, o.clock.c_str());
   std::fflush(stdout);
@@ -226,13 +198,12 @@ int runListen(const Options& o, const robot::LoopConfig& config, EventLog& log) 
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t allocations_before = allocationCount();
   while (g_stop == 0) {
-    // Wake at the watchdog deadline, and at least every 100 ms so that a
-    // stop signal that lands just before the wait is not missed for long.
+    // Wake at the watchdog deadline.
     const double deadline = robot::watchdogDeadline(config.safety, state.safety);
     const double timeout = config.frame_clock || std::isinf(deadline)
                                ? kMaxWait
                                : std::clamp(deadline - secondsSince(start), 0.0, kMaxWait);
-    const long n = socket.receive(buffer, sizeof buffer, timeout, from);
+    const long n = socket.receive(buffer, sizeof buffer, timeout, from, &wait_mask);
     if (n == robot::UdpSocket::kInterrupted) continue;
     const double now = secondsSince(start);
     events.size = 0;
@@ -257,9 +228,20 @@ int runListen(const Options& o, const robot::LoopConfig& config, EventLog& log) 
         socket.send(reply_bytes.data(), reply_bytes.size(), peer);
       }
     }
-    log.write(events);
+    log.post(events);
   }
-  printStats("stopped", state, allocationCount() - allocations_before);
+  // Stopped by a signal: the safe state, and the robot is told before the
+  // program ends (then its amplifiers do not hold the last current).
+  const double now = secondsSince(start);
+  events.size = 0;
+  reply = robot::handleStop(now, g_stop, config, state, events);
+  if (have_peer) {
+    robot::encodeCommandFrame(reply, reply_bytes);
+    socket.send(reply_bytes.data(), reply_bytes.size(), peer);
+  }
+  log.post(events);
+  const robot::LogStats log_stats = log.stop(config.frame_clock ? state.clock : now);
+  printStats("stopped", state, log_stats, allocationCount() - allocations_before);
   return 0;
 }
 
@@ -271,7 +253,7 @@ std::vector<robot::SensorFrame> framesOf(const std::vector<robot::SensorLogRow>&
   return frames;
 }
 
-int runReplay(const Options& o, const robot::LoopConfig& config, EventLog& log) {
+int runReplay(const Options& o, const robot::LoopConfig& config, robot::EventLog& log) {
   const std::vector<robot::SensorFrame> frames = framesOf(robot::readSensorLog(o.replay));
   std::vector<robot::CommandFrame> commands;
   commands.reserve(frames.size());
@@ -281,11 +263,12 @@ int runReplay(const Options& o, const robot::LoopConfig& config, EventLog& log) 
   for (const robot::SensorFrame& frame : frames) {
     events.size = 0;
     commands.push_back(robot::handleFrame(frame, 0.0, config, state, events));
-    log.write(events);
+    log.post(events);
   }
   const std::uint64_t allocations = allocationCount() - allocations_before;
+  const robot::LogStats log_stats = log.stop(state.clock);
   common::writeFileAtomic(o.out, robot::commandLogCsv(commands));
-  printStats("replayed", state, allocations);
+  printStats("replayed", state, log_stats, allocations);
   std::printf("hoptune-controller: wrote %s (%zu commands)\n", o.out.c_str(), commands.size());
   return 0;
 }
@@ -409,13 +392,15 @@ int run(int argc, char** argv) {
   if (o.check) return 0;
   try {
     if (o.bench > 0) return runBench(o, config);
-    EventLog log(o.log);
     char header[512];
     std::snprintf(header, sizeof header,
                   "# hoptune-controller log: params %s (checksum-verified), watchdog %g ms, "
                   "clock %s",
                   o.params.c_str(), o.watchdog_ms, config.frame_clock ? "frame" : "wall");
-    log.line(header);
+    // The robot's loop drops what its log cannot take; a replay is offline
+    // and waits for its log.
+    robot::EventLog log(o.log, header,
+                        o.replay.empty() ? robot::LogOverflow::kDrop : robot::LogOverflow::kWait);
     if (!o.replay.empty()) return runReplay(o, config, log);
     if (!o.listen.empty()) return runListen(o, config, log);
     std::fprintf(stderr,

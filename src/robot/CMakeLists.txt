@@ -3,12 +3,18 @@
 # monitor, the 2 kHz loop that combines them, recorded streams and UDP.
 # Standard library, POSIX sockets and, privately, yaml-cpp.
 add_library(hoptune_robot
+  event_log.h
+  event_log.cc
   frame_protocol.h
   frame_protocol.cc
   hardware_limits.h
   hardware_limits.cc
   hardware_params.h
   hardware_params.cc
+  log_queue.h
+  log_queue.cc
+  log_rate_limit.h
+  log_rate_limit.cc
   robot_loop.h
   robot_loop.cc
   safety_monitor.h

@@ -172,8 +172,40 @@ bool handleIdle(double now, const LoopConfig& config, LoopState& state, CommandF
   return true;
 }
 
+CommandFrame handleStop(double now, int signal, const LoopConfig& config, LoopState& state,
+                        LoopEvents& events) {
+  if (config.frame_clock) now = state.clock;
+  // stop signal → safe state (a latched one keeps its reason)
+  enterSafeState(SafetyEvent::kStopped, now, state.safety);
+  SensorFrame newest;
+  newest.seq = state.safety.newest_seq;
+  newest.reading = state.safety.last_valid;
+  LoopEvent stopped = safetyEvent(SafetyEvent::kStopped, now, newest);
+  stopped.count = static_cast<std::uint64_t>(signal);
+  push(events, state, stopped);
+  // Not an answer to a frame: not counted in replies_safe.
+  return reply(newest, state, CommandStatus::kSafe, controller::CurrentCommand{},
+               state.safety.safe_reason);
+}
+
+namespace {
+
+// The length snprintf() wrote into `capacity` bytes (0 on an error).
+std::size_t written(int n, std::size_t capacity) {
+  if (n < 0) return 0;
+  return static_cast<std::size_t>(n) < capacity ? static_cast<std::size_t>(n) : capacity - 1;
+}
+
+}  // namespace
+
 std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capacity) {
   if (capacity == 0) return 0;
+  buffer[0] = '\0';
+  if (event.kind == LoopEvent::Kind::kSuppressed) {
+    return written(std::snprintf(buffer, capacity, "now=%.6f safety %s: %" PRIu64 " more suppressed",
+                                 event.now, toString(event.safety), event.suppressed),
+                   capacity);
+  }
   char t[common::kExactNumberMaxLength + 1];
   char value[common::kExactNumberMaxLength + 1];
   common::formatExact(event.t, t, sizeof t);
@@ -200,6 +232,11 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
         n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s safety %s %s -> SAFE",
                           event.now, event.seq, t, toString(event.safety), toString(event.fall));
         break;
+      case SafetyEvent::kStopped:
+        n = std::snprintf(buffer, capacity,
+                          "now=%.6f seq=%" PRIu64 " t=%s safety %s signal=%" PRIu64 " -> SAFE",
+                          event.now, event.seq, t, toString(event.safety), event.count);
+        break;
       case SafetyEvent::kDecodeError:
         n = std::snprintf(buffer, capacity,
                           "now=%.6f seq=- t=- safety %s %s (%" PRIu64 " bytes dropped)", event.now,
@@ -212,11 +249,13 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
         break;
     }
   }
-  if (n < 0) {
-    buffer[0] = '\0';
-    return 0;
+  std::size_t length = written(n, capacity);
+  if (event.suppressed > 0 && length + 1 < capacity) {
+    length += written(std::snprintf(buffer + length, capacity - length, " [+%" PRIu64 " suppressed]",
+                                    event.suppressed),
+                      capacity - length);
   }
-  return static_cast<std::size_t>(n) < capacity ? static_cast<std::size_t>(n) : capacity - 1;
+  return length;
 }
 
 }  // namespace hoptune::robot

@@ -13,7 +13,8 @@
 ///  - A refused frame (safety_monitor.h) gets status HELD and the last
 ///    command, which is already saturated; the FSM does not see the frame.
 ///  - In the safe state every frame gets status SAFE and zero currents. The
-///    safe state is entered by the watchdog, or when the FSM enters FALLEN.
+///    safe state is entered by the watchdog, when the FSM enters FALLEN, or
+///    when a stop signal ends the loop (handleStop()).
 ///  - A valid frame runs controller::step() with the file's parameters; the
 ///    command is saturated again to ±i1_max, ±i2_max (step() already does
 ///    it; the second clamp also maps a non-finite current to zero) and sent
@@ -73,7 +74,8 @@ LoopState initialLoopState(const LoopConfig& config);
 
 /// One line of the loop's log.
 struct LoopEvent {
-  enum class Kind : std::uint8_t { kFsmTransition, kSafety };
+  /// kSuppressed: the closing count of a rate-limited kind (log_rate_limit.h).
+  enum class Kind : std::uint8_t { kFsmTransition, kSafety, kSuppressed };
   Kind kind = Kind::kSafety;
   double now = 0.0;       ///< Monitor clock [s].
   std::uint64_t seq = 0;  ///< seq of the frame, 0 if none.
@@ -85,9 +87,13 @@ struct LoopEvent {
   SafetyEvent safety = SafetyEvent::kNone;
   SensorChannel channel = SensorChannel::kNone;
   double value = 0.0;       ///< Offending value, or ms without a valid frame.
-  std::uint64_t count = 0;  ///< Frames missing (SEQUENCE_GAP), bytes (DECODE_ERROR).
+  /// Frames missing (SEQUENCE_GAP), bytes (DECODE_ERROR), the signal (STOPPED).
+  std::uint64_t count = 0;
   DecodeError decode = DecodeError::kNone;
   controller::FallReason fall = controller::FallReason::kNone;
+  /// Events of this kind held back by the log's rate limit before this one
+  /// (SUPPRESSED: since the last line of kind `safety`).
+  std::uint64_t suppressed = 0;
 };
 
 /// The events of one pass; at most four can occur (watchdog, refusal, gap;
@@ -116,9 +122,20 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
 bool handleIdle(double now, const LoopConfig& config, LoopState& state, CommandFrame& reply,
                 LoopEvents& events);
 
+/// The loop ends on stop signal `signal` (SIGTERM, SIGINT) at `now`: the
+/// safe state (reason STOPPED, unless it is safe already) and the SAFE
+/// command (the newest seq, the t of the last valid frame) for the robot,
+/// so that its amplifiers do not hold the last current after the
+/// controller is gone. The command is not counted in replies_safe.
+CommandFrame handleStop(double now, int signal, const LoopConfig& config, LoopState& state,
+                        LoopEvents& events);
+
 /// One log line for `event`, without a newline, into `buffer`; returns its
 /// length. Never allocates. Format: "now=<s> seq=<n> t=<s> fsm <event>
-/// <from>-><to>" or "now=<s> seq=<n> t=<s> safety <event> <details>".
+/// <from>-><to>" or "now=<s> seq=<n> t=<s> safety <event> <details>",
+/// followed by " [+N suppressed]" when the rate limit held back N lines of
+/// its kind before it; a closing count is "now=<s> safety <event>: N more
+/// suppressed".
 std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capacity);
 
 }  // namespace hoptune::robot

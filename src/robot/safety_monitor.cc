@@ -188,6 +188,7 @@ const char* toString(SafetyEvent event) {
     case SafetyEvent::kWatchdog: return "watchdog";
     case SafetyEvent::kFall: return "fall";
     case SafetyEvent::kDecodeError: return "decode_error";
+    case SafetyEvent::kStopped: return "stopped";
   }
   return "unknown";
 }

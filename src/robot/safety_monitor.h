@@ -25,7 +25,8 @@
 ///    frames), or a valid frame whose time stamp is more than `watchdog`
 ///    after the last valid one (the robot's own clock says frames were
 ///    missing);
-///  - on a fall detected by the FSM (the caller reports it, FALL).
+///  - on a fall detected by the FSM (the caller reports it, FALL);
+///  - when a stop signal ends the loop (the caller reports it, STOPPED).
 /// The watchdog is armed by the first valid frame.
 ///
 /// `now` is the monitor's clock in seconds: the receive time on the robot
@@ -55,6 +56,7 @@ enum class SafetyEvent : std::uint8_t {
   kWatchdog = 8,
   kFall = 9,
   kDecodeError = 10,
+  kStopped = 11,  ///< A stop signal (SIGTERM, SIGINT) ended the loop: safe state.
 };
 
 /// The sensor channel a refusal is about.
@@ -67,7 +69,7 @@ struct SafetyConfig {
 
 struct SafetyState {
   bool safe = false;                            ///< Latched safe state.
-  SafetyEvent safe_reason = SafetyEvent::kNone;  ///< WATCHDOG or FALL.
+  SafetyEvent safe_reason = SafetyEvent::kNone;  ///< WATCHDOG, FALL or STOPPED.
   double safe_since = 0.0;                      ///< `now` on entering it [s].
   bool have_seq = false;                        ///< A frame has been seen.
   std::uint64_t newest_seq = 0;                 ///< Newest seq seen.

@@ -116,7 +116,7 @@ UdpPeer UdpSocket::local() const {
 }
 
 long UdpSocket::receive(std::uint8_t* buffer, std::size_t capacity, double timeout_s,
-                        UdpPeer& from) {
+                        UdpPeer& from, const sigset_t* wait_mask) {
   pollfd pfd{fd_, POLLIN, 0};
   timespec timeout{};
   timespec* timeout_ptr = nullptr;
@@ -127,7 +127,7 @@ long UdpSocket::receive(std::uint8_t* buffer, std::size_t capacity, double timeo
     if (timeout.tv_nsec > 999999999L) timeout.tv_nsec = 999999999L;
     timeout_ptr = &timeout;
   }
-  const int ready = ::ppoll(&pfd, 1, timeout_ptr, nullptr);
+  const int ready = ::ppoll(&pfd, 1, timeout_ptr, wait_mask);
   if (ready < 0) {
     if (errno == EINTR) return kInterrupted;
     throw UdpError(systemError("poll on UDP socket"));

@@ -5,6 +5,8 @@
 /// Opening a socket and resolving a host may allocate; sending and
 /// receiving do not.
 
+#include <signal.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -55,7 +57,13 @@ class UdpSocket {
   /// size (larger than `capacity` when truncated, so an oversized datagram
   /// is recognized), kTimeout or kInterrupted. Throws UdpError on a socket
   /// error.
-  long receive(std::uint8_t* buffer, std::size_t capacity, double timeout_s, UdpPeer& from);
+  ///
+  /// `wait_mask`, when given, is the thread's signal mask during the wait
+  /// only (ppoll(2)): a signal kept blocked outside the wait and unblocked in
+  /// `wait_mask` ends the wait at once (kInterrupted), even when it came
+  /// just before it, and never interrupts the work between waits.
+  long receive(std::uint8_t* buffer, std::size_t capacity, double timeout_s, UdpPeer& from,
+               const sigset_t* wait_mask = nullptr);
 
   /// Sends one datagram. Returns false when the system refused it.
   bool send(const std::uint8_t* data, std::size_t size, const UdpPeer& to);

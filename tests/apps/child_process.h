@@ -103,23 +103,41 @@ inline ProcessResult runProcess(const std::vector<std::string>& args, double tim
   return result;
 }
 
-/// A running child with its stdout on a pipe and its stderr in a file.
+/// Where a running child's stderr goes.
+enum class StderrTo {
+  kFile,        ///< A file, read by errors().
+  kUnreadPipe,  ///< A one-page (4 KiB) pipe that nobody reads: it fills up.
+  kFullPipe,    ///< The same pipe, already full before the child starts.
+  kClosedPipe,  ///< A pipe whose read end is closed: writes fail (EPIPE).
+};
+
+/// A running child with its stdout on a pipe and its stderr in a file (or
+/// on a pipe, see StderrTo).
 class ChildProcess {
  public:
-  explicit ChildProcess(const std::vector<std::string>& args) : err_path_(tempPath("child.err")) {
+  explicit ChildProcess(const std::vector<std::string>& args, StderrTo stderr_to = StderrTo::kFile)
+      : err_path_(tempPath("child.err")) {
     int fds[2];
     if (::pipe(fds) != 0) throw std::runtime_error("pipe");
+    int err_fd = -1;
+    if (stderr_to != StderrTo::kFile) err_fd = stderrPipe(stderr_to);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
     posix_spawn_file_actions_addclose(&actions, fds[0]);
     posix_spawn_file_actions_addclose(&actions, fds[1]);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path_.c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (err_fd >= 0) {
+      posix_spawn_file_actions_adddup2(&actions, err_fd, STDERR_FILENO);
+      posix_spawn_file_actions_addclose(&actions, err_fd);
+    } else {
+      posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path_.c_str(),
+                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    }
     std::vector<char*> argv = argvOf(args);
     const int rc = ::posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     ::close(fds[1]);
+    if (err_fd >= 0) ::close(err_fd);
     out_fd_ = fds[0];
     if (rc != 0) {
       ::close(out_fd_);
@@ -134,6 +152,7 @@ class ChildProcess {
       ::waitpid(pid_, nullptr, 0);
     }
     if (out_fd_ >= 0) ::close(out_fd_);
+    if (unread_fd_ >= 0) ::close(unread_fd_);
     std::remove(err_path_.c_str());
   }
 
@@ -156,11 +175,15 @@ class ChildProcess {
     }
   }
 
-  /// Sends SIGTERM, waits (killing after `timeout_s`) and collects the rest
-  /// of stdout. Returns the exit code.
-  int stop(double timeout_s = 10.0) {
+  /// Sends `signal` to the running child.
+  void signal(int signal) {
+    if (pid_ > 0) ::kill(pid_, signal);
+  }
+
+  /// Waits for the child to end (killing it after `timeout_s`) and collects
+  /// the rest of stdout. Returns the exit code.
+  int wait(double timeout_s) {
     if (pid_ <= 0) return exit_code_;
-    ::kill(pid_, SIGTERM);
     exit_code_ = waitFor(pid_, timeout_s);
     pid_ = -1;
     while (readSome(0)) {
@@ -168,6 +191,13 @@ class ChildProcess {
     output_ += pending_;
     pending_.clear();
     return exit_code_;
+  }
+
+  /// Sends SIGTERM, waits (killing after `timeout_s`) and collects the rest
+  /// of stdout. Returns the exit code.
+  int stop(double timeout_s = 10.0) {
+    signal(SIGTERM);
+    return wait(timeout_s);
   }
 
   /// Everything read from stdout so far (all of it after stop()).
@@ -185,8 +215,34 @@ class ChildProcess {
     return true;
   }
 
+  // The write end of a pipe for the child's stderr. The read end stays open
+  // here, unread (unread_fd_), except for kClosedPipe.
+  int stderrPipe(StderrTo mode) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw std::runtime_error("pipe");
+    ::fcntl(fds[1], F_SETPIPE_SZ, 4096);  // the smallest pipe: one page
+    if (mode == StderrTo::kFullPipe) {
+      // Filled through a non-blocking description of our own, so that the
+      // child's stderr is an ordinary blocking pipe.
+      const std::string self = "/proc/self/fd/" + std::to_string(fds[1]);
+      const int fill = ::open(self.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fill < 0) throw std::runtime_error("cannot reopen the pipe");
+      const char page[4096] = {};
+      while (::write(fill, page, sizeof page) > 0) {
+      }
+      ::close(fill);
+    }
+    if (mode == StderrTo::kClosedPipe) {
+      ::close(fds[0]);
+    } else {
+      unread_fd_ = fds[0];
+    }
+    return fds[1];
+  }
+
   pid_t pid_ = -1;
   int out_fd_ = -1;
+  int unread_fd_ = -1;
   int exit_code_ = -1;
   std::string err_path_;
   std::string pending_;

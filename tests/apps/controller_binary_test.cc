@@ -90,6 +90,30 @@ class ControllerBinaryTest : public ::testing::Test {
     ASSERT_NE(controller_.address.port, 0);
     robot_ = std::make_unique<Robot>(controller_.address);
   }
+  // The log on stderr (no --log), and stderr on a pipe that nobody reads.
+  void startLoggingTo(StderrTo stderr_to, const std::vector<std::string>& extra) {
+    controller_ = startController(hardwareFile(), extra, stderr_to);
+    ASSERT_NE(controller_.address.port, 0);
+    robot_ = std::make_unique<Robot>(controller_.address);
+  }
+  // Sends `signal`; expects the SAFE frame and the end of the process, both
+  // within `limit_s` of the signal. Returns the frame.
+  robot::CommandFrame expectSafeFrameAndExitOn(int signal, double limit_s) {
+    const auto sent = std::chrono::steady_clock::now();
+    controller_.process->signal(signal);
+    const std::optional<robot::CommandFrame> c = robot_->receive(2.0);
+    const int code = controller_.process->wait(2.0);
+    const double exited =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    EXPECT_TRUE(c.has_value()) << "no safe frame on signal " << signal;
+    EXPECT_EQ(code, 0);
+    EXPECT_LT(exited, limit_s) << "signal " << signal;
+    if (!c) return robot::CommandFrame{};
+    EXPECT_EQ(c->status, robot::CommandStatus::kSafe);
+    EXPECT_EQ(c->command.i1, 0.0);
+    EXPECT_EQ(c->command.i2, 0.0);
+    return *c;
+  }
   void TearDown() override {
     if (controller_.process) controller_.process->stop();
     std::remove(log_.c_str());
@@ -320,6 +344,98 @@ TEST_F(ControllerBinaryTest, WatchdogTripDuringAGarbageFloodStillSendsTheSafeFra
   EXPECT_EQ(c->event, static_cast<std::uint8_t>(robot::SafetyEvent::kWatchdog));
   EXPECT_EQ(c->command.i1, 0.0);
   EXPECT_EQ(c->command.i2, 0.0);
+}
+
+// A stop signal sends the safe frame to the robot, then the process ends.
+// The design target is 10 ms from the signal to the exit (the signal
+// interrupts the wait at once; a stuck log gets 2 ms, EventLog::kStopDrain);
+// the bound here is ten times that, for a loaded 2-core machine that is not
+// real time.
+constexpr double kStopLimit = 0.100;  // [s]
+
+TEST_F(ControllerBinaryTest, SigtermSendsTheSafeFrameAndExitsPromptly) {
+  start({"--clock", "frame"});  // no watchdog without frames: the signal is the cause
+  sendValid(20);
+  const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  EXPECT_EQ(c.seq, 20u);  // the newest seq, the t of the last valid frame
+  EXPECT_EQ(c.t, stream_[19].reading.t);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kStopped));
+  EXPECT_NE(controller_.process->output().find("state SAFE (stopped)"), std::string::npos)
+      << controller_.process->output();
+  EXPECT_NE(log().find("safety stopped signal=15 -> SAFE"), std::string::npos) << log();
+}
+
+TEST_F(ControllerBinaryTest, SigintSendsTheSafeFrameAndExitsPromptly) {
+  start({"--clock", "frame"});
+  sendValid(20);
+  const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGINT, kStopLimit);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kStopped));
+  EXPECT_NE(log().find("safety stopped signal=2 -> SAFE"), std::string::npos) << log();
+}
+
+// Finding 3 of issue 18: the log on stderr, stderr on a pipe nobody reads.
+// Before, a log line per undecodable datagram filled the pipe and the loop
+// blocked in write(2): it answered no valid frame and ignored SIGTERM. Now
+// repeated bad input is one line per kind per second, and the lines are
+// written off the loop.
+TEST_F(ControllerBinaryTest, AnUnreadLogPipeNeverStopsTheLoop) {
+  ASSERT_NO_FATAL_FAILURE(startLoggingTo(StderrTo::kUnreadPipe, {"--clock", "frame"}));
+  sendValid(10);
+  // 3000 bad-CRC datagrams in bursts of five between valid frames (on the
+  // frame clock, each counts as one 0.5 ms period; see the fuzz test below).
+  const int kRounds = 600, kBurst = 5;
+  for (int round = 0; round < kRounds; ++round) {
+    const robot::SensorFrame& next = stream_[static_cast<std::size_t>(10 + round)];
+    robot::SensorFrameBytes bad;
+    robot::encodeSensorFrame(next, bad);
+    bad[72] ^= 0xFF;  // the CRC
+    for (int i = 0; i < kBurst; ++i) robot_->sendRaw({bad.begin(), bad.end()});
+    robot_->send(next);
+    // The first reply after the burst is the valid frame's: bad CRCs get none.
+    const std::optional<robot::CommandFrame> reply = robot_->receive(2.0);
+    ASSERT_TRUE(reply.has_value()) << "the loop stopped answering after " << round * kBurst
+                                   << " bad-CRC datagrams";
+    ASSERT_EQ(reply->seq, next.seq);
+    ASSERT_EQ(reply->status, robot::CommandStatus::kOk) << round;
+  }
+  int answered = 0;
+  for (int k = 0; k < 200; ++k) {
+    robot_->send(stream_[static_cast<std::size_t>(10 + kRounds + k)]);
+    const std::optional<robot::CommandFrame> c = robot_->receive(2.0);
+    answered += c.has_value() && c->status == robot::CommandStatus::kOk;
+  }
+  EXPECT_EQ(answered, 200);
+  expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  const std::string out = controller_.process->output();
+  EXPECT_NE(out.find(std::to_string(kRounds * kBurst) + " undecodable"), std::string::npos) << out;
+  EXPECT_NE(out.find(" suppressed"), std::string::npos) << out;
+  EXPECT_NE(out.find("heap allocations in the loop: 0"), std::string::npos) << out;
+}
+
+// The log's reader stalled long ago: its pipe is full before the start. The
+// controller starts, answers, stops on SIGTERM with the safe frame, and
+// reports the lines it could not write.
+TEST_F(ControllerBinaryTest, AFullLogPipeNeitherStopsTheLoopNorDelaysTheStop) {
+  ASSERT_NO_FATAL_FAILURE(startLoggingTo(StderrTo::kFullPipe, {"--clock", "frame"}));
+  sendValid(1000);  // FSM transitions to log
+  robot::SensorFrame nan_frame = stream_[1000];
+  nan_frame.reading.q2 = kNaN;
+  EXPECT_EQ(robot_->exchange(nan_frame).status, robot::CommandStatus::kHeld);
+  expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  const std::string out = controller_.process->output();
+  EXPECT_NE(out.find("log lines: 0 written"), std::string::npos) << out;
+  EXPECT_EQ(out.find(" 0 dropped"), std::string::npos) << out;
+  EXPECT_NE(out.find("heap allocations in the loop: 0"), std::string::npos) << out;
+}
+
+// The log's reader went away: a write fails (EPIPE) instead of killing the
+// controller with SIGPIPE.
+TEST_F(ControllerBinaryTest, AClosedLogPipeDoesNotKillTheLoop) {
+  ASSERT_NO_FATAL_FAILURE(startLoggingTo(StderrTo::kClosedPipe, {"--clock", "frame"}));
+  sendValid(1000);
+  expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  EXPECT_EQ(controller_.process->output().find(" 0 dropped"), std::string::npos)
+      << controller_.process->output();
 }
 
 TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {

@@ -21,12 +21,13 @@ struct RunningController {
 /// `hoptune-controller --params HW --listen 127.0.0.1:0 <extra...>`; fails
 /// the test (fatal) when it does not report a port within 10 s.
 inline RunningController startController(const std::string& hardware_file,
-                                         const std::vector<std::string>& extra) {
+                                         const std::vector<std::string>& extra,
+                                         StderrTo stderr_to = StderrTo::kFile) {
   std::vector<std::string> args = {HOPTUNE_CONTROLLER_BINARY, "--params", hardware_file, "--listen",
                                    "127.0.0.1:0"};
   args.insert(args.end(), extra.begin(), extra.end());
   RunningController c;
-  c.process = std::make_unique<ChildProcess>(args);
+  c.process = std::make_unique<ChildProcess>(args, stderr_to);
   const std::string marker = "listening on 127.0.0.1:";
   for (int i = 0; i < 5; ++i) {
     const std::string line = c.process->readLine(10.0);

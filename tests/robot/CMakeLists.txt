@@ -20,3 +20,12 @@ hoptune_add_test(robot_robot_loop_test
 hoptune_add_test(robot_stream_log_test
   SOURCES stream_log_test.cc
   LIBS hoptune_robot)
+hoptune_add_test(robot_log_queue_test
+  SOURCES log_queue_test.cc
+  LIBS hoptune_robot)
+hoptune_add_test(robot_log_rate_limit_test
+  SOURCES log_rate_limit_test.cc
+  LIBS hoptune_robot)
+hoptune_add_test(robot_event_log_test
+  SOURCES event_log_test.cc
+  LIBS hoptune_robot)

@@ -271,6 +271,30 @@ TEST_F(RobotLoopTest, FrameClockWatchdogTrippingOnGarbageSendsTheSafeCommand) {
   EXPECT_TRUE(state_.safety.safe);
 }
 
+TEST_F(RobotLoopTest, AStopSignalIsTheSafeStateAndASafeCommandForTheRobot) {
+  sendValid(30);
+  events_.size = 0;
+  const CommandFrame c = handleStop(0.0, 15, config_, state_, events_);
+  EXPECT_EQ(c.status, CommandStatus::kSafe);
+  EXPECT_EQ(c.seq, 30u);  // the newest seq, the t of the last valid frame
+  EXPECT_EQ(c.t, stream_[29].reading.t);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(SafetyEvent::kStopped));
+  EXPECT_EQ(c.command.i1, 0.0);
+  EXPECT_EQ(c.command.i2, 0.0);
+  EXPECT_TRUE(state_.safety.safe);
+  EXPECT_EQ(state_.safety.safe_reason, SafetyEvent::kStopped);
+  EXPECT_EQ(state_.replies_safe, 0u);  // not an answer to a frame
+  ASSERT_EQ(events_.size, 1u);
+  EXPECT_NE(line(events_.items[0]).find(" seq=30 t="), std::string::npos);
+  EXPECT_NE(line(events_.items[0]).find(" safety stopped signal=15 -> SAFE"), std::string::npos)
+      << line(events_.items[0]);
+  // Already safe: the reason stays.
+  LoopState fallen = initialLoopState(config_);
+  enterSafeState(SafetyEvent::kFall, 0.0, fallen.safety);
+  EXPECT_EQ(handleStop(0.0, 2, config_, fallen, events_).event,
+            static_cast<std::uint8_t>(SafetyEvent::kFall));
+}
+
 TEST_F(RobotLoopTest, FallDetectedByTheControllerIsTheSafeState) {
   sendValid(100);
   // The hip sinks at 1 m/s until z < fall_z_min.
