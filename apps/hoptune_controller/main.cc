@@ -21,6 +21,7 @@
 #include "robot/event_log.h"
 #include "robot/frame_protocol.h"
 #include "robot/hardware_params.h"
+#include "robot/robot_link.h"
 #include "robot/robot_loop.h"
 #include "robot/stream_log.h"
 #include "robot/udp_link.h"
@@ -36,8 +37,8 @@ namespace robot = hoptune::robot;
 constexpr const char* kUsage =
     "usage:\n"
     "  hoptune-controller --params HWFILE [--check]\n"
-    "  hoptune-controller --params HWFILE --listen HOST:PORT [--watchdog-ms 10]\n"
-    "                     [--clock wall|frame] [--log FILE]\n"
+    "  hoptune-controller --params HWFILE --listen HOST:PORT [--robot HOST:PORT]\n"
+    "                     [--watchdog-ms 10] [--clock wall|frame] [--log FILE]\n"
     "  hoptune-controller --params HWFILE --replay SENSORLOG --out COMMANDS\n"
     "                     [--watchdog-ms 10] [--log FILE]\n"
     "  hoptune-controller --params HWFILE --bench N [--replay SENSORLOG]\n"
@@ -46,6 +47,8 @@ constexpr const char* kUsage =
     "  --check           load and check the file, print it, exit\n"
     "  --listen H:P      serve the frame protocol on UDP H:P (port 0: any free port;\n"
     "                    the port is printed on stdout)\n"
+    "  --robot H:P       the robot's address: datagrams from any other are ignored\n"
+    "                    (default: the sender of the first valid frame, latched)\n"
     "  --watchdog-ms MS  safe state after MS ms without a valid frame (default 10)\n"
     "  --clock wall      watchdog on the receive time (default; the robot)\n"
     "  --clock frame     watchdog on the frames' time stamps (a simulator that is not\n"
@@ -59,6 +62,8 @@ struct Options {
   std::string params;
   bool check = false;
   std::string listen;
+  std::string robot;        ///< --robot as given, empty: latched
+  robot::UdpPeer robot_at;  ///< --robot resolved
   double watchdog_ms = 10.0;
   std::string clock = "wall";
   std::string log;
@@ -93,6 +98,13 @@ Options parseOptions(int argc, char** argv) {
       o.check = true;
     } else if (arg == "--listen") {
       o.listen = value(i);
+    } else if (arg == "--robot") {
+      o.robot = value(i);
+      try {
+        o.robot_at = robot::parseEndpoint(o.robot);
+      } catch (const robot::UdpError& e) {
+        throw UsageError(std::string("--robot: ") + e.what());
+      }
     } else if (arg == "--watchdog-ms") {
       o.watchdog_ms = number(arg, value(i));
       if (!(o.watchdog_ms >= 1.0 && o.watchdog_ms <= 1000.0)) {
@@ -127,6 +139,7 @@ Options parseOptions(int argc, char** argv) {
   const int modes = (o.check ? 1 : 0) + (!o.listen.empty() ? 1 : 0) + (o.bench > 0 ? 1 : 0) +
                     (!o.replay.empty() && o.bench == 0 ? 1 : 0);
   if (modes > 1) throw UsageError("give one of --check, --listen, --replay, --bench");
+  if (!o.robot.empty() && o.listen.empty()) throw UsageError("--robot needs --listen");
   if (!o.replay.empty() && o.bench == 0 && o.out.empty()) {
     throw UsageError("--replay needs --out COMMANDS");
   }
@@ -164,14 +177,15 @@ sigset_t installStopSignals() {
   return wait_mask;
 }
 
-void printStats(const char* mode, const robot::LoopState& s, const robot::LogStats& log,
-                std::uint64_t allocations) {
+void printStats(const char* mode, const robot::LoopState& s, std::uint64_t strangers,
+                const robot::LogStats& log, std::uint64_t allocations) {
   std::printf("hoptune-controller: %s: %" PRIu64 " frames: %" PRIu64 " ok, %" PRIu64
               " held, %" PRIu64 " safe; %" PRIu64 " undecodable, %" PRIu64
-              " missing; state %s%s%s; log lines: %" PRIu64 " written, %" PRIu64
-              " suppressed, %" PRIu64 " dropped; heap allocations in the loop: %" PRIu64 "\n",
+              " from strangers, %" PRIu64 " missing; state %s%s%s; log lines: %" PRIu64
+              " written, %" PRIu64 " suppressed, %" PRIu64
+              " dropped; heap allocations in the loop: %" PRIu64 "\n",
               mode, s.safety.frames, s.replies_ok, s.replies_held, s.replies_safe, s.decode_errors,
-              s.safety.missing, s.safety.safe ? "SAFE (" : "running",
+              strangers, s.safety.missing, s.safety.safe ? "SAFE (" : "running",
               s.safety.safe ? robot::toString(s.safety.safe_reason) : "", s.safety.safe ? ")" : "",
               log.written, log.suppressed, log.dropped, allocations);
   std::fflush(stdout);
@@ -184,17 +198,24 @@ constexpr double kMaxWait = 0.1;
 int runListen(const Options& o, const robot::LoopConfig& config, robot::EventLog& log) {
   robot::UdpSocket socket(robot::parseEndpoint(o.listen));
   const sigset_t wait_mask = installStopSignals();
-  std::printf("hoptune-controller: listening on %s (watchdog %g ms, clock %s)\n",
-              robot::toString(socket.local()).c_str(), o.watchdog_ms, o.clock.c_str());
+  std::printf("hoptune-controller: listening on %s (watchdog %g ms, clock %s, robot %s)\n",
+              robot::toString(socket.local()).c_str(), o.watchdog_ms, o.clock.c_str(),
+              o.robot.empty() ? "the sender of the first valid frame"
+                              : robot::toString(o.robot_at).c_str());
   std::fflush(stdout);
 
+  robot::RobotPeer robot = o.robot.empty() ? robot::RobotPeer{} : robot::givenRobot(o.robot_at);
   robot::LoopState state = robot::initialLoopState(config);
   robot::LoopEvents events;
   robot::CommandFrame reply;
   robot::CommandFrameBytes reply_bytes;
   std::uint8_t buffer[2 * robot::kSensorFrameSize];
-  robot::UdpPeer peer, from;
-  bool have_peer = false;
+  robot::UdpPeer from;
+  auto send = [&](const robot::Outgoing& out) {
+    if (!out.send) return;
+    robot::encodeCommandFrame(reply, reply_bytes);
+    socket.send(reply_bytes.data(), reply_bytes.size(), out.to);
+  };
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t allocations_before = allocationCount();
   while (g_stop == 0) {
@@ -207,41 +228,22 @@ int runListen(const Options& o, const robot::LoopConfig& config, robot::EventLog
     if (n == robot::UdpSocket::kInterrupted) continue;
     const double now = secondsSince(start);
     events.size = 0;
-    if (n == robot::UdpSocket::kTimeout) {
-      // No frame before the watchdog deadline: safe state, and tell the robot.
-      if (robot::handleIdle(now, config, state, reply, events) && have_peer) {
-        robot::encodeCommandFrame(reply, reply_bytes);
-        socket.send(reply_bytes.data(), reply_bytes.size(), peer);
-      }
-    } else {
-      const std::uint64_t undecodable = state.decode_errors;
-      const bool send = robot::handleDatagram(buffer, static_cast<std::size_t>(n), now, config,
-                                              state, reply, events);
-      if (state.decode_errors == undecodable) {
-        peer = from;  // a frame: answered to its sender
-        have_peer = true;
-      }
-      // An undecodable datagram gets a reply only when the watchdog tripped
-      // on it: the safe frame, for the robot, not for the datagram's sender.
-      if (send && have_peer) {
-        robot::encodeCommandFrame(reply, reply_bytes);
-        socket.send(reply_bytes.data(), reply_bytes.size(), peer);
-      }
-    }
+    // Every command frame goes to the robot (robot_link.h); strangers are
+    // ignored.
+    send(n == robot::UdpSocket::kTimeout
+             ? robot::serveIdle(now, config, state, robot, reply, events)
+             : robot::serveDatagram(buffer, static_cast<std::size_t>(n), from, now, config, state,
+                                    robot, reply, events));
     log.post(events);
   }
   // Stopped by a signal: the safe state, and the robot is told before the
   // program ends (then its amplifiers do not hold the last current).
   const double now = secondsSince(start);
   events.size = 0;
-  reply = robot::handleStop(now, g_stop, config, state, events);
-  if (have_peer) {
-    robot::encodeCommandFrame(reply, reply_bytes);
-    socket.send(reply_bytes.data(), reply_bytes.size(), peer);
-  }
+  send(robot::serveStop(now, g_stop, config, state, robot, reply, events));
   log.post(events);
   const robot::LogStats log_stats = log.stop(config.frame_clock ? state.clock : now);
-  printStats("stopped", state, log_stats, allocationCount() - allocations_before);
+  printStats("stopped", state, robot.strangers, log_stats, allocationCount() - allocations_before);
   return 0;
 }
 
@@ -268,7 +270,7 @@ int runReplay(const Options& o, const robot::LoopConfig& config, robot::EventLog
   const std::uint64_t allocations = allocationCount() - allocations_before;
   const robot::LogStats log_stats = log.stop(state.clock);
   common::writeFileAtomic(o.out, robot::commandLogCsv(commands));
-  printStats("replayed", state, log_stats, allocations);
+  printStats("replayed", state, 0, log_stats, allocations);
   std::printf("hoptune-controller: wrote %s (%zu commands)\n", o.out.c_str(), commands.size());
   return 0;
 }

@@ -15,6 +15,8 @@ add_library(hoptune_robot
   log_queue.cc
   log_rate_limit.h
   log_rate_limit.cc
+  robot_link.h
+  robot_link.cc
   robot_loop.h
   robot_loop.cc
   safety_monitor.h

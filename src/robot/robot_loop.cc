@@ -9,14 +9,6 @@
 namespace hoptune::robot {
 namespace {
 
-void push(LoopEvents& events, LoopState& state, const LoopEvent& event) {
-  if (events.size < LoopEvents::kCapacity) {
-    events.items[events.size++] = event;
-  } else {
-    ++state.events_dropped;
-  }
-}
-
 LoopEvent safetyEvent(SafetyEvent what, double now, const SensorFrame& frame) {
   LoopEvent e;
   e.kind = LoopEvent::Kind::kSafety;
@@ -66,6 +58,14 @@ CommandFrame safeReply(const SensorFrame& frame, LoopState& state) {
 
 }  // namespace
 
+void pushEvent(LoopEvents& events, LoopState& state, const LoopEvent& event) {
+  if (events.size < LoopEvents::kCapacity) {
+    events.items[events.size++] = event;
+  } else {
+    ++state.events_dropped;
+  }
+}
+
 LoopConfig loopConfig(const HardwareParams& hardware, double watchdog, bool frame_clock) {
   LoopConfig config;
   config.params = hardware.params;
@@ -85,11 +85,11 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
                          LoopState& state, LoopEvents& events) {
   if (config.frame_clock) now = tickFrameClock(frame.reading.t, config, state);
   const FrameVerdict verdict = checkFrame(frame, now, config.limits, config.safety, state.safety);
-  if (verdict.entered_safe) push(events, state, watchdogEvent(now, frame, state.safety));
+  if (verdict.entered_safe) pushEvent(events, state, watchdogEvent(now, frame, state.safety));
   if (verdict.missing > 0) {
     LoopEvent gap = safetyEvent(SafetyEvent::kSequenceGap, now, frame);
     gap.count = verdict.missing;
-    push(events, state, gap);
+    pushEvent(events, state, gap);
   }
   if (state.safety.safe) return safeReply(frame, state);
   if (!verdict.accept) {
@@ -98,7 +98,7 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
     LoopEvent refused = safetyEvent(verdict.event, now, frame);
     refused.channel = verdict.channel;
     refused.value = verdict.value;
-    push(events, state, refused);
+    pushEvent(events, state, refused);
     ++state.replies_held;
     return reply(frame, state, CommandStatus::kHeld, state.last_command, verdict.event);
   }
@@ -114,14 +114,14 @@ CommandFrame handleFrame(const SensorFrame& frame, double now, const LoopConfig&
     transition.fsm_event = state.fsm.last_event;
     transition.from = before;
     transition.to = state.fsm.phase;
-    push(events, state, transition);
+    pushEvent(events, state, transition);
   }
   if (state.fsm.phase == controller::Phase::kFallen) {
     // fall detected by the FSM → safe state
     enterSafeState(SafetyEvent::kFall, now, state.safety);
     LoopEvent fall = safetyEvent(SafetyEvent::kFall, now, frame);
     fall.fall = state.fsm.fall_reason;
-    push(events, state, fall);
+    pushEvent(events, state, fall);
     return safeReply(frame, state);
   }
   state.last_command = saturate(command, config.params.i1_max, config.params.i2_max);
@@ -144,7 +144,7 @@ bool handleDatagram(const std::uint8_t* data, std::size_t size, double now,
     e.now = now;
     e.decode = error;
     e.count = size;
-    push(events, state, e);
+    pushEvent(events, state, e);
     // The watchdog still runs: garbage is not a valid frame. When it trips
     // here, this pass is the only one that can tell the robot (the next
     // datagram finds the loop already safe, and a socket kept busy by
@@ -153,7 +153,7 @@ bool handleDatagram(const std::uint8_t* data, std::size_t size, double now,
     newest.seq = state.safety.newest_seq;
     newest.reading = state.safety.last_valid;
     if (!checkWatchdog(now, config.safety, state.safety)) return false;
-    push(events, state, watchdogEvent(now, newest, state.safety));
+    pushEvent(events, state, watchdogEvent(now, newest, state.safety));
     out = safeReply(newest, state);
     return true;
   }
@@ -167,7 +167,7 @@ bool handleIdle(double now, const LoopConfig& config, LoopState& state, CommandF
   SensorFrame newest;
   newest.seq = state.safety.newest_seq;
   newest.reading = state.safety.last_valid;
-  push(events, state, watchdogEvent(now, newest, state.safety));
+  pushEvent(events, state, watchdogEvent(now, newest, state.safety));
   out = safeReply(newest, state);
   return true;
 }
@@ -182,7 +182,7 @@ CommandFrame handleStop(double now, int signal, const LoopConfig& config, LoopSt
   newest.reading = state.safety.last_valid;
   LoopEvent stopped = safetyEvent(SafetyEvent::kStopped, now, newest);
   stopped.count = static_cast<std::uint64_t>(signal);
-  push(events, state, stopped);
+  pushEvent(events, state, stopped);
   // Not an answer to a frame: not counted in replies_safe.
   return reply(newest, state, CommandStatus::kSafe, controller::CurrentCommand{},
                state.safety.safe_reason);
@@ -206,6 +206,8 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
                                  event.now, toString(event.safety), event.suppressed),
                    capacity);
   }
+  const std::uint32_t a = event.peer_address;
+  const unsigned p = event.peer_port;
   char t[common::kExactNumberMaxLength + 1];
   char value[common::kExactNumberMaxLength + 1];
   common::formatExact(event.t, t, sizeof t);
@@ -215,6 +217,10 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
     n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s fsm %s %s->%s", event.now,
                       event.seq, t, toString(event.fsm_event), toString(event.from),
                       toString(event.to));
+  } else if (event.kind == LoopEvent::Kind::kRobotLatched) {
+    n = std::snprintf(buffer, capacity, "now=%.6f seq=%" PRIu64 " t=%s robot %u.%u.%u.%u:%u latched",
+                      event.now, event.seq, t, a >> 24, (a >> 16) & 0xFFu, (a >> 8) & 0xFFu,
+                      a & 0xFFu, p);
   } else {
     switch (event.safety) {
       case SafetyEvent::kSequenceGap:
@@ -236,6 +242,13 @@ std::size_t formatEvent(const LoopEvent& event, char* buffer, std::size_t capaci
         n = std::snprintf(buffer, capacity,
                           "now=%.6f seq=%" PRIu64 " t=%s safety %s signal=%" PRIu64 " -> SAFE",
                           event.now, event.seq, t, toString(event.safety), event.count);
+        break;
+      case SafetyEvent::kStranger:
+        n = std::snprintf(buffer, capacity,
+                          "now=%.6f seq=- t=- safety %s from %u.%u.%u.%u:%u (%" PRIu64
+                          " bytes ignored)",
+                          event.now, toString(event.safety), a >> 24, (a >> 16) & 0xFFu,
+                          (a >> 8) & 0xFFu, a & 0xFFu, p, event.count);
         break;
       case SafetyEvent::kDecodeError:
         n = std::snprintf(buffer, capacity,

@@ -74,8 +74,9 @@ LoopState initialLoopState(const LoopConfig& config);
 
 /// One line of the loop's log.
 struct LoopEvent {
-  /// kSuppressed: the closing count of a rate-limited kind (log_rate_limit.h).
-  enum class Kind : std::uint8_t { kFsmTransition, kSafety, kSuppressed };
+  /// kSuppressed: the closing count of a rate-limited kind (log_rate_limit.h);
+  /// kRobotLatched: the robot's address became known (robot_link.h).
+  enum class Kind : std::uint8_t { kFsmTransition, kSafety, kSuppressed, kRobotLatched };
   Kind kind = Kind::kSafety;
   double now = 0.0;       ///< Monitor clock [s].
   std::uint64_t seq = 0;  ///< seq of the frame, 0 if none.
@@ -94,6 +95,10 @@ struct LoopEvent {
   /// Events of this kind held back by the log's rate limit before this one
   /// (SUPPRESSED: since the last line of kind `safety`).
   std::uint64_t suppressed = 0;
+  /// The sender (STRANGER) or the robot (ROBOT_LATCHED): IPv4 address and
+  /// port in host byte order.
+  std::uint32_t peer_address = 0;
+  std::uint16_t peer_port = 0;
 };
 
 /// The events of one pass; at most four can occur (watchdog, refusal, gap;
@@ -103,6 +108,10 @@ struct LoopEvents {
   std::array<LoopEvent, kCapacity> items;
   std::size_t size = 0;
 };
+
+/// Adds `event` to `events`, or counts it in state.events_dropped when
+/// they are full.
+void pushEvent(LoopEvents& events, LoopState& state, const LoopEvent& event);
 
 /// One received datagram at monitor time `now`. Returns true when `reply`
 /// holds a command to send: every decoded frame gets one (its answer), and

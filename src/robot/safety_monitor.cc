@@ -106,19 +106,27 @@ FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimi
   ++state.frames;
   verdict.entered_safe = checkWatchdog(now, config, state);
 
-  // 1. Sequence: a repeat or an older frame never reaches the FSM.
-  if (state.have_seq && frame.seq == state.newest_seq) {
+  // 1. Sequence: a repeat, an older frame or an implausible jump ahead
+  // never reaches the FSM.
+  // The reference is the first valid frame's seq: before it, there is none.
+  const bool reference = state.have_valid;
+  if (reference && frame.seq == state.newest_seq) {
     return refuse(SafetyEvent::kStaleSequence, SensorChannel::kNone, static_cast<double>(frame.seq),
                   verdict, state);
   }
-  if (state.have_seq && frame.seq < state.newest_seq) {
+  if (reference && frame.seq < state.newest_seq) {
     return refuse(SafetyEvent::kOutOfOrder, SensorChannel::kNone, static_cast<double>(frame.seq),
                   verdict, state);
   }
-  verdict.missing = state.have_seq ? frame.seq - state.newest_seq - 1 : 0;
-  state.missing += verdict.missing;
-  state.have_seq = true;
-  state.newest_seq = frame.seq;
+  if (reference && frame.seq - state.newest_seq > config.sequence_window) {
+    return refuse(SafetyEvent::kSequenceJump, SensorChannel::kNone, static_cast<double>(frame.seq),
+                  verdict, state);
+  }
+  verdict.missing = reference ? frame.seq - state.newest_seq - 1 : 0;
+  if (reference) {
+    state.missing += verdict.missing;
+    state.newest_seq = frame.seq;
+  }
   if (state.safe) return refuse(SafetyEvent::kNone, SensorChannel::kNone, 0.0, verdict, state);
 
   const controller::SensorReading& r = frame.reading;
@@ -161,6 +169,7 @@ FrameVerdict checkFrame(const SensorFrame& frame, double now, const HardwareLimi
   }
   verdict.accept = true;
   if (verdict.missing > 0) verdict.event = SafetyEvent::kSequenceGap;
+  if (!reference) state.newest_seq = frame.seq;  // the first valid frame: the reference
   state.have_valid = true;
   state.last_valid = r;
   state.last_valid_now = now;
@@ -189,6 +198,8 @@ const char* toString(SafetyEvent event) {
     case SafetyEvent::kFall: return "fall";
     case SafetyEvent::kDecodeError: return "decode_error";
     case SafetyEvent::kStopped: return "stopped";
+    case SafetyEvent::kSequenceJump: return "sequence_jump";
+    case SafetyEvent::kStranger: return "stranger";
   }
   return "unknown";
 }

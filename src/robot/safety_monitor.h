@@ -6,8 +6,10 @@
 ///
 /// A frame is *refused* (the FSM does not see it; the last command is held)
 /// when, checked in this order:
-///   1. its seq equals the newest seq seen (STALE_SEQUENCE: a repeat) or is
-///      older (OUT_OF_ORDER);
+///   1. its seq equals the newest seq seen (STALE_SEQUENCE: a repeat), is
+///      older (OUT_OF_ORDER), or is more than `sequence_window` ahead of it
+///      (SEQUENCE_JUMP: implausible, a forged or corrupted seq; such a frame
+///      does not move the newest seq, so the robot's next frame is taken);
 ///   2. a value is NaN or infinite (NON_FINITE);
 ///   3. its time stamp does not increase over the last valid frame
 ///      (TIME_NOT_INCREASING);
@@ -18,6 +20,13 @@
 ///      plausible rate allows over the elapsed time stamps (JUMP).
 /// A valid frame with seq more than one above the newest is accepted and
 /// reported as SEQUENCE_GAP with the number of missing frames.
+///
+/// The sequence reference is the seq of the first valid frame. Before it,
+/// frames are judged on their values only, and a refused one leaves no
+/// reference behind (a forged frame before the robot's first could
+/// otherwise make all of the robot's frames stale or out of order). After
+/// it, every frame that passes check 1 moves the newest seq, refused for
+/// its values or not.
 ///
 /// The *safe state* (zero currents, latched until restart) is entered
 ///  - by the watchdog: no valid frame for more than `watchdog` seconds of
@@ -57,6 +66,8 @@ enum class SafetyEvent : std::uint8_t {
   kFall = 9,
   kDecodeError = 10,
   kStopped = 11,  ///< A stop signal (SIGTERM, SIGINT) ended the loop: safe state.
+  kSequenceJump = 12,  ///< seq implausibly far ahead of the newest: held.
+  kStranger = 13,      ///< A datagram from another address than the robot's: ignored.
 };
 
 /// The sensor channel a refusal is about.
@@ -65,14 +76,20 @@ enum class SensorChannel : std::uint8_t { kNone, kT, kX, kZ, kPhi, kQ1, kQ2, kQ3
 struct SafetyConfig {
   /// Longest time without a valid frame before the safe state [s].
   double watchdog = 0.010;
+  /// Largest plausible advance of seq over the newest seq seen [frames]; a
+  /// frame further ahead is refused (SEQUENCE_JUMP). Our choice: 2^16
+  /// frames are 33 s at 2 kHz, far beyond any gap the loop survives (frames
+  /// missing for more than the watchdog time, 20 at 10 ms, are the safe
+  /// state), so only a forged or corrupted seq is refused. In [1, 2^63].
+  std::uint64_t sequence_window = std::uint64_t{1} << 16;
 };
 
 struct SafetyState {
   bool safe = false;                            ///< Latched safe state.
   SafetyEvent safe_reason = SafetyEvent::kNone;  ///< WATCHDOG, FALL or STOPPED.
   double safe_since = 0.0;                      ///< `now` on entering it [s].
-  bool have_seq = false;                        ///< A frame has been seen.
-  std::uint64_t newest_seq = 0;                 ///< Newest seq seen.
+  /// Newest seq seen since the first valid frame (the sequence reference).
+  std::uint64_t newest_seq = 0;
   bool have_valid = false;                      ///< A valid frame has been seen.
   double last_valid_now = 0.0;                  ///< `now` of the last valid frame [s].
   controller::SensorReading last_valid;                     ///< The last valid reading.

@@ -20,6 +20,11 @@ struct UdpPeer {
   std::uint16_t port = 0;
 };
 
+inline bool operator==(const UdpPeer& a, const UdpPeer& b) {
+  return a.address == b.address && a.port == b.port;
+}
+inline bool operator!=(const UdpPeer& a, const UdpPeer& b) { return !(a == b); }
+
 class UdpError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

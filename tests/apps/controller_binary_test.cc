@@ -45,6 +45,11 @@ class Robot {
  public:
   explicit Robot(const robot::UdpPeer& controller)
       : socket_({0x7F000001u, 0}), controller_(controller) {}
+  /// On a socket bound before the controller started (for --robot).
+  Robot(robot::UdpSocket socket, const robot::UdpPeer& controller)
+      : socket_(std::move(socket)), controller_(controller) {}
+
+  robot::UdpPeer address() const { return socket_.local(); }
 
   void send(const robot::SensorFrame& frame) {
     robot::SensorFrameBytes bytes;
@@ -66,6 +71,12 @@ class Robot {
       return std::nullopt;
     }
     return c;
+  }
+  /// Nothing at all within `timeout_s`.
+  bool silent(double timeout_s) {
+    std::uint8_t buffer[256];
+    robot::UdpPeer from;
+    return socket_.receive(buffer, sizeof buffer, timeout_s, from) < 0;
   }
   robot::CommandFrame exchange(const robot::SensorFrame& frame) {
     send(frame);
@@ -444,6 +455,123 @@ TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {
   const robot::CommandFrame c = robot_->exchange(stream_[99 + 21]);  // 10.5 ms later
   EXPECT_EQ(c.status, robot::CommandStatus::kSafe);
   EXPECT_EQ(c.command.i1, 0.0);
+}
+
+// Finding 5 of issue 18: the robot's address is latched from its first
+// valid frame. Before, the newest sender was "the robot": one replayed
+// frame from another port got an answer, and the watchdog's safe frame then
+// went to that port; the robot's got none.
+TEST_F(ControllerBinaryTest, AReplayedFrameFromAnotherPortIsIgnoredAndTheSafeFrameGoesToTheRobot) {
+  // The robot's clock, with a 50 ms watchdog: this test is about where the
+  // safe frame goes, and 10 ms between two frames is a long time to keep on
+  // a loaded machine.
+  start({"--watchdog-ms", "50"});
+  sendValid(20);
+  Robot stranger(controller_.address);
+  stranger.send(stream_[20]);  // a replay of the robot's next frame
+  const std::optional<robot::CommandFrame> safe = robot_->receive(2.0);
+  ASSERT_TRUE(safe.has_value()) << "the robot got no safe frame";
+  EXPECT_EQ(safe->status, robot::CommandStatus::kSafe);
+  EXPECT_EQ(safe->seq, 20u);  // the stranger's seq 21 changed nothing
+  EXPECT_EQ(safe->event, static_cast<std::uint8_t>(robot::SafetyEvent::kWatchdog));
+  EXPECT_TRUE(stranger.silent(0.1)) << "the stranger got an answer";
+  ASSERT_EQ(controller_.process->stop(), 0);
+  const std::string out = controller_.process->output();
+  EXPECT_NE(out.find("20 frames: 20 ok"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 from strangers"), std::string::npos) << out;
+  EXPECT_NE(log().find("safety stranger from 127.0.0.1:" + std::to_string(stranger.address().port) +
+                       " (76 bytes ignored)"),
+            std::string::npos)
+      << log();
+}
+
+// A stranger's datagrams keep the socket busy after the robot's frames
+// stopped: the watchdog still trips, and its safe frame goes to the robot.
+TEST_F(ControllerBinaryTest, WatchdogTripDuringAStrangersFloodSendsTheSafeFrameToTheRobot) {
+  start({"--watchdog-ms", "50"});
+  sendValid(20);
+  Robot stranger(controller_.address);
+  std::atomic<bool> flooding{true};
+  std::thread flood([&] {
+    robot::SensorFrameBytes bytes;
+    std::uint64_t k = 20;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
+    while (flooding && std::chrono::steady_clock::now() < end) {
+      for (int i = 0; i < 20; ++i) {
+        robot::encodeSensorFrame(stream_[k++ % stream_.size()], bytes);
+        stranger.sendRaw({bytes.begin(), bytes.end()});
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+  });
+  const std::optional<robot::CommandFrame> c = robot_->receive(2.0);
+  flooding = false;
+  flood.join();
+  ASSERT_TRUE(c.has_value()) << "no safe frame for the robot";
+  EXPECT_EQ(c->status, robot::CommandStatus::kSafe);
+  EXPECT_EQ(c->seq, 20u);
+  EXPECT_TRUE(stranger.silent(0.1)) << "the stranger got an answer";
+}
+
+// With --robot HOST:PORT the robot is known from the start: a stranger that
+// speaks first gets nothing and changes nothing, and the stop's safe frame
+// goes to the robot even before its first frame.
+TEST_F(ControllerBinaryTest, AGivenRobotIsTheOnlyPeerFromTheStart) {
+  robot::UdpSocket robot_socket({0x7F000001u, 0});
+  const robot::UdpPeer robot_address = robot_socket.local();
+  log_ = tempPath("binary.log");
+  controller_ = startController(
+      hardwareFile(),
+      {"--clock", "frame", "--robot", "127.0.0.1:" + std::to_string(robot_address.port), "--log",
+       log_});
+  ASSERT_NE(controller_.address.port, 0);
+  robot_ = std::make_unique<Robot>(std::move(robot_socket), controller_.address);
+  Robot stranger(controller_.address);
+  stranger.send(stream_[0]);  // the robot's first frame, from a stranger, first
+  EXPECT_TRUE(stranger.silent(0.1));
+  sendValid(10);  // seq 1 is not stale: the stranger's seq 1 changed nothing
+  const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  EXPECT_EQ(c.seq, 10u);
+  EXPECT_TRUE(stranger.silent(0.05));
+  EXPECT_NE(controller_.process->output().find("1 from strangers"), std::string::npos)
+      << controller_.process->output();
+}
+
+TEST_F(ControllerBinaryTest, AGivenRobotIsToldOfTheStopBeforeItsFirstFrame) {
+  robot::UdpSocket robot_socket({0x7F000001u, 0});
+  const robot::UdpPeer robot_address = robot_socket.local();
+  controller_ = startController(
+      hardwareFile(), {"--robot", "127.0.0.1:" + std::to_string(robot_address.port)});
+  ASSERT_NE(controller_.address.port, 0);
+  robot_ = std::make_unique<Robot>(std::move(robot_socket), controller_.address);
+  const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  EXPECT_EQ(c.seq, 0u);
+  const ProcessResult bad = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(),
+                                        "--listen", "127.0.0.1:0", "--robot", "127.0.0.1"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("expected HOST:PORT"), std::string::npos) << bad.err;
+}
+
+// One forged frame from the robot's own address with seq 2^64 - 1: before,
+// every later frame was out of order (held, then the watchdog: one packet
+// took the robot down). A seq that far ahead is refused as implausible and
+// does not move the newest seq.
+TEST_F(ControllerBinaryTest, AForgedFarFutureSeqDoesNotLockOutTheRobot) {
+  start({"--clock", "frame"});
+  sendValid(50);
+  robot::SensorFrame forged = stream_[50];
+  forged.seq = std::numeric_limits<std::uint64_t>::max();
+  const robot::CommandFrame c = robot_->exchange(forged);
+  EXPECT_EQ(c.status, robot::CommandStatus::kHeld);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kSequenceJump));
+  EXPECT_EQ(c.command.i1, last_ok_.command.i1);
+  for (int k = 50; k < 100; ++k) {
+    ASSERT_EQ(robot_->exchange(stream_[static_cast<std::size_t>(k)]).status,
+              robot::CommandStatus::kOk)
+        << k;
+  }
+  controller_.process->stop();
+  EXPECT_NE(log().find("safety sequence_jump"), std::string::npos) << log();
 }
 
 // Seeded fuzz through the socket: undecodable datagrams get no reply, are

@@ -29,3 +29,6 @@ hoptune_add_test(robot_log_rate_limit_test
 hoptune_add_test(robot_event_log_test
   SOURCES event_log_test.cc
   LIBS hoptune_robot)
+hoptune_add_test(robot_robot_link_test
+  SOURCES robot_link_test.cc
+  LIBS hoptune_robot)

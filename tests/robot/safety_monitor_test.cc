@@ -93,6 +93,55 @@ TEST_F(SafetyMonitorTest, StaleAndOutOfOrderSequenceNumbersAreRefused) {
   EXPECT_TRUE(checkFrame(f, f.reading.t, limits_, config_, state_).accept);
 }
 
+// A forged or corrupted seq far ahead (one frame with seq 2^64 - 1) must
+// not make every later frame of the robot "out of order": it is refused as
+// implausible and leaves the newest seq where it was.
+TEST_F(SafetyMonitorTest, ASeqFarAheadIsRefusedAndDoesNotMoveTheNewest) {
+  feedValid(10);  // seq 1..10
+  SensorFrame forged = stream_[10];
+  forged.seq = std::numeric_limits<std::uint64_t>::max();
+  FrameVerdict v = checkFrame(forged, forged.reading.t, limits_, config_, state_);
+  EXPECT_FALSE(v.accept);
+  EXPECT_EQ(v.event, SafetyEvent::kSequenceJump);
+  EXPECT_EQ(state_.newest_seq, 10u);
+  EXPECT_EQ(state_.missing, 0u);
+  // The robot's next frame is taken.
+  v = checkFrame(stream_[10], stream_[10].reading.t, limits_, config_, state_);
+  EXPECT_TRUE(v.accept);
+  EXPECT_EQ(v.event, SafetyEvent::kNone);
+  EXPECT_FALSE(state_.safe);
+}
+
+// The window's edge: a seq exactly sequence_window ahead is a (long) gap, one
+// more is refused.
+TEST_F(SafetyMonitorTest, TheSequenceWindowIsInclusive) {
+  feedValid(10);
+  SensorFrame f = stream_[10];
+  f.seq = 10 + config_.sequence_window + 1;
+  EXPECT_EQ(checkFrame(f, f.reading.t, limits_, config_, state_).event, SafetyEvent::kSequenceJump);
+  f.seq = 10 + config_.sequence_window;
+  const FrameVerdict v = checkFrame(f, f.reading.t, limits_, config_, state_);
+  EXPECT_TRUE(v.accept);
+  EXPECT_EQ(v.event, SafetyEvent::kSequenceGap);
+  EXPECT_EQ(v.missing, config_.sequence_window - 1);
+  EXPECT_EQ(state_.newest_seq, 10 + config_.sequence_window);
+}
+
+// Before the first valid frame there is no sequence reference: a refused
+// frame (here NaN, with a far-future seq) sets none, so it cannot make the
+// robot's first frames stale or out of order.
+TEST_F(SafetyMonitorTest, BeforeTheFirstValidFrameARefusedFrameSetsNoReference) {
+  SensorFrame forged = stream_[0];
+  forged.seq = std::numeric_limits<std::uint64_t>::max();
+  forged.reading.q1 = kNaN;
+  EXPECT_EQ(checkFrame(forged, 0.0, limits_, config_, state_).event, SafetyEvent::kNonFinite);
+  EXPECT_FALSE(state_.have_valid);
+  EXPECT_EQ(state_.newest_seq, 0u);
+  feedValid(3);  // seq 1, 2, 3
+  EXPECT_EQ(state_.newest_seq, 3u);
+  EXPECT_EQ(state_.missing, 0u);
+}
+
 TEST_F(SafetyMonitorTest, OutOfRangeValuesAreRefused) {
   feedValid(10);
   const struct {
