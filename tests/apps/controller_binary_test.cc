@@ -298,8 +298,15 @@ TEST_F(ControllerBinaryTest, OutOfRangeFramesAreHeldThenTheSafeState) {
   EXPECT_TRUE(safe);
 }
 
+// The wall-clock tests run a 100 ms watchdog: with 10 ms, a loaded 2-core
+// machine sometimes keeps this process or the controller off the CPU for
+// longer than that between two frames of sendValid(), and the watchdog
+// trips before the test's silence begins. The 10 ms themselves are checked
+// on the frame clock above and exactly in robot_loop_test.
+constexpr const char* kWallClockWatchdogMs = "100";
+
 TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
-  start({});  // the robot's clock: receive time
+  start({"--watchdog-ms", kWallClockWatchdogMs});  // the robot's clock: receive time
   sendValid(20);
   const auto last_reply = std::chrono::steady_clock::now();
   // No more frames: the controller must command zero on its own.
@@ -314,8 +321,8 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   // The upper bound allows for a loaded machine (this is not a real-time
   // kernel); the watchdog's own timing is checked exactly in
   // robot_loop_test. Measured here from our receipt of the last reply, the
-  // wait can be shorter than 10 ms when this process is scheduled late, so
-  // the 10 ms are checked on the controller's own clock, in its log.
+  // wait can be shorter than 100 ms when this process is scheduled late, so
+  // the 100 ms are checked on the controller's own clock, in its log.
   EXPECT_GT(waited, 0.0);
   EXPECT_LT(waited, 0.5);
   EXPECT_EQ(robot_->exchange(stream_[20]).status, robot::CommandStatus::kSafe);
@@ -325,8 +332,8 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   const std::size_t at = text.find(marker);
   ASSERT_NE(at, std::string::npos) << text;
   const double ms = std::strtod(text.c_str() + at + marker.size(), nullptr);
-  EXPECT_GT(ms, 10.0) << text;
-  EXPECT_LT(ms, 500.0) << text;
+  EXPECT_GT(ms, 100.0) << text;
+  EXPECT_LT(ms, 600.0) << text;
 }
 
 // Finding 2 of issue 18: the robot's frames stop while undecodable
@@ -334,7 +341,7 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
 // passes while garbage is being handled. The safe frame must still reach
 // the robot (before, it never came in 2 of 5 trials).
 TEST_F(ControllerBinaryTest, WatchdogTripDuringAGarbageFloodStillSendsTheSafeFrame) {
-  start({});  // the robot's clock: receive time
+  start({"--watchdog-ms", kWallClockWatchdogMs});  // the robot's clock: receive time
   sendValid(20);
   std::atomic<bool> flooding{true};
   std::thread flood([&] {
@@ -345,7 +352,7 @@ TEST_F(ControllerBinaryTest, WatchdogTripDuringAGarbageFloodStillSendsTheSafeFra
       std::this_thread::sleep_for(std::chrono::microseconds(50));
     }
   });
-  // Generous: the watchdog is 10 ms; the flood lasts 400 ms.
+  // Generous: the watchdog is 100 ms; the flood lasts 400 ms.
   const std::optional<robot::CommandFrame> c = robot_->receive(1.0);
   flooding = false;
   flood.join();
@@ -462,10 +469,7 @@ TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {
 // frame from another port got an answer, and the watchdog's safe frame then
 // went to that port; the robot's got none.
 TEST_F(ControllerBinaryTest, AReplayedFrameFromAnotherPortIsIgnoredAndTheSafeFrameGoesToTheRobot) {
-  // The robot's clock, with a 50 ms watchdog: this test is about where the
-  // safe frame goes, and 10 ms between two frames is a long time to keep on
-  // a loaded machine.
-  start({"--watchdog-ms", "50"});
+  start({"--watchdog-ms", kWallClockWatchdogMs});
   sendValid(20);
   Robot stranger(controller_.address);
   stranger.send(stream_[20]);  // a replay of the robot's next frame
@@ -488,7 +492,7 @@ TEST_F(ControllerBinaryTest, AReplayedFrameFromAnotherPortIsIgnoredAndTheSafeFra
 // A stranger's datagrams keep the socket busy after the robot's frames
 // stopped: the watchdog still trips, and its safe frame goes to the robot.
 TEST_F(ControllerBinaryTest, WatchdogTripDuringAStrangersFloodSendsTheSafeFrameToTheRobot) {
-  start({"--watchdog-ms", "50"});
+  start({"--watchdog-ms", kWallClockWatchdogMs});
   sendValid(20);
   Robot stranger(controller_.address);
   std::atomic<bool> flooding{true};
