@@ -86,6 +86,10 @@ EventLog::~EventLog() {
 }
 
 void EventLog::enqueue(const LoopEvent& event) {
+  if (!thread_.joinable()) {  // stopped: nobody would write it
+    ++dropped_full_;
+    return;
+  }
   while (!queue_->push(event)) {
     if (overflow_ == LogOverflow::kDrop) {
       ++dropped_full_;
@@ -104,7 +108,15 @@ void EventLog::post(const LoopEvents& events) {
 }
 
 LogStats EventLog::stop(double now) {
-  if (!thread_.joinable()) return final_;
+  if (thread_.joinable()) endLogger(now);
+  LogStats stats;
+  stats.written = written_.load();
+  stats.suppressed = limit_.suppressed();
+  stats.dropped = dropped_full_ + dropped_writing_.load();
+  return stats;
+}
+
+void EventLog::endLogger(double now) {
   LoopEvent closing[16];
   const std::size_t n = limit_.closing(now, closing, sizeof closing / sizeof closing[0]);
   for (std::size_t i = 0; i < n; ++i) enqueue(closing[i]);
@@ -122,10 +134,6 @@ LogStats EventLog::stop(double now) {
   }
   wake_.notify_all();
   thread_.join();
-  final_.written = written_.load();
-  final_.suppressed = limit_.suppressed();
-  final_.dropped = dropped_full_ + dropped_writing_.load();
-  return final_;
 }
 
 bool EventLog::pastDeadline() const {

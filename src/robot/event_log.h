@@ -89,10 +89,11 @@ class EventLog {
   /// Lines the log takes at once are always written; waiting for room ends
   /// kStopDrain after the call in kDrop mode (never in kWait mode), and the
   /// lines that did not fit by then are dropped. Returns the final counts.
-  /// Idempotent.
+  /// Idempotent; an event posted after it is dropped.
   LogStats stop(double now);
 
  private:
+  void endLogger(double now);
   void run();
   void drain();
   bool writeLine(const char* data, std::size_t size);
@@ -115,7 +116,6 @@ class EventLog {
   std::atomic<bool> stopping_{false};
   std::atomic<std::chrono::steady_clock::rep> deadline_{0};  ///< steady_clock ticks.
   std::thread thread_;
-  LogStats final_;
 };
 
 }  // namespace hoptune::robot

@@ -187,6 +187,18 @@ TEST(robot_event_log, StderrKeepsItsBlockingDescription) {
   EXPECT_EQ(stats.dropped, 3u);
 }
 
+// After stop() nobody writes: a late event is dropped, and counted.
+TEST(robot_event_log, AnEventAfterTheStopIsDroppedAndCounted) {
+  const std::string path = tempPath("late.log");
+  EventLog log(path, "# header", LogOverflow::kWait);
+  EXPECT_EQ(log.stop(0.0).dropped, 0u);
+  log.post(transitions(3, 0.0));
+  const LogStats stats = log.stop(0.0);
+  EXPECT_EQ(stats.written, 1u);
+  EXPECT_EQ(stats.dropped, 3u);
+  std::remove(path.c_str());
+}
+
 // A replay waits for its log instead of dropping lines.
 TEST(robot_event_log, WaitModeDropsNothing) {
   const std::string path = tempPath("wait.log");
