@@ -4,6 +4,7 @@
 // lead to saturated (held) commands or to the safe state within 10 ms.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -44,6 +45,11 @@ class Robot {
  public:
   explicit Robot(const robot::UdpPeer& controller)
       : socket_({0x7F000001u, 0}), controller_(controller) {}
+  /// On a socket bound before the controller started (for --robot).
+  Robot(robot::UdpSocket socket, const robot::UdpPeer& controller)
+      : socket_(std::move(socket)), controller_(controller) {}
+
+  robot::UdpPeer address() const { return socket_.local(); }
 
   void send(const robot::SensorFrame& frame) {
     robot::SensorFrameBytes bytes;
@@ -65,6 +71,12 @@ class Robot {
       return std::nullopt;
     }
     return c;
+  }
+  /// Nothing at all within `timeout_s`.
+  bool silent(double timeout_s) {
+    std::uint8_t buffer[256];
+    robot::UdpPeer from;
+    return socket_.receive(buffer, sizeof buffer, timeout_s, from) < 0;
   }
   robot::CommandFrame exchange(const robot::SensorFrame& frame) {
     send(frame);
@@ -88,6 +100,30 @@ class ControllerBinaryTest : public ::testing::Test {
     controller_ = startController(hardwareFile(), args);
     ASSERT_NE(controller_.address.port, 0);
     robot_ = std::make_unique<Robot>(controller_.address);
+  }
+  // The log on stderr (no --log), and stderr on a pipe that nobody reads.
+  void startLoggingTo(StderrTo stderr_to, const std::vector<std::string>& extra) {
+    controller_ = startController(hardwareFile(), extra, stderr_to);
+    ASSERT_NE(controller_.address.port, 0);
+    robot_ = std::make_unique<Robot>(controller_.address);
+  }
+  // Sends `signal`; expects the SAFE frame and the end of the process, both
+  // within `limit_s` of the signal. Returns the frame.
+  robot::CommandFrame expectSafeFrameAndExitOn(int signal, double limit_s) {
+    const auto sent = std::chrono::steady_clock::now();
+    controller_.process->signal(signal);
+    const std::optional<robot::CommandFrame> c = robot_->receive(2.0);
+    const int code = controller_.process->wait(2.0);
+    const double exited =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    EXPECT_TRUE(c.has_value()) << "no safe frame on signal " << signal;
+    EXPECT_EQ(code, 0);
+    EXPECT_LT(exited, limit_s) << "signal " << signal;
+    if (!c) return robot::CommandFrame{};
+    EXPECT_EQ(c->status, robot::CommandStatus::kSafe);
+    EXPECT_EQ(c->command.i1, 0.0);
+    EXPECT_EQ(c->command.i2, 0.0);
+    return *c;
   }
   void TearDown() override {
     if (controller_.process) controller_.process->stop();
@@ -262,8 +298,15 @@ TEST_F(ControllerBinaryTest, OutOfRangeFramesAreHeldThenTheSafeState) {
   EXPECT_TRUE(safe);
 }
 
+// The wall-clock tests run a 100 ms watchdog: with 10 ms, a loaded 2-core
+// machine sometimes keeps this process or the controller off the CPU for
+// longer than that between two frames of sendValid(), and the watchdog
+// trips before the test's silence begins. The 10 ms themselves are checked
+// on the frame clock above and exactly in robot_loop_test.
+constexpr const char* kWallClockWatchdogMs = "100";
+
 TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
-  start({});  // the robot's clock: receive time
+  start({"--watchdog-ms", kWallClockWatchdogMs});  // the robot's clock: receive time
   sendValid(20);
   const auto last_reply = std::chrono::steady_clock::now();
   // No more frames: the controller must command zero on its own.
@@ -278,8 +321,8 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   // The upper bound allows for a loaded machine (this is not a real-time
   // kernel); the watchdog's own timing is checked exactly in
   // robot_loop_test. Measured here from our receipt of the last reply, the
-  // wait can be shorter than 10 ms when this process is scheduled late, so
-  // the 10 ms are checked on the controller's own clock, in its log.
+  // wait can be shorter than 100 ms when this process is scheduled late, so
+  // the 100 ms are checked on the controller's own clock, in its log.
   EXPECT_GT(waited, 0.0);
   EXPECT_LT(waited, 0.5);
   EXPECT_EQ(robot_->exchange(stream_[20]).status, robot::CommandStatus::kSafe);
@@ -289,8 +332,128 @@ TEST_F(ControllerBinaryTest, MissingFramesTripTheWallClockWatchdog) {
   const std::size_t at = text.find(marker);
   ASSERT_NE(at, std::string::npos) << text;
   const double ms = std::strtod(text.c_str() + at + marker.size(), nullptr);
-  EXPECT_GT(ms, 10.0) << text;
-  EXPECT_LT(ms, 500.0) << text;
+  EXPECT_GT(ms, 100.0) << text;
+  EXPECT_LT(ms, 600.0) << text;
+}
+
+// Finding 2 of issue 18: the robot's frames stop while undecodable
+// datagrams keep the controller's socket busy, so the watchdog deadline
+// passes while garbage is being handled. The safe frame must still reach
+// the robot (before, it never came in 2 of 5 trials).
+TEST_F(ControllerBinaryTest, WatchdogTripDuringAGarbageFloodStillSendsTheSafeFrame) {
+  start({"--watchdog-ms", kWallClockWatchdogMs});  // the robot's clock: receive time
+  sendValid(20);
+  std::atomic<bool> flooding{true};
+  std::thread flood([&] {
+    std::vector<std::uint8_t> garbage(robot::kSensorFrameSize, 0x5A);  // bad magic
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(400);
+    while (flooding && std::chrono::steady_clock::now() < end) {
+      for (int i = 0; i < 20; ++i) robot_->sendRaw(garbage);
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+  });
+  // Generous: the watchdog is 100 ms; the flood lasts 400 ms.
+  const std::optional<robot::CommandFrame> c = robot_->receive(1.0);
+  flooding = false;
+  flood.join();
+  ASSERT_TRUE(c.has_value()) << "no safe frame while garbage was being handled";
+  EXPECT_EQ(c->status, robot::CommandStatus::kSafe);
+  EXPECT_EQ(c->seq, 20u);
+  EXPECT_EQ(c->event, static_cast<std::uint8_t>(robot::SafetyEvent::kWatchdog));
+  EXPECT_EQ(c->command.i1, 0.0);
+  EXPECT_EQ(c->command.i2, 0.0);
+}
+
+// A stop signal sends the safe frame to the robot, then the process ends.
+// The design target is 10 ms from the signal to the exit (the signal
+// interrupts the wait at once; a stuck log gets 2 ms, EventLog::kStopDrain);
+// the bound here is ten times that, for a loaded 2-core machine that is not
+// real time.
+constexpr double kStopLimit = 0.100;  // [s]
+
+TEST_F(ControllerBinaryTest, SigtermSendsTheSafeFrameAndExitsPromptly) {
+  start({"--clock", "frame"});  // no watchdog without frames: the signal is the cause
+  sendValid(20);
+  const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  EXPECT_EQ(c.seq, 20u);  // the newest seq, the t of the last valid frame
+  EXPECT_EQ(c.t, stream_[19].reading.t);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kStopped));
+  EXPECT_NE(controller_.process->output().find("state SAFE (stopped)"), std::string::npos)
+      << controller_.process->output();
+  EXPECT_NE(log().find("safety stopped signal=15 -> SAFE"), std::string::npos) << log();
+}
+
+TEST_F(ControllerBinaryTest, SigintSendsTheSafeFrameAndExitsPromptly) {
+  start({"--clock", "frame"});
+  sendValid(20);
+  const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGINT, kStopLimit);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kStopped));
+  EXPECT_NE(log().find("safety stopped signal=2 -> SAFE"), std::string::npos) << log();
+}
+
+// Finding 3 of issue 18: the log on stderr, stderr on a pipe nobody reads.
+// Before, a log line per undecodable datagram filled the pipe and the loop
+// blocked in write(2): it answered no valid frame and ignored SIGTERM. Now
+// repeated bad input is one line per kind per second, and the lines are
+// written off the loop.
+TEST_F(ControllerBinaryTest, AnUnreadLogPipeNeverStopsTheLoop) {
+  ASSERT_NO_FATAL_FAILURE(startLoggingTo(StderrTo::kUnreadPipe, {"--clock", "frame"}));
+  sendValid(10);
+  // 3000 bad-CRC datagrams in bursts of five between valid frames (on the
+  // frame clock, each counts as one 0.5 ms period; see the fuzz test below).
+  const int kRounds = 600, kBurst = 5;
+  for (int round = 0; round < kRounds; ++round) {
+    const robot::SensorFrame& next = stream_[static_cast<std::size_t>(10 + round)];
+    robot::SensorFrameBytes bad;
+    robot::encodeSensorFrame(next, bad);
+    bad[72] ^= 0xFF;  // the CRC
+    for (int i = 0; i < kBurst; ++i) robot_->sendRaw({bad.begin(), bad.end()});
+    robot_->send(next);
+    // The first reply after the burst is the valid frame's: bad CRCs get none.
+    const std::optional<robot::CommandFrame> reply = robot_->receive(2.0);
+    ASSERT_TRUE(reply.has_value()) << "the loop stopped answering after " << round * kBurst
+                                   << " bad-CRC datagrams";
+    ASSERT_EQ(reply->seq, next.seq);
+    ASSERT_EQ(reply->status, robot::CommandStatus::kOk) << round;
+  }
+  int answered = 0;
+  for (int k = 0; k < 200; ++k) {
+    robot_->send(stream_[static_cast<std::size_t>(10 + kRounds + k)]);
+    const std::optional<robot::CommandFrame> c = robot_->receive(2.0);
+    answered += c.has_value() && c->status == robot::CommandStatus::kOk;
+  }
+  EXPECT_EQ(answered, 200);
+  expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  const std::string out = controller_.process->output();
+  EXPECT_NE(out.find(std::to_string(kRounds * kBurst) + " undecodable"), std::string::npos) << out;
+  EXPECT_NE(out.find(" suppressed"), std::string::npos) << out;
+  EXPECT_NE(out.find("heap allocations in the loop: 0"), std::string::npos) << out;
+}
+
+// The log's reader stalled long ago: its pipe is full before the start. The
+// controller starts, answers, stops on SIGTERM with the safe frame, and
+// reports the lines it could not write.
+TEST_F(ControllerBinaryTest, AFullLogPipeNeitherStopsTheLoopNorDelaysTheStop) {
+  ASSERT_NO_FATAL_FAILURE(startLoggingTo(StderrTo::kFullPipe, {"--clock", "frame"}));
+  sendValid(1000);  // FSM transitions to log
+  robot::SensorFrame nan_frame = stream_[1000];
+  nan_frame.reading.q2 = kNaN;
+  EXPECT_EQ(robot_->exchange(nan_frame).status, robot::CommandStatus::kHeld);
+  expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  const std::string out = controller_.process->output();
+  EXPECT_NE(out.find("log lines: 0 written"), std::string::npos) << out;
+  EXPECT_EQ(out.find(" 0 dropped"), std::string::npos) << out;
+  EXPECT_NE(out.find("heap allocations in the loop: 0"), std::string::npos) << out;
+}
+
+// The log's reader went away: a write fails (EPIPE) instead of killing the
+// controller with SIGPIPE.
+TEST_F(ControllerBinaryTest, AClosedLogPipeDoesNotKillTheLoop) {
+  ASSERT_NO_FATAL_FAILURE(startLoggingTo(StderrTo::kClosedPipe, {"--clock", "frame"}));
+  sendValid(1000);
+  expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  EXPECT_EQ(controller_.process->output().find(" 0 dropped"), std::string::npos)
+      << controller_.process->output();
 }
 
 TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {
@@ -299,6 +462,120 @@ TEST_F(ControllerBinaryTest, MissingFramesByTheirTimeStampsTripTheWatchdog) {
   const robot::CommandFrame c = robot_->exchange(stream_[99 + 21]);  // 10.5 ms later
   EXPECT_EQ(c.status, robot::CommandStatus::kSafe);
   EXPECT_EQ(c.command.i1, 0.0);
+}
+
+// Finding 5 of issue 18: the robot's address is latched from its first
+// valid frame. Before, the newest sender was "the robot": one replayed
+// frame from another port got an answer, and the watchdog's safe frame then
+// went to that port; the robot's got none.
+TEST_F(ControllerBinaryTest, AReplayedFrameFromAnotherPortIsIgnoredAndTheSafeFrameGoesToTheRobot) {
+  start({"--watchdog-ms", kWallClockWatchdogMs});
+  sendValid(20);
+  Robot stranger(controller_.address);
+  stranger.send(stream_[20]);  // a replay of the robot's next frame
+  const std::optional<robot::CommandFrame> safe = robot_->receive(2.0);
+  ASSERT_TRUE(safe.has_value()) << "the robot got no safe frame";
+  EXPECT_EQ(safe->status, robot::CommandStatus::kSafe);
+  EXPECT_EQ(safe->seq, 20u);  // the stranger's seq 21 changed nothing
+  EXPECT_EQ(safe->event, static_cast<std::uint8_t>(robot::SafetyEvent::kWatchdog));
+  EXPECT_TRUE(stranger.silent(0.1)) << "the stranger got an answer";
+  ASSERT_EQ(controller_.process->stop(), 0);
+  const std::string out = controller_.process->output();
+  EXPECT_NE(out.find("20 frames: 20 ok"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 from strangers"), std::string::npos) << out;
+  EXPECT_NE(log().find("safety stranger from 127.0.0.1:" + std::to_string(stranger.address().port) +
+                       " (76 bytes ignored)"),
+            std::string::npos)
+      << log();
+}
+
+// A stranger's datagrams keep the socket busy after the robot's frames
+// stopped: the watchdog still trips, and its safe frame goes to the robot.
+TEST_F(ControllerBinaryTest, WatchdogTripDuringAStrangersFloodSendsTheSafeFrameToTheRobot) {
+  start({"--watchdog-ms", kWallClockWatchdogMs});
+  sendValid(20);
+  Robot stranger(controller_.address);
+  std::atomic<bool> flooding{true};
+  std::thread flood([&] {
+    robot::SensorFrameBytes bytes;
+    std::uint64_t k = 20;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
+    while (flooding && std::chrono::steady_clock::now() < end) {
+      for (int i = 0; i < 20; ++i) {
+        robot::encodeSensorFrame(stream_[k++ % stream_.size()], bytes);
+        stranger.sendRaw({bytes.begin(), bytes.end()});
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+  });
+  const std::optional<robot::CommandFrame> c = robot_->receive(2.0);
+  flooding = false;
+  flood.join();
+  ASSERT_TRUE(c.has_value()) << "no safe frame for the robot";
+  EXPECT_EQ(c->status, robot::CommandStatus::kSafe);
+  EXPECT_EQ(c->seq, 20u);
+  EXPECT_TRUE(stranger.silent(0.1)) << "the stranger got an answer";
+}
+
+// With --robot HOST:PORT the robot is known from the start: a stranger that
+// speaks first gets nothing and changes nothing, and the stop's safe frame
+// goes to the robot even before its first frame.
+TEST_F(ControllerBinaryTest, AGivenRobotIsTheOnlyPeerFromTheStart) {
+  robot::UdpSocket robot_socket({0x7F000001u, 0});
+  const robot::UdpPeer robot_address = robot_socket.local();
+  log_ = tempPath("binary.log");
+  controller_ = startController(
+      hardwareFile(),
+      {"--clock", "frame", "--robot", "127.0.0.1:" + std::to_string(robot_address.port), "--log",
+       log_});
+  ASSERT_NE(controller_.address.port, 0);
+  robot_ = std::make_unique<Robot>(std::move(robot_socket), controller_.address);
+  Robot stranger(controller_.address);
+  stranger.send(stream_[0]);  // the robot's first frame, from a stranger, first
+  EXPECT_TRUE(stranger.silent(0.1));
+  sendValid(10);  // seq 1 is not stale: the stranger's seq 1 changed nothing
+  const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  EXPECT_EQ(c.seq, 10u);
+  EXPECT_TRUE(stranger.silent(0.05));
+  EXPECT_NE(controller_.process->output().find("1 from strangers"), std::string::npos)
+      << controller_.process->output();
+}
+
+TEST_F(ControllerBinaryTest, AGivenRobotIsToldOfTheStopBeforeItsFirstFrame) {
+  robot::UdpSocket robot_socket({0x7F000001u, 0});
+  const robot::UdpPeer robot_address = robot_socket.local();
+  controller_ = startController(
+      hardwareFile(), {"--robot", "127.0.0.1:" + std::to_string(robot_address.port)});
+  ASSERT_NE(controller_.address.port, 0);
+  robot_ = std::make_unique<Robot>(std::move(robot_socket), controller_.address);
+  const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
+  EXPECT_EQ(c.seq, 0u);
+  const ProcessResult bad = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(),
+                                        "--listen", "127.0.0.1:0", "--robot", "127.0.0.1"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("expected HOST:PORT"), std::string::npos) << bad.err;
+}
+
+// One forged frame from the robot's own address with seq 2^64 - 1: before,
+// every later frame was out of order (held, then the watchdog: one packet
+// took the robot down). A seq that far ahead is refused as implausible and
+// does not move the newest seq.
+TEST_F(ControllerBinaryTest, AForgedFarFutureSeqDoesNotLockOutTheRobot) {
+  start({"--clock", "frame"});
+  sendValid(50);
+  robot::SensorFrame forged = stream_[50];
+  forged.seq = std::numeric_limits<std::uint64_t>::max();
+  const robot::CommandFrame c = robot_->exchange(forged);
+  EXPECT_EQ(c.status, robot::CommandStatus::kHeld);
+  EXPECT_EQ(c.event, static_cast<std::uint8_t>(robot::SafetyEvent::kSequenceJump));
+  EXPECT_EQ(c.command.i1, last_ok_.command.i1);
+  for (int k = 50; k < 100; ++k) {
+    ASSERT_EQ(robot_->exchange(stream_[static_cast<std::size_t>(k)]).status,
+              robot::CommandStatus::kOk)
+        << k;
+  }
+  controller_.process->stop();
+  EXPECT_NE(log().find("safety sequence_jump"), std::string::npos) << log();
 }
 
 // Seeded fuzz through the socket: undecodable datagrams get no reply, are
