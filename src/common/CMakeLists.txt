@@ -21,5 +21,5 @@ add_library(hoptune_common
   yaml_reader.cc)
 add_library(hoptune::common ALIAS hoptune_common)
 hoptune_target_defaults(hoptune_common)
-target_include_directories(hoptune_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hoptune_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_common PUBLIC nlohmann_json::nlohmann_json yaml-cpp)

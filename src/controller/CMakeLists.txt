@@ -13,5 +13,5 @@ add_library(hoptune_controller
   rate_estimator.cc)
 add_library(hoptune::controller ALIAS hoptune_controller)
 hoptune_target_defaults(hoptune_controller)
-target_include_directories(hoptune_controller PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hoptune_controller PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_controller PUBLIC hoptune_common PRIVATE yaml-cpp)

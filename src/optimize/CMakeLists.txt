@@ -20,7 +20,7 @@ add_library(hoptune_optimize
   study_runner.cc)
 add_library(hoptune::optimize ALIAS hoptune_optimize)
 hoptune_target_defaults(hoptune_optimize)
-target_include_directories(hoptune_optimize PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hoptune_optimize PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_optimize
   PUBLIC hoptune_sim hoptune_poincare hoptune_search Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)

@@ -28,6 +28,6 @@ add_library(hoptune_poincare
   step_size_study.cc)
 add_library(hoptune::poincare ALIAS hoptune_poincare)
 hoptune_target_defaults(hoptune_poincare)
-target_include_directories(hoptune_poincare PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hoptune_poincare PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_poincare
   PUBLIC hoptune_common Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

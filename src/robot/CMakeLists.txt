@@ -27,5 +27,5 @@ add_library(hoptune_robot
   udp_link.cc)
 add_library(hoptune::robot ALIAS hoptune_robot)
 hoptune_target_defaults(hoptune_robot)
-target_include_directories(hoptune_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hoptune_robot PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_robot PUBLIC hoptune_controller PRIVATE yaml-cpp)

@@ -25,7 +25,7 @@ add_library(hoptune_sim
   udp_source.cc
 )
 hoptune_target_defaults(hoptune_sim)
-target_include_directories(hoptune_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hoptune_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_sim
   PUBLIC hoptune_controller hoptune_robot SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)

@@ -37,6 +37,6 @@ add_library(hoptune_search
   search.cc)
 add_library(hoptune::search ALIAS hoptune_search)
 hoptune_target_defaults(hoptune_search)
-target_include_directories(hoptune_search PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(hoptune_search PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_search
   PRIVATE NLopt::nlopt_cxx PkgConfig::IPOPT SimTKmath Threads::Threads)
