@@ -1,0 +1,96 @@
+# Installation, the CMake package and the Debian package of hoptune
+# (docs/install.md). Included at the end of the top-level CMakeLists.txt, when
+# every target exists.
+#
+# Components:
+#   development  the static libraries, their headers (include/hoptune/<folder>/)
+#                and the CMake package lib/cmake/hoptune (find_package(hoptune))
+#   tools        the `hoptune` program
+#   controller   the `hoptune-controller` program for the robot's computer and
+#                its protocol document
+# `cmake --install build --prefix P` installs all three.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# The libraries are static, as the project builds them (no BUILD_SHARED_LIBS):
+# the exported targets then carry their private dependencies too, as
+# $<LINK_ONLY:...>, and hoptuneConfig.cmake finds those as well.
+set(HOPTUNE_EXPORTED_LIBRARIES common controller robot sim poincare search optimize)
+set(_hoptune_library_targets "")
+foreach(_name IN LISTS HOPTUNE_EXPORTED_LIBRARIES)
+  set_target_properties(hoptune_${_name} PROPERTIES EXPORT_NAME ${_name})
+  # The one alias src/sim/CMakeLists.txt does not define yet, so that every
+  # library is hoptune::<name> in the tree as it is in the package.
+  if(NOT TARGET hoptune::${_name})
+    add_library(hoptune::${_name} ALIAS hoptune_${_name})
+  endif()
+  list(APPEND _hoptune_library_targets hoptune_${_name})
+endforeach()
+
+# Headers: the targets' INSTALL_INTERFACE is include/hoptune (a literal in each
+# src/*/CMakeLists.txt, which runs before GNUInstallDirs is included here), so
+# the headers go there whatever CMAKE_INSTALL_INCLUDEDIR says.
+set(HOPTUNE_INSTALL_INCLUDEDIR include/hoptune)
+set(HOPTUNE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/hoptune)
+
+# simbody#701 (cmake/HoptuneFlags.cmake): code that includes Simbody must be
+# compiled with NDEBUG exactly when the Simbody library was, and hoptune's
+# libraries were compiled to match the Simbody found here. A consumer of
+# hoptune::sim (its headers include Simbody.h) gets the same rule through the
+# installed target, in every configuration: NDEBUG defined for a Release
+# Simbody, removed (-UNDEBUG, after CMake's own -DNDEBUG) for Debian's.
+get_directory_property(_hoptune_defs DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_DEFINITIONS)
+if("HOPTUNE_SIMBODY_NDEBUG=1" IN_LIST _hoptune_defs)
+  set(HOPTUNE_INSTALL_SIMBODY_NDEBUG ON)
+  target_compile_definitions(hoptune_sim INTERFACE
+    $<INSTALL_INTERFACE:NDEBUG> $<INSTALL_INTERFACE:HOPTUNE_SIMBODY_NDEBUG=1>)
+else()
+  set(HOPTUNE_INSTALL_SIMBODY_NDEBUG OFF)
+  target_compile_definitions(hoptune_sim INTERFACE $<INSTALL_INTERFACE:HOPTUNE_SIMBODY_NDEBUG=0>)
+  target_compile_options(hoptune_sim INTERFACE $<INSTALL_INTERFACE:-UNDEBUG>)
+endif()
+
+install(TARGETS ${_hoptune_library_targets}
+  EXPORT hoptuneTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT development)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/
+  DESTINATION ${HOPTUNE_INSTALL_INCLUDEDIR}
+  COMPONENT development
+  FILES_MATCHING PATTERN "*.h")
+install(EXPORT hoptuneTargets
+  NAMESPACE hoptune::
+  FILE hoptuneTargets.cmake
+  DESTINATION ${HOPTUNE_INSTALL_CMAKEDIR}
+  COMPONENT development)
+
+# What hoptuneConfig.cmake.in needs to find the same dependencies: the
+# directories found here are hints only (a consumer may pass its own).
+set(HOPTUNE_INSTALL_SIMBODY_DIR "${Simbody_DIR}")
+set(HOPTUNE_INSTALL_NLOPT_CXX_DIR "${HOPTUNE_NLOPT_CXX_DIR}")
+configure_package_config_file(
+  ${CMAKE_CURRENT_LIST_DIR}/hoptuneConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cmake/hoptuneConfig.cmake
+  INSTALL_DESTINATION ${HOPTUNE_INSTALL_CMAKEDIR})
+# 0.x: a minor version may break the interface.
+write_basic_package_version_file(
+  ${PROJECT_BINARY_DIR}/cmake/hoptuneConfigVersion.cmake
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${PROJECT_BINARY_DIR}/cmake/hoptuneConfig.cmake
+  ${PROJECT_BINARY_DIR}/cmake/hoptuneConfigVersion.cmake
+  DESTINATION ${HOPTUNE_INSTALL_CMAKEDIR}
+  COMPONENT development)
+
+# The programs. `hoptune` keeps the run path of the shared libraries it links
+# from outside the build tree (the Simbody of .ci/simbody.sh lives in a cache
+# folder, not in a standard prefix); hoptune-controller links only system
+# libraries and gets no run path.
+set_target_properties(hoptune PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+install(TARGETS hoptune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
+install(TARGETS hoptune-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT controller)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/robot_protocol.md
+  DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/hoptune-controller
+  COMPONENT controller)
