@@ -7,7 +7,8 @@
 #                and the CMake package lib/cmake/hoptune (find_package(hoptune))
 #   tools        the `hoptune` program
 #   controller   the `hoptune-controller` program for the robot's computer and
-#                its protocol document
+#                its protocol document; CPack makes the hoptune-controller .deb
+#                of this component alone
 # `cmake --install build --prefix P` installs all three.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -94,3 +95,38 @@ install(TARGETS hoptune-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} C
 install(FILES ${PROJECT_SOURCE_DIR}/docs/robot_protocol.md
   DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/hoptune-controller
   COMPONENT controller)
+
+# CPack: `cpack -G DEB` in the build folder makes hoptune-controller_<version>_<arch>.deb,
+# the controller component alone, for the robot's computer. Its Depends line
+# comes from dpkg-shlibdeps (dpkg-dev) on the binary, so it lists exactly the
+# shared libraries hoptune-controller links (yaml-cpp, the C and C++ runtimes).
+# hoptune's own libraries are linked into the binary statically; built shared,
+# they would be missing from the package (tests/install/controller_deb_test.cmake
+# fails then).
+if(BUILD_SHARED_LIBS)
+  message(WARNING "hoptune: BUILD_SHARED_LIBS is ON, but the hoptune-controller .deb "
+                  "holds only the binary, not libhoptune_*.so")
+endif()
+set(CPACK_PACKAGE_NAME hoptune)
+set(CPACK_PACKAGE_VENDOR "hoptune")
+set(CPACK_PACKAGE_CONTACT "hoptune maintainers <maintainers@users.noreply.hoptune.example>")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_GENERATOR DEB)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_COMPONENTS_ALL controller)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_COMPONENT_CONTROLLER_DISPLAY_NAME "hoptune-controller")
+set(CPACK_COMPONENT_CONTROLLER_DESCRIPTION "Kenken hopping controller for the robot's computer")
+# First line: the synopsis; the rest: the extended description. (CPack 3.25
+# puts CPACK_PACKAGE_DESCRIPTION_SUMMARY before it when that is set, so it is not.)
+set(CPACK_DEBIAN_CONTROLLER_DESCRIPTION "Kenken hopping controller for the robot's computer
+hoptune-controller runs the FSM hopping law of Hyon, Emura and Mita on the
+robot's computer: it loads a hardware parameter file written by
+`hoptune export` and serves the frame protocol over UDP, or replays a
+recorded sensor log. It holds no simulator and no optimizer.")
+set(CPACK_DEBIAN_CONTROLLER_PACKAGE_NAME hoptune-controller)
+set(CPACK_DEBIAN_CONTROLLER_PACKAGE_SHLIBDEPS ON)
+include(CPack)

@@ -5,7 +5,9 @@
 #  - install.consumer configures, builds and runs consumer/, a project that
 #    uses the installed CMake package the way a user would;
 #  - install.consumer_refuses_mismatched_simbody: the package refuses a Simbody
-#    built with the other NDEBUG (simbody#701) when it configures.
+#    built with the other NDEBUG (simbody#701) when it configures;
+#  - install.controller_deb builds the hoptune-controller .deb and checks its
+#    contents, its Depends and that the binary it holds runs.
 # The scripts get the build's settings from one generated file.
 set(_settings ${CMAKE_CURRENT_BINARY_DIR}/install_test_settings.cmake)
 file(CONFIGURE OUTPUT ${_settings} @ONLY CONTENT [==[
@@ -17,6 +19,7 @@ set(CXX_COMPILER [[@CMAKE_CXX_COMPILER@]])
 set(CXX_LAUNCHER [[@CMAKE_CXX_COMPILER_LAUNCHER@]])
 set(SIMBODY_DIR [[@Simbody_DIR@]])
 set(LIBRARY_ARCHITECTURE [[@CMAKE_LIBRARY_ARCHITECTURE@]])
+set(CPACK_CONFIG [[@CMAKE_BINARY_DIR@/CPackConfig.cmake]])
 ]==])
 
 add_test(NAME install.prefix
@@ -38,3 +41,8 @@ add_test(NAME install.consumer_refuses_mismatched_simbody
 set_tests_properties(install.consumer_refuses_mismatched_simbody PROPERTIES
   FIXTURES_REQUIRED hoptune_install_prefix
   SKIP_REGULAR_EXPRESSION "no Simbody of the other kind")
+
+add_test(NAME install.controller_deb
+  COMMAND ${CMAKE_COMMAND} -DSETTINGS=${_settings}
+          -DHOPTUNE_BINARY=$<TARGET_FILE:hoptune>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/controller_deb_test.cmake)
