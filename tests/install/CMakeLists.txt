@@ -7,7 +7,9 @@
 #  - install.consumer_refuses_mismatched_simbody: the package refuses a Simbody
 #    built with the other NDEBUG (simbody#701) when it configures;
 #  - install.controller_deb builds the hoptune-controller .deb and checks its
-#    contents, its Depends and that the binary it holds runs.
+#    contents, its Depends and that the binary it holds runs;
+#  - install.architecture_graph: docs/architecture.svg still shows the
+#    target graph CMake has now (tools/target_graph.py).
 # The scripts get the build's settings from one generated file.
 set(_settings ${CMAKE_CURRENT_BINARY_DIR}/install_test_settings.cmake)
 file(CONFIGURE OUTPUT ${_settings} @ONLY CONTENT [==[
@@ -46,3 +48,11 @@ add_test(NAME install.controller_deb
   COMMAND ${CMAKE_COMMAND} -DSETTINGS=${_settings}
           -DHOPTUNE_BINARY=$<TARGET_FILE:hoptune>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/controller_deb_test.cmake)
+
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME install.architecture_graph
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/target_graph.py
+            --build ${CMAKE_BINARY_DIR} --cmake ${CMAKE_COMMAND}
+            --check ${PROJECT_SOURCE_DIR}/docs/architecture.svg)
+endif()
