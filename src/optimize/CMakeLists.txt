@@ -14,6 +14,8 @@ add_library(hoptune_optimize
   study.cc
   study_check.h
   study_check.cc
+  study_checkpoint.h
+  study_checkpoint.cc
   study_compare.h
   study_compare.cc
   study_runner.h

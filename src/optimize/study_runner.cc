@@ -1,5 +1,3 @@
-#include "common/gnuplot.h"
-#include "common/text.h"
 #include "optimize/study_runner.h"
 
 #include <omp.h>
@@ -8,20 +6,20 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
-#include "common/checksum.h"
+#include "common/atomic_file.h"
+#include "common/gnuplot.h"
+#include "common/json_number.h"
+#include "common/process.h"
+#include "common/text.h"
 #include "optimize/gait_stability.h"
 #include "optimize/search/search.h"
-#include "common/atomic_file.h"
+#include "optimize/study_checkpoint.h"
 #include "sim/run_output.h"
 #include "sim/speed_sweep.h"
-#include "common/process.h"
-#include "common/json_number.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -32,19 +30,6 @@ using nlohmann::json;
 const controller::FsmParamField& field(const std::string& key) {
   if (const auto* f = controller::findFsmParamField(key)) return *f;
   throw StudyError("unknown FSM parameter '" + key + "'");
-}
-
-/// The exact bits of a candidate, as the cache key.
-std::string keyOf(const std::vector<double>& u) {
-  std::string k;
-  char b[17];
-  for (double v : u) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(bits));
-    k += b;
-  }
-  return k;
 }
 
 std::string hms(double s) {
@@ -58,156 +43,7 @@ std::string hms(double s) {
   return b;
 }
 
-/// What the history and the checkpoint keep of one evaluated candidate.
-struct Record {
-  std::vector<double> u;
-  double cost = 0;
-  double penalized = 0;
-  std::vector<double> constraints;
-  bool failed = false;
-  std::string reason;
-  // Means over the scenarios that did not fail (NaN if all failed).
-  double speed_rms = NAN, mean_speed = NAN, period = NAN, pitch_min = NAN, pitch_max = NAN;
-  double cost_of_transport = NAN, spectral_radius = NAN;
-};
-
-double penalized(double cost, const std::vector<double>& g, double w) {
-  double p = 0;
-  for (double v : g) p += v > 0 ? v * v : 0;
-  return cost + w * p;
-}
-
-Record toRecord(const std::vector<double>& u, const CandidateScore& c, double w) {
-  Record r;
-  r.u = u;
-  r.cost = c.cost;
-  r.constraints = c.constraints;
-  r.penalized = penalized(c.cost, c.constraints, w);
-  r.failed = c.failed;
-  r.reason = c.reason;
-  double n = 0, rms = 0, sp = 0, per = 0, pmin = 0, pmax = 0, cot = 0, rho = 0;
-  for (const auto& s : c.scenarios) {
-    if (s.failed) continue;
-    ++n;
-    rms += s.terms.speed_rms;
-    sp += s.metrics.mean_speed;
-    per += s.metrics.mean_period;
-    pmin += s.metrics.pitch_min;
-    pmax += s.metrics.pitch_max;
-    cot += s.terms.cost_of_transport;
-    rho += s.terms.spectral_radius;
-  }
-  if (n > 0) {
-    r.speed_rms = rms / n;
-    r.mean_speed = sp / n;
-    r.period = per / n;
-    r.pitch_min = pmin / n;
-    r.pitch_max = pmax / n;
-    r.cost_of_transport = cot / n;
-    r.spectral_radius = rho / n;
-  }
-  return r;
-}
-
 double fromNullable(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
-
-json toJson(const Record& r) {
-  return {{"u", r.u},
-          {"cost", r.cost},
-          {"penalized", r.penalized},
-          {"constraints", r.constraints},
-          {"failed", r.failed},
-          {"reason", r.reason},
-          {"speed_rms", common::jsonNumber(r.speed_rms)},
-          {"mean_speed", common::jsonNumber(r.mean_speed)},
-          {"period", common::jsonNumber(r.period)},
-          {"pitch_min", common::jsonNumber(r.pitch_min)},
-          {"pitch_max", common::jsonNumber(r.pitch_max)},
-          {"cost_of_transport", common::jsonNumber(r.cost_of_transport)},
-          {"spectral_radius", common::jsonNumber(r.spectral_radius)}};
-}
-
-Record fromJson(const json& j) {
-  Record r;
-  r.u = j.at("u").get<std::vector<double>>();
-  r.cost = j.at("cost").get<double>();
-  r.penalized = j.at("penalized").get<double>();
-  r.constraints = j.at("constraints").get<std::vector<double>>();
-  r.failed = j.at("failed").get<bool>();
-  r.reason = j.at("reason").get<std::string>();
-  r.speed_rms = fromNullable(j.at("speed_rms"));
-  r.mean_speed = fromNullable(j.at("mean_speed"));
-  r.period = fromNullable(j.at("period"));
-  r.pitch_min = fromNullable(j.at("pitch_min"));
-  r.pitch_max = fromNullable(j.at("pitch_max"));
-  r.cost_of_transport = fromNullable(j.at("cost_of_transport"));
-  r.spectral_radius = fromNullable(j.at("spectral_radius"));
-  return r;
-}
-
-/// The checkpoint: every evaluation of every speed, keyed by candidate bits.
-class Checkpoint {
- public:
-  Checkpoint(std::string path, std::string study_hash)
-      : path_(std::move(path)), hash_(std::move(study_hash)) {}
-
-  void load() {
-    std::ifstream in(path_);
-    if (!in) throw StudyError(path_ + ": --resume given but there is no checkpoint to resume");
-    json j;
-    try {
-      in >> j;
-    } catch (const std::exception& e) {
-      throw StudyError(path_ + ": the checkpoint is not valid JSON (" + e.what() +
-                       "); run with --fresh to start over");
-    }
-    if (j.value("format", "") != "hoptune-checkpoint-1")
-      throw StudyError(path_ + ": unknown checkpoint format; run with --fresh to start over");
-    if (j.value("study_hash", "") != hash_)
-      throw StudyError(path_ + ": the checkpoint belongs to a different version of the study "
-                       "(hash " + j.value("study_hash", "") + ", this study " + hash_ +
-                       "); run with --fresh to start over");
-    for (const auto& [speed_key, list] : j.at("speeds").items())
-      for (const auto& e : list) cache_[speed_key][keyOf(e.at("u").get<std::vector<double>>())] = fromJson(e);
-  }
-
-  const Record* find(const std::string& speed_key, const std::string& key) const {
-    auto s = cache_.find(speed_key);
-    if (s == cache_.end()) return nullptr;
-    auto it = s->second.find(key);
-    return it == s->second.end() ? nullptr : &it->second;
-  }
-  void add(const std::string& speed_key, const Record& r) { cache_[speed_key][keyOf(r.u)] = r; }
-  int size() const {
-    int n = 0;
-    for (const auto& [_, m] : cache_) n += static_cast<int>(m.size());
-    return n;
-  }
-
-  void save() const {
-    json j;
-    j["format"] = "hoptune-checkpoint-1";
-    j["study_hash"] = hash_;
-    j["speeds"] = json::object();
-    for (const auto& [speed_key, m] : cache_) {
-      json list = json::array();
-      for (const auto& [_, r] : m) list.push_back(toJson(r));  // sorted by key: deterministic
-      j["speeds"][speed_key] = list;
-    }
-    common::writeFileAtomic(path_, j.dump() + "\n");
-  }
-
- private:
-  std::string path_;
-  std::string hash_;
-  std::map<std::string, std::map<std::string, Record>> cache_;
-};
-
-std::string speedKey(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4f", v);
-  return b;
-}
 
 std::string speedDirName(double v) {
   char b[32];
@@ -252,7 +88,7 @@ json metricsOf(const sim::SpeedRun& r, int window) {
   return j;
 }
 
-std::string historyCsv(const Study& study, const std::vector<Record>& history,
+std::string historyCsv(const Study& study, const std::vector<EvaluationRecord>& history,
                        const std::vector<std::string>& constraint_names) {
   std::ostringstream os;
   os.precision(10);
@@ -262,7 +98,7 @@ std::string historyCsv(const Study& study, const std::vector<Record>& history,
   for (const auto& c : constraint_names) os << ",g_" << c;
   os << ",reason\n";
   for (size_t i = 0; i < history.size(); ++i) {
-    const Record& r = history[i];
+    const EvaluationRecord& r = history[i];
     os << i + 1 << "," << r.cost << "," << r.penalized << "," << (r.failed ? 1 : 0);
     for (double v : toPhysical(study, r.u)) os << "," << v;
     for (double v : {r.speed_rms, r.mean_speed, r.period, r.pitch_min, r.pitch_max,
@@ -277,7 +113,7 @@ std::string historyCsv(const Study& study, const std::vector<Record>& history,
   return os.str();
 }
 
-void convergencePlot(const std::string& dir, const std::vector<Record>& history,
+void convergencePlot(const std::string& dir, const std::vector<EvaluationRecord>& history,
                      const std::string& title) {
   std::ostringstream dat;
   dat.precision(10);
@@ -401,7 +237,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   const controller::FsmParams start = controller::readFsmParams(resolve(study.start_file));
   const bool library = study.speeds.size() > 1;
   const std::string resolved = toYaml(study);
-  Checkpoint checkpoint(opt.out + "/checkpoint.json", checkpointHash(study));
+  StudyCheckpoint checkpoint(opt.out + "/checkpoint.json", checkpointHash(study));
   // Report-only: the search is the one already in opt.out. Only a study whose
   // searches are the same (same checkpoint hash: only report, acceptance or
   // description settings differ) on the same model may re-report it.
@@ -525,17 +361,17 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
         toUnit(study, library && study.warm_start ? warmStart(speed) : initial_values);
 
     Progress progress(opt.progress, label, study.algorithm.max_evaluations);
-    std::vector<Record> history;
+    std::vector<EvaluationRecord> history;
     int simulated = 0, failed = 0;
     double best_so_far = INFINITY;
 
     // Answers a batch from the checkpoint where it can, simulates the rest
     // in parallel, and checkpoints each candidate as it completes.
     auto scoreBatch = [&](const std::vector<std::vector<double>>& us) {
-      std::vector<Record> recs(us.size());
+      std::vector<EvaluationRecord> recs(us.size());
       std::vector<int> todo;
       for (size_t i = 0; i < us.size(); ++i) {
-        if (const Record* r = checkpoint.find(skey, keyOf(us[i])))
+        if (const EvaluationRecord* r = checkpoint.find(skey, candidateKey(us[i])))
           recs[i] = *r;
         else
           todo.push_back(static_cast<int>(i));
@@ -544,7 +380,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
         std::vector<controller::FsmParams> cands;
         for (int i : todo) cands.push_back(applyValues(study, start, toPhysical(study, us[i])));
         evaluator.evaluate(cands, [&](int j, const CandidateScore& c) {
-          recs[todo[j]] = toRecord(us[todo[j]], c, w);
+          recs[todo[j]] = makeEvaluationRecord(us[todo[j]], c, w);
           checkpoint.add(skey, recs[todo[j]]);
           checkpoint.save();
           ++simulated;
@@ -555,7 +391,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     };
     auto evaluateBatch = [&](const std::vector<std::vector<double>>& us) {
       std::vector<search::Evaluation> evs;
-      for (const Record& r : scoreBatch(us)) {
+      for (const EvaluationRecord& r : scoreBatch(us)) {
         history.push_back(r);
         failed += r.failed;
         best_so_far = std::min(best_so_far, r.penalized);
@@ -588,13 +424,13 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
     progress.done();
 
     // The baseline's score: the start point, from the history or evaluated now.
-    const Record start_rec = scoreBatch({u0}).front();
+    const EvaluationRecord start_rec = scoreBatch({u0}).front();
 
     // Best: lowest penalized cost over the history (first on ties).
     size_t best_i = 0;
     for (size_t i = 1; i < history.size(); ++i)
       if (history[i].penalized < history[best_i].penalized) best_i = i;
-    const Record& best = history[best_i];
+    const EvaluationRecord& best = history[best_i];
     so.best_values = toPhysical(study, best.u);
     so.evaluations = static_cast<int>(history.size());
     so.failed = failed;
@@ -908,28 +744,6 @@ std::string recordedBestDifference(const Study& study, const json& summary,
       differs("best.values." + p.key);
   }
   return diff;
-}
-
-std::string checkpointHash(const Study& study) {
-  // The checkpoint belongs to what decides the evaluations: the resolved
-  // study without its description and acceptance criteria, which only
-  // `hoptune check` reads (acceptance is the last section of toYaml), and
-  // without the report's stability method: the candidate evaluator's
-  // stability term and constraint never use it (they always take the
-  // Newton-free central-difference radius). When the evaluator computes no
-  // radius at all (no stability weight, no radius constraint), the whole
-  // stability section only shapes the best set's report, and the hash takes
-  // its defaults instead, so a finished search can be re-reported with other
-  // analysis settings (`--resume`).
-  Study for_hash = study;
-  if (!study.evaluatorUsesStability()) for_hash.stability = StabilitySpec{};
-  for_hash.stability.method = StabilityMethod::kNewton;
-  const std::string hashed = toYaml(for_hash);
-  std::string evaluated = hashed.substr(0, hashed.find("\nacceptance:\n"));
-  evaluated.erase(evaluated.find("\ndescription: "),
-                  evaluated.find('\n', evaluated.find("\ndescription: ") + 1) -
-                      evaluated.find("\ndescription: "));
-  return common::toHex64(common::fnv1a64(evaluated));
 }
 
 GaitStabilityOptions gaitStabilityOptions(const Study& study, bool report) {

@@ -9,9 +9,9 @@
 /// candidate's score depends only on its parameters, so the results depend
 /// only on the study file (and its seed), never on the number of threads.
 ///
-/// Checkpoint and resume: after every evaluated batch the runner rewrites
-/// `checkpoint.json` atomically (temporary file, then rename) with every
-/// evaluation so far, keyed by the exact bits of the candidate. A resumed run
+/// Checkpoint and resume: after every evaluated candidate the runner
+/// rewrites `checkpoint.json` (study_checkpoint.h) with every evaluation so
+/// far, keyed by the exact bits of the candidate. A resumed run
 /// replays the search from the start; every candidate already in the
 /// checkpoint is answered from it instead of being simulated again, so a run
 /// killed at any moment (even with kill -9) and resumed loses no evaluation
@@ -102,13 +102,6 @@ std::string recordedBestDifference(const Study& study, const nlohmann::json& sum
 /// The git revision of the source tree `dir` ("<sha>" or "<sha>-dirty"),
 /// or "unknown".
 std::string gitRevision(const std::string& dir);
-
-/// The hash a study's checkpoint carries (16 hex digits): of what decides
-/// its evaluations, so that a resume refuses another study's checkpoint but
-/// not one whose description, acceptance or report-only settings changed
-/// (the stability method always; the whole stability section when
-/// !study.evaluatorUsesStability()).
-std::string checkpointHash(const Study& study);
 
 /// The analysis options of a study's stability section for its best sets'
 /// reports (`report`: with the step-size study and decay check) and for

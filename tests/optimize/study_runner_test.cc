@@ -3,7 +3,8 @@
 // applyValues, the determinism of a whole study (1 and 2 OpenMP threads
 // write byte-identical results; only run_info.json differs), the replay of
 // a finished run from its checkpoint, and the refusals around checkpoints.
-// The kill -9 resume of the real binary is in study_resume_test.cc.
+// The checkpoint file itself is tested in study_checkpoint_test.cc, the
+// kill -9 resume of the real binary in study_resume_test.cc.
 //
 // Simulated time: about 20 s of Kenken in all (CMA-ES, 7 candidates of
 // 1.2 s, twice; Nelder–Mead, 2 candidates of 1.2 s).
@@ -29,6 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using testing::errorOf;
 using testing::readFile;
 using testing::resolveInSource;
 using testing::ScratchDir;
@@ -238,37 +240,6 @@ TEST(StudyRunnerTest, ResumingAFinishedRunAnswersEverythingFromTheCheckpoint) {
     EXPECT_EQ(readFile(out + "/" + kReproducedFiles[i]), before[i]) << kReproducedFiles[i];
 }
 
-/// Runs `f`, which must throw StudyError; returns its message.
-template <class F>
-std::string studyErrorOf(F&& f);
-
-TEST(StudyRunnerTest, TheCheckpointHashKeepsWhatDecidesTheEvaluations) {
-  auto hashOf = [](const std::string& extra) {
-    return checkpointHash(parseStudy(std::string(kSmallStudy) + extra, "h.yaml", sourceResolver()));
-  };
-  const std::string plain = hashOf("");
-  ASSERT_EQ(plain.size(), 16u);
-  // Report-only: the description, the acceptance criteria, and (with no
-  // stability weight or radius constraint) the whole stability section.
-  EXPECT_EQ(hashOf("description: another\n"), plain);
-  EXPECT_EQ(hashOf("acceptance: {speed_error_max: 0.05}\n"), plain);
-  EXPECT_EQ(hashOf("stability: {accuracy: 1.0e-6, settle: 5, method: regression}\n"), plain);
-  // What the evaluator reads changes it.
-  EXPECT_NE(hashOf("ensemble: {members: 2}\n"), plain);
-  EXPECT_NE(hashOf("objective: {pitch: 2}\n"), plain);
-  // With a stability weight (or a radius constraint) the section's accuracy
-  // and settling decide the radius term, so they change the hash; the
-  // report's method still does not.
-  const std::string weighted = hashOf("objective: {stability: 1}\n");
-  EXPECT_NE(weighted, plain);
-  EXPECT_NE(hashOf("objective: {stability: 1}\nstability: {accuracy: 1.0e-6}\n"), weighted);
-  EXPECT_NE(hashOf("objective: {stability: 1}\nstability: {settle: 5}\n"), weighted);
-  EXPECT_EQ(hashOf("objective: {stability: 1}\nstability: {method: regression}\n"), weighted);
-  const std::string constrained = hashOf("constraints: {spectral_radius_max: 0.9}\n");
-  EXPECT_NE(hashOf("constraints: {spectral_radius_max: 0.9}\nstability: {accuracy: 1.0e-6}\n"),
-            constrained);
-}
-
 TEST(StudyRunnerTest, ReportOnlyStabilitySettingsDoNotInvalidateTheCheckpoint) {
   // kSmallStudy has no stability weight and no radius constraint: the
   // evaluator computes no radius, so the stability section only shapes the
@@ -286,19 +257,6 @@ TEST(StudyRunnerTest, ReportOnlyStabilitySettingsDoNotInvalidateTheCheckpoint) {
   EXPECT_EQ(again.speeds.at(0).evaluations, 2);
 }
 
-/// Runs `f`, which must throw StudyError; returns its message.
-template <class F>
-std::string studyErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const StudyError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<not a StudyError> ") + e.what();
-  }
-  return "<no exception>";
-}
-
 TEST(StudyRunnerTest, AnExistingCheckpointIsNeverOverwrittenWithoutResumeOrFresh) {
   // Refused before anything is simulated or written.
   ScratchDir dir("study-refuse");
@@ -306,7 +264,7 @@ TEST(StudyRunnerTest, AnExistingCheckpointIsNeverOverwrittenWithoutResumeOrFresh
   const std::string cp = dir / "checkpoint.json";
   const std::string content = "{\"format\": \"hoptune-checkpoint-1\", \"precious\": true}\n";
   testing::writeFile(cp, content);
-  const std::string msg = studyErrorOf([&] { runStudy(study, quietOptions(dir.path())); });
+  const std::string msg = errorOf<StudyError>([&] { runStudy(study, quietOptions(dir.path())); });
   EXPECT_NE(msg.find(cp), std::string::npos) << msg;
   EXPECT_NE(msg.find("--resume"), std::string::npos) << msg;
   EXPECT_NE(msg.find("--fresh"), std::string::npos) << msg;
@@ -322,23 +280,23 @@ TEST(StudyRunnerTest, ResumeRefusesAMissingForeignOrBrokenCheckpoint) {
   o.resume = true;
   const std::string cp = dir / "checkpoint.json";
 
-  std::string msg = studyErrorOf([&] { runStudy(study, o); });
+  std::string msg = errorOf<StudyError>([&] { runStudy(study, o); });
   EXPECT_NE(msg.find("no checkpoint"), std::string::npos) << msg;
 
   testing::writeFile(cp, "{\"format\": \"hoptune-checkpoint-1\", \"study_hash\": "
                          "\"0123456789abcdef\", \"speeds\": {}}\n");
-  msg = studyErrorOf([&] { runStudy(study, o); });
+  msg = errorOf<StudyError>([&] { runStudy(study, o); });
   EXPECT_NE(msg.find("different version of the study"), std::string::npos) << msg;
   EXPECT_NE(msg.find("0123456789abcdef"), std::string::npos) << msg;
   EXPECT_NE(msg.find("--fresh"), std::string::npos) << msg;
 
   testing::writeFile(cp, "{\"format\": \"hoptune-checkpoint-1\", \"speeds\": [");  // torn write
-  msg = studyErrorOf([&] { runStudy(study, o); });
+  msg = errorOf<StudyError>([&] { runStudy(study, o); });
   EXPECT_NE(msg.find("not valid JSON"), std::string::npos) << msg;
   EXPECT_NE(msg.find("--fresh"), std::string::npos) << msg;
 
   testing::writeFile(cp, "{\"format\": \"something-else\"}\n");
-  msg = studyErrorOf([&] { runStudy(study, o); });
+  msg = errorOf<StudyError>([&] { runStudy(study, o); });
   EXPECT_NE(msg.find("unknown checkpoint format"), std::string::npos) << msg;
   EXPECT_FALSE(fs::exists(dir / "history.csv"));
 }
@@ -407,7 +365,7 @@ TEST(StudyRunnerTest, ReportOnlyRedoesTheReportsOfTheSearchInTheFolder) {
 
   // Refusals, each before anything is written.
   const auto settled = snapshot();
-  std::string msg = studyErrorOf([&] {
+  std::string msg = errorOf<StudyError>([&] {
     runStudy(parseStudy(std::string(text).replace(std::string(text).find("max_evaluations: 1"), 18,
                                                   "max_evaluations: 2"),
                         "report.yaml", sourceResolver()),
@@ -416,17 +374,17 @@ TEST(StudyRunnerTest, ReportOnlyRedoesTheReportsOfTheSearchInTheFolder) {
   EXPECT_NE(msg.find("searches differently from " + out + "/study.yaml"), std::string::npos) << msg;
   StudyRunOptions unknown = r;
   unknown.report_speeds = {0.7};
-  msg = studyErrorOf([&] { runStudy(longer, unknown); });
+  msg = errorOf<StudyError>([&] { runStudy(longer, unknown); });
   EXPECT_NE(msg.find("--speed 0.7: not a speed of the study (its speeds: 0.5, 1)"),
             std::string::npos)
       << msg;
   StudyRunOptions no_report = o;
   no_report.report_speeds = {1.0};
-  msg = studyErrorOf([&] { runStudy(longer, no_report); });
+  msg = errorOf<StudyError>([&] { runStudy(longer, no_report); });
   EXPECT_NE(msg.find("needs --report-only"), std::string::npos) << msg;
   StudyRunOptions elsewhere = r;
   elsewhere.out = dir / "empty";
-  msg = studyErrorOf([&] { runStudy(longer, elsewhere); });
+  msg = errorOf<StudyError>([&] { runStudy(longer, elsewhere); });
   EXPECT_NE(msg.find("needs the results of a finished run in " + elsewhere.out), std::string::npos)
       << msg;
   EXPECT_EQ(snapshot(), settled);
@@ -443,7 +401,7 @@ TEST(StudyRunnerTest, ReportOnlyRedoesTheReportsOfTheSearchInTheFolder) {
                                    "report.yaml", sourceResolver());
   StudyRunOptions all = r;
   all.report_speeds.clear();
-  msg = studyErrorOf([&] { runStudy(shorter, all); });
+  msg = errorOf<StudyError>([&] { runStudy(shorter, all); });
   EXPECT_NE(msg.find("v_1.00/best_params.yaml: k_f is not the value summary.json records"),
             std::string::npos)
       << msg;

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// Test support shared by the study tests (study, evaluator, runner, check,
-/// resume): data paths resolved against the source tree, scratch folders
-/// and whole-file reads and writes. Header-only; nothing here simulates.
+/// checkpoint, resume): data paths resolved against the source tree, scratch
+/// folders, whole-file reads and writes, and the message of an expected
+/// exception. Header-only; nothing here simulates.
 
 #include <unistd.h>
 
@@ -51,6 +52,20 @@ inline void writeFile(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path + ": cannot write");
   out << text;
+}
+
+/// Runs `f`, which must throw `Error`; returns its message, or says what
+/// happened instead ("<no exception>", "<not the expected error> ...").
+template <class Error, class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("<not the expected error> ") + e.what();
+  }
+  return "<no exception>";
 }
 
 /// A fresh scratch folder under the system temporary directory, removed
