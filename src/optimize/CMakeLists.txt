@@ -12,14 +12,20 @@ add_library(hoptune_optimize
   run_check.cc
   study.h
   study.cc
+  study_acceptance.h
+  study_acceptance.cc
   study_check.h
   study_check.cc
   study_checkpoint.h
   study_checkpoint.cc
   study_compare.h
   study_compare.cc
+  study_reports.h
+  study_reports.cc
   study_runner.h
-  study_runner.cc)
+  study_runner.cc
+  study_search.h
+  study_search.cc)
 add_library(hoptune::optimize ALIAS hoptune_optimize)
 hoptune_target_defaults(hoptune_optimize)
 target_include_directories(hoptune_optimize PUBLIC ${PROJECT_SOURCE_DIR}/src)

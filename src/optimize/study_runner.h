@@ -2,8 +2,9 @@
 /// @file
 /// Runs a study end to end: for each desired speed of the study (one speed,
 /// or a gait library), map the tuned parameters to the unit box, run the
-/// chosen search through the candidate evaluator, checkpoint every batch,
-/// and write the results folder.
+/// chosen search through the candidate evaluator (study_search.h), run the
+/// start and best sets for the acceptance duration (study_acceptance.h),
+/// and write the results folder (its texts from study_reports.h).
 ///
 /// Determinism: the search and the evaluator are deterministic, and a
 /// candidate's score depends only on its parameters, so the results depend
@@ -71,15 +72,26 @@ std::vector<double> toUnit(const Study& study, const std::vector<double>& values
 /// The start set with the tuned keys set to `values`.
 controller::FsmParams applyValues(const Study& study, controller::FsmParams base,
                                   const std::vector<double>& values);
+/// The values of the tuned keys in `params`, in the study's order (the
+/// inverse of applyValues).
+std::vector<double> tunedValues(const Study& study, const controller::FsmParams& params);
 
+/// How progress lines and plot titles name one speed of a study:
+/// "<name> v=<speed, 2 decimals>".
+std::string speedLabel(const Study& study, double speed);
+/// The folder of one speed of a gait library, inside its results folder:
+/// "v_<speed, 2 decimals>".
+std::string speedDirName(double speed);
+
+/// How one speed of a study ended.
 struct SpeedOutcome {
-  double speed = 0;
-  std::vector<double> best_values;
-  CandidateScore best;
-  int evaluations = 0;
-  int failed = 0;
-  std::string stop_reason;
-  nlohmann::json summary;  ///< What summary.json holds.
+  double speed = 0;                 ///< Desired speed [m/s].
+  std::vector<double> best_values;  ///< The tuned keys of the best set, in the study's order.
+  CandidateScore best;              ///< Its cost, constraints and failure (no scenarios).
+  int evaluations = 0;              ///< Candidates evaluated.
+  int failed = 0;                   ///< Of which failed.
+  std::string stop_reason;          ///< Why the search stopped.
+  nlohmann::json summary;           ///< What summary.json holds.
 };
 
 struct StudyOutcome {

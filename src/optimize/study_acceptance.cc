@@ -1,0 +1,71 @@
+#include "optimize/study_acceptance.h"
+
+#include <cstdio>
+
+#include "optimize/study_runner.h"
+
+namespace hoptune::optimize {
+namespace {
+
+/// The radius `g` allows a report to claim: one only at a period-one cycle
+/// (a spectral radius means something only at a fixed point), with the
+/// regression's interval when `interval`.
+ClaimedRadius claimedRadius(const GaitStability& g, double residual_max, bool interval) {
+  ClaimedRadius c;
+  const bool cycle = g.hasCycle(residual_max);
+  c.radius = cycle ? g.spectral_radius() : NAN;
+  c.note = g.noCycleReason(residual_max);
+  if (interval && cycle && g.method == StabilityMethod::kRegression) {
+    c.lower = g.regression.radius_lower;
+    c.upper = g.regression.radius_upper;
+  }
+  return c;
+}
+
+/// The first cloud of `g`'s regression at a cycle, when a second one
+/// replaced it; pairs 0 otherwise.
+FirstCloud firstCloud(const GaitStability& g, double residual_max) {
+  if (!g.hasCycle(residual_max) || g.method != StabilityMethod::kRegression || g.first_pairs <= 0)
+    return {};
+  return {g.first_pairs, g.first_radius, g.first_lower, g.first_upper};
+}
+
+}  // namespace
+
+AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model,
+                               const controller::FsmParams& start,
+                               const controller::FsmParams& best, double speed, bool stability) {
+  const std::string label = speedLabel(study, speed);
+  controller::FsmParams start_at = start;
+  start_at.xdot_d = speed;
+  std::fprintf(stderr, "study %s: %.0f s runs of the start and best sets\n", label.c_str(),
+               study.acceptance.duration);
+  AcceptanceResult r;
+  sim::SpeedRun* const runs[2] = {&r.start_run, &r.best_run};
+  const controller::FsmParams* const sets[2] = {&start_at, &best};
+#pragma omp parallel for schedule(static, 1)
+  for (int k = 0; k < 2; ++k)
+    *runs[k] = sim::runAtSpeed(model, *sets[k], speed, study.acceptance.duration, study.initial,
+                               false);
+  if (!stability) return r;
+  r.stability = true;
+  const double residual_max = study.stability.residual_max;
+  std::fprintf(stderr, "study %s: stability of the best set\n", label.c_str());
+  r.best_gait = analyzeGait(model, best, speed, gaitStabilityOptions(study, true));
+  r.best = claimedRadius(r.best_gait, residual_max, true);
+  r.first_cloud = firstCloud(r.best_gait, residual_max);
+  // In a library only the best set is analysed: the start set (the study's
+  // start file, not the speed's warm start) was tuned for another speed, so
+  // its radius here tells little, and each radius costs tens of strides per
+  // speed.
+  if (study.speeds.size() > 1) {
+    r.start.note = "not analysed in a library";
+    return r;
+  }
+  std::fprintf(stderr, "study %s: stability of the start set\n", label.c_str());
+  r.start = claimedRadius(analyzeGait(model, start_at, speed, gaitStabilityOptions(study, false)),
+                          residual_max, false);
+  return r;
+}
+
+}  // namespace hoptune::optimize

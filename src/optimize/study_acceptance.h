@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// The acceptance runs of one speed of a study: its start set and its best
+/// set, each run for the acceptance duration on the nominal model from the
+/// study's initial condition, and (optionally) the spectral radius of each
+/// gait's apex return map (gait_stability.h). Analysis only: study_reports.h
+/// turns the result into comparison.md and summary.json, and the runner
+/// writes the best set's stability report.
+
+#include <cmath>
+#include <string>
+
+#include "controller/fsm_params.h"
+#include "optimize/gait_stability.h"
+#include "optimize/study.h"
+#include "sim/model_params.h"
+#include "sim/speed_sweep.h"
+
+namespace hoptune::optimize {
+
+/// The spectral radius a report claims for one gait.
+struct ClaimedRadius {
+  /// Spectral radius [-]; NaN without a period-one cycle or unanalysed.
+  double radius = NAN;
+  /// The regression's bootstrap interval of `radius` (best set only); NaN
+  /// without a cycle, with the Newton method, or for the start set.
+  double lower = NAN, upper = NAN;
+  /// Why there is no radius (GaitStability::noCycleReason, or "not analysed
+  /// in a library"); empty when there is one, or when unanalysed.
+  std::string note;
+};
+
+/// The first, undecided cloud of the best set's regression when a larger
+/// second cloud replaced it (GaitStabilityOptions::pairs_undecided).
+struct FirstCloud {
+  int pairs = 0;  ///< 0: there was no second cloud.
+  double radius = NAN, lower = NAN, upper = NAN;
+};
+
+/// What the acceptance runs of one speed found.
+struct AcceptanceResult {
+  sim::SpeedRun start_run;  ///< The start set, at the speed.
+  sim::SpeedRun best_run;   ///< The best set.
+  /// Whether the radii were sought; when not, the fields below keep their
+  /// defaults.
+  bool stability = false;
+  ClaimedRadius start;
+  ClaimedRadius best;
+  FirstCloud first_cloud;   ///< Of the best set, at a cycle of the regression.
+  /// The best set's analysis, with its step-size study and decay check (the
+  /// input of its stability report).
+  GaitStability best_gait;
+};
+
+/// Runs the start set `start` (xdot_d set to `speed`) and the best set
+/// `best` of `study` at desired speed `speed` [m/s] on `model`, in parallel,
+/// and with `stability` analyses their gaits: the best set's with the full
+/// report's options, the start set's for its radius only, and in a gait
+/// library (several speeds) not the start set's at all. Says on stderr what
+/// it runs.
+AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model,
+                               const controller::FsmParams& start,
+                               const controller::FsmParams& best, double speed, bool stability);
+
+}  // namespace hoptune::optimize

@@ -1,0 +1,440 @@
+#include "optimize/study_reports.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/json_number.h"
+#include "common/text.h"
+#include "optimize/candidate_evaluator.h"
+#include "sim/run_output.h"
+
+namespace hoptune::optimize {
+namespace {
+
+using common::tableNumber;
+using nlohmann::json;
+
+/// A number of summary.json, which holds NaN as null, as a double.
+double fromNullable(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
+
+/// `object[key]` as a double; NaN when `object` is not an object or has no
+/// such key.
+double numberAt(const json& object, const char* key) {
+  return object.is_object() && object.contains(key) ? fromNullable(object[key]) : NAN;
+}
+
+/// The start of a gnuplot script that draws an 800×480 PNG into `png_path`.
+std::string pngTerminal(const std::string& png_path) {
+  return "set terminal pngcairo size 800,480 font 'Sans,10'\nset output " +
+         common::gnuplotQuoted(png_path) + "\n";
+}
+
+/// The metrics of an acceptance run as summary.json records them.
+json runMetrics(const sim::SpeedRun& r, int window) {
+  json j = sim::metricsJson(r.metrics);
+  j["speed_rms"] = common::jsonNumber(speedRms(r.result.summary, r.desired_speed, window));
+  return j;
+}
+
+/// Whether an evaluation met every constraint without failing.
+bool feasible(const EvaluationRecord& r) {
+  for (double g : r.constraints)
+    if (g > 0) return false;
+  return !r.failed;
+}
+
+// ---------------------------------------------------------------------------
+// comparison.md
+
+/// One row of comparison.md's run metrics: its name, printf format, and its
+/// value in an acceptance run scored over the last `window` hops.
+struct MetricRow {
+  const char* name;
+  const char* format;
+  double (*value)(const sim::SpeedRun& run, int window);
+};
+
+constexpr MetricRow kMetricRows[] = {
+    {"hops", "%.0f", [](const sim::SpeedRun& r, int) { return double(r.metrics.hops); }},
+    {"mean speed [m/s]", "%.3f", [](const sim::SpeedRun& r, int) { return r.metrics.mean_speed; }},
+    {"speed RMS error [m/s]", "%.3f",
+     [](const sim::SpeedRun& r, int w) { return speedRms(r.result.summary, r.desired_speed, w); }},
+    {"hop period [s]", "%.3f", [](const sim::SpeedRun& r, int) { return r.metrics.mean_period; }},
+    {"pitch min [deg]", "%.1f",
+     [](const sim::SpeedRun& r, int) { return r.metrics.pitch_min * 180 / M_PI; }},
+    {"pitch max [deg]", "%.1f",
+     [](const sim::SpeedRun& r, int) { return r.metrics.pitch_max * 180 / M_PI; }},
+    {"cost of transport", "%.2f",
+     [](const sim::SpeedRun& r, int) { return r.metrics.cost_of_transport; }},
+    {"supply energy per hop [J]", "%.0f",
+     [](const sim::SpeedRun& r, int) { return r.metrics.supply_energy_per_hop; }},
+};
+
+/// A row of a two-column (start, tuned) Markdown table.
+std::string tableRow(const std::string& name, const std::string& start, const std::string& tuned) {
+  return "| " + name + " | " + start + " | " + tuned + " |\n";
+}
+
+/// How an acceptance run ended.
+std::string runOutcome(const sim::SpeedRun& r) {
+  return r.metrics.fell ? "fell: " + r.metrics.fall_detail : std::string("no fall");
+}
+
+/// A radius cell: the radius and its interval, or "– (why there is none)".
+std::string radiusCell(const ClaimedRadius& c) {
+  if (!c.note.empty()) return "– (" + c.note + ")";
+  return tableNumber(c.radius) + (std::isfinite(c.upper) ? " [" + tableNumber(c.lower) + ", " +
+                                                               tableNumber(c.upper) + "]"
+                                                         : "");
+}
+
+/// The table of the start set's and the best set's costs, runs and radii.
+std::string comparisonTable(const Study& study, const json& summary, const AcceptanceResult& a) {
+  std::string md = "| | start | tuned |\n|---|---|---|\n";
+  md += tableRow("study cost (penalized)", tableNumber(fromNullable(summary.at("start").at("penalized"))),
+                 tableNumber(fromNullable(summary.at("best").at("penalized"))));
+  md += tableRow("outcome", runOutcome(a.start_run), runOutcome(a.best_run));
+  for (const MetricRow& m : kMetricRows)
+    md += tableRow(m.name, tableNumber(m.value(a.start_run, study.window), m.format),
+                   tableNumber(m.value(a.best_run, study.window), m.format));
+  if (a.stability)
+    md += tableRow("spectral radius" +
+                       std::string(study.stability.method == StabilityMethod::kRegression
+                                       ? " (regression; tuned: with its bootstrap interval)"
+                                       : ""),
+                   radiusCell(a.start), radiusCell(a.best));
+  return md;
+}
+
+/// The table of the tuned parameters: start and tuned values, bounds, scale.
+std::string tunedValuesTable(const Study& study, const controller::FsmParams& start,
+                             const std::vector<double>& best_values) {
+  const std::vector<double> start_values = tunedValues(study, start);
+  std::ostringstream md;
+  md << "| parameter | start | tuned | bounds | scale |\n|---|---|---|---|---|\n";
+  for (size_t i = 0; i < study.parameters.size(); ++i) {
+    const auto& p = study.parameters[i];
+    md << "| " << p.key << " | " << tableNumber(start_values[i], "%.5g") << " | "
+       << tableNumber(best_values[i], "%.5g") << " | [" << tableNumber(p.lower, "%.4g") << ", "
+       << tableNumber(p.upper, "%.4g") << "] | " << (p.log_scale ? "log" : "linear") << " |\n";
+  }
+  return md.str();
+}
+
+// ---------------------------------------------------------------------------
+// library.md
+
+/// What the library reports of one speed, read from its summary.json.
+struct LibraryRow {
+  double speed = 0;
+  bool has_run = false;  ///< Whether summary.json has an acceptance run.
+  bool fell = false;
+  double mean_speed = NAN, speed_rms = NAN, period = NAN, pitch_min = NAN, pitch_max = NAN;
+  double cost_of_transport = NAN;
+  double radius = NAN;  ///< NaN without a cycle.
+  bool has_interval = false;  ///< Whether summary.json records an interval.
+  double lower = NAN, upper = NAN;
+  const json* first_cloud = nullptr;  ///< spectral_radius_first_cloud, if recorded.
+};
+
+/// The row of one speed; `first_cloud` points into `s`.
+LibraryRow libraryRow(const SpeedOutcome& s) {
+  LibraryRow row;
+  row.speed = s.speed;
+  const json& a = s.summary.contains("acceptance_run") ? s.summary["acceptance_run"] : json();
+  row.has_run = a.is_object();
+  row.fell = row.has_run && a.value("fell", true);
+  row.mean_speed = numberAt(a, "mean_speed");
+  row.speed_rms = numberAt(a, "speed_rms");
+  row.period = numberAt(a, "mean_period");
+  row.pitch_min = numberAt(a, "pitch_min");
+  row.pitch_max = numberAt(a, "pitch_max");
+  row.cost_of_transport = numberAt(a, "cost_of_transport");
+  row.radius = numberAt(s.summary, "spectral_radius");
+  row.has_interval = s.summary.contains("spectral_radius_upper");
+  row.lower = numberAt(s.summary, "spectral_radius_lower");
+  row.upper = numberAt(s.summary, "spectral_radius_upper");
+  if (s.summary.contains("spectral_radius_first_cloud"))
+    row.first_cloud = &s.summary["spectral_radius_first_cloud"];
+  return row;
+}
+
+/// The rows of `speeds`, in their order (the order they were tuned in).
+std::vector<LibraryRow> libraryRows(const std::vector<SpeedOutcome>& speeds) {
+  std::vector<LibraryRow> rows;
+  for (const auto& s : speeds) rows.push_back(libraryRow(s));
+  return rows;
+}
+
+/// `rows` in ascending order of speed (stable on ties): the order of the
+/// table, the data and the reach, whatever order the speeds were tuned in.
+std::vector<LibraryRow> bySpeed(std::vector<LibraryRow> rows) {
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const LibraryRow& a, const LibraryRow& b) { return a.speed < b.speed; });
+  return rows;
+}
+
+/// The title, the introduction and the table's header of library.md.
+std::string libraryHeader(const Study& study) {
+  std::ostringstream md;
+  md << "# Gait library: " << study.name << "\n\nOne tuned set per desired speed ("
+     << study.algorithm.name << ", " << study.algorithm.max_evaluations << " evaluations each"
+     << (study.warm_start
+             ? ", each speed started from the best set of the nearest speed tuned before it"
+             : "")
+     << "). Acceptance runs of " << tableNumber(study.acceptance.duration, "%.0f") << " s.\n\n"
+     << "| ẋ_d [m/s] | outcome | mean speed [m/s] | speed RMS [m/s] | period [s] | pitch [deg] "
+        "| CoT | "
+     << (study.stability.method == StabilityMethod::kRegression
+             ? "spectral radius [" +
+                   tableNumber(100 * study.stability.regression.confidence, "%.0f") +
+                   " % interval], reduced map"
+             : std::string("spectral radius"))
+     << " | folder |\n|---|---|---|---|---|---|---|---|---|\n";
+  return md.str();
+}
+
+/// The table row of one speed, linking its comparison.md.
+std::string libraryTableRow(const LibraryRow& r) {
+  const bool cycle = std::isfinite(r.radius);
+  const std::string folder = speedDirName(r.speed);
+  std::ostringstream md;
+  md << "| " << tableNumber(r.speed, "%.2f") << " | "
+     << (r.has_run ? (r.fell ? "fell" : "no fall") : "–") << " | "
+     << tableNumber(r.mean_speed, "%.3f") << " | " << tableNumber(r.speed_rms, "%.3f") << " | "
+     << tableNumber(r.period, "%.3f") << " | " << tableNumber(r.pitch_min * 180 / M_PI, "%.1f")
+     << " … " << tableNumber(r.pitch_max * 180 / M_PI, "%.1f") << " | "
+     << tableNumber(r.cost_of_transport, "%.2f") << " | " << tableNumber(r.radius, "%.3f")
+     << (r.has_interval && cycle
+             ? " [" + tableNumber(r.lower, "%.2f") + ", " + tableNumber(r.upper, "%.2f") + "]"
+             : std::string())
+     << (r.first_cloud && cycle ? " ¹" : "") << " | [" << folder << "](" << folder
+     << "/comparison.md) |\n";
+  return md.str();
+}
+
+/// The footnote on the radii from a second, larger cloud, with what the
+/// first said; empty when there is none.
+std::string secondCloudNote(const Study& study, const std::vector<LibraryRow>& rows) {
+  std::string second;
+  for (const LibraryRow& r : rows) {
+    if (!r.first_cloud) continue;
+    const json& f = *r.first_cloud;
+    second += (second.empty() ? "" : "; ") + tableNumber(r.speed, "%.2f") + " m/s: " +
+              tableNumber(fromNullable(f["spectral_radius"]), "%.3f") + " [" +
+              tableNumber(fromNullable(f["lower"]), "%.2f") + ", " +
+              tableNumber(fromNullable(f["upper"]), "%.2f") + "] with " +
+              std::to_string(f["pairs"].get<int>()) + " pairs";
+  }
+  if (second.empty()) return "";
+  return "\n¹ From a second cloud of " + std::to_string(study.stability.pairs_undecided) +
+         " pairs (`stability.pairs_undecided`), run because the first cloud's interval "
+         "contained 1: " +
+         second + ".\n";
+}
+
+/// The reach, stated plainly: the highest speed up to which no gait fell
+/// (`by_speed` ascending), and the fastest gait that did not fall (the first
+/// of `tuned_order` on a tie).
+std::string reachSentence(const Study& study, const std::vector<LibraryRow>& by_speed,
+                          const std::vector<LibraryRow>& tuned_order) {
+  double reach = NAN, fastest = -INFINITY, fastest_at = NAN, fastest_rms = NAN;
+  for (const LibraryRow& r : by_speed) {
+    if (!r.has_run || r.fell) break;
+    reach = r.speed;
+  }
+  for (const LibraryRow& r : tuned_order) {
+    if (!r.has_run || r.fell) continue;
+    if (r.mean_speed > fastest) {
+      fastest = r.mean_speed;
+      fastest_at = r.speed;
+      fastest_rms = r.speed_rms;
+    }
+  }
+  std::ostringstream md;
+  md << "\n**Reach:** every desired speed up to " << tableNumber(reach, "%.2f") << " m/s hops for "
+     << tableNumber(study.acceptance.duration, "%.0f")
+     << " s without falling; the fastest achieved mean speed of a gait that did not fall is "
+     << tableNumber(fastest, "%.2f") << " m/s (at ẋ_d = " << tableNumber(fastest_at, "%.2f")
+     << " m/s, per-hop RMS error " << tableNumber(fastest_rms, "%.2f") << " m/s).\n";
+  return md.str();
+}
+
+/// The radius of a row and its interval's ends, NaN without a cycle.
+double rowRadius(const LibraryRow& r) { return std::isfinite(r.radius) ? r.radius : NAN; }
+double rowLower(const LibraryRow& r) { return std::isfinite(r.radius) ? r.lower : NAN; }
+double rowUpper(const LibraryRow& r) { return std::isfinite(r.radius) ? r.upper : NAN; }
+
+}  // namespace
+
+std::string historyCsv(const Study& study, const std::vector<EvaluationRecord>& history,
+                       const std::vector<std::string>& constraint_names) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "eval,cost,penalized,failed";
+  for (const auto& p : study.parameters) os << "," << p.key;
+  os << ",speed_rms,mean_speed,period,pitch_min,pitch_max,cost_of_transport,spectral_radius";
+  for (const auto& c : constraint_names) os << ",g_" << c;
+  os << ",reason\n";
+  for (size_t i = 0; i < history.size(); ++i) {
+    const EvaluationRecord& r = history[i];
+    os << i + 1 << "," << r.cost << "," << r.penalized << "," << (r.failed ? 1 : 0);
+    for (double v : toPhysical(study, r.u)) os << "," << v;
+    for (double v : {r.speed_rms, r.mean_speed, r.period, r.pitch_min, r.pitch_max,
+                     r.cost_of_transport, r.spectral_radius})
+      os << "," << (std::isfinite(v) ? std::to_string(v) : "");
+    for (double g : r.constraints) os << "," << g;
+    std::string reason = r.reason;
+    for (char& c : reason)
+      if (c == ',' || c == '"' || c == '\n') c = ';';
+    os << "," << reason << "\n";
+  }
+  return os.str();
+}
+
+std::string convergenceData(const std::vector<EvaluationRecord>& history) {
+  std::ostringstream dat;
+  dat.precision(10);
+  double best = INFINITY;
+  for (size_t i = 0; i < history.size(); ++i) {
+    best = std::min(best, history[i].penalized);
+    dat << i + 1 << " " << history[i].penalized << " " << best << " "
+        << (history[i].failed ? 1 : 0) << "\n";
+  }
+  return dat.str();
+}
+
+std::string convergencePlotScript(const std::string& data_path, const std::string& png_path,
+                                  const std::string& title) {
+  return pngTerminal(png_path) + "set title " + common::gnuplotQuoted(title) +
+         " noenhanced\nset grid\nset logscale y\nset xlabel 'evaluation'\n"
+         "set ylabel 'cost (penalized)'\nset key top right\n"
+         "plot " +
+         common::gnuplotQuoted(data_path) +
+         " u 1:($4==0?$2:1/0) w p pt 7 ps 0.6 lc rgb '#7f7f7f' "
+         "t 'candidate', '' u 1:($4==1?$2:1/0) w p pt 2 ps 0.8 lc rgb '#d62728' t 'failed (fell)', "
+         "'' u 1:3 w steps lw 2 lc rgb '#1f77b4' t 'best so far'\n";
+}
+
+json searchSummary(const Study& study, double speed, const SpeedSearch& search,
+                   const controller::FsmParams& best_params) {
+  const EvaluationRecord& best = search.history[search.best];
+  json summary;
+  summary["study"] = study.name;
+  summary["speed"] = speed;
+  summary["algorithm"] = study.algorithm.name;
+  summary["seed"] = study.algorithm.seed;
+  summary["evaluations"] = static_cast<int>(search.history.size());
+  summary["failed_evaluations"] = search.failed;
+  summary["stop_reason"] = search.stop_reason;
+  summary["best"] = {{"eval", search.best + 1},
+                     {"cost", best.cost},
+                     {"penalized", best.penalized},
+                     {"feasible", feasible(best)},
+                     {"values", json::object()}};
+  const std::vector<double> best_values = tunedValues(study, best_params);
+  for (size_t i = 0; i < study.parameters.size(); ++i)
+    summary["best"]["values"][study.parameters[i].key] = best_values[i];
+  summary["best_params"] = json::object();
+  for (const auto& f : controller::kFsmParamFields)
+    summary["best_params"][f.key] = best_params.*(f.member);
+  summary["start"] = {{"cost", search.start.cost},
+                      {"penalized", search.start.penalized},
+                      {"failed", search.start.failed},
+                      {"reason", search.start.reason}};
+  return summary;
+}
+
+void addAcceptanceSummary(const Study& study, const AcceptanceResult& a, json& summary) {
+  summary["acceptance_run"] = runMetrics(a.best_run, study.window);
+  summary["start_run"] = runMetrics(a.start_run, study.window);
+  if (!a.stability) return;
+  if (a.first_cloud.pairs > 0)
+    summary["spectral_radius_first_cloud"] = {{"pairs", a.first_cloud.pairs},
+                                              {"spectral_radius", a.first_cloud.radius},
+                                              {"lower", a.first_cloud.lower},
+                                              {"upper", a.first_cloud.upper}};
+  summary["stability_method"] = toString(study.stability.method);
+  if (study.stability.method == StabilityMethod::kRegression) {
+    summary["spectral_radius_lower"] = common::jsonNumber(a.best.lower);
+    summary["spectral_radius_upper"] = common::jsonNumber(a.best.upper);
+    summary["spectral_radius_confidence"] = study.stability.regression.confidence;
+  }
+  summary["spectral_radius"] = common::jsonNumber(a.best.radius);
+  summary["spectral_radius_note"] = a.best.note;
+  summary["start_spectral_radius"] = common::jsonNumber(a.start.radius);
+  summary["start_spectral_radius_note"] = a.start.note;
+}
+
+std::string comparisonMarkdown(const Study& study, const controller::FsmParams& start,
+                               const SpeedOutcome& search, const AcceptanceResult& acceptance) {
+  std::ostringstream md;
+  md << "# " << study.name << " at ẋ_d = " << tableNumber(search.speed, "%.2f")
+     << " m/s: start set against the tuned set\n\n"
+     << "Start set `" << study.start_file << "`; tuned set `best_params.yaml` (evaluation "
+     << search.summary.at("best").at("eval").get<int>() << " of " << search.evaluations << ", "
+     << study.algorithm.name << ", seed " << study.algorithm.seed << "). Runs of "
+     << tableNumber(study.acceptance.duration, "%.0f")
+     << " s on the nominal model from the study's initial condition; metrics over the last "
+     << study.window << " hops.\n\n"
+     << comparisonTable(study, search.summary, acceptance) << "\n## Tuned values\n\n"
+     << tunedValuesTable(study, start, search.best_values)
+     << "\n![convergence](convergence.png)\n";
+  if (acceptance.stability)
+    md << "\nStability report: [stability/stability.md](stability/stability.md)\n";
+  return md.str();
+}
+
+std::string libraryMarkdown(const Study& study, const std::vector<SpeedOutcome>& speeds) {
+  const std::vector<LibraryRow> tuned_order = libraryRows(speeds);
+  const std::vector<LibraryRow> by_speed = bySpeed(tuned_order);
+  std::string md = libraryHeader(study);
+  for (const LibraryRow& r : by_speed) md += libraryTableRow(r);
+  return md + secondCloudNote(study, by_speed) + reachSentence(study, by_speed, tuned_order) +
+         "\n![library](library.png)\n";
+}
+
+std::string libraryData(const std::vector<SpeedOutcome>& speeds) {
+  std::ostringstream dat;
+  for (const LibraryRow& r : bySpeed(libraryRows(speeds)))
+    dat << r.speed << " " << r.mean_speed << " " << r.speed_rms << " " << (r.fell ? 1 : 0) << " "
+        << rowRadius(r) << " " << rowLower(r) << " " << rowUpper(r) << "\n";
+  return dat.str();
+}
+
+std::string libraryPlotScript(const std::vector<SpeedOutcome>& speeds,
+                              const std::string& data_path, const std::string& png_path) {
+  bool any_radius = false, any_interval = false;
+  for (const LibraryRow& r : libraryRows(speeds)) {
+    any_radius = any_radius || std::isfinite(rowRadius(r));
+    any_interval = any_interval || std::isfinite(rowUpper(r));
+  }
+  // Achieved against desired speed (the diagonal is perfect tracking), the
+  // per-hop RMS error as bars, falls marked; the spectral radius on the
+  // right axis where a speed has a period-one cycle, with its interval as
+  // bars when it has one, against the line ρ = 1. The key goes below the
+  // plot, clear of the points.
+  const std::string d = common::gnuplotQuoted(data_path);
+  std::string gp = pngTerminal(png_path) +
+                   "set grid\n"
+                   "set key below horizontal noenhanced\n"
+                   "set xlabel 'desired speed [m/s]'\n"
+                   "set ylabel 'achieved mean speed [m/s]'\n"
+                   "set xrange [-0.1:*]\n"
+                   "set yrange [*:*]\n";
+  std::string plot = "plot x w l dt 2 lc rgb '#7f7f7f' t 'achieved = desired', " + d +
+                     " u 1:($4==0?$2:1/0):3 w yerrorbars pt 7 lc rgb '#1f77b4' "
+                     "t 'mean speed, bar = per-hop RMS error', " +
+                     d + " u 1:($4==1?$2:1/0) w p pt 2 ps 2 lc rgb '#d62728' t 'fell within 20 s'";
+  if (any_radius) {
+    gp += "set y2label 'spectral radius'\nset y2tics\nset ytics nomirror\nset y2range [0:*]\n";
+    plot += ", " + d + " u 1:5 axes x1y2 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius'";
+    if (any_interval)
+      plot += ", " + d + " u 1:5:6:7 axes x1y2 w yerrorbars pt 5 lc rgb '#2ca02c' t 'its interval'";
+    plot += ", 1 axes x1y2 w l dt 3 lc rgb '#2ca02c' t 'radius 1'";
+  }
+  return gp + plot + "\n";
+}
+
+}  // namespace hoptune::optimize

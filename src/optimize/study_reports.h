@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// The reports of a study run, as text: history.csv, the convergence plot's
+/// data and gnuplot script, summary.json, comparison.md, and a gait
+/// library's library.md, its data and plot script. Pure functions: each
+/// takes the results and returns what the file holds; the runner
+/// (study_runner.h) writes them.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "controller/fsm_params.h"
+#include "optimize/study.h"
+#include "optimize/study_acceptance.h"
+#include "optimize/study_checkpoint.h"
+#include "optimize/study_runner.h"
+#include "optimize/study_search.h"
+
+namespace hoptune::optimize {
+
+/// history.csv: one row per evaluation (its costs, tuned values, means and
+/// constraint values g_<name>, and why it failed).
+std::string historyCsv(const Study& study, const std::vector<EvaluationRecord>& history,
+                       const std::vector<std::string>& constraint_names);
+
+/// convergence.dat: per evaluation its number, penalized cost, the best so
+/// far and whether it failed.
+std::string convergenceData(const std::vector<EvaluationRecord>& history);
+/// The gnuplot script that plots `data_path` (convergenceData) into
+/// `png_path` under `title`.
+std::string convergencePlotScript(const std::string& data_path, const std::string& png_path,
+                                  const std::string& title);
+
+/// The search's part of a speed's summary.json: the study, the speed, the
+/// algorithm and its budget, and the best and start evaluations of `search`,
+/// the best set being `best_params`.
+nlohmann::json searchSummary(const Study& study, double speed, const SpeedSearch& search,
+                             const controller::FsmParams& best_params);
+/// Adds the acceptance runs' metrics to `summary` and, when analysed, the
+/// spectral radii.
+void addAcceptanceSummary(const Study& study, const AcceptanceResult& acceptance,
+                          nlohmann::json& summary);
+
+/// comparison.md of one speed: the start set `start` against the best set,
+/// their costs (from `search.summary`, the search's part of summary.json),
+/// their acceptance runs and radii, and the tuned values.
+std::string comparisonMarkdown(const Study& study, const controller::FsmParams& start,
+                               const SpeedOutcome& search, const AcceptanceResult& acceptance);
+
+/// library.md of a gait library, from each speed's summary.json in the
+/// order the speeds were tuned: a row per speed in ascending order, the
+/// note on radii from a second cloud, and the reach.
+std::string libraryMarkdown(const Study& study, const std::vector<SpeedOutcome>& speeds);
+/// library.dat: per speed in ascending order its desired and mean speed,
+/// RMS error, whether it fell, and the radius with its interval (NaN where
+/// there is none).
+std::string libraryData(const std::vector<SpeedOutcome>& speeds);
+/// The gnuplot script that plots `data_path` (libraryData) into `png_path`.
+std::string libraryPlotScript(const std::vector<SpeedOutcome>& speeds,
+                              const std::string& data_path, const std::string& png_path);
+
+}  // namespace hoptune::optimize
