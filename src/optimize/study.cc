@@ -47,6 +47,26 @@ class MapReader {
     throw StudyError(origin_ + ": key '" + key + "' " + what);
   }
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& origin() const { return origin_; }
+
+  /// The reader of the map under `key` (absent: an empty map).
+  MapReader section(const std::string& key) { return MapReader(child(key), origin_, full(key)); }
+
+  /// The text of a list entry in messages.
+  static std::string scalarText(const YAML::Node& n) {
+    return n.IsScalar() ? n.Scalar() : std::string("<not a scalar>");
+  }
+  /// Entry `i` of the list `list` under the key path `list_key`, as a
+  /// number; refused with `hint` (the valid values) when it is not one.
+  double element(const YAML::Node& list, size_t i, const std::string& list_key,
+                 const std::string& hint) const {
+    try {
+      return list[i].as<double>();
+    } catch (const std::exception&) {
+      fail(list_key + "[" + std::to_string(i) + "]",
+           "= '" + scalarText(list[i]) + "' is not a number (" + hint + ")");
+    }
+  }
 
   bool has(const std::string& key) {
     known_.insert(key);
@@ -133,10 +153,9 @@ class MapReader {
   std::set<std::string> known_;
 };
 
-void readEnsemble(MapReader& parent, const std::string& key, const std::string& origin,
-                  EnsembleSpec& e) {
+void readEnsemble(MapReader& parent, const std::string& key, EnsembleSpec& e) {
   if (!parent.has(key)) return;
-  MapReader r(parent.child(key), origin, parent.full(key));
+  MapReader r = parent.section(key);
   e.members = r.integer("members", e.members, 0, 64);
   e.seed = static_cast<std::uint64_t>(r.number("seed", static_cast<double>(e.seed), 0, 4294967295.0));
   e.include_nominal = r.flag("include_nominal", e.include_nominal);
@@ -146,7 +165,7 @@ void readEnsemble(MapReader& parent, const std::string& key, const std::string& 
   e.forward_speed = r.number("forward_speed", e.forward_speed, 0, 1.0);
   if (r.has("relative")) {
     const YAML::Node rel = r.child("relative");
-    MapReader rr(rel, origin, r.full("relative"));
+    MapReader rr = r.section("relative");
     const std::vector<std::string> names = sim::modelFieldNames();
     for (const auto& kv : rel) {
       const std::string field = kv.first.as<std::string>();
@@ -159,6 +178,305 @@ void readEnsemble(MapReader& parent, const std::string& key, const std::string& 
     }
     rr.finish();
   }
+  r.finish();
+}
+
+/// The YAML text of a study file as a map. Throws StudyError.
+YAML::Node loadStudyYaml(const std::string& yaml_text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw StudyError(origin + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw StudyError(origin + ": a study file must be a YAML map");
+  return root;
+}
+
+/// The study's name ([a-z0-9_-]+) and description.
+void readName(MapReader& top, Study& s) {
+  s.name = top.text("name", "", true);
+  for (char c : s.name)
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
+          c == '_' || c == '-'))
+      top.fail("name", "= '" + s.name + "' may only hold a-z, 0-9, '_' and '-'");
+  if (s.name.empty()) top.fail("name", "must not be empty");
+  s.description = top.text("description", "");
+}
+
+/// The model and start files, which must load (their paths resolved by
+/// `resolve`). Returns the start set: every untuned key, and the default
+/// initial values.
+controller::FsmParams readDataFiles(MapReader& top, Study& s,
+                                    const std::function<std::string(const std::string&)>& resolve) {
+  s.model_file = top.text("model", s.model_file);
+  s.start_file = top.text("start", s.start_file);
+  auto path = [&](const std::string& p) { return resolve ? resolve(p) : p; };
+  controller::FsmParams start;
+  try {
+    start = controller::readFsmParams(path(s.start_file));
+  } catch (const std::exception& e) {
+    top.fail("start", "= '" + s.start_file + "' cannot be used: " + e.what());
+  }
+  try {
+    sim::loadModelParams(path(s.model_file));
+  } catch (const std::exception& e) {
+    top.fail("model", "= '" + s.model_file + "' cannot be used: " + e.what());
+  }
+  return start;
+}
+
+/// The FSM field of a tuned key of `parameters`: refused unless tunable
+/// (not a 0/1 switch, not xdot_d, which scenario.speeds sets).
+const controller::FsmParamField& tunableField(const MapReader& parameters, const std::string& key) {
+  const controller::FsmParamField* f = controller::findFsmParamField(key);
+  if (!f || controller::isSwitch(*f) || key == "xdot_d") {
+    std::string list;
+    for (const auto& g : controller::kFsmParamFields)
+      if (!controller::isSwitch(g) && std::string(g.key) != "xdot_d")
+        list += (list.empty() ? "" : ", ") + std::string(g.key);
+    parameters.fail(parameters.full(key), "is not a tunable FSM parameter (valid: " + list + ")");
+  }
+  return *f;
+}
+
+/// One tuned parameter `key` (field `f`) from its map `r`; its initial
+/// value defaults to `start_value` clamped to the bounds.
+TunedParameter readTunedParameter(MapReader& r, const std::string& key,
+                                  const controller::FsmParamField& f, double start_value) {
+  TunedParameter t;
+  t.key = key;
+  t.lower = r.number("lower", 0, f.min, f.max, true);
+  t.upper = r.number("upper", 0, f.min, f.max, true);
+  if (!(t.upper > t.lower))
+    r.fail(r.full("upper"), "= " + num(t.upper) + " must exceed lower = " + num(t.lower));
+  t.initial = r.number("initial", std::min(std::max(start_value, t.lower), t.upper), t.lower,
+                       t.upper);
+  t.log_scale = r.choice("scale", "linear", {"linear", "log"}) == "log";
+  if (t.log_scale && t.lower <= 0)
+    r.fail(r.full("lower"), "= " + num(t.lower) + " must be > 0 for scale: log");
+  r.finish();
+  return t;
+}
+
+/// `parameters`: the tuned keys, in the file's order.
+void readParameters(MapReader& top, const controller::FsmParams& start,
+                    std::vector<TunedParameter>& tuned) {
+  const YAML::Node params = top.child("parameters");
+  if (!params || !params.IsMap() || params.size() == 0)
+    top.fail("parameters", "must be a non-empty map of FSM parameter keys (e.g. k_p, phi_d, "
+                           "i_c, k_f, theta_b) to {lower, upper, initial, scale}");
+  MapReader pr(params, top.origin(), "parameters");
+  for (const auto& kv : params) {
+    const std::string key = kv.first.as<std::string>();
+    const controller::FsmParamField& f = tunableField(pr, key);
+    pr.has(key);
+    MapReader r(kv.second, top.origin(), pr.full(key));
+    tuned.push_back(readTunedParameter(r, key, f, start.*(f.member)));
+  }
+  pr.finish();
+}
+
+/// `scenario`: the desired speeds, the duration and window, and the
+/// initial condition.
+void readScenario(MapReader& top, Study& s) {
+  MapReader r = top.section("scenario");
+  if (r.has("speeds")) {
+    const YAML::Node sp = r.child("speeds");
+    if (!sp.IsSequence() || sp.size() == 0)
+      r.fail("scenario.speeds", "must be a non-empty list of desired speeds in [-3, 3] m/s");
+    s.speeds.clear();
+    for (size_t i = 0; i < sp.size(); ++i) {
+      const double v = r.element(sp, i, "scenario.speeds", "valid range [-3, 3] m/s");
+      if (!(v >= -3 && v <= 3))
+        r.fail("scenario.speeds[" + std::to_string(i) + "]",
+               "= " + num(v) + " is outside the valid range [-3, 3] m/s");
+      s.speeds.push_back(v);
+    }
+  }
+  s.warm_start = r.flag("warm_start", s.warm_start);
+  s.duration = r.number("duration", s.duration, 1, 120);
+  s.window = r.integer("window", s.window, 2, 100);
+  if (r.has("initial")) {
+    MapReader ir = r.section("initial");
+    s.initial.drop_height = ir.number("drop_height", s.initial.drop_height, 0, 1);
+    s.initial.leg_length = ir.number("leg_length", s.initial.leg_length, 0.31, 0.52);
+    s.initial.forward_speed = ir.number("forward_speed", s.initial.forward_speed, -3, 3);
+    ir.finish();
+  }
+  r.finish();
+}
+
+/// `objective`: the weights of the terms and their targets.
+void readObjective(MapReader& top, ObjectiveSpec& o) {
+  MapReader r = top.section("objective");
+  o.speed_error = r.number("speed_error", o.speed_error, 0, 1e6);
+  o.period = r.number("period", o.period, 0, 1e6);
+  o.period_target = r.number("period_target", o.period_target, 0.05, 5);
+  o.apex_height = r.number("apex_height", o.apex_height, 0, 1e6);
+  o.apex_target = r.number("apex_target", o.apex_target, 0.2, 2);
+  o.pitch = r.number("pitch", o.pitch, 0, 1e6);
+  o.hop_variation = r.number("hop_variation", o.hop_variation, 0, 1e6);
+  o.cost_of_transport = r.number("cost_of_transport", o.cost_of_transport, 0, 1e6);
+  o.energy_per_hop = r.number("energy_per_hop", o.energy_per_hop, 0, 1e6);
+  o.stability = r.number("stability", o.stability, 0, 1e6);
+  o.fall_penalty = r.number("fall_penalty", o.fall_penalty, 1, 1e9);
+  r.finish();
+}
+
+/// stability.amplitude: one amplitude, or an ascending ladder
+/// (GaitStabilityOptions::amplitudes).
+void readAmplitude(MapReader& r, StabilitySpec& st) {
+  auto& g = st.regression;
+  if (!(r.has("amplitude") && r.child("amplitude").IsSequence())) {
+    g.amplitude = r.number("amplitude", g.amplitude, 1e-6, 10);
+    return;
+  }
+  const YAML::Node list = r.child("amplitude");
+  const std::string range = "an ascending list of numbers in [1e-06, 10]";
+  if (list.size() == 0) r.fail("stability.amplitude", "must be a number or " + range);
+  st.amplitudes.clear();
+  for (size_t i = 0; i < list.size(); ++i) {
+    const double v = r.element(list, i, "stability.amplitude", "valid: " + range);
+    if (!(v >= 1e-6 && v <= 10) || (i > 0 && !(v > st.amplitudes.back())))
+      r.fail("stability.amplitude[" + std::to_string(i) + "]",
+             "= " + MapReader::scalarText(list[i]) + " is out of place (valid: " + range + ")");
+    st.amplitudes.push_back(v);
+  }
+  g.amplitude = st.amplitudes.front();
+  if (st.amplitudes.size() == 1) st.amplitudes.clear();
+}
+
+/// stability.states: the section states the regression fits, each once.
+void readStates(MapReader& r, poincare::RegressionOptions& g) {
+  if (!r.has("states")) return;
+  const YAML::Node list = r.child("states");
+  const auto& names = sim::KenkenStrideMap::names();
+  std::string valid;
+  for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+  if (!list.IsSequence() || list.size() == 0)
+    r.fail("stability.states", "must be a non-empty list of section states (valid: " + valid + ")");
+  g.states.clear();
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string v = MapReader::scalarText(list[i]);
+    if (std::find(names.begin(), names.end(), v) == names.end())
+      r.fail("stability.states[" + std::to_string(i) + "]",
+             "= '" + v + "' is not a section state (valid: " + valid + ")");
+    if (std::find(g.states.begin(), g.states.end(), v) != g.states.end())
+      r.fail("stability.states[" + std::to_string(i) + "]", "= '" + v + "' is given twice");
+    g.states.push_back(v);
+  }
+}
+
+/// `stability`: the map's integration and Newton settings, the method, and
+/// the regression's.
+void readStability(MapReader& top, StabilitySpec& st) {
+  MapReader r = top.section("stability");
+  st.accuracy = r.number("accuracy", st.accuracy, 1e-12, 1e-6);
+  st.settle = r.integer("settle", st.settle, 1, 200);
+  st.epsilon = r.number("epsilon", st.epsilon, 1e-8, 1e-2);
+  st.newton = r.integer("newton", st.newton, 0, 20);
+  st.no_cycle_radius = r.number("no_cycle_radius", st.no_cycle_radius, 1, 100);
+  st.residual_max = r.number("residual_max", st.residual_max, 1e-12, 1);
+  st.method = *parseStabilityMethod(r.choice("method", toString(st.method), {"newton", "regression"}));
+  st.orbit = r.integer("orbit", st.orbit, 2, 200);
+  auto& g = st.regression;
+  readAmplitude(r, st);
+  g.min_explained = r.number("min_explained", g.min_explained, 0, 0.999);
+  g.pairs = r.integer("pairs", g.pairs, 0, 100000);
+  st.pairs_undecided = r.integer("pairs_undecided", st.pairs_undecided, 0, 100000);
+  if (st.pairs_undecided > 0 && g.pairs > 0 && st.pairs_undecided <= g.pairs)
+    r.fail("stability.pairs_undecided", "= " + std::to_string(st.pairs_undecided) +
+                                            " must be above stability.pairs = " +
+                                            std::to_string(g.pairs) + " (or 0: off)");
+  g.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<int>(g.seed), 0, 2147483647));
+  g.lead = r.integer("lead", g.lead, 0, 20);
+  g.strides = r.integer("strides", g.strides, 1, 20);
+  g.horizon = r.integer("horizon", g.horizon, 1, 20);
+  readStates(r, g);
+  r.finish();
+}
+
+/// `constraints`: the bounds on each scenario's result.
+void readConstraints(MapReader& top, ConstraintSpec& c) {
+  MapReader r = top.section("constraints");
+  c.pitch_max = r.number("pitch_max", c.pitch_max, -1.5, kInf);
+  c.pitch_min = r.number("pitch_min", c.pitch_min, -kInf, 1.5);
+  c.leg_angle_max = r.number("leg_angle_max", c.leg_angle_max, 0, kInf);
+  c.current_max = r.number("current_max", c.current_max, 0, kInf);
+  c.speed_rms_max = r.number("speed_rms_max", c.speed_rms_max, 0, kInf);
+  c.spectral_radius_max = r.number("spectral_radius_max", c.spectral_radius_max, 0, kInf);
+  r.finish();
+}
+
+/// Refuses what SimTK's CMA-ES would: fewer than 2 tuned parameters, a
+/// population of 1, or a budget below one generation.
+void checkCmaes(const MapReader& r, const AlgorithmSpec& a, int tuned) {
+  if (tuned < 2)
+    r.fail(r.full("name"), "= 'cmaes' needs at least 2 tuned parameters (SimTK CMAES); this "
+                           "study tunes " + std::to_string(tuned));
+  if (a.population == 1) r.fail(r.full("population"), "= 1: cmaes needs >= 2 (0 = default)");
+  // SimTK CMAES's default population, 4 + floor(3 ln n).
+  const int lambda =
+      a.population > 0 ? a.population : 4 + static_cast<int>(std::floor(3 * std::log(tuned)));
+  if (a.max_evaluations < lambda)
+    r.fail(r.full("max_evaluations"), "= " + std::to_string(a.max_evaluations) +
+                                          " is below the cmaes population " +
+                                          std::to_string(lambda));
+}
+
+/// `algorithm`: the search, its budget and settings, for a study tuning
+/// `tuned` parameters.
+void readAlgorithm(MapReader& top, int tuned, AlgorithmSpec& a) {
+  MapReader r = top.section("algorithm");
+  std::vector<std::string> names;
+  for (const auto& info : search::supportedAlgorithms()) names.push_back(info.name);
+  a.name = r.choice("name", a.name, names);
+  a.max_evaluations = r.integer("max_evaluations", a.max_evaluations, 1, 100000);
+  a.seed = static_cast<std::uint64_t>(r.number("seed", static_cast<double>(a.seed), 0, 4294967295.0));
+  a.initial_step = r.number("initial_step", a.initial_step, 1e-6, 1);
+  a.population = r.integer("population", a.population, 0, 1000);
+  a.x_tolerance = r.number("x_tolerance", a.x_tolerance, 0, 1);
+  a.f_tolerance = r.number("f_tolerance", a.f_tolerance, 0, 1e6);
+  a.penalty_weight = r.number("penalty_weight", a.penalty_weight, 0, 1e12);
+  a.fd_step = r.number("fd_step", a.fd_step, 1e-6, 0.5);
+  if (!(a.fd_step < 0.5)) r.fail(r.full("fd_step"), "= " + num(a.fd_step) + " must be < 0.5");
+  if (a.name == "cmaes") checkCmaes(r, a, tuned);
+  r.finish();
+}
+
+/// acceptance.spectral_radius_except: speeds of the study `s`.
+void readRadiusExceptions(MapReader& r, const Study& s, std::vector<double>& except) {
+  if (!r.has("spectral_radius_except")) return;
+  const YAML::Node ex = r.child("spectral_radius_except");
+  if (!ex.IsSequence())
+    r.fail("acceptance.spectral_radius_except", "must be a list of the study's speeds");
+  for (size_t i = 0; i < ex.size(); ++i) {
+    const double v = r.element(ex, i, "acceptance.spectral_radius_except",
+                               "one of the study's speeds: " + studySpeedList(s));
+    if (findStudySpeed(s, v) == nullptr)
+      r.fail("acceptance.spectral_radius_except[" + std::to_string(i) + "]",
+             "= " + num(v) + " is not one of the study's speeds (" + studySpeedList(s) + ")");
+    except.push_back(v);
+  }
+}
+
+/// `acceptance`: what `hoptune check` verifies, for the speeds of `s`.
+void readAcceptance(MapReader& top, Study& s) {
+  MapReader r = top.section("acceptance");
+  auto& a = s.acceptance;
+  a.duration = r.number("duration", a.duration, 1, 120);
+  a.no_fall_up_to = r.number("no_fall_up_to", a.no_fall_up_to, -3, kInf);
+  a.speed_error_max = r.number("speed_error_max", a.speed_error_max, 0, kInf);
+  a.speed_rms_max = r.number("speed_rms_max", a.speed_rms_max, 0, kInf);
+  a.pitch_max = r.number("pitch_max", a.pitch_max, -1.5, kInf);
+  a.pitch_min = r.number("pitch_min", a.pitch_min, -kInf, 1.5);
+  a.period_min = r.number("period_min", a.period_min, 0, 5);
+  a.period_max = r.number("period_max", a.period_max, 0, kInf);
+  a.spectral_radius_max = r.number("spectral_radius_max", a.spectral_radius_max, 0, kInf);
+  readRadiusExceptions(r, s, a.spectral_radius_except);
+  a.reproduce_abs = r.number("reproduce_abs", a.reproduce_abs, 0, 1e3);
+  a.reproduce_rel = r.number("reproduce_rel", a.reproduce_rel, 0, 1);
   r.finish();
 }
 
@@ -181,275 +499,21 @@ int ConstraintSpec::count() const {
 
 Study parseStudy(const std::string& yaml_text, const std::string& origin,
                  const std::function<std::string(const std::string&)>& resolve) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw StudyError(origin + ": not valid YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw StudyError(origin + ": a study file must be a YAML map");
+  const YAML::Node root = loadStudyYaml(yaml_text, origin);
   Study s;
   s.file = origin;
   MapReader top(root, origin, "");
-  s.name = top.text("name", "", true);
-  for (char c : s.name)
-    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
-          c == '_' || c == '-'))
-      top.fail("name", "= '" + s.name + "' may only hold a-z, 0-9, '_' and '-'");
-  if (s.name.empty()) top.fail("name", "must not be empty");
-  s.description = top.text("description", "");
-  s.model_file = top.text("model", s.model_file);
-  s.start_file = top.text("start", s.start_file);
-  auto path = [&](const std::string& p) { return resolve ? resolve(p) : p; };
-
-  // The start set: every untuned key, and the default initial values.
-  controller::FsmParams start;
-  try {
-    start = controller::readFsmParams(path(s.start_file));
-  } catch (const std::exception& e) {
-    top.fail("start", "= '" + s.start_file + "' cannot be used: " + e.what());
-  }
-  try {
-    sim::loadModelParams(path(s.model_file));
-  } catch (const std::exception& e) {
-    top.fail("model", "= '" + s.model_file + "' cannot be used: " + e.what());
-  }
-
-  // parameters
-  {
-    const YAML::Node params = top.child("parameters");
-    if (!params || !params.IsMap() || params.size() == 0)
-      top.fail("parameters", "must be a non-empty map of FSM parameter keys (e.g. k_p, phi_d, "
-                             "i_c, k_f, theta_b) to {lower, upper, initial, scale}");
-    MapReader pr(params, origin, "parameters");
-    for (const auto& kv : params) {
-      const std::string key = kv.first.as<std::string>();
-      const controller::FsmParamField* f = controller::findFsmParamField(key);
-      if (!f || controller::isSwitch(*f) || key == "xdot_d") {
-        std::string list;
-        for (const auto& g : controller::kFsmParamFields)
-          if (!controller::isSwitch(g) && std::string(g.key) != "xdot_d")
-            list += (list.empty() ? "" : ", ") + std::string(g.key);
-        pr.fail(pr.full(key), "is not a tunable FSM parameter (valid: " + list + ")");
-      }
-      pr.has(key);
-      MapReader r(kv.second, origin, pr.full(key));
-      TunedParameter t;
-      t.key = key;
-      t.lower = r.number("lower", 0, f->min, f->max, true);
-      t.upper = r.number("upper", 0, f->min, f->max, true);
-      if (!(t.upper > t.lower))
-        r.fail(r.full("upper"), "= " + num(t.upper) + " must exceed lower = " + num(t.lower));
-      const double start_value = start.*(f->member);
-      t.initial = r.number("initial", std::min(std::max(start_value, t.lower), t.upper), t.lower,
-                           t.upper);
-      t.log_scale = r.choice("scale", "linear", {"linear", "log"}) == "log";
-      if (t.log_scale && t.lower <= 0)
-        r.fail(r.full("lower"), "= " + num(t.lower) + " must be > 0 for scale: log");
-      r.finish();
-      s.parameters.push_back(t);
-    }
-    pr.finish();
-  }
-
-  // scenario
-  {
-    MapReader r(top.child("scenario"), origin, "scenario");
-    if (r.has("speeds")) {
-      const YAML::Node sp = r.child("speeds");
-      if (!sp.IsSequence() || sp.size() == 0)
-        r.fail("scenario.speeds", "must be a non-empty list of desired speeds in [-3, 3] m/s");
-      s.speeds.clear();
-      for (size_t i = 0; i < sp.size(); ++i) {
-        double v = 0;
-        try {
-          v = sp[i].as<double>();
-        } catch (const std::exception&) {
-          r.fail("scenario.speeds[" + std::to_string(i) + "]",
-                 "= '" + (sp[i].IsScalar() ? sp[i].Scalar() : std::string("<not a scalar>")) +
-                     "' is not a number (valid range [-3, 3] m/s)");
-        }
-        if (!(v >= -3 && v <= 3))
-          r.fail("scenario.speeds[" + std::to_string(i) + "]",
-                 "= " + num(v) + " is outside the valid range [-3, 3] m/s");
-        s.speeds.push_back(v);
-      }
-    }
-    s.warm_start = r.flag("warm_start", s.warm_start);
-    s.duration = r.number("duration", s.duration, 1, 120);
-    s.window = r.integer("window", s.window, 2, 100);
-    if (r.has("initial")) {
-      MapReader ir(r.child("initial"), origin, "scenario.initial");
-      s.initial.drop_height = ir.number("drop_height", s.initial.drop_height, 0, 1);
-      s.initial.leg_length = ir.number("leg_length", s.initial.leg_length, 0.31, 0.52);
-      s.initial.forward_speed = ir.number("forward_speed", s.initial.forward_speed, -3, 3);
-      ir.finish();
-    }
-    r.finish();
-  }
-
-  readEnsemble(top, "ensemble", origin, s.ensemble);
-  readEnsemble(top, "held_out", origin, s.held_out);
-
-  {
-    MapReader r(top.child("objective"), origin, "objective");
-    auto& o = s.objective;
-    o.speed_error = r.number("speed_error", o.speed_error, 0, 1e6);
-    o.period = r.number("period", o.period, 0, 1e6);
-    o.period_target = r.number("period_target", o.period_target, 0.05, 5);
-    o.apex_height = r.number("apex_height", o.apex_height, 0, 1e6);
-    o.apex_target = r.number("apex_target", o.apex_target, 0.2, 2);
-    o.pitch = r.number("pitch", o.pitch, 0, 1e6);
-    o.hop_variation = r.number("hop_variation", o.hop_variation, 0, 1e6);
-    o.cost_of_transport = r.number("cost_of_transport", o.cost_of_transport, 0, 1e6);
-    o.energy_per_hop = r.number("energy_per_hop", o.energy_per_hop, 0, 1e6);
-    o.stability = r.number("stability", o.stability, 0, 1e6);
-    o.fall_penalty = r.number("fall_penalty", o.fall_penalty, 1, 1e9);
-    r.finish();
-  }
-  {
-    MapReader r(top.child("stability"), origin, "stability");
-    auto& st = s.stability;
-    st.accuracy = r.number("accuracy", st.accuracy, 1e-12, 1e-6);
-    st.settle = r.integer("settle", st.settle, 1, 200);
-    st.epsilon = r.number("epsilon", st.epsilon, 1e-8, 1e-2);
-    st.newton = r.integer("newton", st.newton, 0, 20);
-    st.no_cycle_radius = r.number("no_cycle_radius", st.no_cycle_radius, 1, 100);
-    st.residual_max = r.number("residual_max", st.residual_max, 1e-12, 1);
-    st.method = *parseStabilityMethod(r.choice("method", toString(st.method), {"newton", "regression"}));
-    st.orbit = r.integer("orbit", st.orbit, 2, 200);
-    auto& g = st.regression;
-    // One amplitude, or an ascending ladder (GaitStabilityOptions::amplitudes).
-    if (r.has("amplitude") && r.child("amplitude").IsSequence()) {
-      const YAML::Node list = r.child("amplitude");
-      const std::string range = "an ascending list of numbers in [1e-06, 10]";
-      if (list.size() == 0) r.fail("stability.amplitude", "must be a number or " + range);
-      st.amplitudes.clear();
-      for (size_t i = 0; i < list.size(); ++i) {
-        const std::string key = "stability.amplitude[" + std::to_string(i) + "]";
-        const std::string text = list[i].IsScalar() ? list[i].Scalar() : "<not a scalar>";
-        double v = 0;
-        try {
-          v = list[i].as<double>();
-        } catch (const std::exception&) {
-          r.fail(key, "= '" + text + "' is not a number (valid: " + range + ")");
-        }
-        if (!(v >= 1e-6 && v <= 10) || (i > 0 && !(v > st.amplitudes.back())))
-          r.fail(key, "= " + text + " is out of place (valid: " + range + ")");
-        st.amplitudes.push_back(v);
-      }
-      g.amplitude = st.amplitudes.front();
-      if (st.amplitudes.size() == 1) st.amplitudes.clear();
-    } else {
-      g.amplitude = r.number("amplitude", g.amplitude, 1e-6, 10);
-    }
-    g.min_explained = r.number("min_explained", g.min_explained, 0, 0.999);
-    g.pairs = r.integer("pairs", g.pairs, 0, 100000);
-    st.pairs_undecided = r.integer("pairs_undecided", st.pairs_undecided, 0, 100000);
-    if (st.pairs_undecided > 0 && g.pairs > 0 && st.pairs_undecided <= g.pairs)
-      r.fail("stability.pairs_undecided", "= " + std::to_string(st.pairs_undecided) +
-                                              " must be above stability.pairs = " +
-                                              std::to_string(g.pairs) + " (or 0: off)");
-    g.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<int>(g.seed), 0, 2147483647));
-    g.lead = r.integer("lead", g.lead, 0, 20);
-    g.strides = r.integer("strides", g.strides, 1, 20);
-    g.horizon = r.integer("horizon", g.horizon, 1, 20);
-    if (r.has("states")) {
-      const YAML::Node list = r.child("states");
-      const auto& names = sim::KenkenStrideMap::names();
-      std::string valid;
-      for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
-      if (!list.IsSequence() || list.size() == 0)
-        r.fail("stability.states", "must be a non-empty list of section states (valid: " + valid + ")");
-      g.states.clear();
-      for (size_t i = 0; i < list.size(); ++i) {
-        const std::string v = list[i].IsScalar() ? list[i].Scalar() : "<not a scalar>";
-        if (std::find(names.begin(), names.end(), v) == names.end())
-          r.fail("stability.states[" + std::to_string(i) + "]",
-                 "= '" + v + "' is not a section state (valid: " + valid + ")");
-        if (std::find(g.states.begin(), g.states.end(), v) != g.states.end())
-          r.fail("stability.states[" + std::to_string(i) + "]", "= '" + v + "' is given twice");
-        g.states.push_back(v);
-      }
-    }
-    r.finish();
-  }
-  {
-    MapReader r(top.child("constraints"), origin, "constraints");
-    auto& c = s.constraints;
-    c.pitch_max = r.number("pitch_max", c.pitch_max, -1.5, kInf);
-    c.pitch_min = r.number("pitch_min", c.pitch_min, -kInf, 1.5);
-    c.leg_angle_max = r.number("leg_angle_max", c.leg_angle_max, 0, kInf);
-    c.current_max = r.number("current_max", c.current_max, 0, kInf);
-    c.speed_rms_max = r.number("speed_rms_max", c.speed_rms_max, 0, kInf);
-    c.spectral_radius_max = r.number("spectral_radius_max", c.spectral_radius_max, 0, kInf);
-    r.finish();
-  }
-  {
-    MapReader r(top.child("algorithm"), origin, "algorithm");
-    auto& a = s.algorithm;
-    std::vector<std::string> names;
-    for (const auto& info : search::supportedAlgorithms()) names.push_back(info.name);
-    a.name = r.choice("name", a.name, names);
-    a.max_evaluations = r.integer("max_evaluations", a.max_evaluations, 1, 100000);
-    a.seed = static_cast<std::uint64_t>(r.number("seed", static_cast<double>(a.seed), 0, 4294967295.0));
-    a.initial_step = r.number("initial_step", a.initial_step, 1e-6, 1);
-    a.population = r.integer("population", a.population, 0, 1000);
-    a.x_tolerance = r.number("x_tolerance", a.x_tolerance, 0, 1);
-    a.f_tolerance = r.number("f_tolerance", a.f_tolerance, 0, 1e6);
-    a.penalty_weight = r.number("penalty_weight", a.penalty_weight, 0, 1e12);
-    a.fd_step = r.number("fd_step", a.fd_step, 1e-6, 0.5);
-    if (!(a.fd_step < 0.5)) r.fail(r.full("fd_step"), "= " + num(a.fd_step) + " must be < 0.5");
-    if (a.name == "cmaes") {
-      const int n = static_cast<int>(s.parameters.size());
-      if (n < 2)
-        r.fail(r.full("name"), "= 'cmaes' needs at least 2 tuned parameters (SimTK CMAES); this "
-                               "study tunes " + std::to_string(n));
-      if (a.population == 1) r.fail(r.full("population"), "= 1: cmaes needs >= 2 (0 = default)");
-      // SimTK CMAES's default population, 4 + floor(3 ln n).
-      const int lambda =
-          a.population > 0 ? a.population : 4 + static_cast<int>(std::floor(3 * std::log(n)));
-      if (a.max_evaluations < lambda)
-        r.fail(r.full("max_evaluations"), "= " + std::to_string(a.max_evaluations) +
-                                              " is below the cmaes population " +
-                                              std::to_string(lambda));
-    }
-    r.finish();
-  }
-  {
-    MapReader r(top.child("acceptance"), origin, "acceptance");
-    auto& a = s.acceptance;
-    a.duration = r.number("duration", a.duration, 1, 120);
-    a.no_fall_up_to = r.number("no_fall_up_to", a.no_fall_up_to, -3, kInf);
-    a.speed_error_max = r.number("speed_error_max", a.speed_error_max, 0, kInf);
-    a.speed_rms_max = r.number("speed_rms_max", a.speed_rms_max, 0, kInf);
-    a.pitch_max = r.number("pitch_max", a.pitch_max, -1.5, kInf);
-    a.pitch_min = r.number("pitch_min", a.pitch_min, -kInf, 1.5);
-    a.period_min = r.number("period_min", a.period_min, 0, 5);
-    a.period_max = r.number("period_max", a.period_max, 0, kInf);
-    a.spectral_radius_max = r.number("spectral_radius_max", a.spectral_radius_max, 0, kInf);
-    if (r.has("spectral_radius_except")) {
-      const YAML::Node ex = r.child("spectral_radius_except");
-      if (!ex.IsSequence())
-        r.fail("acceptance.spectral_radius_except", "must be a list of the study's speeds");
-      for (size_t i = 0; i < ex.size(); ++i) {
-        const std::string field = "acceptance.spectral_radius_except[" + std::to_string(i) + "]";
-        double v = 0;
-        try {
-          v = ex[i].as<double>();
-        } catch (const std::exception&) {
-          r.fail(field, "= '" + (ex[i].IsScalar() ? ex[i].Scalar() : std::string("<not a scalar>")) +
-                            "' is not a number (one of the study's speeds: " + studySpeedList(s) + ")");
-        }
-        if (findStudySpeed(s, v) == nullptr)
-          r.fail(field, "= " + num(v) + " is not one of the study's speeds (" + studySpeedList(s) + ")");
-        a.spectral_radius_except.push_back(v);
-      }
-    }
-    a.reproduce_abs = r.number("reproduce_abs", a.reproduce_abs, 0, 1e3);
-    a.reproduce_rel = r.number("reproduce_rel", a.reproduce_rel, 0, 1);
-    r.finish();
-  }
+  readName(top, s);
+  const controller::FsmParams start = readDataFiles(top, s, resolve);
+  readParameters(top, start, s.parameters);
+  readScenario(top, s);
+  readEnsemble(top, "ensemble", s.ensemble);
+  readEnsemble(top, "held_out", s.held_out);
+  readObjective(top, s.objective);
+  readStability(top, s.stability);
+  readConstraints(top, s.constraints);
+  readAlgorithm(top, static_cast<int>(s.parameters.size()), s.algorithm);
+  readAcceptance(top, s);
   top.finish();
   return s;
 }
@@ -464,6 +528,26 @@ Study loadStudy(const std::string& path,
 }
 
 namespace {
+
+/// `values` as a flow list, "[a, b, c]".
+template <class T, class Format>
+std::string flowList(const std::vector<T>& values, Format format) {
+  std::string list = "[";
+  for (size_t i = 0; i < values.size(); ++i) list += (i ? ", " : "") + format(values[i]);
+  return list + "]";
+}
+
+std::string numberList(const std::vector<double>& values) { return flowList(values, num); }
+
+void writeScenario(std::ostream& os, const Study& s) {
+  os << "scenario:\n  speeds: " << numberList(s.speeds) << "\n"
+     << "  warm_start: " << (s.warm_start ? "true" : "false") << "\n"
+     << "  duration: " << num(s.duration) << "\n  window: " << s.window << "\n"
+     << "  initial: {drop_height: " << num(s.initial.drop_height)
+     << ", leg_length: " << num(s.initial.leg_length)
+     << ", forward_speed: " << num(s.initial.forward_speed) << "}\n";
+}
+
 void writeEnsemble(std::ostream& os, const char* key, const EnsembleSpec& e) {
   os << key << ":\n"
      << "  members: " << e.members << "\n"
@@ -475,6 +559,64 @@ void writeEnsemble(std::ostream& os, const char* key, const EnsembleSpec& e) {
      << "  relative:" << (e.relative.empty() ? " {}" : "") << "\n";
   for (const auto& [k, v] : e.relative) os << "    " << k << ": " << num(v) << "\n";
 }
+
+void writeObjective(std::ostream& os, const ObjectiveSpec& o) {
+  os << "objective:\n  speed_error: " << num(o.speed_error) << "\n  period: " << num(o.period)
+     << "\n  period_target: " << num(o.period_target) << "\n  apex_height: "
+     << num(o.apex_height) << "\n  apex_target: " << num(o.apex_target)
+     << "\n  pitch: " << num(o.pitch) << "\n  hop_variation: " << num(o.hop_variation)
+     << "\n  cost_of_transport: " << num(o.cost_of_transport)
+     << "\n  energy_per_hop: " << num(o.energy_per_hop) << "\n  stability: " << num(o.stability)
+     << "\n  fall_penalty: " << num(o.fall_penalty) << "\n";
+}
+
+void writeStability(std::ostream& os, const StabilitySpec& st) {
+  os << "stability:\n  accuracy: " << num(st.accuracy) << "\n  settle: " << st.settle
+     << "\n  epsilon: " << num(st.epsilon) << "\n  newton: " << st.newton
+     << "\n  no_cycle_radius: " << num(st.no_cycle_radius)
+     << "\n  residual_max: " << num(st.residual_max) << "\n";
+  // Written only when not the default, so that the checkpoint hash of a
+  // Newton study is what it was before the regression method existed.
+  if (st.method == StabilityMethod::kNewton) return;
+  const auto& g = st.regression;
+  os << "  method: " << toString(st.method) << "\n  orbit: " << st.orbit << "\n  amplitude: "
+     << (st.amplitudes.empty() ? num(g.amplitude) : numberList(st.amplitudes))
+     << "\n  min_explained: " << num(g.min_explained) << "\n  pairs: " << g.pairs;
+  // Only when set, so that a study written before it keeps its hash.
+  if (st.pairs_undecided > 0) os << "\n  pairs_undecided: " << st.pairs_undecided;
+  os << "\n  seed: " << g.seed << "\n  lead: " << g.lead << "\n  strides: " << g.strides
+     << "\n  horizon: " << g.horizon << "\n  states: "
+     << flowList(g.states, [](const std::string& state) { return state; }) << "\n";
+}
+
+void writeConstraints(std::ostream& os, const ConstraintSpec& c) {
+  os << "constraints:\n  pitch_max: " << num(c.pitch_max) << "\n  pitch_min: " << num(c.pitch_min)
+     << "\n  leg_angle_max: " << num(c.leg_angle_max) << "\n  current_max: " << num(c.current_max)
+     << "\n  speed_rms_max: " << num(c.speed_rms_max)
+     << "\n  spectral_radius_max: " << num(c.spectral_radius_max) << "\n";
+}
+
+void writeAlgorithm(std::ostream& os, const AlgorithmSpec& a) {
+  os << "algorithm:\n  name: " << a.name << "\n  max_evaluations: " << a.max_evaluations
+     << "\n  seed: " << a.seed << "\n  initial_step: " << num(a.initial_step)
+     << "\n  population: " << a.population << "\n  x_tolerance: " << num(a.x_tolerance)
+     << "\n  f_tolerance: " << num(a.f_tolerance) << "\n  penalty_weight: "
+     << num(a.penalty_weight) << "\n  fd_step: " << num(a.fd_step) << "\n";
+}
+
+void writeAcceptance(std::ostream& os, const AcceptanceSpec& ac) {
+  os << "acceptance:\n  duration: " << num(ac.duration)
+     << "\n  no_fall_up_to: " << num(ac.no_fall_up_to) << "\n  speed_error_max: "
+     << num(ac.speed_error_max) << "\n  speed_rms_max: " << num(ac.speed_rms_max)
+     << "\n  pitch_max: " << num(ac.pitch_max) << "\n  pitch_min: " << num(ac.pitch_min)
+     << "\n  period_min: " << num(ac.period_min) << "\n  period_max: " << num(ac.period_max)
+     << "\n  spectral_radius_max: " << num(ac.spectral_radius_max);
+  if (!ac.spectral_radius_except.empty())
+    os << "\n  spectral_radius_except: " << numberList(ac.spectral_radius_except);
+  os << "\n  reproduce_abs: " << num(ac.reproduce_abs)
+     << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
+}
+
 }  // namespace
 
 std::string toYaml(const Study& s) {
@@ -489,79 +631,14 @@ std::string toYaml(const Study& s) {
     os << "  " << p.key << ": {lower: " << num(p.lower) << ", upper: " << num(p.upper)
        << ", initial: " << num(p.initial) << ", scale: " << (p.log_scale ? "log" : "linear")
        << "}\n";
-  os << "scenario:\n  speeds: [";
-  for (size_t i = 0; i < s.speeds.size(); ++i) os << (i ? ", " : "") << num(s.speeds[i]);
-  os << "]\n  warm_start: " << (s.warm_start ? "true" : "false") << "\n"
-     << "  duration: " << num(s.duration) << "\n  window: " << s.window << "\n"
-     << "  initial: {drop_height: " << num(s.initial.drop_height)
-     << ", leg_length: " << num(s.initial.leg_length)
-     << ", forward_speed: " << num(s.initial.forward_speed) << "}\n";
+  writeScenario(os, s);
   writeEnsemble(os, "ensemble", s.ensemble);
   writeEnsemble(os, "held_out", s.held_out);
-  const auto& o = s.objective;
-  os << "objective:\n  speed_error: " << num(o.speed_error) << "\n  period: " << num(o.period)
-     << "\n  period_target: " << num(o.period_target) << "\n  apex_height: "
-     << num(o.apex_height) << "\n  apex_target: " << num(o.apex_target)
-     << "\n  pitch: " << num(o.pitch) << "\n  hop_variation: " << num(o.hop_variation)
-     << "\n  cost_of_transport: " << num(o.cost_of_transport)
-     << "\n  energy_per_hop: " << num(o.energy_per_hop) << "\n  stability: " << num(o.stability)
-     << "\n  fall_penalty: " << num(o.fall_penalty) << "\n";
-  const auto& st = s.stability;
-  os << "stability:\n  accuracy: " << num(st.accuracy) << "\n  settle: " << st.settle
-     << "\n  epsilon: " << num(st.epsilon) << "\n  newton: " << st.newton
-     << "\n  no_cycle_radius: " << num(st.no_cycle_radius)
-     << "\n  residual_max: " << num(st.residual_max) << "\n";
-  // Written only when not the default, so that the checkpoint hash of a
-  // Newton study is what it was before the regression method existed.
-  if (st.method != StabilityMethod::kNewton) {
-    os << "  method: " << toString(st.method) << "\n  orbit: " << st.orbit
-       << "\n  amplitude: ";
-    if (st.amplitudes.empty()) {
-      os << num(st.regression.amplitude);
-    } else {
-      os << "[";
-      for (size_t i = 0; i < st.amplitudes.size(); ++i) os << (i ? ", " : "") << num(st.amplitudes[i]);
-      os << "]";
-    }
-    os
-       << "\n  min_explained: " << num(st.regression.min_explained)
-       << "\n  pairs: " << st.regression.pairs;
-    // Only when set, so that a study written before it keeps its hash.
-    if (st.pairs_undecided > 0) os << "\n  pairs_undecided: " << st.pairs_undecided;
-    os
-       << "\n  seed: " << st.regression.seed << "\n  lead: " << st.regression.lead
-       << "\n  strides: " << st.regression.strides
-       << "\n  horizon: " << st.regression.horizon << "\n  states: [";
-    for (size_t i = 0; i < st.regression.states.size(); ++i)
-      os << (i ? ", " : "") << st.regression.states[i];
-    os << "]\n";
-  }
-  const auto& c = s.constraints;
-  os << "constraints:\n  pitch_max: " << num(c.pitch_max) << "\n  pitch_min: " << num(c.pitch_min)
-     << "\n  leg_angle_max: " << num(c.leg_angle_max) << "\n  current_max: " << num(c.current_max)
-     << "\n  speed_rms_max: " << num(c.speed_rms_max)
-     << "\n  spectral_radius_max: " << num(c.spectral_radius_max) << "\n";
-  const auto& a = s.algorithm;
-  os << "algorithm:\n  name: " << a.name << "\n  max_evaluations: " << a.max_evaluations
-     << "\n  seed: " << a.seed << "\n  initial_step: " << num(a.initial_step)
-     << "\n  population: " << a.population << "\n  x_tolerance: " << num(a.x_tolerance)
-     << "\n  f_tolerance: " << num(a.f_tolerance) << "\n  penalty_weight: "
-     << num(a.penalty_weight) << "\n  fd_step: " << num(a.fd_step) << "\n";
-  const auto& ac = s.acceptance;
-  os << "acceptance:\n  duration: " << num(ac.duration)
-     << "\n  no_fall_up_to: " << num(ac.no_fall_up_to) << "\n  speed_error_max: "
-     << num(ac.speed_error_max) << "\n  speed_rms_max: " << num(ac.speed_rms_max)
-     << "\n  pitch_max: " << num(ac.pitch_max) << "\n  pitch_min: " << num(ac.pitch_min)
-     << "\n  period_min: " << num(ac.period_min) << "\n  period_max: " << num(ac.period_max)
-     << "\n  spectral_radius_max: " << num(ac.spectral_radius_max);
-  if (!ac.spectral_radius_except.empty()) {
-    os << "\n  spectral_radius_except: [";
-    for (size_t i = 0; i < ac.spectral_radius_except.size(); ++i)
-      os << (i ? ", " : "") << num(ac.spectral_radius_except[i]);
-    os << "]";
-  }
-  os << "\n  reproduce_abs: " << num(ac.reproduce_abs)
-     << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
+  writeObjective(os, s.objective);
+  writeStability(os, s.stability);
+  writeConstraints(os, s.constraints);
+  writeAlgorithm(os, s.algorithm);
+  writeAcceptance(os, s.acceptance);
   return os.str();
 }
 
