@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/exact_number.h"
 #include "common/json_number.h"
 #include "common/text.h"
 #include "optimize/candidate_evaluator.h"
@@ -403,7 +404,7 @@ std::string libraryData(const std::vector<SpeedOutcome>& speeds) {
   return dat.str();
 }
 
-std::string libraryPlotScript(const std::vector<SpeedOutcome>& speeds,
+std::string libraryPlotScript(const Study& study, const std::vector<SpeedOutcome>& speeds,
                               const std::string& data_path, const std::string& png_path) {
   bool any_radius = false, any_interval = false;
   for (const LibraryRow& r : libraryRows(speeds)) {
@@ -426,7 +427,9 @@ std::string libraryPlotScript(const std::vector<SpeedOutcome>& speeds,
   std::string plot = "plot x w l dt 2 lc rgb '#7f7f7f' t 'achieved = desired', " + d +
                      " u 1:($4==0?$2:1/0):3 w yerrorbars pt 7 lc rgb '#1f77b4' "
                      "t 'mean speed, bar = per-hop RMS error', " +
-                     d + " u 1:($4==1?$2:1/0) w p pt 2 ps 2 lc rgb '#d62728' t 'fell within 20 s'";
+                     d + " u 1:($4==1?$2:1/0) w p pt 2 ps 2 lc rgb '#d62728' t " +
+                     common::gnuplotQuoted("fell within " +
+                                           common::formatExactG(study.acceptance.duration) + " s");
   if (any_radius) {
     gp += "set y2label 'spectral radius'\nset y2tics\nset ytics nomirror\nset y2range [0:*]\n";
     plot += ", " + d + " u 1:5 axes x1y2 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius'";

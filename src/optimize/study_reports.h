@@ -57,8 +57,9 @@ std::string libraryMarkdown(const Study& study, const std::vector<SpeedOutcome>&
 /// RMS error, whether it fell, and the radius with its interval (NaN where
 /// there is none).
 std::string libraryData(const std::vector<SpeedOutcome>& speeds);
-/// The gnuplot script that plots `data_path` (libraryData) into `png_path`.
-std::string libraryPlotScript(const std::vector<SpeedOutcome>& speeds,
+/// The gnuplot script that plots `data_path` (libraryData) into `png_path`;
+/// its key names the study's acceptance duration ("fell within 20 s").
+std::string libraryPlotScript(const Study& study, const std::vector<SpeedOutcome>& speeds,
                               const std::string& data_path, const std::string& png_path);
 
 }  // namespace hoptune::optimize

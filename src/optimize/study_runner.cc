@@ -309,8 +309,8 @@ void writeLibrary(const Study& study, const std::vector<SpeedOutcome>& speeds,
                   const std::string& out) {
   common::writeFileAtomic(out + "/library.md", libraryMarkdown(study, speeds));
   common::writeFileAtomic(out + "/library.dat", libraryData(speeds));
-  plot(libraryPlotScript(speeds, out + "/library.dat", out + "/library.png"), out + "/library.gp",
-       "library plot");
+  plot(libraryPlotScript(study, speeds, out + "/library.dat", out + "/library.png"),
+       out + "/library.gp", "library plot");
 }
 
 }  // namespace

@@ -32,6 +32,10 @@ hoptune_add_test(optimize_study_check_test
 hoptune_add_test(optimize_study_checkpoint_test
   SOURCES study_checkpoint_test.cc
   LIBS hoptune_optimize)
+# The report formatters on hand-made results; no simulation.
+hoptune_add_test(optimize_study_reports_test
+  SOURCES study_reports_test.cc
+  LIBS hoptune_optimize)
 # check on recorded runs (run_check.h): comparison, folders, refusals; no simulation.
 hoptune_add_test(optimize_run_check_test
   SOURCES run_check_test.cc
@@ -45,8 +49,8 @@ hoptune_add_test(optimize_radius_contract_test
   SOURCES radius_contract_test.cc
   LIBS hoptune_optimize)
 foreach(t optimize_study_test optimize_study_evaluator_test optimize_study_runner_test
-          optimize_study_check_test optimize_study_checkpoint_test optimize_run_check_test
-          optimize_study_resume_test optimize_radius_contract_test)
+          optimize_study_check_test optimize_study_checkpoint_test optimize_study_reports_test
+          optimize_run_check_test optimize_study_resume_test optimize_radius_contract_test)
   # study_test_support.h: the data files of a test run by hand, outside CTest.
   target_compile_definitions(${t} PRIVATE HOPTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

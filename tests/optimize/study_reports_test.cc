@@ -1,0 +1,150 @@
+// Tests of study_reports.h on hand-made results (no simulation): history.csv
+// and convergence.dat, and a gait library's library.md, library.dat and
+// plot script: rows in ascending speed whatever the tuning order, the reach
+// stopping at the first fall, the fastest gait (the first tuned on a tie),
+// the second-cloud footnote, and the plot's key naming the study's
+// acceptance duration.
+#include "optimize/study_reports.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "optimize/study.h"
+#include "study_test_support.h"
+
+namespace hoptune::optimize {
+namespace {
+
+using nlohmann::json;
+using testing::sourceResolver;
+
+/// A gait library of three speeds, tuned in the order 1.0, 0.5, 0.75.
+Study libraryStudy(const std::string& extra = "") {
+  return parseStudy(
+      "name: reports-probe\n"
+      "parameters:\n"
+      "  k_f: {lower: 0.03, upper: 0.12}\n"
+      "scenario: {speeds: [1.0, 0.5, 0.75], duration: 1.2, window: 2}\n"
+      "algorithm: {name: neldermead, max_evaluations: 4}\n" +
+          extra,
+      "reports.yaml", sourceResolver());
+}
+
+/// The outcome of one library speed whose acceptance run made `mean_speed`
+/// [m/s] and fell or not; `radius` NaN for a gait without a cycle.
+SpeedOutcome speedOutcome(double speed, double mean_speed, bool fell, double radius) {
+  SpeedOutcome s;
+  s.speed = speed;
+  s.summary["acceptance_run"] = {{"fell", fell},          {"mean_speed", mean_speed},
+                                 {"speed_rms", 0.125},    {"mean_period", 0.5},
+                                 {"pitch_min", -0.1},     {"pitch_max", 0.2},
+                                 {"cost_of_transport", 4.5}};
+  s.summary["spectral_radius"] = std::isfinite(radius) ? json(radius) : json(nullptr);
+  return s;
+}
+
+TEST(StudyReportsTest, HistoryCsvWritesEveryEvaluationAndKeepsTheReasonInOneCell) {
+  const Study study = libraryStudy();
+  EvaluationRecord ok;
+  ok.u = {0.5};
+  ok.cost = 1.5;
+  ok.penalized = 2.5;
+  ok.constraints = {-0.25};
+  ok.speed_rms = 0.125;
+  EvaluationRecord fell = ok;
+  fell.u = {1.0};
+  fell.failed = true;
+  fell.speed_rms = NAN;
+  fell.reason = "v=1.00: fell, \"nose\"\nat t = 1";
+  const std::string csv = historyCsv(study, {ok, fell}, {"pitch_max"});
+  EXPECT_EQ(csv,
+            "eval,cost,penalized,failed,k_f,speed_rms,mean_speed,period,pitch_min,pitch_max,"
+            "cost_of_transport,spectral_radius,g_pitch_max,reason\n"
+            "1,1.5,2.5,0,0.075,0.125000,,,,,,,-0.25,\n"
+            "2,1.5,2.5,1,0.12,,,,,,,,-0.25,v=1.00: fell; ;nose;;at t = 1\n");
+}
+
+TEST(StudyReportsTest, ConvergenceDataCarriesTheBestSoFar) {
+  std::vector<EvaluationRecord> history(3);
+  history[0].penalized = 3;
+  history[1].penalized = 5;
+  history[1].failed = true;
+  history[2].penalized = 1;
+  EXPECT_EQ(convergenceData(history), "1 3 3 0\n2 5 3 1\n3 1 1 0\n");
+}
+
+TEST(StudyReportsTest, TheLibraryTableGoesUpInSpeedAndStatesTheReach) {
+  const Study study = libraryStudy();
+  // Tuned order 1.0, 0.5, 0.75; 0.75 falls, so the reach is 0.50 m/s even
+  // though 1.0 does not fall. 1.0 and 0.5 tie on the fastest mean speed:
+  // the one tuned first (1.0) is named.
+  const std::vector<SpeedOutcome> speeds = {speedOutcome(1.0, 0.9, false, 0.5),
+                                            speedOutcome(0.5, 0.9, false, NAN),
+                                            speedOutcome(0.75, 0.7, true, NAN)};
+  const std::string md = libraryMarkdown(study, speeds);
+  const size_t a = md.find("| 0.50 |"), b = md.find("| 0.75 |"), c = md.find("| 1.00 |");
+  ASSERT_NE(a, std::string::npos) << md;
+  EXPECT_LT(a, b) << md;
+  EXPECT_LT(b, c) << md;
+  EXPECT_NE(md.find("| 0.75 | fell | 0.700 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4.50 | 0.500 | [v_1.00](v_1.00/comparison.md) |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("every desired speed up to 0.50 m/s hops for 20 s without falling"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("is 0.90 m/s (at ẋ_d = 1.00 m/s, per-hop RMS error 0.12 m/s)"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("¹"), std::string::npos) << "no second cloud, no footnote";
+
+  EXPECT_EQ(libraryData(speeds),
+            "0.5 0.9 0.125 0 nan nan nan\n"
+            "0.75 0.7 0.125 1 nan nan nan\n"
+            "1 0.9 0.125 0 0.5 nan nan\n");
+}
+
+TEST(StudyReportsTest, ARadiusFromASecondCloudIsMarkedAndExplained) {
+  const Study study =
+      libraryStudy("stability: {method: regression, pairs: 12, pairs_undecided: 24}\n");
+  std::vector<SpeedOutcome> speeds = {speedOutcome(1.0, 0.95, false, 0.8),
+                                      speedOutcome(0.5, 0.5, false, NAN),
+                                      speedOutcome(0.75, 0.7, false, 0.6)};
+  speeds[0].summary["spectral_radius_lower"] = 0.61;
+  speeds[0].summary["spectral_radius_upper"] = 0.97;
+  speeds[0].summary["spectral_radius_first_cloud"] = {
+      {"pairs", 12}, {"spectral_radius", 1.015}, {"lower", 0.59}, {"upper", 1.4}};
+  const std::string md = libraryMarkdown(study, speeds);
+  EXPECT_NE(md.find("spectral radius [90 % interval], reduced map"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.800 [0.61, 0.97] ¹ |"), std::string::npos) << md;
+  EXPECT_NE(md.find("¹ From a second cloud of 24 pairs (`stability.pairs_undecided`), run "
+                    "because the first cloud's interval contained 1: 1.00 m/s: 1.015 [0.59, "
+                    "1.40] with 12 pairs.\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(libraryData(speeds).find("1 0.95 0.125 0 0.8 0.61 0.97\n"), std::string::npos);
+  const std::string gp = libraryPlotScript(study, speeds, "lib.dat", "lib.png");
+  EXPECT_NE(gp.find("t 'spectral radius'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("t 'its interval'"), std::string::npos) << gp;
+}
+
+TEST(StudyReportsTest, ThePlotKeyNamesTheAcceptanceDuration) {
+  const std::vector<SpeedOutcome> speeds = {speedOutcome(0.5, 0.5, true, NAN)};
+  const std::string at_20 = libraryPlotScript(libraryStudy(), speeds, "lib.dat", "lib.png");
+  EXPECT_NE(at_20.find(" t 'fell within 20 s'"), std::string::npos) << at_20;
+  const std::string at_2_5 = libraryPlotScript(libraryStudy("acceptance: {duration: 2.5}\n"),
+                                               speeds, "lib.dat", "lib.png");
+  EXPECT_NE(at_2_5.find(" t 'fell within 2.5 s'"), std::string::npos) << at_2_5;
+  // No gait with a cycle: no radius axis.
+  EXPECT_EQ(at_20.find("y2label"), std::string::npos) << at_20;
+  EXPECT_EQ(at_20.rfind("set terminal pngcairo size 800,480 font 'Sans,10'\nset output 'lib.png'\n",
+                        0),
+            0u)
+      << at_20;
+}
+
+}  // namespace
+}  // namespace hoptune::optimize
