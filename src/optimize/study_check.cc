@@ -39,6 +39,230 @@ double num(const json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
 }
 
+/// A results folder being checked: its study and model, and the rows so far.
+struct FolderCheck {
+  std::string name;  ///< The study's name; the folder's until study.yaml is read.
+  Study study;
+  sim::ModelParams model;
+  CheckReport report;
+
+  void add(const std::string& speed, const std::string& what, const std::string& recorded,
+           const std::string& now, bool pass) {
+    report.rows.push_back({name, speed, what, recorded, now, pass});
+  }
+  /// A criterion's row: `value` must be finite, and `ok`.
+  void criterion(const std::string& speed, const std::string& what, double value, bool ok) {
+    add(speed, what, "-", cell(value), ok && std::isfinite(value));
+  }
+  /// Whether `now` reproduces `recorded` within the study's tolerance (two
+  /// non-finite numbers agree).
+  bool reproduces(double recorded, double now) const {
+    const auto& ac = study.acceptance;
+    if (!std::isfinite(recorded) && !std::isfinite(now)) return true;
+    return std::abs(now - recorded) <= ac.reproduce_abs + ac.reproduce_rel * std::abs(recorded);
+  }
+};
+
+/// One best set of a folder: its speed, its record and its re-run.
+struct CheckedSet {
+  double speed = 0;
+  std::string label;  ///< The speed as "1.00".
+  std::string dir;    ///< Its folder.
+  json summary;
+  controller::FsmParams params;
+  std::string error;  ///< Why it cannot be checked; empty otherwise.
+  sim::SpeedRun run;
+};
+
+/// Reads the folder's study, model and study_info.json, and adds the row of
+/// the model's hash; on failure adds a failing row and returns false.
+bool readFolder(const std::string& dir, const CheckOptions& opt, FolderCheck& fc) {
+  auto resolve = [&](const std::string& p) { return opt.resolve ? opt.resolve(p) : p; };
+  json info;
+  try {
+    fc.study = loadStudy(dir + "/study.yaml", resolve);
+    fc.name = fc.study.name;
+    fc.model = sim::loadModelParams(resolve(fc.study.model_file));
+    info = readJson(dir + "/study_info.json");
+  } catch (const std::exception& e) {
+    fc.add("-", "results folder readable", "-", e.what(), false);
+    return false;
+  }
+  const std::string hash_now = sim::modelHash(fc.model);
+  const std::string hash_then = info.value("model_hash", "");
+  fc.add("-", "model hash unchanged (" + fc.study.model_file + ")", hash_then, hash_now,
+         hash_now == hash_then);
+  return true;
+}
+
+/// The study's speeds that opt.speeds selects (all when empty); a failing
+/// row for each selected speed the study lacks.
+std::vector<double> checkedSpeeds(const CheckOptions& opt, FolderCheck& fc) {
+  if (opt.speeds.empty()) return fc.study.speeds;
+  std::vector<double> speeds;
+  for (double v : opt.speeds) {
+    if (const double* hit = findStudySpeed(fc.study, v))
+      speeds.push_back(*hit);
+    else
+      fc.add(cell(v), "speed is one of the study's", "[" + studySpeedList(fc.study) + "]",
+             "not in the study", false);
+  }
+  return speeds;
+}
+
+/// Reads the record and best set of each speed, then re-runs them for the
+/// acceptance duration, in parallel.
+std::vector<CheckedSet> runBestSets(const std::string& dir, const std::vector<double>& speeds,
+                                    const CheckOptions& opt, const FolderCheck& fc) {
+  const bool library = fc.study.speeds.size() > 1;
+  std::vector<CheckedSet> sets;
+  for (double v : speeds) {
+    CheckedSet set;
+    set.speed = v;
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", v);
+    set.label = b;
+    set.dir = library ? dir + "/" + speedDirName(v) : dir;
+    try {
+      set.summary = readJson(set.dir + "/summary.json");
+      set.params = controller::readFsmParams(set.dir + "/best_params.yaml");
+    } catch (const std::exception& e) {
+      set.error = e.what();
+    }
+    sets.push_back(std::move(set));
+  }
+  const auto& ac = fc.study.acceptance;
+  if (opt.progress)
+    std::fprintf(stderr, "check %s: re-simulating %zu best set(s) for %.0f s\n", fc.name.c_str(),
+                 sets.size(), ac.duration);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < static_cast<int>(sets.size()); ++k) {
+    CheckedSet& set = sets[k];
+    if (!set.error.empty()) continue;
+    try {
+      set.run = sim::runAtSpeed(fc.model, set.params, set.speed, ac.duration, fc.study.initial,
+                                false);
+    } catch (const std::exception& e) {
+      set.error = e.what();
+    }
+  }
+  return sets;
+}
+
+/// The acceptance criteria of the study that are set, on the re-run.
+void checkCriteria(const CheckedSet& set, double rms, FolderCheck& fc) {
+  const auto& ac = fc.study.acceptance;
+  const sim::GaitMetrics& m = set.run.metrics;
+  if (ac.speed_error_max < kInf)
+    fc.criterion(set.label, "speed error <= " + cell(ac.speed_error_max) + " m/s", m.speed_error,
+                 m.speed_error <= ac.speed_error_max);
+  if (ac.speed_rms_max < kInf)
+    fc.criterion(set.label, "speed RMS <= " + cell(ac.speed_rms_max) + " m/s", rms,
+                 rms <= ac.speed_rms_max);
+  if (ac.pitch_max < kInf)
+    fc.criterion(set.label, "pitch max <= " + cell(ac.pitch_max) + " rad", m.pitch_max,
+                 m.pitch_max <= ac.pitch_max);
+  if (ac.pitch_min > -kInf)
+    fc.criterion(set.label, "pitch min >= " + cell(ac.pitch_min) + " rad", m.pitch_min,
+                 m.pitch_min >= ac.pitch_min);
+  if (ac.period_min > 0 || ac.period_max < kInf)
+    fc.criterion(set.label, "period in [" + cell(ac.period_min) + ", " + cell(ac.period_max) + "] s",
+                 m.mean_period, m.mean_period >= ac.period_min && m.mean_period <= ac.period_max);
+}
+
+/// The recorded acceptance run's numbers, against the re-run's.
+void checkRecordedMetrics(const CheckedSet& set, double rms, FolderCheck& fc) {
+  if (!set.summary.contains("acceptance_run")) return;
+  const json& rec = set.summary["acceptance_run"];
+  const sim::GaitMetrics& m = set.run.metrics;
+  const std::pair<const char*, double> now[] = {
+      {"mean_speed", m.mean_speed},       {"speed_rms", rms},
+      {"mean_period", m.mean_period},     {"pitch_min", m.pitch_min},
+      {"pitch_max", m.pitch_max},         {"cost_of_transport", m.cost_of_transport},
+      {"hops", static_cast<double>(m.hops)}, {"duration", m.duration}};
+  for (const auto& [key, value] : now) {
+    const double r = num(rec, key);
+    fc.add(set.label, std::string("reproduces: ") + key, cell(r), cell(value),
+           fc.reproduces(r, value));
+  }
+}
+
+/// acceptance.spectral_radius_max on the recomputed gait `g`: on the
+/// radius (Newton), or on the upper end of the bootstrap interval at a
+/// cycle of the averaged map (regression); reported only at a speed the
+/// study excepts.
+void checkRadiusBound(const CheckedSet& set, const GaitStability& g, FolderCheck& fc) {
+  const auto& ac = fc.study.acceptance;
+  if (!(ac.spectral_radius_max < kInf)) return;
+  const double rho = g.spectral_radius();
+  const bool regression = g.method == StabilityMethod::kRegression;
+  if (!ac.radiusRequiredAt(set.speed)) {
+    fc.add(set.label,
+           "spectral radius bound not required here (acceptance.spectral_radius_except)", "-",
+           g.ok ? (regression ? cell(g.regression.radius_upper) + " (90 % upper bound)" : cell(rho))
+                : g.failure,
+           true);
+  } else if (regression) {
+    fc.add(set.label, "period-one cycle of the averaged map", "-",
+           g.hasCycle(0) ? "yes" : g.noCycleReason(0), g.hasCycle(0));
+    fc.criterion(set.label,
+                 "spectral radius, " +
+                     std::to_string(static_cast<int>(std::lround(100 * g.regression.confidence))) +
+                     " % upper bound < " + cell(ac.spectral_radius_max),
+                 g.ok ? g.regression.radius_upper : NAN,
+                 g.ok && g.regression.radius_upper < ac.spectral_radius_max);
+  } else {
+    fc.criterion(set.label, "spectral radius < " + cell(ac.spectral_radius_max), rho,
+                 g.ok && rho < ac.spectral_radius_max);
+  }
+}
+
+/// The recomputed spectral radius: its bound, and the recorded radius (and
+/// upper end of its interval) reproduced.
+void checkRadius(const CheckedSet& set, const CheckOptions& opt, FolderCheck& fc) {
+  if (opt.progress)
+    std::fprintf(stderr, "check %s: spectral radius at %s m/s\n", fc.name.c_str(), set.label.c_str());
+  const GaitStability g =
+      analyzeGait(fc.model, set.params, set.speed, gaitStabilityOptions(fc.study, false));
+  const double rho = g.spectral_radius();
+  checkRadiusBound(set, g, fc);
+  const double rho_rec = num(set.summary, "spectral_radius");
+  if (std::isfinite(rho_rec))
+    fc.add(set.label, "reproduces: spectral_radius", cell(rho_rec), g.ok ? cell(rho) : g.failure,
+           g.ok && fc.reproduces(rho_rec, rho));
+  const double upper_rec = num(set.summary, "spectral_radius_upper");
+  if (g.method == StabilityMethod::kRegression && std::isfinite(upper_rec))
+    fc.add(set.label, "reproduces: spectral_radius_upper", cell(upper_rec),
+           g.ok ? cell(g.regression.radius_upper) : g.failure,
+           g.ok && fc.reproduces(upper_rec, g.regression.radius_upper));
+}
+
+/// Every row of one best set: readable, the recorded best, no fall, the
+/// criteria, the recorded numbers, and the spectral radius.
+void checkBestSet(const CheckedSet& set, const CheckOptions& opt, FolderCheck& fc) {
+  if (!set.error.empty()) {
+    fc.add(set.label, "best set readable and runnable", "-", set.error, false);
+    return;
+  }
+  const std::string diff = recordedBestDifference(fc.study, set.summary, set.params);
+  fc.add(set.label, "best_params.yaml = recorded best", "-",
+         diff.empty() ? "identical" : "differs: " + diff, diff.empty());
+  const auto& ac = fc.study.acceptance;
+  const sim::GaitMetrics& m = set.run.metrics;
+  const double rms = speedRms(set.run.result.summary, set.speed, fc.study.window);
+  const bool required = set.speed <= ac.no_fall_up_to;
+  fc.add(set.label,
+         "no fall in " + cell(ac.duration) + " s" +
+             (required ? "" : " (not required above " + cell(ac.no_fall_up_to) + " m/s)"),
+         "-", m.fell ? "fell: " + m.fall_detail : "no fall", !m.fell || !required);
+  // Beyond the stated reach a fall is allowed, and only reproduction is checked.
+  if (required || !m.fell) checkCriteria(set, rms, fc);
+  checkRecordedMetrics(set, rms, fc);
+  const bool want_rho =
+      ac.spectral_radius_max < kInf || std::isfinite(num(set.summary, "spectral_radius"));
+  if (opt.stability && want_rho && (required || !m.fell)) checkRadius(set, opt, fc);
+}
+
 }  // namespace
 
 bool CheckReport::pass() const { return failures() == 0; }
@@ -100,175 +324,12 @@ std::vector<CheckItem> checkShard(const std::vector<std::string>& dirs, int inde
 }
 
 CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
-  CheckReport rep;
-  auto resolve = [&](const std::string& p) { return opt.resolve ? opt.resolve(p) : p; };
-  std::string name = fs::path(dir).filename().string();
-  auto add = [&](const std::string& speed, const std::string& what, const std::string& recorded,
-                 const std::string& now, bool pass) {
-    rep.rows.push_back({name, speed, what, recorded, now, pass});
-  };
-  Study study;
-  sim::ModelParams model;
-  json info;
-  try {
-    study = loadStudy(dir + "/study.yaml", resolve);
-    name = study.name;
-    model = sim::loadModelParams(resolve(study.model_file));
-    info = readJson(dir + "/study_info.json");
-  } catch (const std::exception& e) {
-    add("-", "results folder readable", "-", e.what(), false);
-    return rep;
-  }
-  const std::string hash_now = sim::modelHash(model);
-  const std::string hash_then = info.value("model_hash", "");
-  add("-", "model hash unchanged (" + study.model_file + ")", hash_then, hash_now,
-      hash_now == hash_then);
-
-  const bool library = study.speeds.size() > 1;
-  const auto& ac = study.acceptance;
-  auto reproduces = [&](double recorded, double now) {
-    if (!std::isfinite(recorded) && !std::isfinite(now)) return true;
-    return std::abs(now - recorded) <= ac.reproduce_abs + ac.reproduce_rel * std::abs(recorded);
-  };
-
-  struct Item {
-    double speed;
-    std::string sdir, label;
-    json summary;
-    controller::FsmParams params;
-    std::string error;
-    sim::SpeedRun run;
-  };
-  std::vector<double> speeds = study.speeds;
-  if (!opt.speeds.empty()) {
-    speeds.clear();
-    for (double v : opt.speeds) {
-      if (const double* hit = findStudySpeed(study, v))
-        speeds.push_back(*hit);
-      else
-        add(cell(v), "speed is one of the study's", "[" + studySpeedList(study) + "]",
-            "not in the study", false);
-    }
-  }
-  std::vector<Item> items;
-  for (double v : speeds) {
-    Item it;
-    it.speed = v;
-    char b[32];
-    std::snprintf(b, sizeof b, "%.2f", v);
-    it.label = b;
-    it.sdir = library ? dir + "/v_" + it.label : dir;
-    try {
-      it.summary = readJson(it.sdir + "/summary.json");
-      it.params = controller::readFsmParams(it.sdir + "/best_params.yaml");
-    } catch (const std::exception& e) {
-      it.error = e.what();
-    }
-    items.push_back(std::move(it));
-  }
-  if (opt.progress)
-    std::fprintf(stderr, "check %s: re-simulating %zu best set(s) for %.0f s\n", name.c_str(),
-                 items.size(), ac.duration);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int k = 0; k < static_cast<int>(items.size()); ++k) {
-    Item& it = items[k];
-    if (!it.error.empty()) continue;
-    try {
-      it.run = sim::runAtSpeed(model, it.params, it.speed, ac.duration, study.initial, false);
-    } catch (const std::exception& e) {
-      it.error = e.what();
-    }
-  }
-
-  for (Item& it : items) {
-    if (!it.error.empty()) {
-      add(it.label, "best set readable and runnable", "-", it.error, false);
-      continue;
-    }
-    const std::string diff = recordedBestDifference(study, it.summary, it.params);
-    const bool same = diff.empty();
-    add(it.label, "best_params.yaml = recorded best", "-", same ? "identical" : "differs: " + diff,
-        same);
-
-    const sim::GaitMetrics& m = it.run.metrics;
-    const double rms = speedRms(it.run.result.summary, it.speed, study.window);
-    const bool required = it.speed <= ac.no_fall_up_to;
-    add(it.label,
-        "no fall in " + cell(ac.duration) + " s" + (required ? "" : " (not required above " +
-                                                                       cell(ac.no_fall_up_to) + " m/s)"),
-        "-", m.fell ? "fell: " + m.fall_detail : "no fall", !m.fell || !required);
-    auto crit = [&](const std::string& what, double value, bool ok) {
-      add(it.label, what, "-", cell(value), ok && std::isfinite(value));
-    };
-    // Beyond the stated reach a fall is allowed, and only reproduction is checked.
-    if (required || !m.fell) {
-      if (ac.speed_error_max < kInf)
-        crit("speed error <= " + cell(ac.speed_error_max) + " m/s", m.speed_error,
-             m.speed_error <= ac.speed_error_max);
-      if (ac.speed_rms_max < kInf)
-        crit("speed RMS <= " + cell(ac.speed_rms_max) + " m/s", rms, rms <= ac.speed_rms_max);
-      if (ac.pitch_max < kInf)
-        crit("pitch max <= " + cell(ac.pitch_max) + " rad", m.pitch_max, m.pitch_max <= ac.pitch_max);
-      if (ac.pitch_min > -kInf)
-        crit("pitch min >= " + cell(ac.pitch_min) + " rad", m.pitch_min, m.pitch_min >= ac.pitch_min);
-      if (ac.period_min > 0 || ac.period_max < kInf)
-        crit("period in [" + cell(ac.period_min) + ", " + cell(ac.period_max) + "] s", m.mean_period,
-             m.mean_period >= ac.period_min && m.mean_period <= ac.period_max);
-    }
-    // Recorded numbers reproduce.
-    if (it.summary.contains("acceptance_run")) {
-      const json& rec = it.summary["acceptance_run"];
-      const std::pair<const char*, double> now[] = {
-          {"mean_speed", m.mean_speed},       {"speed_rms", rms},
-          {"mean_period", m.mean_period},     {"pitch_min", m.pitch_min},
-          {"pitch_max", m.pitch_max},         {"cost_of_transport", m.cost_of_transport},
-          {"hops", static_cast<double>(m.hops)}, {"duration", m.duration}};
-      for (const auto& [key, value] : now) {
-        const double r = num(rec, key);
-        add(it.label, std::string("reproduces: ") + key, cell(r), cell(value), reproduces(r, value));
-      }
-    }
-    const double rho_rec = num(it.summary, "spectral_radius");
-    const bool want_rho = ac.spectral_radius_max < kInf || std::isfinite(rho_rec);
-    if (opt.stability && want_rho && (required || !m.fell)) {
-      if (opt.progress)
-        std::fprintf(stderr, "check %s: spectral radius at %s m/s\n", name.c_str(), it.label.c_str());
-      const GaitStability g = analyzeGait(model, it.params, it.speed, gaitStabilityOptions(study, false));
-      const double rho = g.spectral_radius();
-      const bool regression = g.method == StabilityMethod::kRegression;
-      if (ac.spectral_radius_max < kInf && !ac.radiusRequiredAt(it.speed)) {
-        add(it.label,
-            "spectral radius bound not required here (acceptance.spectral_radius_except)", "-",
-            g.ok ? (regression ? cell(g.regression.radius_upper) + " (90 % upper bound)" : cell(rho))
-                 : g.failure,
-            true);
-      } else if (ac.spectral_radius_max < kInf) {
-        if (regression) {
-          // The claim is made on the upper end of the bootstrap interval, at
-          // a cycle of the averaged map.
-          add(it.label, "period-one cycle of the averaged map", "-",
-              g.hasCycle(0) ? "yes" : g.noCycleReason(0),
-              g.hasCycle(0));
-          crit("spectral radius, " + std::to_string(static_cast<int>(std::lround(100 * g.regression.confidence))) +
-                   " % upper bound < " + cell(ac.spectral_radius_max),
-               g.ok ? g.regression.radius_upper : NAN,
-               g.ok && g.regression.radius_upper < ac.spectral_radius_max);
-        } else {
-          crit("spectral radius < " + cell(ac.spectral_radius_max), rho,
-               g.ok && rho < ac.spectral_radius_max);
-        }
-      }
-      if (std::isfinite(rho_rec))
-        add(it.label, "reproduces: spectral_radius", cell(rho_rec), g.ok ? cell(rho) : g.failure,
-            g.ok && reproduces(rho_rec, rho));
-      const double upper_rec = num(it.summary, "spectral_radius_upper");
-      if (regression && std::isfinite(upper_rec))
-        add(it.label, "reproduces: spectral_radius_upper", cell(upper_rec),
-            g.ok ? cell(g.regression.radius_upper) : g.failure,
-            g.ok && reproduces(upper_rec, g.regression.radius_upper));
-    }
-  }
-  return rep;
+  FolderCheck fc;
+  fc.name = fs::path(dir).filename().string();
+  if (!readFolder(dir, opt, fc)) return fc.report;
+  const std::vector<double> speeds = checkedSpeeds(opt, fc);
+  for (const CheckedSet& set : runBestSets(dir, speeds, opt, fc)) checkBestSet(set, opt, fc);
+  return fc.report;
 }
 
 }  // namespace hoptune::optimize
