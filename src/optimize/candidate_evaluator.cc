@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <random>
+#include <utility>
 
 #include "optimize/gait_stability.h"
 #include "sim/fsm_source.h"
@@ -17,10 +18,13 @@ namespace hoptune::optimize {
 namespace {
 
 // Constraint units: pitch in 0.1 rad (about 6°), leg angle in 0.1 rad,
-// currents in mA, so that a unit violation means about the same to every
-// algorithm and to the penalty of the unconstrained ones.
+// currents in mA, speeds in 0.1 m/s and the radius in 0.1, so that a unit
+// violation means about the same to every algorithm and to the penalty of
+// the unconstrained ones.
 constexpr double kAngleUnit = 0.1;
 constexpr double kCurrentUnit = 1e-3;
+constexpr double kSpeedUnit = 0.1;
+constexpr double kRadiusUnit = 0.1;
 constexpr double kInf = 1e300;
 // Constraint value of a fallen candidate: larger than any violation a gait
 // that did not fall can reach (the controller declares a fall beyond
@@ -58,6 +62,102 @@ class MonitoredFsm : public sim::InputSource {
   sim::FsmSource fsm_;
   double leg_angle_max_ = 0;
 };
+
+/// Scores `out` as failed for `why` at time `t` [s]: the fall penalty
+/// fall_penalty·(2 − t/duration), so that surviving longer is better, and
+/// every constraint violated.
+void failScenario(const Study& study, const std::string& why, double t, ScenarioScore& out) {
+  out.failed = true;
+  out.reason = why;
+  const double frac = std::clamp(t / study.duration, 0.0, 1.0);
+  out.cost = study.objective.fall_penalty * (2.0 - frac);
+  out.constraints.assign(study.constraints.count(), kFallViolation);
+}
+
+/// Runs `params` in scenario `sc` for the study's duration (stopping at a
+/// fall) and puts the gait's metrics and largest commanded touchdown angle
+/// into `out`. Returns the run.
+sim::RunSummary simulateScenario(const Study& study, const controller::FsmParams& params,
+                                 const Scenario& sc, ScenarioScore& out) {
+  sim::KenkenModel model(sc.model);
+  MonitoredFsm source(params);
+  sim::RunOptions opt;
+  opt.duration = study.duration;
+  opt.initial = sc.initial;
+  opt.record = false;
+  opt.stop_on_fall = true;
+  opt.stop_on_controller_fall = true;
+  sim::RunResult run = sim::runSimulation(model, &source, opt);
+  sim::MetricOptions mo;
+  mo.desired_speed = sc.speed;
+  mo.window = study.window;
+  out.metrics =
+      sim::computeGaitMetrics(run.summary, model.totalMass(), sc.model.simulation.gravity, mo);
+  out.leg_angle_max = source.legAngleMax();
+  return std::move(run.summary);
+}
+
+/// The spectral radius the stability term and constraint charge: of the
+/// apex map at the settled gait, without Newton iterations, or
+/// no_cycle_radius for a gait without a period-one cycle.
+double chargedRadius(const Study& study, const controller::FsmParams& params, const Scenario& sc) {
+  GaitStabilityOptions so;
+  so.accuracy = study.stability.accuracy;
+  so.settle = study.stability.settle;
+  so.epsilon = study.stability.epsilon;
+  so.newton = 0;
+  so.step_study = false;
+  so.check_decay = false;
+  so.initial = sc.initial;
+  const GaitStability g = analyzeGait(sc.model, params, sc.speed, so);
+  return !g.ok || !(g.residual() <= study.stability.residual_max)
+             ? study.stability.no_cycle_radius
+             : g.spectral_radius();
+}
+
+/// The objective terms of a gait that kept hopping for the scored window;
+/// the radius only for the first scenario of a study that uses it.
+Terms objectiveTerms(const Study& study, const controller::FsmParams& params, const Scenario& sc,
+                     const sim::RunSummary& run, const sim::GaitMetrics& m) {
+  const ObjectiveSpec& o = study.objective;
+  Terms t;
+  t.speed_rms = speedRms(run, sc.speed, study.window);
+  t.period = std::abs(m.mean_period - o.period_target);
+  t.apex = std::abs(m.mean_apex_height - o.apex_target);
+  t.pitch = m.pitch_max - m.pitch_min;
+  t.hop_variation = hopVariation(run, study.window);
+  t.cost_of_transport = std::isfinite(m.cost_of_transport) ? m.cost_of_transport : 1e3;
+  t.energy_per_hop = m.supply_energy_per_hop / 1000.0;
+  if (study.evaluatorUsesStability() && sc.member == 0)
+    t.spectral_radius = chargedRadius(study, params, sc);
+  return t;
+}
+
+/// The weighted sum of the terms.
+double weightedCost(const ObjectiveSpec& o, const Terms& t) {
+  return o.speed_error * t.speed_rms + o.period * t.period + o.apex_height * t.apex +
+         o.pitch * t.pitch + o.hop_variation * t.hop_variation +
+         o.cost_of_transport * t.cost_of_transport + o.energy_per_hop * t.energy_per_hop +
+         o.stability * t.spectral_radius;
+}
+
+/// The active constraints' values g (≤ 0: met) of a scored scenario, in
+/// their units; the radius constraint is met by every member but the first.
+std::vector<double> constraintValues(const ConstraintSpec& c, const controller::FsmParams& params,
+                                     const Scenario& sc, const ScenarioScore& s) {
+  std::vector<double> g;
+  if (c.pitch_max < kInf) g.push_back((s.metrics.pitch_max - c.pitch_max) / kAngleUnit);
+  if (c.pitch_min > -kInf) g.push_back((c.pitch_min - s.metrics.pitch_min) / kAngleUnit);
+  if (c.leg_angle_max < kInf) g.push_back((s.leg_angle_max - c.leg_angle_max) / kAngleUnit);
+  if (c.current_max < kInf)
+    g.push_back((std::max({params.i_c, params.i1_max, params.i2_max}) - c.current_max) /
+                kCurrentUnit);
+  if (c.speed_rms_max < kInf) g.push_back((s.terms.speed_rms - c.speed_rms_max) / kSpeedUnit);
+  if (c.spectral_radius_max < kInf)
+    g.push_back(sc.member == 0 ? (s.terms.spectral_radius - c.spectral_radius_max) / kRadiusUnit
+                               : -1.0);
+  return g;
+}
 
 }  // namespace
 
@@ -151,96 +251,40 @@ ScenarioScore CandidateEvaluator::scoreScenario(const controller::FsmParams& par
                                                 const Scenario& sc) const {
   ScenarioScore out;
   out.label = sc.label;
-  const int nc = numConstraints();
-  const auto& o = study_.objective;
-  auto fail = [&](const std::string& why, double t) {
-    out.failed = true;
-    out.reason = why;
-    const double frac = std::clamp(t / study_.duration, 0.0, 1.0);
-    out.cost = o.fall_penalty * (2.0 - frac);
-    out.constraints.assign(nc, kFallViolation);
-  };
   controller::FsmParams params = params_in;
   params.xdot_d = sc.speed;
   try {
     controller::validate(params, "candidate");
   } catch (const std::exception& e) {
-    fail(std::string("invalid parameters: ") + e.what(), 0);
+    failScenario(study_, std::string("invalid parameters: ") + e.what(), 0, out);
     return out;
   }
   try {
-    sim::KenkenModel model(sc.model);
-    MonitoredFsm source(params);
-    sim::RunOptions opt;
-    opt.duration = study_.duration;
-    opt.initial = sc.initial;
-    opt.record = false;
-    opt.stop_on_fall = true;
-    opt.stop_on_controller_fall = true;
-    const sim::RunResult run = sim::runSimulation(model, &source, opt);
-    sim::MetricOptions mo;
-    mo.desired_speed = sc.speed;
-    mo.window = study_.window;
-    out.metrics = sim::computeGaitMetrics(run.summary, model.totalMass(),
-                                          sc.model.simulation.gravity, mo);
-    out.leg_angle_max = source.legAngleMax();
-    if (run.summary.fell()) {
-      fail(std::string(sim::toString(run.summary.end)) + ": " + run.summary.detail,
-           run.summary.duration_simulated);
+    const sim::RunSummary run = simulateScenario(study_, params, sc, out);
+    if (run.fell()) {
+      failScenario(study_, std::string(sim::toString(run.end)) + ": " + run.detail,
+                   run.duration_simulated, out);
       return out;
     }
     if (out.metrics.hops < study_.window) {
-      fail("only " + std::to_string(out.metrics.hops) + " hops, fewer than the scored window of " +
-               std::to_string(study_.window),
-           run.summary.duration_simulated * 0.5);
+      failScenario(study_,
+                   "only " + std::to_string(out.metrics.hops) +
+                       " hops, fewer than the scored window of " + std::to_string(study_.window),
+                   run.duration_simulated * 0.5, out);
       return out;
     }
-    const sim::GaitMetrics& m = out.metrics;
-    Terms& t = out.terms;
-    t.speed_rms = speedRms(run.summary, sc.speed, study_.window);
-    t.period = std::abs(m.mean_period - o.period_target);
-    t.apex = std::abs(m.mean_apex_height - o.apex_target);
-    t.pitch = m.pitch_max - m.pitch_min;
-    t.hop_variation = hopVariation(run.summary, study_.window);
-    t.cost_of_transport = std::isfinite(m.cost_of_transport) ? m.cost_of_transport : 1e3;
-    t.energy_per_hop = m.supply_energy_per_hop / 1000.0;
-    if (study_.evaluatorUsesStability() && sc.member == 0) {
-      GaitStabilityOptions so;
-      so.accuracy = study_.stability.accuracy;
-      so.settle = study_.stability.settle;
-      so.epsilon = study_.stability.epsilon;
-      so.newton = 0;
-      so.step_study = false;
-      so.check_decay = false;
-      so.initial = sc.initial;
-      const GaitStability g = analyzeGait(sc.model, params, sc.speed, so);
-      t.spectral_radius = !g.ok || !(g.residual() <= study_.stability.residual_max)
-                              ? study_.stability.no_cycle_radius
-                              : g.spectral_radius();
-    }
-    out.cost = o.speed_error * t.speed_rms + o.period * t.period + o.apex_height * t.apex +
-               o.pitch * t.pitch + o.hop_variation * t.hop_variation +
-               o.cost_of_transport * t.cost_of_transport +
-               o.energy_per_hop * t.energy_per_hop + o.stability * t.spectral_radius;
+    out.terms = objectiveTerms(study_, params, sc, run, out.metrics);
+    out.cost = weightedCost(study_.objective, out.terms);
     if (!std::isfinite(out.cost)) {
-      fail("non-finite cost (metrics: period " + std::to_string(m.mean_period) + ")",
-           run.summary.duration_simulated);
+      failScenario(study_,
+                   "non-finite cost (metrics: period " + std::to_string(out.metrics.mean_period) +
+                       ")",
+                   run.duration_simulated, out);
       return out;
     }
-    const auto& c = study_.constraints;
-    if (c.pitch_max < kInf) out.constraints.push_back((m.pitch_max - c.pitch_max) / kAngleUnit);
-    if (c.pitch_min > -kInf) out.constraints.push_back((c.pitch_min - m.pitch_min) / kAngleUnit);
-    if (c.leg_angle_max < kInf)
-      out.constraints.push_back((out.leg_angle_max - c.leg_angle_max) / kAngleUnit);
-    if (c.current_max < kInf)
-      out.constraints.push_back(
-          (std::max({params.i_c, params.i1_max, params.i2_max}) - c.current_max) / kCurrentUnit);
-    if (c.speed_rms_max < kInf) out.constraints.push_back((t.speed_rms - c.speed_rms_max) / 0.1);
-    if (c.spectral_radius_max < kInf)
-      out.constraints.push_back(
-          sc.member == 0 ? (t.spectral_radius - c.spectral_radius_max) / 0.1 : -1.0);
+    out.constraints = constraintValues(study_.constraints, params, sc, out);
   } catch (const std::exception& e) {
-    fail(std::string("exception: ") + e.what(), 0);
+    failScenario(study_, std::string("exception: ") + e.what(), 0, out);
   }
   return out;
 }
