@@ -70,6 +70,9 @@ enum class SafetyEvent : std::uint8_t {
   kStranger = 13,      ///< A datagram from another address than the robot's: ignored.
 };
 
+/// The last SafetyEvent code, for readers that map names back to codes.
+inline constexpr SafetyEvent kLastSafetyEvent = SafetyEvent::kStranger;
+
 /// The sensor channel a refusal is about.
 enum class SensorChannel : std::uint8_t { kNone, kT, kX, kZ, kPhi, kQ1, kQ2, kQ3 };
 

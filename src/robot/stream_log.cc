@@ -213,7 +213,7 @@ std::vector<CommandFrame> parseCommandLog(std::string_view text, const std::stri
     }
     if (!phase_known) refuse(source, line, "column phase: '" + std::string(f[3]) + "'");
     bool event_known = false;
-    for (int e = 0; e <= static_cast<int>(SafetyEvent::kDecodeError); ++e) {
+    for (int e = 0; e <= static_cast<int>(kLastSafetyEvent); ++e) {
       if (f[4] == toString(static_cast<SafetyEvent>(e))) {
         c.event = static_cast<std::uint8_t>(e);
         event_known = true;

@@ -1,5 +1,6 @@
 // Recorded streams: sensor and command logs round-trip exactly and refuse
 // malformed lines by line and column.
+#include "robot/safety_monitor.h"
 #include "robot/stream_log.h"
 
 #include <gtest/gtest.h>
@@ -64,6 +65,17 @@ TEST(robot_stream_log, CommandLogRoundTripsExactly) {
   EXPECT_EQ(back[2].status, CommandStatus::kSafe);
   EXPECT_EQ(back[2].phase, 5);
   EXPECT_EQ(back[2].event, 9);
+}
+
+// Every safety event a loop can log reads back, the newest codes included.
+TEST(robot_stream_log, CommandLogReadsEveryEventBack) {
+  std::vector<CommandFrame> commands;
+  for (int e = 0; e <= static_cast<int>(kLastSafetyEvent); ++e)
+    commands.push_back({static_cast<std::uint64_t>(e + 1), 0.0005 * e, {0.0, 0.0},
+                        CommandStatus::kHeld, 4, static_cast<std::uint8_t>(e)});
+  const std::vector<CommandFrame> back = parseCommandLog(commandLogCsv(commands), "cmd.csv");
+  ASSERT_EQ(back.size(), commands.size());
+  for (std::size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i].event, commands[i].event) << i;
 }
 
 TEST(robot_stream_log, MalformedLinesAreNamed) {
