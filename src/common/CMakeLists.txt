@@ -1,8 +1,9 @@
 # hoptune_common: small pieces every layer shares and none owns: exact
 # (shortest round-trip) numbers, checksums, atomic file writes, starting
 # programs without a shell and the one gnuplot runner, table cells and
-# quoting, the JSON number, and the one strict YAML reader of every input
-# file. Standard library, POSIX, nlohmann_json (header-only) and yaml-cpp.
+# quoting, the JSON number, the one strict YAML reader of every input file
+# and the field record of parameter tables. Standard library, POSIX,
+# nlohmann_json (header-only) and yaml-cpp.
 add_library(hoptune_common
   atomic_file.h
   atomic_file.cc
@@ -10,6 +11,8 @@ add_library(hoptune_common
   checksum.cc
   exact_number.h
   exact_number.cc
+  field.h
+  field.cc
   gnuplot.h
   gnuplot.cc
   json_number.h

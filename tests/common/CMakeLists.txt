@@ -18,3 +18,6 @@ hoptune_add_test(common_text_test
 hoptune_add_test(common_yaml_reader_test
   SOURCES yaml_reader_test.cc
   LIBS hoptune_common)
+hoptune_add_test(common_field_test
+  SOURCES field_test.cc
+  LIBS hoptune_common)
