@@ -22,11 +22,21 @@ static_assert(sizeof(FsmParams) == kFsmParamFields.size() * sizeof(double),
 
 namespace {
 
+// The values of a switch, as its messages and the reference write them.
+constexpr const char* kSwitchValues = "{0, 1}";
+
+// "[0, 1] A/rad": the range of `field` as its messages and file comments
+// state it.
 std::string formatRange(const FsmParamField& field) {
-  return "[" + common::formatExact(field.min) + ", " + common::formatExact(field.max) +
-         "] " + field.unit;
+  return common::rangeText(field, common::formatExact);
 }
 
+// The text of a range that another field narrows `field` to, in its unit.
+std::string formatRange(const FsmParamField& field, double min, double max,
+                        common::Ends ends) {
+  return common::intervalText(min, max, ends, common::formatExact) + " " +
+         field.unit;
+}
 
 std::string validKeyList() {
   std::string list;
@@ -141,33 +151,32 @@ bool isSwitch(const FsmParamField& field) {
 }
 
 void validate(const FsmParams& params, const std::string& source) {
-  for (const FsmParamField& field : kFsmParamFields) {
-    const double value = params.*(field.member);
-    // Written so that NaN fails too.
-    if (!(value >= field.min && value <= field.max)) {
-      throwOutOfRange(source, field, value, formatRange(field));
-    }
+  if (const FsmParamField* field =
+          common::firstOutOfRange(kFsmParamFields, params)) {
+    throwOutOfRange(source, *field, params.*(field->member),
+                    formatRange(*field));
   }
   // Leg lengths must be reachable by the ideal four-bar, r ∈ [l, 3 l].
   const double reach_min = minReach(params.link_length);
   const double reach_max = maxReach(params.link_length);
-  const std::string reach_range = "[" + common::formatExact(reach_min) + ", " +
-                                  common::formatExact(reach_max) + "] m";
   for (const char* key : {"r_max", "r_0", "r_ret"}) {
     const FsmParamField& field = *findFsmParamField(key);
     const double value = params.*(field.member);
-    if (!(value >= reach_min && value <= reach_max)) {
-      throwOutOfRange(source, field, value, reach_range,
+    const common::Ends ends = common::Ends::kClosed;
+    if (!common::inInterval(value, reach_min, reach_max, ends)) {
+      throwOutOfRange(source, field, value,
+                      formatRange(field, reach_min, reach_max, ends),
                       "reach [l, 3 l] of the four-bar with link_length l");
     }
   }
   // The low-pass cut-off must lie below the Nyquist frequency.
   const double nyquist = 0.5 / params.sample_period;
-  if (!(params.rate_cutoff_frequency < nyquist)) {
-    const FsmParamField& field = *findFsmParamField("rate_cutoff_frequency");
-    throwOutOfRange(source, field, params.rate_cutoff_frequency,
-                    "[" + common::formatExact(field.min) + ", " +
-                        common::formatExact(nyquist) + ") Hz",
+  const FsmParamField& cutoff = *findFsmParamField("rate_cutoff_frequency");
+  const common::Ends below = common::Ends::kOpenMax;
+  if (!common::inInterval(params.rate_cutoff_frequency, cutoff.min, nyquist,
+                          below)) {
+    throwOutOfRange(source, cutoff, params.rate_cutoff_frequency,
+                    formatRange(cutoff, cutoff.min, nyquist, below),
                     "below the Nyquist frequency 1/(2 sample_period)");
   }
   // Switches of the extensions: exactly 0 (the paper's law) or 1.
@@ -175,7 +184,7 @@ void validate(const FsmParams& params, const std::string& source) {
     if (!isSwitch(field)) continue;
     const double value = params.*(field.member);
     if (!(value == 0.0 || value == 1.0)) {
-      throwOutOfRange(source, field, value, "{0, 1}",
+      throwOutOfRange(source, field, value, kSwitchValues,
                       "a switch: 0 = the paper's law, 1 = the extension");
     }
   }
@@ -224,10 +233,17 @@ void writeFsmParams(const FsmParams& params, const std::string& path) {
 }
 
 const FsmParamField* findFsmParamField(std::string_view key) {
-  for (const FsmParamField& field : kFsmParamFields) {
-    if (key == field.key) return &field;
+  return common::findField(kFsmParamFields, key);
+}
+
+std::vector<common::ReferenceRow> fsmParamsReference() {
+  std::vector<common::ReferenceRow> rows;
+  common::appendReferenceRows(rows, kFsmParamFields, FsmParams{}, "",
+                              common::formatExact);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (isSwitch(kFsmParamFields[i])) rows[i].range = kSwitchValues;
   }
-  return nullptr;
+  return rows;
 }
 
 }  // namespace hoptune::controller

@@ -7,10 +7,11 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <map>
-#include <set>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "common/exact_number.h"
 
 namespace hoptune::controller {
 namespace {
@@ -108,57 +109,45 @@ TEST(controller_fsm_params, BaselineStudyFileLoads) {
   EXPECT_LE(p.i2_max, 0.010);
 }
 
-TEST(controller_fsm_params, DescriptorTableIsConsistent) {
-  std::set<std::string> keys;
-  std::set<std::ptrdiff_t> offsets;
-  const FsmParams p;
-  for (const FsmParamField& field : kFsmParamFields) {
-    EXPECT_TRUE(keys.insert(field.key).second) << "duplicate " << field.key;
-    const auto offset = reinterpret_cast<const char*>(&(p.*(field.member))) -
-                        reinterpret_cast<const char*>(&p);
-    EXPECT_TRUE(offsets.insert(offset).second) << "shared member " << field.key;
-    EXPECT_LT(field.min, field.max) << field.key;
-    EXPECT_GT(std::strlen(field.unit), 0u) << field.key;
-  }
-  EXPECT_EQ(offsets.size() * sizeof(double), sizeof(FsmParams));
+TEST(controller_fsm_params, EveryRecordIsSound) {
+  // min ≤ max, the default in range, keys and members unique, unit and doc
+  // given (common::fieldTableProblems names each problem).
+  EXPECT_EQ(common::fieldTableProblems(kFsmParamFields, FsmParams{},
+                                       common::formatExact),
+            std::vector<std::string>{});
 }
 
-TEST(controller_fsm_params, HeaderDocLinesQuoteTheTableRanges) {
-  // The doc line of each field in fsm_params.h repeats its range; this keeps
-  // the prose and kFsmParamFields from drifting apart.
-  std::ifstream in(sourceDir() + "/src/controller/fsm_params.h");
-  ASSERT_TRUE(in) << "cannot read the header";
-  std::string line, doc;
-  std::map<std::string, std::string> doc_of;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(' ');
-    if (first == std::string::npos) continue;
-    if (line.compare(first, 3, "///") == 0) {
-      doc += line.substr(first + 3);
-    } else if (line.compare(first, 7, "double ") == 0) {
-      const auto end = line.find(' ', first + 7);
-      doc_of[line.substr(first + 7, end - first - 7)] = doc;
-      doc.clear();
-    } else {
-      doc.clear();
-    }
-  }
+TEST(controller_fsm_params, ValidateRefusesJustOutsideEveryRange) {
+  // One ulp beyond each (closed) end: the checked range is exactly the
+  // record's, and the message gives the key, the value and the record's
+  // range text.
   for (const FsmParamField& field : kFsmParamFields) {
-    ASSERT_EQ(doc_of.count(field.key), 1u) << field.key;
-    std::string text = doc_of[field.key];
-    for (std::size_t pos; (pos = text.find("\u2212")) != std::string::npos;) {
-      text.replace(pos, std::strlen("\u2212"), "-");
+    for (const double value : common::nearestOutside(field)) {
+      FsmParams p;
+      p.*(field.member) = value;
+      const std::string message = errorOf([&] { validate(p, "src.yaml"); });
+      const std::string expected =
+          "src.yaml: key '" + std::string(field.key) + "': value " +
+          common::formatExact(value) + " is outside the valid range " +
+          common::rangeText(field, common::formatExact);
+      EXPECT_EQ(message, expected);
     }
-    const auto at = text.find("range [");
-    ASSERT_NE(at, std::string::npos) << field.key << ": no range in doc line";
-    char* end = nullptr;
-    const double low = std::strtod(text.c_str() + at + 7, &end);
-    ASSERT_EQ(*end, ',') << field.key;
-    const double high = std::strtod(end + 1, &end);
-    ASSERT_EQ(*end, ']') << field.key;
-    EXPECT_EQ(low, field.min) << field.key;
-    EXPECT_EQ(high, field.max) << field.key;
   }
+}
+
+TEST(controller_fsm_params, ReferenceRowsComeFromTheRecords) {
+  const std::vector<common::ReferenceRow> rows = fsmParamsReference();
+  ASSERT_EQ(rows.size(), kFsmParamFields.size());
+  EXPECT_EQ(rows[0].key, "k_p");
+  EXPECT_EQ(rows[0].unit, "A/rad");
+  EXPECT_EQ(rows[0].range, "[0, 1]");
+  EXPECT_EQ(rows[0].default_value, "0.05");
+  EXPECT_EQ(rows[0].doc, kFsmParamFields[0].doc);
+  const common::ReferenceRow& period = rows[18];
+  EXPECT_EQ(period.key, "sample_period");
+  // As the file's comments write it.
+  EXPECT_EQ(period.range, "[1.0e-05, 0.01]");
+  EXPECT_EQ(period.default_value, "0.0005");
 }
 
 TEST(controller_fsm_params, ReadsTheValuesWritten) {
