@@ -1,9 +1,7 @@
 #include "sim/model_params.h"
-#include "common/exact_number.h"
 
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -11,121 +9,64 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <type_traits>
 #include <vector>
+
+#include "common/exact_number.h"
 
 namespace hoptune::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// One scalar field of the model file: where it lives, its unit and range.
-struct Field {
-  const char* section;
-  const char* key;
-  const char* unit;
-  double lo, hi;
-  bool lo_open, hi_open;
-};
+/// How the model file writes numbers, in values, ranges and messages.
+constexpr common::NumberFormat kFormat = common::formatExactPlain;
 
-/// Calls `f(field, value_ref)` for every field, in file order. One table
-/// serves reading, writing and validation, so the three cannot disagree.
-template <class P, class F>
-void forEachField(P& p, F&& f) {
-  // body
-  f(Field{"body", "mass", "kg", 0, 100, true, false}, p.body.mass);
-  f(Field{"body", "inertia_about_hip", "kg*m^2", 0, 10, true, false}, p.body.inertia_about_hip);
-  f(Field{"body", "com_x", "m", -0.5, 0.5, false, false}, p.body.com_x);
-  f(Field{"body", "com_z", "m", -0.5, 0.5, false, false}, p.body.com_z);
-  f(Field{"body", "length", "m", 0, 2, true, false}, p.body.length);
-  f(Field{"body", "tail_x", "m", -1, 0, false, false}, p.body.tail_x);
-  // leg links
-  f(Field{"thigh", "mass", "kg", 0, 20, true, false}, p.leg.thigh.mass);
-  f(Field{"thigh", "length", "m", 0, 1, true, false}, p.leg.thigh.length);
-  f(Field{"thigh", "com_fraction", "-", 0, 1, false, false}, p.leg.thigh.com_fraction);
-  f(Field{"shank", "mass", "kg", 0, 20, true, false}, p.leg.shank.mass);
-  f(Field{"shank", "length", "m", 0, 1, true, false}, p.leg.shank.length);
-  f(Field{"shank", "com_fraction", "-", 0, 1, false, false}, p.leg.shank.com_fraction);
-  f(Field{"foot", "mass", "kg", 0, 20, true, false}, p.leg.foot.mass);
-  f(Field{"foot", "length", "m", 0, 1, true, false}, p.leg.foot.length);
-  f(Field{"foot", "com_fraction", "-", 0, 1, false, false}, p.leg.foot.com_fraction);
-  // leg spring and stops
-  f(Field{"leg", "spring_stiffness", "N/m", 0, 1e6, false, false}, p.leg.spring_stiffness);
-  f(Field{"leg", "spring_damping", "N*s/m", 0, 1e4, false, false}, p.leg.spring_damping);
-  f(Field{"leg", "spring_solid_stiffness", "N/m", 0, 1e9, false, false}, p.leg.spring_solid_stiffness);
-  f(Field{"leg", "spring_solid_damping", "N*s/m", 0, 1e5, false, false}, p.leg.spring_solid_damping);
-  f(Field{"leg", "spring_lever", "m", 0, 0.18, true, false}, p.leg.spring_lever);
-  f(Field{"leg", "hip_min", "rad", -2, 0, false, false}, p.leg.hip_min);
-  f(Field{"leg", "hip_max", "rad", 0, 2, false, false}, p.leg.hip_max);
-  f(Field{"leg", "knee_min", "rad", -3, 0, false, false}, p.leg.knee_min);
-  f(Field{"leg", "knee_max", "rad", -3, 0, false, false}, p.leg.knee_max);
-  f(Field{"leg", "ankle_min", "rad", -3.1, 0, false, false}, p.leg.ankle_min);
-  f(Field{"leg", "ankle_max", "rad", -3.1, 0, false, false}, p.leg.ankle_max);
-  f(Field{"leg", "stop_stiffness", "N*m/rad", 0, 1e6, false, false}, p.leg.stop_stiffness);
-  f(Field{"leg", "stop_damping", "N*m*s/rad", 0, 1e4, false, false}, p.leg.stop_damping);
-  // contact
-  f(Field{"contact", "stiffness", "N/m^1.5", 0, 1e9, true, false}, p.contact.stiffness);
-  f(Field{"contact", "dissipation", "s/m", 0, 10, false, false}, p.contact.dissipation);
-  f(Field{"contact", "friction", "-", 0, 3, false, false}, p.contact.friction);
-  f(Field{"contact", "slip_velocity", "m/s", 0, 1, true, false}, p.contact.slip_velocity);
-  f(Field{"contact", "switch_threshold", "N", 0, 200, false, false}, p.contact.switch_threshold);
-  f(Field{"contact", "tangential_stiffness", "N/m", 0, 1e8, true, false},
-    p.contact.tangential_stiffness);
-  f(Field{"contact", "tangential_damping", "N*s/m", 0, 1e5, true, false},
-    p.contact.tangential_damping);
-  // hydraulics
-  auto& h = p.hydraulics;
-  f(Field{"hydraulics", "supply_pressure", "Pa", 0, 40e6, true, false}, h.supply_pressure);
-  f(Field{"hydraulics", "tank_pressure", "Pa", -0.1e6, 5e6, false, false}, h.tank_pressure);
-  f(Field{"hydraulics", "vapour_pressure", "Pa", -0.101325e6, 0, false, false}, h.vapour_pressure);
-  f(Field{"hydraulics", "relief_pressure", "Pa", 0, 50e6, true, false}, h.relief_pressure);
-  f(Field{"hydraulics", "relief_conductance", "m^3/(s*Pa)", 0, 1e-6, true, false}, h.relief_conductance);
-  f(Field{"hydraulics", "bulk_modulus", "Pa", 1e7, 3e9, true, false}, h.bulk_modulus);
-  f(Field{"hydraulics", "air_knee_pressure", "Pa", 0, 5e6, true, false}, h.air_knee_pressure);
-  f(Field{"hydraulics", "rated_current", "A", 0, 1, true, false}, h.rated_current);
-  f(Field{"hydraulics", "valve_frequency", "Hz", 1, 5000, true, false}, h.valve_frequency);
-  f(Field{"hydraulics", "valve_damping", "-", 0, 5, true, false}, h.valve_damping);
-  f(Field{"hydraulics", "rated_flow", "m^3/s", 0, 1e-2, true, false}, h.rated_flow);
-  f(Field{"hydraulics", "rated_drop", "Pa", 0, 40e6, true, false}, h.rated_drop);
-  f(Field{"hydraulics", "flow_regularisation", "Pa", 0, 1e6, true, false}, h.flow_regularisation);
-  f(Field{"hydraulics", "bore_diameter", "m", 0, 0.2, true, false}, h.bore_diameter);
-  f(Field{"hydraulics", "rod_diameter", "m", 0, 0.2, false, true}, h.rod_diameter);
-  f(Field{"hydraulics", "stroke", "m", 0, 1, true, false}, h.stroke);
-  f(Field{"hydraulics", "dead_volume", "m^3", 0, 1e-3, true, false}, h.dead_volume);
-  f(Field{"hydraulics", "internal_leakage", "m^3/(s*Pa)", 0, 1e-9, false, false}, h.internal_leakage);
-  f(Field{"hydraulics", "external_leakage", "m^3/(s*Pa)", 0, 1e-9, false, false}, h.external_leakage);
-  f(Field{"hydraulics", "piston_mass", "kg", 0, 10, false, false}, h.piston_mass);
-  f(Field{"hydraulics", "coulomb_friction", "N", 0, 1000, false, false}, h.coulomb_friction);
-  f(Field{"hydraulics", "viscous_friction", "N*s/m", 0, 1e5, false, false}, h.viscous_friction);
-  f(Field{"hydraulics", "friction_velocity", "m/s", 0, 1, true, false}, h.friction_velocity);
-  f(Field{"hydraulics", "moment_arm", "m", 0, 0.5, true, false}, h.moment_arm);
-  f(Field{"hydraulics", "stroke_margin", "m", 0, 0.1, false, false}, h.stroke_margin);
-  // simulation
-  auto& s = p.simulation;
-  f(Field{"simulation", "gravity", "m/s^2", 0, 30, false, false}, s.gravity);
-  f(Field{"simulation", "accuracy", "-", 1e-12, 1e-1, false, false}, s.accuracy);
-  f(Field{"simulation", "control_period", "s", 0, 0.1, true, false}, s.control_period);
-  f(Field{"simulation", "output_interval", "s", 0, 1, true, false}, s.output_interval);
-  f(Field{"simulation", "fall_hip_height", "m", 0, 1, false, false}, s.fall_hip_height);
-  f(Field{"simulation", "fall_pitch", "rad", 0, 3.2, true, false}, s.fall_pitch);
+/// Calls `f(section, field, value)` for every number of the file, in file
+/// order: `field` its record and `value` a reference into `model`, const
+/// when `model` is. One table serves reading, writing and validation, so the
+/// three cannot disagree.
+template <class Model, class F>
+void forEachField(Model& model, F&& f) {
+  forEachModelSection(model, [&](const char* section, const auto& fields, auto& part) {
+    for (const auto& field : fields) f(section, field, part.*(field.member));
+  });
 }
 
-/// One named choice of the model file: its section, key and valid names.
+/// One named choice of the model file: its section, key, valid names and
+/// meaning.
 struct Choice {
   const char* section;
   const char* key;
   std::vector<std::string> names;  ///< In enum order.
+  const char* doc;
 };
 
-/// Calls `f(choice, index_ref)` for every choice field; `index_ref` is the
-/// enum's underlying value. Written first in its section by toYaml().
-template <class P, class F>
-void forEachChoice(P& p, F&& f) {
-  int friction = static_cast<int>(p.contact.friction_model);
-  f(Choice{"contact", "friction_model", {"regularized", "stiction"}}, friction);
-  p.contact.friction_model = static_cast<FrictionModel>(friction);
-  int scheme = static_cast<int>(p.simulation.integrator);
-  f(Choice{"simulation", "integrator", {"rkm", "sampled"}}, scheme);
-  p.simulation.integrator = static_cast<IntegratorScheme>(scheme);
+/// Calls `f(choice, value)` for every choice field; `value` is a reference
+/// to the enum in `model`, const when `model` is. Written first in its
+/// section by toYaml().
+template <class Model, class F>
+void forEachChoice(Model& model, F&& f) {
+  f(Choice{"contact",
+           "friction_model",
+           {"regularized", "stiction"},
+           "How the toe's tangential force is modelled: regularized (Coulomb's law smoothed "
+           "over slip_velocity) or stiction (an elastic anchor that holds a stuck toe)."},
+    model.contact.friction_model);
+  f(Choice{"simulation",
+           "integrator",
+           {"rkm", "sampled"},
+           "Integration scheme: rkm (Simbody's Runge–Kutta–Merson, the reference) or sampled "
+           "(the project's embedded Runge–Kutta from controller sample to controller sample; "
+           "docs/simulation.md)."},
+    model.simulation.integrator);
+}
+
+/// The position of a choice's value in Choice::names.
+template <class Enum>
+std::size_t index(Enum value) {
+  return static_cast<std::size_t>(value);
 }
 
 std::string choiceList(const Choice& c) {
@@ -134,22 +75,22 @@ std::string choiceList(const Choice& c) {
   return list;
 }
 
-std::string rangeText(const Field& f) {
-  std::ostringstream os;
-  os << (f.lo_open ? "(" : "[") << f.lo << ", " << f.hi << (f.hi_open ? ")" : "]")
-     << " " << f.unit;
-  return os.str();
-}
-
-bool inRange(const Field& f, double v) {
-  if (!std::isfinite(v)) return false;
-  if (f.lo_open ? v <= f.lo : v < f.lo) return false;
-  if (f.hi_open ? v >= f.hi : v > f.hi) return false;
-  return true;
+template <class Struct>
+std::string rangeText(const common::Field<Struct>& field) {
+  return common::rangeText(field, kFormat);
 }
 
 [[noreturn]] void fail(const std::string& origin, const std::string& what) {
   throw ModelParamError(origin + ": " + what);
+}
+
+// Refuses `value` of `section`.`field` unless it lies in the field's range.
+template <class Struct>
+void checkRange(const std::string& origin, const char* section, const common::Field<Struct>& field,
+                double value) {
+  if (!common::inRange(field, value))
+    fail(origin, std::string("key '") + section + "." + field.key + "' = " + kFormat(value) +
+                     " is outside the valid range " + rangeText(field));
 }
 
 void checkRules(const ModelParams& p, const std::string& origin) {
@@ -205,10 +146,8 @@ double HydraulicParams::flowGain() const {
 }
 
 void validate(const ModelParams& params, const std::string& origin) {
-  forEachField(const_cast<ModelParams&>(params), [&](const Field& f, double& v) {
-    if (!inRange(f, v))
-      fail(origin, std::string("key '") + f.section + "." + f.key + "' = " + common::formatExactPlain(v) +
-                       " is outside the valid range " + rangeText(f));
+  forEachField(params, [&](const char* section, const auto& field, double value) {
+    checkRange(origin, section, field, value);
   });
   checkRules(params, origin);
 }
@@ -224,8 +163,9 @@ ModelParams parseModelParams(const std::string& yaml_text, const std::string& or
 
   ModelParams p;
   std::map<std::string, std::set<std::string>> known;
-  forEachField(p, [&](const Field& f, double&) { known[f.section].insert(f.key); });
-  forEachChoice(p, [&](const Choice& c, int&) { known[c.section].insert(c.key); });
+  forEachField(
+      p, [&](const char* section, const auto& field, double) { known[section].insert(field.key); });
+  forEachChoice(p, [&](const Choice& c, auto) { known[c.section].insert(c.key); });
 
   for (const auto& sec : root) {
     const auto name = sec.first.as<std::string>();
@@ -246,7 +186,7 @@ ModelParams parseModelParams(const std::string& yaml_text, const std::string& or
     }
   }
 
-  forEachChoice(p, [&](const Choice& c, int& index) {
+  forEachChoice(p, [&](const Choice& c, auto& value) {
     const std::string full = std::string(c.section) + "." + c.key;
     const YAML::Node sec = root[c.section];
     if (!sec || !sec[c.key])
@@ -255,29 +195,27 @@ ModelParams parseModelParams(const std::string& yaml_text, const std::string& or
     const std::string name = node.IsScalar() ? node.Scalar() : std::string("<not a name>");
     for (std::size_t i = 0; i < c.names.size(); ++i)
       if (c.names[i] == name) {
-        index = static_cast<int>(i);
+        value = static_cast<std::remove_reference_t<decltype(value)>>(i);
         return;
       }
     fail(origin, "key '" + full + "' = '" + name + "' is not one of: " + choiceList(c));
   });
 
-  forEachField(p, [&](const Field& f, double& v) {
-    const std::string full = std::string(f.section) + "." + f.key;
-    const YAML::Node sec = root[f.section];
-    if (!sec || !sec[f.key])
-      fail(origin, "missing key '" + full + "' (valid range " + rangeText(f) + ")");
-    const YAML::Node node = sec[f.key];
+  forEachField(p, [&](const char* section, const auto& field, double& value) {
+    const std::string full = std::string(section) + "." + field.key;
+    const YAML::Node sec = root[section];
+    if (!sec || !sec[field.key])
+      fail(origin, "missing key '" + full + "' (valid range " + rangeText(field) + ")");
+    const YAML::Node node = sec[field.key];
     if (!node.IsScalar())
-      fail(origin, "key '" + full + "' must be a number, valid range " + rangeText(f));
+      fail(origin, "key '" + full + "' must be a number, valid range " + rangeText(field));
     try {
-      v = node.as<double>();
+      value = node.as<double>();
     } catch (const YAML::Exception&) {
-      fail(origin, "key '" + full + "' = '" + node.Scalar() +
-                       "' is not a number (valid range " + rangeText(f) + ")");
+      fail(origin, "key '" + full + "' = '" + node.Scalar() + "' is not a number (valid range " +
+                       rangeText(field) + ")");
     }
-    if (!inRange(f, v))
-      fail(origin, "key '" + full + "' = " + common::formatExactPlain(v) + " is outside the valid range " +
-                       rangeText(f));
+    checkRange(origin, section, field, value);
   });
   checkRules(p, origin);
   return p;
@@ -293,17 +231,16 @@ ModelParams loadModelParams(const std::string& path) {
 
 std::string toYaml(const ModelParams& params) {
   std::ostringstream os;
-  std::string section;
-  ModelParams copy = params;
-  forEachField(copy, [&](const Field& f, double& v) {
-    if (section != f.section) {
-      section = f.section;
-      os << section << ":\n";
-      forEachChoice(copy, [&](const Choice& c, int& index) {
-        if (section == c.section) os << "  " << c.key << ": " << c.names.at(index) << "\n";
+  std::string current;
+  forEachField(params, [&](const char* section, const auto& field, double value) {
+    if (current != section) {
+      current = section;
+      os << current << ":\n";
+      forEachChoice(params, [&](const Choice& c, auto choice) {
+        if (current == c.section) os << "  " << c.key << ": " << c.names.at(index(choice)) << "\n";
       });
     }
-    os << "  " << f.key << ": " << common::formatExactPlain(v) << "  # " << f.unit << "\n";
+    os << "  " << field.key << ": " << kFormat(value) << "  # " << field.unit << "\n";
   });
   return os.str();
 }
@@ -330,19 +267,34 @@ std::string modelHash(const ModelParams& params) {
 
 std::vector<std::string> modelFieldNames() {
   std::vector<std::string> names;
-  ModelParams p;
-  forEachField(p, [&](const Field& f, double&) {
-    names.push_back(std::string(f.section) + "." + f.key);
+  const ModelParams defaults;
+  forEachField(defaults, [&](const char* section, const auto& field, double) {
+    names.push_back(std::string(section) + "." + field.key);
   });
   return names;
 }
 
 double* findModelField(ModelParams& params, const std::string& name) {
   double* found = nullptr;
-  forEachField(params, [&](const Field& f, double& v) {
-    if (!found && name == std::string(f.section) + "." + f.key) found = &v;
+  forEachField(params, [&](const char* section, const auto& field, double& value) {
+    if (!found && name == std::string(section) + "." + field.key) found = &value;
   });
   return found;
+}
+
+std::vector<common::ReferenceRow> modelParamsReference() {
+  const ModelParams defaults;
+  std::vector<common::ReferenceRow> rows;
+  forEachModelSection(defaults, [&](const char* section, const auto& fields, const auto& part) {
+    forEachChoice(defaults, [&](const Choice& c, auto choice) {
+      if (std::string_view(section) == c.section) {
+        rows.push_back({std::string(c.section) + "." + c.key, "-", "one of: " + choiceList(c),
+                        c.names.at(index(choice)), c.doc});
+      }
+    });
+    common::appendReferenceRows(rows, fields, part, std::string(section) + ".", kFormat);
+  });
+  return rows;
 }
 
 }  // namespace hoptune::sim

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/exact_number.h"
 #include "test_util.h"
 
 namespace hoptune::sim {
@@ -115,6 +116,71 @@ TEST(ModelParamsTest, ToYamlParseRoundTripIsExact) {
   EXPECT_EQ(q.hydraulics.internal_leakage, p.hydraulics.internal_leakage);
   EXPECT_EQ(q.simulation.accuracy, p.simulation.accuracy);
   EXPECT_EQ(toYaml(q), toYaml(p));
+}
+
+TEST(ModelParamsTest, EveryRecordIsSound) {
+  // Per section: min ≤ max (no empty open range), the default in range,
+  // keys and members unique, unit and doc given.
+  const ModelParams defaults;
+  int sections = 0;
+  forEachModelSection(defaults, [&](const char* section, const auto& fields, const auto& part) {
+    ++sections;
+    EXPECT_EQ(common::fieldTableProblems(fields, part, common::formatExactPlain),
+              std::vector<std::string>{})
+        << section;
+  });
+  EXPECT_EQ(sections, 8);
+}
+
+TEST(ModelParamsTest, ValidateRefusesJustOutsideEveryRange) {
+  // At an open end the end itself, at a closed end one ulp beyond it: the
+  // checked range is exactly the record's, and the message gives the key,
+  // the value and the record's range text.
+  const ModelParams defaults;
+  forEachModelSection(defaults, [&](const char* section, const auto& fields, const auto&) {
+    for (const auto& field : fields) {
+      const std::string name = std::string(section) + "." + field.key;
+      for (const double value : common::nearestOutside(field)) {
+        ModelParams p;
+        *findModelField(p, name) = value;
+        try {
+          validate(p, "model.yaml");
+          ADD_FAILURE() << name << " = " << value << " accepted";
+        } catch (const ModelParamError& e) {
+          EXPECT_EQ(std::string(e.what()),
+                    "model.yaml: key '" + name + "' = " + common::formatExactPlain(value) +
+                        " is outside the valid range " +
+                        common::rangeText(field, common::formatExactPlain));
+        }
+      }
+    }
+  });
+}
+
+TEST(ModelParamsTest, ReferenceListsEveryKeyInFileOrder) {
+  // The choices first in their section, as toYaml() writes them.
+  const std::vector<common::ReferenceRow> rows = modelParamsReference();
+  std::vector<std::string> keys;
+  for (const common::ReferenceRow& row : rows) keys.push_back(row.key);
+  std::vector<std::string> want;
+  std::string section;
+  for (const std::string& l : lines(kDefaultsYaml)) {
+    if (!l.empty() && l[0] != ' ') {
+      section = l.substr(0, l.size() - 1);
+    } else {
+      want.push_back(section + "." + l.substr(2, l.find(':') - 2));
+    }
+  }
+  ASSERT_EQ(keys, want);
+  const common::ReferenceRow& friction = rows[28];
+  EXPECT_EQ(friction.key, "contact.friction_model");
+  EXPECT_EQ(friction.range, "one of: regularized, stiction");
+  EXPECT_EQ(friction.default_value, "stiction");
+  const common::ReferenceRow& supply = rows[36];
+  EXPECT_EQ(supply.key, "hydraulics.supply_pressure");
+  EXPECT_EQ(supply.unit, "Pa");
+  EXPECT_EQ(supply.range, "(0, 40000000]");
+  EXPECT_EQ(supply.default_value, "14000000");
 }
 
 TEST(ModelParamsTest, RejectsUnknownKeyNamingFileKeyAndValidKeys) {
