@@ -15,14 +15,12 @@ static_assert(sizeof(HardwareLimits) == kHardwareLimitFields.size() * sizeof(dou
 namespace {
 
 const controller::FsmParamField& paramField(std::string_view key) {
-  for (const controller::FsmParamField& field : controller::kFsmParamFields) {
-    if (key == field.key) return field;
-  }
+  if (const controller::FsmParamField* field = controller::findFsmParamField(key)) return *field;
   throw controller::ParamError("internal: no FsmParams field '" + std::string(key) + "'");
 }
 
 std::string range(double low, double high, const char* unit) {
-  return "[" + common::formatExact(low) + ", " + common::formatExact(high) + "] " + unit;
+  return common::intervalText(low, high, common::Ends::kClosed, common::formatExact) + " " + unit;
 }
 
 // Refuses the limit `key` of `source` with the reason `why`.
@@ -32,15 +30,18 @@ std::string range(double low, double high, const char* unit) {
                    why);
 }
 
-// Refuses the parameter `key` unless low ≤ value ≤ high (NaN fails).
-void requireParam(const std::string& source, const controller::FsmParams& params, const char* key, double low,
-                  double high, const std::string& limit) {
+// Refuses the parameter `key` unless it lies in the hardware range from low
+// to high with `ends` (NaN fails); `limit` says where the range comes from.
+void requireParam(const std::string& source, const controller::FsmParams& params, const char* key,
+                  double low, double high, const std::string& limit,
+                  common::Ends ends = common::Ends::kClosed) {
   const controller::FsmParamField& field = paramField(key);
   const double value = params.*(field.member);
-  if (value >= low && value <= high) return;
-  throw controller::ParamError(source + ": field '" + key + "': value " + common::formatExact(value) +
-                   " is outside the hardware range " + range(low, high, field.unit) + " (" + limit +
-                   ")");
+  if (common::inInterval(value, low, high, ends)) return;
+  throw controller::ParamError(source + ": field '" + key + "': value " +
+                               common::formatExact(value) + " is outside the hardware range " +
+                               common::intervalText(low, high, ends, common::formatExact) + " " +
+                               field.unit + " (" + limit + ")");
 }
 
 }  // namespace
@@ -54,8 +55,9 @@ void validateLimits(const HardwareLimits& limits, const std::string& source) {
                   "hoptune export)");
     }
   }
-  if (!(limits.current_max > 0.0 && limits.current_max <= 1.0)) {
-    refuseLimit(source, "current_max", limits.current_max, "is outside (0, 1] A");
+  if (const HardwareLimitField* field = common::firstOutOfRange(kHardwareLimitFields, limits)) {
+    refuseLimit(source, field->key, limits.*(field->member),
+                "is outside " + common::rangeText(*field, common::formatExact));
   }
   const struct {
     const char* low_key;
@@ -77,19 +79,6 @@ void validateLimits(const HardwareLimits& limits, const std::string& source) {
                   "is not below " + std::string(pair.high_key) + " = " + common::formatExact(pair.high));
     }
   }
-  for (const char* key :
-       {"leg_length_min", "position_gain_max", "rate_gain_max", "speed_gain_max", "loop_period",
-        "rate_cutoff_min", "fall_z_min_floor", "fall_phi_max_ceiling", "x_abs_max", "phi_abs_max",
-        "linear_rate_max", "pitch_rate_max", "joint_rate_max"}) {
-    for (const HardwareLimitField& field : kHardwareLimitFields) {
-      if (std::string_view(field.key) != key) continue;
-      const double value = limits.*(field.member);
-      if (!(value > 0.0)) refuseLimit(source, field.key, value, "must be positive");
-    }
-  }
-  if (!(limits.joint_margin >= 0.0)) {
-    refuseLimit(source, "joint_margin", limits.joint_margin, "must not be negative");
-  }
   const double nyquist = 0.5 / limits.loop_period;
   if (!(limits.rate_cutoff_max < nyquist)) {
     refuseLimit(
@@ -106,13 +95,8 @@ void validateForHardware(const controller::FsmParams& params, const HardwareLimi
   // Current limits: the FSM saturates to i1_max, i2_max, which the valves
   // must be rated for; the EXTEND thrust i_c passes through that saturation.
   for (const char* key : {"i1_max", "i2_max"}) {
-    const controller::FsmParamField& field = paramField(key);
-    const double value = params.*(field.member);
-    if (!(value > 0.0 && value <= l.current_max)) {
-      throw controller::ParamError(source + ": field '" + key + "': value " + common::formatExact(value) +
-                       " is outside the hardware range (0, " + common::formatExact(l.current_max) +
-                       "] A (limit current_max; zero would disable the valve)");
-    }
+    requireParam(source, params, key, 0.0, l.current_max,
+                 "limit current_max; zero would disable the valve", common::Ends::kOpenMin);
   }
   requireParam(source, params, "i_c", 0.0, params.i2_max, "at most i2_max");
   // Leg lengths within what the knee stops allow.
@@ -134,12 +118,12 @@ void validateForHardware(const controller::FsmParams& params, const HardwareLimi
       const bool reachable = q && q->q1 >= l.hip_min && q->q1 <= l.hip_max &&
                              q->q2 >= l.knee_min - 1e-9 && q->q2 <= l.knee_max + 1e-9;
       if (!reachable) {
-        throw controller::ParamError(source + ": leg angle range [" + common::formatExact(l.leg_angle_min) + ", " +
-                         common::formatExact(l.leg_angle_max) + "] rad at leg length " + common::formatExact(r) +
-                         " m is not reachable within the hip stops " +
-                         range(l.hip_min, l.hip_max, "rad") + " and knee stops " +
-                         range(l.knee_min, l.knee_max, "rad") + " with link_length " +
-                         common::formatExact(params.link_length) + " m");
+        throw controller::ParamError(
+            source + ": leg angle range " + range(l.leg_angle_min, l.leg_angle_max, "rad") +
+            " at leg length " + common::formatExact(r) +
+            " m is not reachable within the hip stops " + range(l.hip_min, l.hip_max, "rad") +
+            " and knee stops " + range(l.knee_min, l.knee_max, "rad") + " with link_length " +
+            common::formatExact(params.link_length) + " m");
       }
     }
   }
@@ -159,6 +143,13 @@ void validateForHardware(const controller::FsmParams& params, const HardwareLimi
                "limit fall_z_min_floor");
   requireParam(source, params, "fall_phi_max", paramField("fall_phi_max").min,
                l.fall_phi_max_ceiling, "limit fall_phi_max_ceiling");
+}
+
+std::vector<common::ReferenceRow> hardwareLimitsReference() {
+  std::vector<common::ReferenceRow> rows;
+  common::appendReferenceRows(rows, kHardwareLimitFields, HardwareLimits{}, "",
+                              common::formatExact);
+  return rows;
 }
 
 }  // namespace hoptune::robot

@@ -113,6 +113,30 @@ void readSection(const YAML::Node& node, const std::string& section, const Field
   }
 }
 
+// validateForHardware(), its refusal raised as a HardwareFileError.
+void validateHardwareFile(const HardwareParams& hw, const std::string& source) {
+  try {
+    validateForHardware(hw.params, hw.limits, source);
+  } catch (const HardwareFileError&) {
+    throw;
+  } catch (const controller::ParamError& e) {
+    throw HardwareFileError(e.what());
+  }
+}
+
+// Appends the section `section` whose fields are given by `fields`: one
+// line `  key: {value: <exact number>, unit: "<unit>"}` per field.
+template <typename Struct, typename Fields>
+void writeSection(std::string& text, const char* section, const Fields& fields,
+                  const Struct& values) {
+  text += std::string(section) + ":\n";
+  for (const auto& field : fields) {
+    text += std::string("  ") + field.key +
+            ": {value: " + common::formatExact(values.*(field.member)) +
+            ", unit: " + common::yamlQuoted(field.unit) + "}\n";
+  }
+}
+
 std::string readString(const YAML::Node& node, const std::string& key, const std::string& source) {
   if (!node.IsScalar()) {
     refuse(source, "field '" + key + "': expected a string, found " + describe(node));
@@ -201,13 +225,7 @@ HardwareParams fromRoot(const YAML::Node& root, std::string_view text, const std
   hw.git_revision = readString(root["git_revision"], "git_revision", source);
   readSection(root["limits"], "limits", kHardwareLimitFields, hw.limits, source);
   readSection(root["params"], "params", controller::kFsmParamFields, hw.params, source);
-  try {
-    validateForHardware(hw.params, hw.limits, source);
-  } catch (const HardwareFileError&) {
-    throw;
-  } catch (const controller::ParamError& e) {
-    throw HardwareFileError(e.what());
-  }
+  validateHardwareFile(hw, source);
   return hw;
 }
 
@@ -232,13 +250,7 @@ std::string hardwareParamsToText(const HardwareParams& hw) {
   checkMetadata("model_hash", hw.model_hash, source);
   checkMetadata("source_study", hw.source_study, source);
   checkMetadata("git_revision", hw.git_revision, source);
-  try {
-    validateForHardware(hw.params, hw.limits, source);
-  } catch (const HardwareFileError&) {
-    throw;
-  } catch (const controller::ParamError& e) {
-    throw HardwareFileError(e.what());
-  }
+  validateHardwareFile(hw, source);
 
   std::string text =
       "# hoptune hardware parameter file for the Kenken FSM controller\n"
@@ -251,16 +263,8 @@ std::string hardwareParamsToText(const HardwareParams& hw) {
   text += "model_hash: " + common::yamlQuoted(hw.model_hash) + "\n";
   text += "source_study: " + common::yamlQuoted(hw.source_study) + "\n";
   text += "git_revision: " + common::yamlQuoted(hw.git_revision) + "\n";
-  text += "limits:\n";
-  for (const HardwareLimitField& field : kHardwareLimitFields) {
-    text += std::string("  ") + field.key + ": {value: " + common::formatExact(hw.limits.*(field.member)) +
-            ", unit: " + common::yamlQuoted(field.unit) + "}\n";
-  }
-  text += "params:\n";
-  for (const controller::FsmParamField& field : controller::kFsmParamFields) {
-    text += std::string("  ") + field.key + ": {value: " + common::formatExact(hw.params.*(field.member)) +
-            ", unit: " + common::yamlQuoted(field.unit) + "}\n";
-  }
+  writeSection(text, "limits", kHardwareLimitFields, hw.limits);
+  writeSection(text, "params", controller::kFsmParamFields, hw.params);
   text += std::string(kChecksumKey) + common::yamlQuoted(hardwareChecksum(text)) + "\n";
   return text;
 }

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "common/exact_number.h"
 #include "hardware_test_data.h"
 
 namespace hoptune::robot {
@@ -135,6 +137,49 @@ TEST(robot_hardware_limits, InconsistentLimitsAreRefused) {
   l = kenkenLimits();
   l.joint_rate_max = -1.0;
   expectContains(refusal(baselineParams(), l), "'joint_rate_max'");
+}
+
+TEST(robot_hardware_limits, EveryRecordIsSound) {
+  // The limits from the model are NaN until `hoptune export` fills them in,
+  // so the defaults are checked filled in with Kenken's.
+  EXPECT_EQ(common::fieldTableProblems(kHardwareLimitFields, kenkenLimits(), common::formatExact),
+            std::vector<std::string>{});
+  // Those are the only defaults without a value.
+  const HardwareLimits defaults;
+  int from_model = 0;
+  for (const HardwareLimitField& f : kHardwareLimitFields)
+    from_model += std::isnan(defaults.*(f.member));
+  EXPECT_EQ(from_model, 9);
+}
+
+TEST(robot_hardware_limits, ValidateLimitsRefusesJustOutsideEveryFiniteEnd) {
+  // At an open end the end itself, at a closed end one ulp beyond it; an
+  // unbounded end only refuses the infinities, which the finite check names.
+  int refused = 0;
+  for (const HardwareLimitField& f : kHardwareLimitFields) {
+    for (const double value : common::nearestOutside(f)) {
+      if (std::isinf(value)) continue;
+      ++refused;
+      HardwareLimits l = kenkenLimits();
+      l.*(f.member) = value;
+      EXPECT_EQ(refusal(baselineParams(), l),
+                "set.yaml: hardware limit '" + std::string(f.key) + "': value " +
+                    common::formatExact(value) + " is outside " +
+                    common::rangeText(f, common::formatExact));
+    }
+  }
+  EXPECT_EQ(refused, 16);  // current_max at both ends, the lower end of 14 more
+}
+
+TEST(robot_hardware_limits, ReferenceShowsTheLimitsFromTheModelWithoutDefault) {
+  const std::vector<common::ReferenceRow> rows = hardwareLimitsReference();
+  ASSERT_EQ(rows.size(), kHardwareLimitFields.size());
+  EXPECT_EQ(rows[0].key, "current_max");
+  EXPECT_EQ(rows[0].range, "(0, 1]");
+  EXPECT_EQ(rows[0].default_value, "–");
+  EXPECT_EQ(rows[14].key, "loop_period");
+  EXPECT_EQ(rows[14].range, "(0, inf)");
+  EXPECT_EQ(rows[14].default_value, "0.0005");
 }
 
 TEST(robot_hardware_limits, FsmRangesAreCheckedFirst) {
