@@ -9,6 +9,7 @@ add_executable(hoptune
   hoptune/study_command.cc
   hoptune/check_command.cc
   hoptune/compare_command.cc
+  hoptune/params_command.cc
 )
 hoptune_target_defaults(hoptune)
 target_include_directories(hoptune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -20,6 +20,7 @@ void addPoincareCommand(CLI::App& app, int& exit_code);
 void addStudyCommand(CLI::App& app, int& exit_code);
 void addCheckCommand(CLI::App& app, int& exit_code);
 void addCompareCommand(CLI::App& app, int& exit_code);
+void addParamsCommand(CLI::App& app, int& exit_code);
 
 /// The default model file, relative to the repository root.
 inline constexpr const char* kDefaultModel = "studies/models/kenken.yaml";

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   hoptune::app::addStudyCommand(app, exit_code);
   hoptune::app::addCheckCommand(app, exit_code);
   hoptune::app::addCompareCommand(app, exit_code);
+  hoptune::app::addParamsCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

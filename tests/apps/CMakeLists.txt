@@ -70,3 +70,8 @@ hoptune_add_test(apps_simulate_outputs_cli_test
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_simulate_outputs_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_simulate_outputs_cli_test hoptune)
+
+# docs/parameters.md must be what `hoptune params --markdown` prints from the
+# field records; after a record changes, regenerate it with that command.
+add_test(NAME apps_parameters_doc
+  COMMAND hoptune params --markdown --check ${PROJECT_SOURCE_DIR}/docs/parameters.md)
