@@ -9,7 +9,11 @@ PACKAGES=(
   libomp-dev libgtest-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   gnuplot-nox
+  chromium
 )
+# `.ci/deps.sh --fuzz` also installs what tools/fuzz.sh needs: Debian's clang
+# and its libFuzzer runtime.
+if [ "${1:-}" = "--fuzz" ]; then PACKAGES+=(clang libclang-rt-14-dev); fi
 
 # Simbody is built in Release from Debian's own source package (.ci/simbody.sh),
 # which needs a deb-src entry for the archive the machine already uses.

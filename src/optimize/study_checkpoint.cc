@@ -16,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr char kFormat[] = "hoptune-checkpoint-1";
+constexpr char kFormat[] = "hoptune-checkpoint-2";
 
 /// Σ max(g, 0)², the quadratic penalty of the constraint values `g`.
 double penalty(const std::vector<double>& g) {
@@ -137,8 +137,12 @@ std::string checkpointHash(const Study& study) {
   return common::toHex64(common::fnv1a64(evaluated));
 }
 
-StudyCheckpoint::StudyCheckpoint(std::string path, std::string study_hash)
-    : path_(std::move(path)), hash_(std::move(study_hash)) {}
+StudyCheckpoint::StudyCheckpoint(std::string path, std::string study_hash,
+                                 std::string model_file, std::string model_hash)
+    : path_(std::move(path)),
+      hash_(std::move(study_hash)),
+      model_file_(std::move(model_file)),
+      model_hash_(std::move(model_hash)) {}
 
 void StudyCheckpoint::load() {
   std::ifstream in(path_);
@@ -156,14 +160,32 @@ void StudyCheckpoint::load() {
     throw StudyError(path_ + ": the checkpoint belongs to a different version of the study "
                      "(hash " + j.value("study_hash", "") + ", this study " + hash_ +
                      "); run with --fresh to start over");
-  for (const auto& [speed_key, list] : j.at("speeds").items())
-    for (const auto& e : list) add(speed_key, fromJson(e));
+  // The study's hash names the model file, not its contents: an edited
+  // model would otherwise reuse evaluations of the old one.
+  const std::string model_hash = j.value("model_hash", "");
+  if (model_hash != model_hash_)
+    throw StudyError(path_ + ": the model " + model_file_ + " changed since the checkpoint (its "
+                     "contents hash to " + model_hash_ + ", the checkpoint's evaluations were "
+                     "made with " + (model_hash.empty() ? "an unrecorded model" : model_hash) +
+                     "); run with --fresh to start over");
+  // Read everything before keeping anything, so that a refused file adds
+  // nothing.
+  std::vector<std::pair<std::string, EvaluationRecord>> read;
+  try {
+    for (const auto& [speed_key, list] : j.at("speeds").items())
+      for (const auto& e : list) read.emplace_back(speed_key, fromJson(e));
+  } catch (const json::exception& e) {
+    throw StudyError(path_ + ": the checkpoint is damaged (" + e.what() +
+                     "); run with --fresh to start over");
+  }
+  for (const auto& [speed_key, record] : read) add(speed_key, record);
 }
 
 void StudyCheckpoint::save() const {
   json j;
   j["format"] = kFormat;
   j["study_hash"] = hash_;
+  j["model_hash"] = model_hash_;
   j["speeds"] = json::object();
   for (const auto& [speed_key, m] : cache_) {
     json list = json::array();

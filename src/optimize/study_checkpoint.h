@@ -6,8 +6,9 @@
 /// it already evaluated from the file instead of simulating it again
 /// (study_runner.h describes the replay).
 ///
-/// The file is JSON: {"format": "hoptune-checkpoint-1", "study_hash": <16 hex
-/// digits of checkpointHash()>, "speeds": {"<speed %.4f>": [record, ...]}},
+/// The file is JSON: {"format": "hoptune-checkpoint-2", "study_hash": <16 hex
+/// digits of checkpointHash()>, "model_hash": <sim::modelHash of the model
+/// file's contents>, "speeds": {"<speed %.4f>": [record, ...]}},
 /// each speed's records sorted by candidate key, so that the same
 /// evaluations always give the same bytes. It is rewritten atomically
 /// (temporary file, then rename), so that a run killed at any moment leaves
@@ -62,12 +63,16 @@ std::string checkpointHash(const Study& study);
 class StudyCheckpoint {
  public:
   /// A checkpoint at `path` for the study whose checkpointHash() is
-  /// `study_hash`; empty until load() or add().
-  StudyCheckpoint(std::string path, std::string study_hash);
+  /// `study_hash`, simulated with the model file `model_file` whose contents
+  /// hash (sim::modelHash) to `model_hash`; empty until load() or add().
+  StudyCheckpoint(std::string path, std::string study_hash, std::string model_file,
+                  std::string model_hash);
 
   /// Reads the file. Throws StudyError, naming the file and how to start
-  /// over (--fresh), when it is missing, not JSON, of another format, or of
-  /// a study with another hash.
+  /// over (--fresh), when it is missing, not JSON, of another format, of a
+  /// study with another hash, of a model whose contents hash differently
+  /// (the model file was edited since the evaluations were made), or
+  /// damaged inside valid JSON.
   void load();
   /// Writes every evaluation to the file, atomically.
   void save() const;
@@ -85,6 +90,8 @@ class StudyCheckpoint {
  private:
   std::string path_;
   std::string hash_;
+  std::string model_file_;
+  std::string model_hash_;
   std::map<std::string, std::map<std::string, EvaluationRecord>> cache_;
 };
 

@@ -390,7 +390,8 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
                controller::readFsmParams(resolve(study.start_file)),
                study.speeds.size() > 1,
                {}};
-  StudyCheckpoint checkpoint(opt.out + "/checkpoint.json", checkpointHash(study));
+  StudyCheckpoint checkpoint(opt.out + "/checkpoint.json", checkpointHash(study),
+                             study.model_file, sim::modelHash(run.model));
   // Report-only: the search is the one already in opt.out.
   json previous_info;
   if (opt.report_only)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "optimize/study.h"
 #include "study_test_support.h"
@@ -20,6 +21,7 @@
 namespace hoptune::optimize {
 namespace {
 
+using nlohmann::json;
 using testing::errorOf;
 using testing::readFile;
 using testing::ScratchDir;
@@ -27,6 +29,8 @@ using testing::sourceResolver;
 using testing::writeFile;
 
 constexpr char kHash[] = "00000000c0ffee00";
+constexpr char kModel[] = "models/probe.yaml";
+constexpr char kModelHash[] = "0000000000decade";
 
 /// A record with every field set to a value of its own; the means are NaN
 /// when `failed` (as for a candidate whose every scenario fell).
@@ -124,7 +128,7 @@ TEST(StudyCheckpointTest, KeysAreTheExactBitsOfTheCandidate) {
   EXPECT_EQ(speedKey(1.0), "1.0000");
   EXPECT_EQ(speedKey(-0.25), "-0.2500");
 
-  StudyCheckpoint cp("unused.json", kHash);
+  StudyCheckpoint cp("unused.json", kHash, kModel, kModelHash);
   cp.add(speedKey(1.0), sampleRecord({u, 0.5}, false));
   EXPECT_NE(cp.find(speedKey(1.0), candidateKey({u, 0.5})), nullptr);
   EXPECT_EQ(cp.find(speedKey(1.0), candidateKey({std::nextafter(u, 0.0), 0.5})), nullptr)
@@ -143,14 +147,14 @@ TEST(StudyCheckpointTest, WhatIsSavedLoadsBackExactly) {
   const std::vector<EvaluationRecord> at_1 = {sampleRecord({0.1, 0.2}, false),
                                               sampleRecord({1.0 / 3.0, 0.0}, true)};
   const EvaluationRecord at_half = sampleRecord({1.0, std::nextafter(0.5, 1.0)}, false);
-  StudyCheckpoint written(path, kHash);
+  StudyCheckpoint written(path, kHash, kModel, kModelHash);
   for (const auto& r : at_1) written.add(speedKey(1.0), r);
   written.add(speedKey(0.5), at_half);
   written.save();
   ASSERT_TRUE(std::filesystem::exists(path));
   EXPECT_EQ(readFile(path).back(), '\n');
 
-  StudyCheckpoint read(path, kHash);
+  StudyCheckpoint read(path, kHash, kModel, kModelHash);
   read.load();
   EXPECT_EQ(read.size(), 3);
   for (const auto& r : at_1) {
@@ -174,7 +178,8 @@ TEST(StudyCheckpointTest, TheFileDoesNotDependOnTheOrderOfTheEvaluations) {
   const std::vector<EvaluationRecord> records = {
       sampleRecord({0.9, 0.1}, false), sampleRecord({0.1, 0.9}, true),
       sampleRecord({0.5, 0.5}, false)};
-  StudyCheckpoint forward(dir / "forward.json", kHash), backward(dir / "backward.json", kHash);
+  StudyCheckpoint forward(dir / "forward.json", kHash, kModel, kModelHash),
+      backward(dir / "backward.json", kHash, kModel, kModelHash);
   for (size_t i = 0; i < records.size(); ++i) {
     forward.add(speedKey(1.0), records[i]);
     backward.add(speedKey(1.0), records[records.size() - 1 - i]);
@@ -187,12 +192,12 @@ TEST(StudyCheckpointTest, TheFileDoesNotDependOnTheOrderOfTheEvaluations) {
 TEST(StudyCheckpointTest, LoadRefusesAMissingTruncatedForeignOrUnknownFileNamingIt) {
   ScratchDir dir("checkpoint-refusals");
   const std::string path = dir / "checkpoint.json";
-  StudyCheckpoint cp(path, kHash);
+  StudyCheckpoint cp(path, kHash, kModel, kModelHash);
 
   std::string msg = errorOf<StudyError>([&] { cp.load(); });
   EXPECT_EQ(msg, path + ": --resume given but there is no checkpoint to resume");
 
-  StudyCheckpoint full(path, kHash);
+  StudyCheckpoint full(path, kHash, kModel, kModelHash);
   full.add(speedKey(1.0), sampleRecord({0.1, 0.2}, false));
   full.save();
   const std::string bytes = readFile(path);
@@ -203,11 +208,34 @@ TEST(StudyCheckpointTest, LoadRefusesAMissingTruncatedForeignOrUnknownFileNaming
     EXPECT_NE(msg.find("); run with --fresh to start over"), std::string::npos) << msg;
   }
 
-  StudyCheckpoint other_study(path, "0123456789abcdef");
+  StudyCheckpoint other_study(path, "0123456789abcdef", kModel, kModelHash);
   writeFile(path, bytes);
   msg = errorOf<StudyError>([&] { other_study.load(); });
   EXPECT_EQ(msg, path + ": the checkpoint belongs to a different version of the study (hash " +
                      kHash + ", this study 0123456789abcdef); run with --fresh to start over");
+
+  // The same study, simulated with a model whose contents changed since
+  // (same path, issue 18 finding 7), or a checkpoint that recorded none.
+  StudyCheckpoint other_model(path, kHash, kModel, "1111111111111111");
+  writeFile(path, bytes);
+  msg = errorOf<StudyError>([&] { other_model.load(); });
+  EXPECT_EQ(msg, path + ": the model models/probe.yaml changed since the checkpoint (its contents "
+                        "hash to 1111111111111111, the checkpoint's evaluations were made with " +
+                        kModelHash + "); run with --fresh to start over");
+  EXPECT_EQ(other_model.size(), 0);
+  json unrecorded = json::parse(bytes);
+  unrecorded.erase("model_hash");
+  writeFile(path, unrecorded.dump());
+  msg = errorOf<StudyError>([&] { cp.load(); });
+  EXPECT_NE(msg.find("were made with an unrecorded model"), std::string::npos) << msg;
+
+  // Valid JSON, damaged inside: named, nothing kept.
+  json damaged = json::parse(bytes);
+  damaged["speeds"][speedKey(1.0)][0].erase("cost");
+  writeFile(path, damaged.dump());
+  msg = errorOf<StudyError>([&] { cp.load(); });
+  EXPECT_EQ(msg.rfind(path + ": the checkpoint is damaged (", 0), 0) << msg;
+  EXPECT_EQ(cp.size(), 0);
 
   writeFile(path, "{\"format\": \"hoptune-checkpoint-0\", \"study_hash\": \"" +
                       std::string(kHash) + "\", \"speeds\": {}}\n");

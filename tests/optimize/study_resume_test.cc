@@ -127,6 +127,32 @@ int simulatedEvaluations(const std::string& dir) {
   return j.at("speeds").at(0).at("simulated_evaluations").get<int>();
 }
 
+/// Runs hoptune with `args` in `cwd` and kills it with SIGKILL once its
+/// checkpoint `cp` holds `evaluations`. (The poll's deadline only turns a
+/// run that never checkpoints into a failure instead of a hang.)
+void killOnceCheckpointed(const std::vector<std::string>& args, const std::string& cwd,
+                          const std::string& tag, const std::string& cp, int evaluations) {
+  const Child victim = spawn(args, cwd, tag);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  bool exited_early = false;
+  while (checkpointed(cp) < evaluations) {
+    int status = 0;
+    if (waitpid(victim.pid, &status, WNOHANG) == victim.pid) {
+      exited_early = true;
+      break;
+    }
+    if (std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!exited_early) {
+    ASSERT_EQ(kill(victim.pid, SIGKILL), 0);
+    const int status = waitFor(victim);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+        << "the run ended before the kill landed:\n" << readFile(victim.err);
+  }
+  ASSERT_FALSE(exited_early) << "the run exited before it was killed:\n" << readFile(victim.err);
+}
+
 TEST(StudyResumeTest, AKilledRunResumesToTheResultsOfAnUninterruptedRun) {
   ASSERT_TRUE(fs::exists(HOPTUNE_BINARY)) << HOPTUNE_BINARY;
   ScratchDir dir("study-resume");
@@ -147,32 +173,13 @@ TEST(StudyResumeTest, AKilledRunResumesToTheResultsOfAnUninterruptedRun) {
   ASSERT_EQ(full, 7) << "6 search candidates and the start set";
 
   // 2. The same study in another folder, killed with SIGKILL once the
-  //    checkpoint holds kKillAfter evaluations. (The poll's deadline only
-  //    turns a run that never checkpoints into a failure instead of a hang.)
-  const Child victim = spawn(studyArgs(res), dir.path(), "killed");
+  //    checkpoint holds kKillAfter evaluations.
   const std::string cp = res + "/checkpoint.json";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-  bool exited_early = false;
-  while (checkpointed(cp) < kKillAfter) {
-    int status = 0;
-    if (waitpid(victim.pid, &status, WNOHANG) == victim.pid) {
-      exited_early = true;
-      break;
-    }
-    if (std::chrono::steady_clock::now() > deadline) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (!exited_early) {
-    ASSERT_EQ(kill(victim.pid, SIGKILL), 0);
-    const int status = waitFor(victim);
-    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
-        << "the run ended before the kill landed:\n" << readFile(victim.err);
-  }
-  ASSERT_FALSE(exited_early) << "the run exited before it was killed:\n" << readFile(victim.err);
+  ASSERT_NO_FATAL_FAILURE(killOnceCheckpointed(studyArgs(res), dir.path(), "killed", cp, kKillAfter));
   // The checkpoint is whole (written atomically) and holds part of the run;
   // the results were never written.
   const int kept = checkpointed(cp);
-  ASSERT_GE(kept, kKillAfter) << readFile(victim.err);
+  ASSERT_GE(kept, kKillAfter) << readFile(dir / "killed.stderr");
   ASSERT_LT(kept, full) << "the kill came too late to test a resume";
   EXPECT_FALSE(fs::exists(res + "/summary.json"));
   EXPECT_FALSE(fs::exists(res + "/history.csv"));
@@ -209,6 +216,43 @@ TEST(StudyResumeTest, AKilledRunResumesToTheResultsOfAnUninterruptedRun) {
   EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
   EXPECT_NE(checked.out.find("check: 1 study folder(s), "), std::string::npos) << checked.out;
   EXPECT_NE(checked.out.find(", 0 failed"), std::string::npos) << checked.out;
+}
+
+// Issue 18, finding 7: the study's hash names its model file, not the
+// file's contents, so a resume after the model was edited reused the
+// evaluations of the old model and recorded the new model's hash.
+TEST(StudyResumeTest, AResumeRefusesACheckpointOfAModelThatChangedSince) {
+  ASSERT_TRUE(fs::exists(HOPTUNE_BINARY)) << HOPTUNE_BINARY;
+  ScratchDir dir("study-resume-model");
+  const std::string model = dir / "model.yaml";
+  const std::string original = readFile(testing::resolveInSource("studies/models/kenken.yaml"));
+  testing::writeFile(model, original);
+  const std::string study = dir / "resume.yaml";
+  testing::writeFile(study, std::string(kResumeStudy) + "model: " + model + "\n");
+  const std::string res = dir / "out/resume-probe", cp = res + "/checkpoint.json";
+  const std::vector<std::string> args = {"study", study, "--out", res, "--no-stability",
+                                         "--threads", "2", "--quiet"};
+  ASSERT_NO_FATAL_FAILURE(killOnceCheckpointed(args, dir.path(), "killed", cp, 1));
+  ASSERT_GE(checkpointed(cp), 1);
+  const std::string checkpoint_at_kill = readFile(cp);
+
+  // The same path, other contents: the body is 10 g heavier.
+  const std::string from = "  mass: 9.66 ", to = "  mass: 9.67 ";
+  ASSERT_NE(original.find(from), std::string::npos);
+  std::string edited = original;
+  edited.replace(edited.find(from), from.size(), to);
+  testing::writeFile(model, edited);
+
+  std::vector<std::string> resume = args;
+  resume.push_back("--resume");
+  const Finished refused = run(resume, dir.path(), "resumed");
+  EXPECT_NE(refused.exit_code, 0) << refused.err;
+  EXPECT_NE(refused.err.find(cp + ": the model " + model + " changed since the checkpoint"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_NE(refused.err.find("run with --fresh"), std::string::npos) << refused.err;
+  EXPECT_EQ(readFile(cp), checkpoint_at_kill) << "a refused resume changed the checkpoint";
+  EXPECT_FALSE(fs::exists(res + "/summary.json"));
 }
 
 TEST(StudyResumeTest, TheBinaryReportsAStudyFileErrorAndExitsNonZero) {

@@ -262,7 +262,7 @@ TEST(StudyRunnerTest, AnExistingCheckpointIsNeverOverwrittenWithoutResumeOrFresh
   ScratchDir dir("study-refuse");
   const Study study = parseStudy(kSmallStudy, "replay.yaml", sourceResolver());
   const std::string cp = dir / "checkpoint.json";
-  const std::string content = "{\"format\": \"hoptune-checkpoint-1\", \"precious\": true}\n";
+  const std::string content = "{\"format\": \"hoptune-checkpoint-2\", \"precious\": true}\n";
   testing::writeFile(cp, content);
   const std::string msg = errorOf<StudyError>([&] { runStudy(study, quietOptions(dir.path())); });
   EXPECT_NE(msg.find(cp), std::string::npos) << msg;
@@ -283,14 +283,14 @@ TEST(StudyRunnerTest, ResumeRefusesAMissingForeignOrBrokenCheckpoint) {
   std::string msg = errorOf<StudyError>([&] { runStudy(study, o); });
   EXPECT_NE(msg.find("no checkpoint"), std::string::npos) << msg;
 
-  testing::writeFile(cp, "{\"format\": \"hoptune-checkpoint-1\", \"study_hash\": "
+  testing::writeFile(cp, "{\"format\": \"hoptune-checkpoint-2\", \"study_hash\": "
                          "\"0123456789abcdef\", \"speeds\": {}}\n");
   msg = errorOf<StudyError>([&] { runStudy(study, o); });
   EXPECT_NE(msg.find("different version of the study"), std::string::npos) << msg;
   EXPECT_NE(msg.find("0123456789abcdef"), std::string::npos) << msg;
   EXPECT_NE(msg.find("--fresh"), std::string::npos) << msg;
 
-  testing::writeFile(cp, "{\"format\": \"hoptune-checkpoint-1\", \"speeds\": [");  // torn write
+  testing::writeFile(cp, "{\"format\": \"hoptune-checkpoint-2\", \"speeds\": [");  // torn write
   msg = errorOf<StudyError>([&] { runStudy(study, o); });
   EXPECT_NE(msg.find("not valid JSON"), std::string::npos) << msg;
   EXPECT_NE(msg.find("--fresh"), std::string::npos) << msg;
