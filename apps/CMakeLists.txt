@@ -1,5 +1,6 @@
 add_executable(hoptune
   hoptune/main.cc
+  hoptune/cli_range.cc
   hoptune/simulate_command.cc
   hoptune/export_command.cc
   hoptune/actuator_command.cc

@@ -7,6 +7,7 @@
 
 #include "common/gnuplot.h"
 #include "common/text.h"
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "sim/actuator_rig.h"
 #include "common/atomic_file.h"
@@ -109,21 +110,23 @@ void addActuatorCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--mode", a->mode, "servo (sine reference, Fig. 14), step or sine current")
       ->check(CLI::IsMember({"servo", "step", "sine"}))->capture_default_str();
   cmd->add_option("--current", a->current, "Step value or sine amplitude of the current [A]")
-      ->check(CLI::Range(-0.1, 0.1))->capture_default_str();
+      ->check(realIn(-0.1, 0.1, "A"))->capture_default_str();
   cmd->add_option("--frequency", a->frequency, "Sine frequency [Hz]")
-      ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+      ->check(realIn(0.0, 1000.0, "Hz"))->capture_default_str();
   cmd->add_option("--amplitude", a->amplitude, "Servo reference amplitude [m]")
-      ->check(CLI::Range(0.0, 0.05))->capture_default_str();
-  cmd->add_option("--gain", a->gain, "Servo gain [A/m]")->check(CLI::Range(0.0, 100.0))
+      ->check(realIn(0.0, 0.05, "m"))->capture_default_str();
+  cmd->add_option("--gain", a->gain, "Servo gain [A/m]")->check(realIn(0.0, 100.0, "A/m"))
       ->capture_default_str();
-  cmd->add_option("--step-time", a->step_time, "Step time [s]")->capture_default_str();
-  cmd->add_option("--duration", a->rig.duration, "[s]")->check(CLI::Range(0.0, 100.0))
+  cmd->add_option("--step-time", a->step_time, "Step time [s]")
+      ->check(realIn(0.0, 3600.0, "s"))->capture_default_str();
+  cmd->add_option("--duration", a->rig.duration, "Simulated time [s]")->check(realIn(0.0, 100.0, "s"))
       ->capture_default_str();
   cmd->add_option("--load-mass", a->rig.load_mass, "Load mass [kg]")
-      ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+      ->check(realIn(0.0, 1000.0, "kg"))->capture_default_str();
   cmd->add_option("--load-stiffness", a->rig.load_stiffness, "Load spring [N/m]")
-      ->check(CLI::Range(0.0, 1e8));
-  cmd->add_option("--load-force", a->rig.load_force, "Constant force against extension [N]");
+      ->check(realIn(0.0, 1e8, "N/m"));
+  cmd->add_option("--load-force", a->rig.load_force, "Constant force against extension [N]")
+      ->check(realIn(-1e5, 1e5, "N"));
   cmd->add_flag("--blocked", a->rig.blocked, "Hold the piston still");
   cmd->add_flag("--plot", a->plot, "Write a PNG like Fig. 14 (needs gnuplot)");
   cmd->callback([a, &exit_code] { exit_code = runActuator(*a); });

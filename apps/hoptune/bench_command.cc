@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
 #include "poincare/jacobian.h"
@@ -154,14 +155,14 @@ void addBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--params", a->params, "FSM parameters for the closed-loop case")
       ->capture_default_str();
   cmd->add_flag("--jacobian", a->jacobian, "Also time one apex-map Jacobian on 1 and 2 threads");
-  cmd->add_option("--repeats", a->repeats, "Runs per case")->check(CLI::Range(1, 100))
+  cmd->add_option("--repeats", a->repeats, "Runs per case")->check(wholeIn(1, 100))
       ->capture_default_str();
   cmd->add_option("--duration", a->duration, "Simulated seconds per run")
-      ->check(CLI::Range(0.1, 100.0))->capture_default_str();
+      ->check(realIn(0.1, 100.0, "s"))->capture_default_str();
   cmd->add_option("--study", a->study,
                   "Only time a study's candidate evaluator on 1 and 2 threads (evaluations/s)");
   cmd->add_option("--candidates", a->candidates, "Candidates per batch for --study")
-      ->check(CLI::Range(1, 1000))->capture_default_str();
+      ->check(wholeIn(1, 1000))->capture_default_str();
   cmd->add_option("--scheme", a->scheme,
                   "Integration scheme: the model file's, sampled, rkm, or both in one run")
       ->check(CLI::IsMember({"model", "sampled", "rkm", "both"}))->capture_default_str();

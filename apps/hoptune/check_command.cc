@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "optimize/run_check.h"
 #include "optimize/study_check.h"
@@ -116,7 +117,8 @@ void addCheckCommand(CLI::App& app, int& exit_code) {
   CLI::Option* speed = cmd->add_option(
       "--speed", a->speeds,
       "Check only these desired speeds of each study (m/s, as in study.yaml); recorded runs "
-      "are checked in full");
+      "are checked in full")
+      ->check(desiredSpeed());
   cmd->add_option("--shard", a->shard,
                   "Check share K of N of every (folder, speed) item, e.g. 2/4: CI runs N "
                   "shards in parallel, which together check everything once")

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "robot/hardware_params.h"
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "sim/hardware_export.h"
 #include "common/process.h"
@@ -64,7 +65,7 @@ void addExportCommand(CLI::App& app, int& exit_code) {
       "--model", args->model_file,
       std::string("Model YAML the tuning used (default: the study's, else ") + kDefaultModel + ")");
   cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")
-      ->check(CLI::Range(-3.0, 3.0));
+      ->check(desiredSpeed());
   cmd->add_option("--git-revision", args->git_revision,
                   "Revision to record when no study_info.json gives one (default: git describe "
                   "of the source tree)");

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "optimize/study_runner.h"
 #include "sim/build_info.h"
@@ -60,7 +61,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error exits 2, as the README
+    // documents (CLI11's own codes are 105, 106, 109, ...).
+    if (app.exit(e) == 0) return 0;
+    std::cerr << hoptune::app::usageHint(app, std::vector<std::string>(argv + 1, argv + argc));
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "hoptune: error: " << e.what() << "\n";
     return 2;

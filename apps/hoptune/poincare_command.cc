@@ -14,6 +14,7 @@
 #include "common/gnuplot.h"
 #include "common/text.h"
 #include "controller/fsm_params.h"
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "optimize/kenken_return_map.h"
 #include "poincare/map_pool.h"
@@ -207,37 +208,37 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--model", a->model, "Model YAML file")->capture_default_str();
   cmd->add_option("--params", a->params, "FSM parameter YAML")->capture_default_str();
   cmd->add_option("--speed", a->speed, "Desired speed, overrides xdot_d [m/s]")
-      ->check(CLI::Range(-3.0, 5.0));
+      ->check(desiredSpeed());
   cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
   cmd->add_option("--settle", a->settle, "Apexes simulated before the analysis")
-      ->check(CLI::Range(1, 200))->capture_default_str();
+      ->check(wholeIn(1, 200))->capture_default_str();
   cmd->add_option("--accuracy", a->accuracy, "Integrator accuracy of the map")
-      ->check(CLI::Range(1e-12, 1e-3))->capture_default_str();
+      ->check(realIn(1e-12, 1e-3, ""))->capture_default_str();
   cmd->add_option("--epsilon", a->epsilon, "Relative finite-difference step")
-      ->check(CLI::Range(1e-9, 1e-2))->capture_default_str();
+      ->check(realIn(1e-9, 1e-2, ""))->capture_default_str();
   cmd->add_option("--newton", a->newton, "Newton iterations on P(x) - x")
-      ->check(CLI::Range(0, 50))->capture_default_str();
+      ->check(wholeIn(0, 50))->capture_default_str();
   cmd->add_option("--method", a->method,
                   "newton: Newton and a central-difference Jacobian; regression: least-squares "
                   "fit over a cloud of perturbed strides (for a map that jumps by a sample)")
       ->check(CLI::IsMember({"newton", "regression"}))
       ->capture_default_str();
   cmd->add_option("--orbit", a->orbit, "Strides averaged for the regression's centre")
-      ->check(CLI::Range(2, 200))
+      ->check(wholeIn(2, 200, "strides"))
       ->capture_default_str();
   cmd->add_option("--regression-amplitude", a->amplitudes,
                   "Half-width of the regression cloud, in units of each state's scale; several "
                   "(ascending): the first whose fit is adequate is used")
-      ->check(CLI::Range(1e-6, 10.0))
+      ->check(realIn(1e-6, 10.0, "scales"))
       ->capture_default_str();
   cmd->add_option("--regression-pairs", a->regression.pairs,
                   "Antithetic pairs of starts (0: twice the fitted coordinates)")
-      ->check(CLI::Range(0, 100000))
+      ->check(wholeIn(0, 100000, "pairs"))
       ->capture_default_str();
   cmd->add_option("--regression-pairs-undecided", a->pairs_undecided,
                   "Pairs of a second cloud when the first one's radius interval contains 1 "
                   "(0: off; else more than --regression-pairs)")
-      ->check(CLI::Range(0, 100000))
+      ->check(wholeIn(0, 100000, "pairs"))
       ->capture_default_str();
   cmd->add_option("--regression-seed", a->regression.seed, "Seed of the regression cloud")
       ->capture_default_str();
@@ -253,31 +254,31 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--regression-min-explained", a->regression.min_explained,
                   "Fraction of each fitted state's variance the fit must explain for a verdict")
-      ->check(CLI::Range(0.0, 0.999))
+      ->check(realIn(0.0, 0.999, ""))
       ->capture_default_str();
   cmd->add_option("--regression-lead", a->regression.lead,
                   "Strides each start runs before its first fitted pair")
-      ->check(CLI::Range(0, 20))
+      ->check(wholeIn(0, 20, "strides"))
       ->capture_default_str();
   cmd->add_option("--regression-strides", a->regression.strides,
                   "Fitted stride pairs per start after the lead")
-      ->check(CLI::Range(1, 20))
+      ->check(wholeIn(1, 20, "strides"))
       ->capture_default_str();
   cmd->add_option("--regression-horizon", a->regression.horizon,
                   "Strides h each fitted pair spans: the fit is of the h-stride map, and the "
                   "radius reported is its h-th root (per stride)")
-      ->check(CLI::Range(1, 20))
+      ->check(wholeIn(1, 20, "strides"))
       ->capture_default_str();
   cmd->add_option("--sweep", a->sweep, "LO:HI:STEP: spectral radius against desired speed");
   cmd->add_option("--basin", a->basin,
                   "Basin estimate on an N x N x N grid of apex height (±3 cm), speed (±0.3 m/s) "
                   "and pitch (±0.1 rad) offsets; 0: off")
-      ->check(CLI::Range(0, 15))->capture_default_str();
+      ->check(wholeIn(0, 15, "points per axis"))->capture_default_str();
   cmd->add_option("--basin-strides", a->basin_strides, "Strides a basin start may take to recover")
-      ->check(CLI::Range(1, 100))->capture_default_str();
+      ->check(wholeIn(1, 100, "strides"))->capture_default_str();
   cmd->add_option("--basin-tolerance", a->basin_tolerance,
                   "Recovered: each --basin-states state within this fraction of its scale")
-      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+      ->check(realIn(1e-6, 1.0, ""))->capture_default_str();
   cmd->add_option("--basin-states", a->basin_states,
                   "States the recovery distance is measured over (comma list of section names, "
                   "e.g. z,xd,phi,phid for the gait without the swinging leg's rates)")

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
 #include "sim/controller_state_json.h"
@@ -236,27 +237,29 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
       "--out", args->out, "Output directory (given with --scenario: instead of its output)");
   out->capture_default_str();
   cmd->add_option("--duration", args->duration, "Simulated time [s]")
-      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+      ->check(realIn(0.0, 3600.0, "s"))->capture_default_str();
   cmd->add_option("--initial", args->initial,
                   "Initial condition: drop, standing, or a state JSON file")
       ->capture_default_str();
   cmd->add_option("--drop-height", args->drop_height, "Toe height for a drop [m]")
-      ->check(CLI::Range(0.0, 2.0))->capture_default_str();
+      ->check(realIn(0.0, 2.0, "m"))->capture_default_str();
   cmd->add_option("--leg-length", args->leg_length, "Virtual leg length of the nominal pose [m]")
-      ->check(CLI::Range(0.31, 0.52))->capture_default_str();
+      ->check(realIn(0.31, 0.52, "m"))->capture_default_str();
   cmd->add_option("--initial-speed", args->initial_speed, "Initial forward speed [m/s]")
-      ->check(CLI::Range(-5.0, 5.0))->capture_default_str();
+      ->check(realIn(-5.0, 5.0, "m/s"))->capture_default_str();
   cmd->add_option("--input", args->input, "Open-loop currents: zero, constant, step, sine, csv")
       ->check(CLI::IsMember({"zero", "constant", "step", "sine", "csv"}))->capture_default_str();
   cmd->add_option("--i1", args->i1, "Hip current: constant/step value or sine amplitude [A]")
-      ->check(CLI::Range(-0.1, 0.1));
+      ->check(realIn(-0.1, 0.1, "A"));
   cmd->add_option("--i2", args->i2, "Knee current: constant/step value or sine amplitude [A]")
-      ->check(CLI::Range(-0.1, 0.1));
-  cmd->add_option("--step-time", args->step_time, "Step time [s]");
+      ->check(realIn(-0.1, 0.1, "A"));
+  cmd->add_option("--step-time", args->step_time, "Step time [s]")
+      ->check(realIn(0.0, 3600.0, "s"));
   cmd->add_option("--frequency", args->frequency, "Sine frequency [Hz]")
-      ->check(CLI::Range(0.0, 1000.0));
+      ->check(realIn(0.0, 1000.0, "Hz"));
   cmd->add_option("--csv", args->csv, "Schedule CSV with header t,i1,i2 (for --input csv)");
-  cmd->add_option("--accuracy", args->accuracy, "Integrator accuracy (default: model file)");
+  cmd->add_option("--accuracy", args->accuracy, "Integrator accuracy (default: model file)")
+      ->check(realIn(1e-12, 0.1, ""));
   cmd->add_flag("--plot", args->plot, "Write PNG plots (needs gnuplot)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_option("--scenario", args->scenario,
@@ -274,26 +277,27 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--controller-timeout-ms", args->controller_timeout_ms,
                   "Longest wait for each reply of a udp:// controller [ms]")
-      ->check(CLI::Range(1.0, 60000.0))->capture_default_str();
+      ->check(realIn(1.0, 60000.0, "ms"))->capture_default_str();
   cmd->add_option("--sensor-log", args->sensor_log,
                   "Write every controller sample (sensor frame and applied currents) as a sensor "
                   "log for hoptune-controller --replay");
   cmd->add_option("--params", args->params_file, "FSM parameter YAML (with --controller fsm)")
       ->capture_default_str();
   cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")
-      ->check(CLI::Range(-3.0, 5.0));
+      ->check(desiredSpeed());
   cmd->add_option("--joint-resolution", args->noise.joint_resolution,
-                  "Joint encoder quantum for the FSM [rad] (0 = ideal)")->check(CLI::Range(0.0, 0.1));
+                  "Joint encoder quantum for the FSM [rad] (0 = ideal)")->check(realIn(0.0, 0.1, "rad"));
   cmd->add_option("--boom-resolution", args->noise.boom_resolution,
-                  "Boom x/z encoder quantum [m] (0 = ideal)")->check(CLI::Range(0.0, 0.01));
+                  "Boom x/z encoder quantum [m] (0 = ideal)")->check(realIn(0.0, 0.01, "m"));
   cmd->add_option("--pitch-resolution", args->noise.pitch_resolution,
-                  "Boom pitch encoder quantum [rad] (0 = ideal)")->check(CLI::Range(0.0, 0.1));
+                  "Boom pitch encoder quantum [rad] (0 = ideal)")->check(realIn(0.0, 0.1, "rad"));
   cmd->add_option("--joint-noise", args->noise.joint_noise, "Joint encoder noise std [rad]")
-      ->check(CLI::Range(0.0, 0.1));
+      ->check(realIn(0.0, 0.1, "rad"));
   cmd->add_option("--boom-noise", args->noise.boom_noise, "Boom encoder noise std [m]")
-      ->check(CLI::Range(0.0, 0.01));
+      ->check(realIn(0.0, 0.01, "m"));
   cmd->add_option("--noise-seed", args->noise.seed, "Seed of the encoder noise");
-  cmd->add_option("--snapshots", args->snapshots, "Times [s] of a stick-figure strip");
+  cmd->add_option("--snapshots", args->snapshots, "Times [s] of a stick-figure strip")
+      ->check(realIn(0.0, 3600.0, "s"));
   cmd->callback([args, out, &exit_code] {
     args->out_given = out->count() > 0;
     if (args->input == "csv" && args->csv.empty())

@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "optimize/study.h"
 #include "optimize/study_runner.h"
@@ -71,10 +72,11 @@ void addStudyCommand(CLI::App& app, int& exit_code) {
       "--report-only", a->report_only,
       "Redo the reports of the search already in --out (same search settings and model), "
       "e.g. after a report setting changed; the search's files are kept");
-  cmd->add_option("--speed", a->speeds, "With --report-only: re-report only these speeds")
+  cmd->add_option("--speed", a->speeds, "With --report-only: re-report only these speeds [m/s]")
+      ->check(desiredSpeed())
       ->needs(report);
   cmd->add_option("--threads", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
-      ->check(CLI::Range(1, 256));
+      ->check(wholeIn(1, 256, "threads"));
   cmd->callback([a, &exit_code] { exit_code = runStudyCommand(*a); });
 }
 

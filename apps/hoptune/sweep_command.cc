@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "controller/fsm_params.h"
+#include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "common/atomic_file.h"
 #include "sim/hardware_export.h"
@@ -141,13 +142,15 @@ void addSweepCommand(CLI::App& app, int& exit_code) {
                   "A gait library's results folder (hoptune study with several speeds): each "
                   "speed runs the library's tuned set for it, DIR/v_<speed>/best_params.yaml")
       ->excludes(params);
-  cmd->add_option("--speeds", a->speeds, "Desired speeds [m/s]")->expected(1, 100);
+  cmd->add_option("--speeds", a->speeds, "Desired speeds [m/s], one or more: --speeds 0.5 1.0 1.5")
+      ->expected(1, 100)
+      ->check(desiredSpeed());
   cmd->add_option("--duration", a->duration, "Simulated time per speed [s]")
-      ->check(CLI::Range(0.1, 3600.0))->capture_default_str();
+      ->check(realIn(0.1, 3600.0, "s"))->capture_default_str();
   cmd->add_option("--drop-height", a->drop_height, "Initial drop [m]")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(realIn(0.0, 1.0, "m"))->capture_default_str();
   cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
-  cmd->add_option("--snapshots", a->snapshots, "Stick-figure times [s]");
+  cmd->add_option("--snapshots", a->snapshots, "Stick-figure times [s]")->check(realIn(0.0, 3600.0, "s"));
   cmd->add_flag("!--no-plot", a->plot, "Skip time series and plots");
   cmd->callback([a, &exit_code] { exit_code = runSweep(*a); });
 }

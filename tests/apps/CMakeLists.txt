@@ -75,3 +75,11 @@ add_dependencies(apps_simulate_outputs_cli_test hoptune)
 # field records; after a record changes, regenerate it with that command.
 add_test(NAME apps_parameters_doc
   COMMAND hoptune params --markdown --check ${PROJECT_SOURCE_DIR}/docs/parameters.md)
+
+# The command line: NaN and out-of-range values refused with their units,
+# usage errors exit 2.
+hoptune_add_test(apps_cli_ranges_test
+  SOURCES cli_ranges_test.cc
+  LIBS hoptune_common)
+target_compile_definitions(apps_cli_ranges_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_cli_ranges_test hoptune)
