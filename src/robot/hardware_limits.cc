@@ -14,6 +14,22 @@ static_assert(sizeof(HardwareLimits) == kHardwareLimitFields.size() * sizeof(dou
 
 namespace {
 
+constexpr bool sameKey(const char* a, const char* b) {
+  for (; *a != '\0' && *a == *b; ++a, ++b) {
+  }
+  return *a == *b;
+}
+
+constexpr bool sidesFollowTheFields() {
+  for (std::size_t i = 0; i < kHardwareLimitFields.size(); ++i) {
+    if (!sameKey(kHardwareLimitFields[i].key, kHardwareLimitSides[i].key)) return false;
+  }
+  return true;
+}
+
+static_assert(kHardwareLimitSides.size() == kHardwareLimitFields.size() && sidesFollowTheFields(),
+              "kHardwareLimitSides must name the records of kHardwareLimitFields in their order");
+
 const controller::FsmParamField& paramField(std::string_view key) {
   if (const controller::FsmParamField* field = controller::findFsmParamField(key)) return *field;
   throw controller::ParamError("internal: no FsmParams field '" + std::string(key) + "'");
@@ -42,6 +58,20 @@ void requireParam(const std::string& source, const controller::FsmParams& params
                                common::formatExact(value) + " is outside the hardware range " +
                                common::intervalText(low, high, ends, common::formatExact) + " " +
                                field.unit + " (" + limit + ")");
+}
+
+// The sentence of the reference that states a limit's side.
+const char* referenceSideText(LimitSide side) {
+  switch (side) {
+    case LimitSide::kUpper:
+      return " Upper bound: a hardware file may set it lower than the robot limits file, never "
+             "higher.";
+    case LimitSide::kLower:
+      return " Lower bound: a hardware file may set it higher than the robot limits file, never "
+             "lower.";
+    case LimitSide::kExact: return " A hardware file must give the robot limits file's value.";
+  }
+  return "";
 }
 
 }  // namespace
@@ -145,10 +175,45 @@ void validateForHardware(const controller::FsmParams& params, const HardwareLimi
                l.fall_phi_max_ceiling, "limit fall_phi_max_ceiling");
 }
 
+const char* sideText(LimitSide side) {
+  switch (side) {
+    case LimitSide::kUpper: return "an upper bound, it may only be lower";
+    case LimitSide::kLower: return "a lower bound, it may only be higher";
+    case LimitSide::kExact: return "a property of the robot, it must be equal";
+  }
+  return "?";
+}
+
+HardwareLimits stricterLimits(const HardwareLimits& file, const std::string& file_source,
+                              const HardwareLimits& robot, const std::string& robot_source) {
+  HardwareLimits stricter = robot;
+  for (std::size_t i = 0; i < kHardwareLimitFields.size(); ++i) {
+    const HardwareLimitField& field = kHardwareLimitFields[i];
+    const LimitSide side = kHardwareLimitSides[i].side;
+    const double mine = file.*(field.member);
+    const double theirs = robot.*(field.member);
+    const bool weaker = side == LimitSide::kUpper   ? !(mine <= theirs)
+                        : side == LimitSide::kLower ? !(mine >= theirs)
+                                                    : !(mine == theirs);
+    if (weaker) {
+      throw controller::ParamError(
+          file_source + ": hardware limit '" + field.key + "': value " +
+          common::formatExact(mine) + " " + field.unit + " is weaker than the robot's " +
+          common::formatExact(theirs) + " " + field.unit + " (" + robot_source + "; " +
+          sideText(side) + ")");
+    }
+    stricter.*(field.member) = mine;  // at least as strict as the robot's
+  }
+  return stricter;
+}
+
 std::vector<common::ReferenceRow> hardwareLimitsReference() {
   std::vector<common::ReferenceRow> rows;
   common::appendReferenceRows(rows, kHardwareLimitFields, HardwareLimits{}, "",
                               common::formatExact);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].doc += referenceSideText(kHardwareLimitSides[i].side);
+  }
   return rows;
 }
 

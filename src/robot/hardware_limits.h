@@ -15,8 +15,10 @@
 ///    sensor frame may show (safety_monitor.h).
 ///
 /// Everything is SI. A hardware parameter file (hardware_params.h) carries
-/// the limits it was validated against, and the robot-side binary saturates
-/// and checks with the limits of its file.
+/// the limits it was validated against. The robot keeps its own copy, the
+/// robot limits file (robot_limits.h); the robot-side binary checks the
+/// parameters against that, refuses a file whose section is weaker in any
+/// field (kHardwareLimitSides) and runs with the stricter of the two.
 ///
 /// kHardwareLimitFields gives each field's key, unit, valid range and
 /// meaning (common/field.h); docs/parameters.md prints it.
@@ -166,6 +168,70 @@ inline constexpr std::array<HardwareLimitField, 27> kHardwareLimitFields{{
                      "peaks at 37 rad/s (the ankle at lift-off)."),
 }};
 
+/// Which way a limit may move and stay safe, so that a hardware file's own
+/// `limits:` section may be stricter than the robot's but never weaker.
+enum class LimitSide {
+  kUpper,  ///< An upper bound (a largest value, a max stop): it may only be lower.
+  kLower,  ///< A lower bound (a smallest value, a min stop): it may only be higher.
+  kExact,  ///< A property of the robot (its loop period): it must be equal.
+};
+
+/// The safe side of one limit; `key` names its record in kHardwareLimitFields.
+struct HardwareLimitSide {
+  const char* key;
+  LimitSide side;
+};
+
+/// One entry per record of kHardwareLimitFields, in the same order (checked
+/// at compile time). The joint stops and leg lengths from the model may only
+/// move inside: a min up, a max down. fall_z_min_floor is a lower bound on
+/// fall_z_min, so a higher floor is stricter; joint_margin widens the
+/// plausible joint range, so a smaller one is stricter.
+inline constexpr std::array<HardwareLimitSide, 27> kHardwareLimitSides{{
+    {"current_max", LimitSide::kUpper},
+    {"hip_min", LimitSide::kLower},
+    {"hip_max", LimitSide::kUpper},
+    {"knee_min", LimitSide::kLower},
+    {"knee_max", LimitSide::kUpper},
+    {"ankle_min", LimitSide::kLower},
+    {"ankle_max", LimitSide::kUpper},
+    {"leg_length_min", LimitSide::kLower},
+    {"leg_length_max", LimitSide::kUpper},
+    {"leg_angle_min", LimitSide::kLower},
+    {"leg_angle_max", LimitSide::kUpper},
+    {"position_gain_max", LimitSide::kUpper},
+    {"rate_gain_max", LimitSide::kUpper},
+    {"speed_gain_max", LimitSide::kUpper},
+    {"loop_period", LimitSide::kExact},
+    {"rate_cutoff_min", LimitSide::kLower},
+    {"rate_cutoff_max", LimitSide::kUpper},
+    {"fall_z_min_floor", LimitSide::kLower},
+    {"fall_phi_max_ceiling", LimitSide::kUpper},
+    {"x_abs_max", LimitSide::kUpper},
+    {"z_min", LimitSide::kLower},
+    {"z_max", LimitSide::kUpper},
+    {"phi_abs_max", LimitSide::kUpper},
+    {"joint_margin", LimitSide::kUpper},
+    {"linear_rate_max", LimitSide::kUpper},
+    {"pitch_rate_max", LimitSide::kUpper},
+    {"joint_rate_max", LimitSide::kUpper},
+}};
+
+/// What a side means, as messages and docs say it: "an upper bound, it may
+/// only be lower", ...
+const char* sideText(LimitSide side);
+
+/// The limits a hardware file runs with on a robot whose own limits are
+/// `robot`: for each field the stricter of `file` and `robot` along its
+/// LimitSide. A `file` value on the weaker side of the robot's (or, for
+/// kExact, a different one) is refused: ParamError naming `file_source`,
+/// the field, its value, the robot's value, `robot_source` and the side.
+/// Since nothing weaker passes, the result is `file`'s section with every
+/// field at least as strict as the robot's. Both sets must pass
+/// validateLimits() first.
+HardwareLimits stricterLimits(const HardwareLimits& file, const std::string& file_source,
+                              const HardwareLimits& robot, const std::string& robot_source);
+
 /// Checks that the limits themselves make sense: every field finite and in
 /// its range of kHardwareLimitFields (current_max in (0, 1] A, the gain,
 /// rate, period and size bounds positive, joint_margin ≥ 0), each min below
@@ -191,7 +257,8 @@ void validateForHardware(const controller::FsmParams& params, const HardwareLimi
                          const std::string& source);
 
 /// The reference of every limit in file order (docs/parameters.md): key,
-/// unit, valid range, default ("–" for those from the model) and meaning.
+/// unit, valid range, default ("–" for those from the model) and meaning,
+/// which ends with the limit's safe side (kHardwareLimitSides).
 std::vector<common::ReferenceRow> hardwareLimitsReference();
 
 }  // namespace hoptune::robot
