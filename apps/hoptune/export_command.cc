@@ -21,6 +21,7 @@ struct ExportArgs {
   double speed = 0.0;
   bool have_speed = false;
   std::string out;
+  std::string robot_limits;
 };
 
 // `git describe` of the source tree this binary was built from, or empty.
@@ -31,6 +32,14 @@ std::string sourceRevision() {
   std::string text = *out;
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   return text;
+}
+
+int runExportRobotLimits(const ExportArgs& a) {
+  const std::string model = a.model_file.empty() ? kDefaultModel : a.model_file;
+  sim::exportRobotLimits(model, a.robot_limits, resolveDataPath);
+  std::printf("export: wrote %s (the robot limits of %s)\n", a.robot_limits.c_str(),
+              model.c_str());
+  return 0;
 }
 
 int runExport(const ExportArgs& a) {
@@ -68,8 +77,18 @@ void addExportCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--git-revision", args->git_revision,
                   "Revision to record when no study_info.json gives one (default: git describe "
                   "of the source tree)");
-  cmd->add_option("--out", args->out, "Hardware parameter file to write")->required();
+  auto* out = cmd->add_option("--out", args->out, "Hardware parameter file to write");
+  auto* robot_limits = cmd->add_option(
+      "--robot-limits", args->robot_limits,
+      "Write the robot limits file of --model instead (the robot's own copy of its limits, "
+      "for hoptune-controller --limits; config/kenken_robot_limits.yaml is Kenken's)");
+  robot_limits->excludes(params)->excludes(study)->excludes(out);
   cmd->callback([args, cmd, &exit_code] {
+    if (!args->robot_limits.empty()) {
+      exit_code = runExportRobotLimits(*args);
+      return;
+    }
+    if (args->out.empty()) throw CLI::RequiredError("--out");
     if (args->params_file.empty() && args->study_dir.empty()) {
       throw CLI::ValidationError("--params/--study", "give a parameter file or a study folder");
     }

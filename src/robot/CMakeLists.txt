@@ -1,6 +1,7 @@
 # hoptune_robot: the runtime on the robot's computer around the control law:
-# the hardware parameter file and its limits, the frame protocol, the safety
-# monitor, the 2 kHz loop that combines them, recorded streams and UDP.
+# the hardware parameter file and its limits, the robot's own limits file,
+# the frame protocol, the safety monitor, the 2 kHz loop that combines them,
+# recorded streams and UDP.
 # Standard library, POSIX sockets and, privately, yaml-cpp.
 add_library(hoptune_robot
   event_log.h
@@ -17,6 +18,8 @@ add_library(hoptune_robot
   log_rate_limit.cc
   robot_link.h
   robot_link.cc
+  robot_limits.h
+  robot_limits.cc
   robot_loop.h
   robot_loop.cc
   safety_monitor.h

@@ -10,6 +10,7 @@
 #include "common/exact_number.h"
 #include "controller/four_bar.h"
 #include "common/atomic_file.h"
+#include "robot/robot_limits.h"
 
 namespace hoptune::sim {
 namespace {
@@ -162,6 +163,20 @@ robot::HardwareParams exportHardwareParams(const ExportRequest& request,
   const std::string text = robot::hardwareParamsToText(hw);
   common::writeFileAtomic(out, text);
   return hw;
+}
+
+std::string robotLimitsText(const std::string& model_file,
+                            const std::function<std::string(const std::string&)>& resolve) {
+  const ModelParams model = loadModelParams(resolve ? resolve(model_file) : model_file);
+  return robot::robotLimitsToText(
+      hardwareLimitsFromModel(model),
+      "Written by `hoptune export --robot-limits` from " + model_file + ".");
+}
+
+void exportRobotLimits(const std::string& model_file, const std::string& out,
+                       const std::function<std::string(const std::string&)>& resolve) {
+  const std::string text = robotLimitsText(model_file, resolve);
+  common::writeFileAtomic(out, text);
 }
 
 }  // namespace hoptune::sim

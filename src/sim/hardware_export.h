@@ -76,4 +76,16 @@ robot::HardwareParams prepareExport(const ExportRequest& request);
 robot::HardwareParams exportHardwareParams(const ExportRequest& request,
                                                 const std::string& out);
 
+/// `hoptune export --robot-limits`: the text of the robot limits file
+/// (robot/robot_limits.h) of the model `model_file` (read at
+/// resolve(model_file)): hardwareLimitsFromModel(), with a comment naming
+/// `model_file` as given. config/kenken_robot_limits.yaml is this text for
+/// kDefaultModelFile.
+std::string robotLimitsText(const std::string& model_file,
+                            const std::function<std::string(const std::string&)>& resolve = {});
+
+/// robotLimitsText(), written atomically to `out`.
+void exportRobotLimits(const std::string& model_file, const std::string& out,
+                       const std::function<std::string(const std::string&)>& resolve = {});
+
 }  // namespace hoptune::sim

@@ -30,6 +30,28 @@ TEST(export_cli, ExportedFileLoadsInTheController) {
   std::remove(out.c_str());
 }
 
+// config/kenken_robot_limits.yaml is what `hoptune export --robot-limits`
+// writes from studies/models/kenken.yaml; after the model's limits change,
+// regenerate it with
+//   hoptune export --robot-limits config/kenken_robot_limits.yaml
+TEST(export_cli, TheCommittedRobotLimitsFileIsWhatExportWritesFromTheModel) {
+  const std::string out = tempPath("cli_robot_limits.yaml");
+  ProcessResult r = runProcess({HOPTUNE_BINARY, "export", "--robot-limits", out, "--model",
+                                "studies/models/kenken.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("export: wrote " + out), std::string::npos) << r.out;
+  EXPECT_EQ(readFile(out), readFile(inTree("config/kenken_robot_limits.yaml")));
+  // The default model is Kenken's.
+  r = runProcess({HOPTUNE_BINARY, "export", "--robot-limits", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(readFile(out), readFile(inTree("config/kenken_robot_limits.yaml")));
+  // It is a limits file, not a parameter export.
+  r = runProcess({HOPTUNE_BINARY, "export", "--robot-limits", out, "--params",
+                  inTree("studies/fsm_baseline.yaml")});
+  EXPECT_NE(r.exit_code, 0);
+  std::remove(out.c_str());
+}
+
 TEST(export_cli, StudyFolderExports) {
   const std::string dir = tempPath("cli_study");
   fs::create_directories(dir);

@@ -32,3 +32,6 @@ hoptune_add_test(robot_event_log_test
 hoptune_add_test(robot_robot_link_test
   SOURCES robot_link_test.cc
   LIBS hoptune_robot)
+hoptune_add_test(robot_robot_limits_test
+  SOURCES robot_limits_test.cc
+  LIBS hoptune_robot)

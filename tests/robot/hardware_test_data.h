@@ -53,6 +53,28 @@ inline HardwareParams baselineHardware() {
   return hw;
 }
 
+/// The set of issue #18, finding 4: the baseline with its fall checks,
+/// its pitch gain and its sensor sanity opened up, and its own limits
+/// section loosened to match, so that it passes every check of the file
+/// alone (readHardwareParams) but not the robot's limits.
+inline HardwareParams loosenedHardware() {
+  HardwareParams hw = baselineHardware();
+  hw.params.fall_z_min = 1e-300;
+  hw.params.fall_phi_max = 1.5;
+  hw.params.k_p = 1.0;
+  hw.limits.fall_z_min_floor = 1e-300;
+  hw.limits.fall_phi_max_ceiling = 1.5;
+  hw.limits.position_gain_max = 1.0;
+  hw.limits.x_abs_max = 1e300;
+  hw.limits.z_min = -1e300;
+  hw.limits.z_max = 1e300;
+  hw.limits.linear_rate_max = 1e300;
+  return hw;
+}
+
+/// The robot limits file committed for Kenken.
+inline std::string robotLimitsFile() { return sourceDir() + "/config/kenken_robot_limits.yaml"; }
+
 /// A smooth stream of `count` frames every `period` seconds from t = 0: hops
 /// at 2 Hz, the foot switch closed from 0.3 s to 0.45 s of each 0.5 s. All
 /// values lie well inside the sanity limits and rates of kenkenLimits().
