@@ -27,3 +27,12 @@ add_executable(hoptune-controller
 hoptune_target_defaults(hoptune-controller)
 target_include_directories(hoptune-controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hoptune-controller PRIVATE hoptune_robot)
+# The robot limits file hoptune-controller reads without --limits
+# (src/robot/robot_limits.h): where cmake/HoptuneInstall.cmake installs
+# config/kenken_robot_limits.yaml, /etc/hoptune/robot_limits.yaml for the
+# prefix /usr of a Debian package.
+include(GNUInstallDirs)
+set(HOPTUNE_ROBOT_LIMITS_FILE "${CMAKE_INSTALL_FULL_SYSCONFDIR}/hoptune/robot_limits.yaml"
+  CACHE FILEPATH "Robot limits file hoptune-controller reads when --limits is not given")
+target_compile_definitions(hoptune-controller PRIVATE
+  HOPTUNE_ROBOT_LIMITS_FILE="${HOPTUNE_ROBOT_LIMITS_FILE}")

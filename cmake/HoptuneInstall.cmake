@@ -8,8 +8,11 @@
 #   tools        the `hoptune` program
 #   controller   the `hoptune-controller` program for the robot's computer and
 #                its protocol document; CPack makes the hoptune-controller .deb
-#                of this component alone
-# `cmake --install build --prefix P` installs all three.
+#                of this component alone, with Kenken's robot limits file at
+#                the path compiled into the binary (HOPTUNE_ROBOT_LIMITS_FILE)
+#   robot_limits config/kenken_robot_limits.yaml as
+#                <prefix>/etc/hoptune/robot_limits.yaml
+# `cmake --install build --prefix P` installs all four.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -96,6 +99,33 @@ install(FILES ${PROJECT_SOURCE_DIR}/docs/robot_protocol.md
   DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/hoptune-controller
   COMPONENT controller)
 
+# The robot's own limits (src/robot/robot_limits.h). A prefix install puts
+# them under <prefix>/etc/hoptune, which is the compiled-in default
+# HOPTUNE_ROBOT_LIMITS_FILE for the configured prefix (GNUInstallDirs maps
+# the prefix /usr to /etc; the rule follows it). The .deb carries them at
+# exactly HOPTUNE_ROBOT_LIMITS_FILE, an absolute path, as a conffile: the
+# rule is EXCLUDE_FROM_ALL, so only CPack (or an explicit --component
+# controller) installs it, and a plain `cmake --install --prefix P` never
+# writes outside P.
+get_filename_component(_hoptune_limits_dir "${HOPTUNE_ROBOT_LIMITS_FILE}" DIRECTORY)
+get_filename_component(_hoptune_limits_name "${HOPTUNE_ROBOT_LIMITS_FILE}" NAME)
+if(CMAKE_INSTALL_FULL_SYSCONFDIR STREQUAL "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_SYSCONFDIR}")
+  set(_hoptune_prefix_limits_dir ${CMAKE_INSTALL_SYSCONFDIR}/hoptune)
+else()
+  set(_hoptune_prefix_limits_dir ${CMAKE_INSTALL_FULL_SYSCONFDIR}/hoptune)
+endif()
+install(FILES ${PROJECT_SOURCE_DIR}/config/kenken_robot_limits.yaml
+  DESTINATION ${_hoptune_prefix_limits_dir}
+  RENAME robot_limits.yaml
+  COMPONENT robot_limits)
+install(FILES ${PROJECT_SOURCE_DIR}/config/kenken_robot_limits.yaml
+  DESTINATION ${_hoptune_limits_dir}
+  RENAME ${_hoptune_limits_name}
+  COMPONENT controller
+  EXCLUDE_FROM_ALL)
+set(_hoptune_conffiles ${PROJECT_BINARY_DIR}/cpack/controller/conffiles)
+file(WRITE ${_hoptune_conffiles} "${HOPTUNE_ROBOT_LIMITS_FILE}\n")
+
 # CPack: `cpack -G DEB` in the build folder makes hoptune-controller_<version>_<arch>.deb,
 # the controller component alone, for the robot's computer. Its Depends line
 # comes from dpkg-shlibdeps (dpkg-dev) on the binary, so it lists exactly the
@@ -125,8 +155,12 @@ set(CPACK_COMPONENT_CONTROLLER_DESCRIPTION "Kenken hopping controller for the ro
 set(CPACK_DEBIAN_CONTROLLER_DESCRIPTION "Kenken hopping controller for the robot's computer
 hoptune-controller runs the FSM hopping law of Hyon, Emura and Mita on the
 robot's computer: it loads a hardware parameter file written by
-`hoptune export` and serves the frame protocol over UDP, or replays a
-recorded sensor log. It holds no simulator and no optimizer.")
+`hoptune export`, checks it against the robot's own limits file (a
+conffile of this package) and serves the frame protocol over UDP, or
+replays a recorded sensor log. It holds no simulator and no optimizer.")
 set(CPACK_DEBIAN_CONTROLLER_PACKAGE_NAME hoptune-controller)
 set(CPACK_DEBIAN_CONTROLLER_PACKAGE_SHLIBDEPS ON)
+# dpkg keeps an operator's edits of a conffile on upgrade, and asks.
+set(CPACK_DEBIAN_CONTROLLER_PACKAGE_CONTROL_EXTRA ${_hoptune_conffiles})
+set(CPACK_DEBIAN_CONTROLLER_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 include(CPack)

@@ -1,5 +1,6 @@
-// hoptune-controller: the lean robot-side program. It loads a hardware
-// parameter file (src/robot/hardware_params.h) and runs the 2 kHz loop of
+// hoptune-controller: the lean robot-side program. It loads the robot's own
+// limits file (src/robot/robot_limits.h) and a hardware parameter file
+// (src/robot/hardware_params.h) checked against it, and runs the 2 kHz loop of
 // src/robot/robot_loop.h over the UDP frame protocol
 // (docs/robot_protocol.md), replays a recorded sensor stream, or benchmarks
 // the loop. It links hoptune_robot only.
@@ -21,6 +22,7 @@
 #include "robot/event_log.h"
 #include "robot/frame_protocol.h"
 #include "robot/hardware_params.h"
+#include "robot/robot_limits.h"
 #include "robot/robot_link.h"
 #include "robot/robot_loop.h"
 #include "robot/stream_log.h"
@@ -34,16 +36,24 @@ namespace common = hoptune::common;
 namespace ctl = hoptune::controller;
 namespace robot = hoptune::robot;
 
+// The robot limits file read when --limits is not given: where
+// cmake/HoptuneInstall.cmake installs it (HOPTUNE_ROBOT_LIMITS_FILE).
+constexpr const char* kDefaultLimits = HOPTUNE_ROBOT_LIMITS_FILE;
+
 constexpr const char* kUsage =
     "usage:\n"
-    "  hoptune-controller --params HWFILE [--check]\n"
-    "  hoptune-controller --params HWFILE --listen HOST:PORT [--robot HOST:PORT]\n"
-    "                     [--watchdog-ms 10] [--clock wall|frame] [--log FILE]\n"
-    "  hoptune-controller --params HWFILE --replay SENSORLOG --out COMMANDS\n"
-    "                     [--watchdog-ms 10] [--log FILE]\n"
-    "  hoptune-controller --params HWFILE --bench N [--replay SENSORLOG]\n"
+    "  hoptune-controller --params HWFILE [--limits FILE] [--check]\n"
+    "  hoptune-controller --params HWFILE [--limits FILE] --listen HOST:PORT\n"
+    "                     [--robot HOST:PORT] [--watchdog-ms 10] [--clock wall|frame]\n"
+    "                     [--log FILE]\n"
+    "  hoptune-controller --params HWFILE [--limits FILE] --replay SENSORLOG\n"
+    "                     --out COMMANDS [--watchdog-ms 10] [--log FILE]\n"
+    "  hoptune-controller --params HWFILE [--limits FILE] --bench N [--replay SENSORLOG]\n"
     "\n"
     "  --params HWFILE   hardware parameter file written by `hoptune export`\n"
+    "  --limits FILE     the robot's own limits file (`hoptune export --robot-limits`):\n"
+    "                    the parameters must pass it and the file's limits section may\n"
+    "                    be stricter, never weaker (default: " HOPTUNE_ROBOT_LIMITS_FILE ")\n"
     "  --check           load and check the file, print it, exit\n"
     "  --listen H:P      serve the frame protocol on UDP H:P (port 0: any free port;\n"
     "                    the port is printed on stdout)\n"
@@ -60,6 +70,7 @@ constexpr const char* kUsage =
 
 struct Options {
   std::string params;
+  std::string limits = kDefaultLimits;
   bool check = false;
   std::string listen;
   std::string robot;        ///< --robot as given, empty: latched
@@ -94,6 +105,8 @@ Options parseOptions(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--params") {
       o.params = value(i);
+    } else if (arg == "--limits") {
+      o.limits = value(i);
     } else if (arg == "--check") {
       o.check = true;
     } else if (arg == "--listen") {
@@ -375,9 +388,27 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "hoptune-controller: %s\n\n%s", e.what(), kUsage);
     return 2;
   }
+  robot::HardwareLimits robot_limits;
+  try {
+    robot_limits = robot::readRobotLimits(o.limits);
+  } catch (const ctl::ParamError& e) {
+    if (::access(o.limits.c_str(), F_OK) != 0) {
+      std::fprintf(stderr,
+                   "hoptune-controller: no robot limits file at %s: refusing to start; install "
+                   "the robot's limits there (config/kenken_robot_limits.yaml for Kenken) or give "
+                   "--limits FILE (%s)\n",
+                   o.limits.c_str(), e.what());
+    } else {
+      std::fprintf(stderr, "hoptune-controller: refusing the robot limits file: %s\n", e.what());
+    }
+    return 2;
+  }
   robot::HardwareParams hw;
   try {
     hw = robot::readHardwareParams(o.params);
+    // The loop saturates and checks with the stricter of the file's limits
+    // and the robot's, field by field (robot_limits.h).
+    hw.limits = robot::limitsOnRobot(hw, o.params, robot_limits, o.limits);
   } catch (const ctl::ParamError& e) {
     std::fprintf(stderr, "hoptune-controller: refusing the parameter file: %s\n", e.what());
     return 2;
@@ -386,19 +417,20 @@ int run(int argc, char** argv) {
       robot::loopConfig(hw, o.watchdog_ms / 1000.0, o.clock == "frame" || !o.replay.empty());
   std::printf(
       "hoptune-controller: loaded %s: schema %d, robot %s, model %s (hash %s), source %s, "
-      "revision %s; i1_max %g A, i2_max %g A, xdot_d %g m/s\n",
+      "revision %s; i1_max %g A, i2_max %g A, xdot_d %g m/s; robot limits %s\n",
       o.params.c_str(), hw.schema_version, hw.robot_model.c_str(), hw.model_file.c_str(),
       hw.model_hash.c_str(), hw.source_study.c_str(), hw.git_revision.c_str(), hw.params.i1_max,
-      hw.params.i2_max, hw.params.xdot_d);
+      hw.params.i2_max, hw.params.xdot_d, o.limits.c_str());
   std::fflush(stdout);
   if (o.check) return 0;
   try {
     if (o.bench > 0) return runBench(o, config);
     char header[512];
     std::snprintf(header, sizeof header,
-                  "# hoptune-controller log: params %s (checksum-verified), watchdog %g ms, "
-                  "clock %s",
-                  o.params.c_str(), o.watchdog_ms, config.frame_clock ? "frame" : "wall");
+                  "# hoptune-controller log: params %s (checksum-verified), robot limits %s, "
+                  "watchdog %g ms, clock %s",
+                  o.params.c_str(), o.limits.c_str(), o.watchdog_ms,
+                  config.frame_clock ? "frame" : "wall");
     // The robot's loop drops what its log cannot take; a replay is offline
     // and waits for its log.
     robot::EventLog log(o.log, header,

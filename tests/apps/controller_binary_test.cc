@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "../robot/hardware_test_data.h"
@@ -163,7 +164,8 @@ TEST(controller_binary, LinksNoSimulatorOptimizerOrThreadingLibrary) {
 
 TEST(controller_binary, LoadsAGoodFileAndRefusesBadOnes) {
   const std::string good = robot::hardwareParamsToText(robot::test::baselineHardware());
-  ProcessResult r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--check"});
+  ProcessResult r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--limits",
+                                robotLimitsFile(), "--check"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("schema 1, robot kenken"), std::string::npos) << r.out;
   auto replaced = [&](const std::string& from, const std::string& to) {
@@ -189,18 +191,111 @@ TEST(controller_binary, LoadsAGoodFileAndRefusesBadOnes) {
   for (const auto& c : cases) {
     const std::string path = tempPath(std::string("bad_") + c.name + ".yaml");
     std::ofstream(path) << c.text;
-    r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", path, "--listen", "127.0.0.1:0"});
+    r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", path, "--limits", robotLimitsFile(),
+                    "--listen", "127.0.0.1:0"});
     EXPECT_EQ(r.exit_code, 2) << c.name;
     EXPECT_NE(r.err.find("refusing the parameter file"), std::string::npos) << c.name << r.err;
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.name << ": " << r.err;
     EXPECT_EQ(r.out.find("listening"), std::string::npos) << "it must not start: " << c.name;
     std::remove(path.c_str());
   }
-  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", tempPath("absent.yaml"), "--check"});
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", tempPath("absent.yaml"), "--limits",
+                  robotLimitsFile(), "--check"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("cannot open"), std::string::npos) << r.err;
-  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--watchdog-ms", "0"});
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--limits",
+                  robotLimitsFile(), "--watchdog-ms", "0"});
   EXPECT_EQ(r.exit_code, 2);
+}
+
+// `text` with the value of `key` (a parameter or a limit) set to `value`.
+std::string withValue(std::string text, const std::string& key, const std::string& value) {
+  const std::string from = "\n  " + key + ": {value: ";
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << key;
+  if (at == std::string::npos) return text;
+  const std::size_t start = at + from.size();
+  text.replace(start, text.find(',', start) - start, value);
+  return text;
+}
+
+// Issue #18 finding 4: an exported file edited to switch the fall checks
+// off, raise k_p and open the sensor ranges, its own limits section
+// loosened to match and the checksum resealed, passed --check, and the loop
+// answered OK to z = 0.01 m, z = 100 m and x = 1e6 m. The robot's limits
+// refuse it.
+TEST(controller_binary, ALoosenedResealedFileIsRefusedByTheRobotsLimits) {
+  std::string text = robot::hardwareParamsToText(robot::test::baselineHardware());
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"fall_z_min", "1e-300"},
+           {"fall_phi_max", "1.5"},
+           {"k_p", "1"},
+           {"fall_z_min_floor", "1e-300"},
+           {"fall_phi_max_ceiling", "1.5"},
+           {"position_gain_max", "1"},
+           {"x_abs_max", "1e300"},
+           {"z_min", "-1e300"},
+           {"z_max", "1e300"},
+           {"linear_rate_max", "1e300"}}) {
+    text = withValue(text, key, value);
+  }
+  text = robot::test::reseal(text);  // robot::hardwareChecksum of the edited body
+  // The file alone passes every check it carries: the checksum cannot tell.
+  EXPECT_EQ(robot::hardwareParamsFromText(text, "loosened.yaml").params.fall_z_min, 1e-300);
+  const std::string path = tempPath("loosened.yaml");
+  std::ofstream(path) << text;
+  ProcessResult r = runProcess(
+      {HOPTUNE_CONTROLLER_BINARY, "--params", path, "--limits", robotLimitsFile(), "--check"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("refusing the parameter file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("field 'k_p': value 1 is outside the hardware range [0, 0.5] A/rad"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out.find("loaded"), std::string::npos) << r.out;
+  // The parameters left alone, only the section's sensor ranges opened.
+  std::string section = robot::hardwareParamsToText(robot::test::baselineHardware());
+  section = robot::test::reseal(withValue(withValue(section, "x_abs_max", "1e300"), "z_max", "1e300"));
+  std::ofstream(path) << section;
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", path, "--limits", robotLimitsFile(),
+                  "--listen", "127.0.0.1:0"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ": hardware limit 'x_abs_max': value 1.0e+300 m is weaker than the "
+                              "robot's 1000 m (" + robotLimitsFile()),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out.find("listening"), std::string::npos) << r.out;
+  std::remove(path.c_str());
+}
+
+TEST(controller_binary, WithoutTheRobotsLimitsFileItRefusesToStart) {
+  const std::string absent = tempPath("absent_robot_limits.yaml");
+  ProcessResult r = runProcess(
+      {HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--limits", absent, "--check"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no robot limits file at " + absent), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--limits FILE"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("loaded"), std::string::npos) << r.out;
+  // A limits file that does not read is refused as such.
+  const std::string bad = tempPath("bad_robot_limits.yaml");
+  std::ofstream(bad) << readFile(robotLimitsFile()) << "extra: 1\n";
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--limits", bad,
+                  "--listen", "127.0.0.1:0"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("refusing the robot limits file: " + bad + ": key 'extra' is unknown"),
+            std::string::npos)
+      << r.err;
+  std::remove(bad.c_str());
+  // Without --limits: the installed default, named in --help.
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--help"});
+  const std::string marker = "(default: ";
+  const std::size_t at = r.out.find(marker);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::size_t start = at + marker.size();
+  const std::string installed = r.out.substr(start, r.out.find(')', start) - start);
+  if (std::ifstream(installed)) GTEST_SKIP() << installed << " is installed on this machine";
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--check"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no robot limits file at " + installed), std::string::npos) << r.err;
 }
 
 TEST_F(ControllerBinaryTest, CurrentsAreSaturatedToTheFileLimits) {
@@ -550,8 +645,9 @@ TEST_F(ControllerBinaryTest, AGivenRobotIsToldOfTheStopBeforeItsFirstFrame) {
   robot_ = std::make_unique<Robot>(std::move(robot_socket), controller_.address);
   const robot::CommandFrame c = expectSafeFrameAndExitOn(SIGTERM, kStopLimit);
   EXPECT_EQ(c.seq, 0u);
-  const ProcessResult bad = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(),
-                                        "--listen", "127.0.0.1:0", "--robot", "127.0.0.1"});
+  const ProcessResult bad =
+      runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hardwareFile(), "--limits",
+                  robotLimitsFile(), "--listen", "127.0.0.1:0", "--robot", "127.0.0.1"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("expected HOST:PORT"), std::string::npos) << bad.err;
 }

@@ -24,7 +24,8 @@ TEST(export_cli, ExportedFileLoadsInTheController) {
   const std::string text = readFile(out);
   EXPECT_NE(text.find("git_revision: \"cli-test\""), std::string::npos);
   EXPECT_NE(text.find("  xdot_d: {value: 0.5, unit: \"m/s\"}"), std::string::npos);
-  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", out, "--check"});
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", out, "--limits",
+                  inTree("config/kenken_robot_limits.yaml"), "--check"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("xdot_d 0.5 m/s"), std::string::npos) << r.out;
   std::remove(out.c_str());

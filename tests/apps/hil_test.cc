@@ -151,8 +151,8 @@ TEST(apps_replay, ReplayOfALoggedSimulationReproducesTheLoggedCurrentsExactly) {
   r = runProcess({HOPTUNE_BINARY, "export", "--params", inTree("studies/fsm_baseline.yaml"),
                   "--speed", "0.75", "--out", hw});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hw, "--replay", sensor_log, "--out",
-                  commands, "--log", tempPath("replay.log")});
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", hw, "--limits", robotLimitsFile(),
+                  "--replay", sensor_log, "--out", commands, "--log", tempPath("replay.log")});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("heap allocations in the loop: 0"), std::string::npos) << r.out;
 

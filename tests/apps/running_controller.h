@@ -13,18 +13,23 @@
 
 namespace hoptune::apps::test {
 
+/// Kenken's robot limits file, which every run of hoptune-controller in the
+/// tests passes with --limits (the installed default does not exist here).
+inline std::string robotLimitsFile() { return inTree("config/kenken_robot_limits.yaml"); }
+
 struct RunningController {
   std::unique_ptr<ChildProcess> process;
   robot::UdpPeer address;
 };
 
-/// `hoptune-controller --params HW --listen 127.0.0.1:0 <extra...>`; fails
+/// `hoptune-controller --params HW --limits <Kenken's> --listen 127.0.0.1:0
+/// <extra...>`; fails
 /// the test (fatal) when it does not report a port within 10 s.
 inline RunningController startController(const std::string& hardware_file,
                                          const std::vector<std::string>& extra,
                                          StderrTo stderr_to = StderrTo::kFile) {
-  std::vector<std::string> args = {HOPTUNE_CONTROLLER_BINARY, "--params", hardware_file, "--listen",
-                                   "127.0.0.1:0"};
+  std::vector<std::string> args = {HOPTUNE_CONTROLLER_BINARY, "--params", hardware_file,
+                                   "--limits", robotLimitsFile(), "--listen", "127.0.0.1:0"};
   args.insert(args.end(), extra.begin(), extra.end());
   RunningController c;
   c.process = std::make_unique<ChildProcess>(args, stderr_to);

@@ -4,11 +4,12 @@
 # 1. cpack -G DEB makes exactly one package, hoptune-controller_*.deb;
 # 2. its Depends names no library of the simulator or the optimizer, and
 #    nothing but what the binary links;
-# 3. it holds /usr/bin/hoptune-controller and its docs, nothing else (no
-#    library, header or CMake file);
+# 3. it holds /usr/bin/hoptune-controller, its docs and Kenken's robot
+#    limits file at the path compiled into the binary (its --help names it),
+#    marked as a conffile, nothing else (no library, header or CMake file);
 # 4. unpacked into an empty root (dpkg-deb -x, nothing is installed), the
 #    binary prints its --help and checks a hardware file that `hoptune
-#    export` wrote;
+#    export` wrote against the limits file the package holds;
 # 5. every shared library it needs (ELF NEEDED and its interpreter) belongs to
 #    a package in Depends or to an Essential one (dpkg -S), so a system with
 #    just Depends installed runs it;
@@ -69,26 +70,57 @@ string(REGEX REPLACE "\\([^)]*\\)" "" depends_names "${depends}")
 string(REGEX REPLACE "[ ]*[,|][ ]*" ";" depends_names "${depends_names}")
 string(STRIP "${depends_names}" depends_names)
 
-# 3. Contents.
+# 3. Contents. The robot limits file sits where the binary looks for it
+# without --limits, the "(default: PATH)" of its --help.
+set(extract ${work}/extract)
+run(out WHAT "dpkg-deb -x" COMMAND ${dpkg_deb_path} -x ${deb} ${extract})
+run(help WHAT "hoptune-controller --help" COMMAND ${extract}/usr/bin/hoptune-controller --help)
+if(NOT help MATCHES "\\(default: (/[^)]+)\\)")
+  message(FATAL_ERROR "hoptune-controller --help names no default limits file:\n${help}")
+endif()
+set(limits_path "${CMAKE_MATCH_1}")
+get_filename_component(limits_dir "${limits_path}" DIRECTORY)
+set(limits_dirs "")
+set(dir "${limits_dir}")
+while(NOT dir STREQUAL "/")
+  list(APPEND limits_dirs "${dir}/")
+  get_filename_component(dir "${dir}" DIRECTORY)
+endwhile()
+run(conffiles WHAT "dpkg-deb -I conffiles" COMMAND ${dpkg_deb_path} -I ${deb} conffiles)
+if(NOT conffiles STREQUAL "${limits_path}\n")
+  message(FATAL_ERROR "conffiles is '${conffiles}', expected ${limits_path} alone")
+endif()
+file(READ ${extract}${limits_path} packaged_limits)
+file(READ ${SOURCE_DIR}/config/kenken_robot_limits.yaml committed_limits)
+if(NOT packaged_limits STREQUAL committed_limits)
+  message(FATAL_ERROR "${limits_path} in the package differs from config/kenken_robot_limits.yaml")
+endif()
 run(contents WHAT "dpkg-deb -c" COMMAND ${dpkg_deb_path} -c ${deb})
 message("${contents}")
 string(REGEX REPLACE "\n$" "" contents "${contents}")
 string(REPLACE "\n" ";" lines "${contents}")
 set(has_binary FALSE)
+set(has_limits FALSE)
 foreach(line IN LISTS lines)
   string(REGEX REPLACE "^.* \\./" "/" path "${line}")
   if(line MATCHES "^d")
-    if(NOT path MATCHES "^/usr/(bin/|share/|share/doc/|share/doc/hoptune-controller/)?$")
+    if(NOT path MATCHES "^/usr/(bin/|share/|share/doc/|share/doc/hoptune-controller/)?$"
+       AND NOT path IN_LIST limits_dirs)
       message(FATAL_ERROR "unexpected directory in the package: ${path}")
     endif()
   elseif(path STREQUAL "/usr/bin/hoptune-controller")
     set(has_binary TRUE)
+  elseif(path STREQUAL limits_path)
+    set(has_limits TRUE)
   elseif(NOT path MATCHES "^/usr/share/doc/hoptune-controller/[^/]+$")
     message(FATAL_ERROR "unexpected file in the package: ${path}")
   endif()
 endforeach()
 if(NOT has_binary)
   message(FATAL_ERROR "the package lacks /usr/bin/hoptune-controller")
+endif()
+if(NOT has_limits)
+  message(FATAL_ERROR "the package lacks the robot limits file ${limits_path}")
 endif()
 
 # 4. Unpacked into an empty root, it runs.
@@ -102,8 +134,10 @@ endif()
 set(hardware ${work}/hardware.yaml)
 run(out WHAT "hoptune export" COMMAND ${HOPTUNE_BINARY} export
     --params ${SOURCE_DIR}/studies/fsm_baseline.yaml --git-revision deb-test --out ${hardware})
-run(check WHAT "the unpacked hoptune-controller --check" COMMAND ${binary} --params ${hardware} --check)
-message("unpacked binary: --help and --check of an exported hardware file ran")
+run(check WHAT "the unpacked hoptune-controller --check" COMMAND ${binary} --params ${hardware}
+    --limits ${root}${limits_path} --check)
+message("unpacked binary: --help and --check of an exported hardware file against "
+        "${limits_path} ran")
 
 # 5. What it needs at run time, each from a package in Depends (or Essential).
 run(dynamic WHAT "readelf -d" COMMAND ${readelf_path} -d ${binary})

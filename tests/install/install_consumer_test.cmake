@@ -39,7 +39,7 @@ if(STEP STREQUAL "install")
   foreach(f lib/cmake/hoptune/hoptuneConfig.cmake lib/cmake/hoptune/hoptuneConfigVersion.cmake
             lib/cmake/hoptune/hoptuneTargets.cmake lib/libhoptune_controller.a
             include/hoptune/controller/fsm_controller.h include/hoptune/optimize/search/search.h
-            bin/hoptune bin/hoptune-controller)
+            bin/hoptune bin/hoptune-controller etc/hoptune/robot_limits.yaml)
     if(NOT EXISTS ${PREFIX}/${f})
       message(FATAL_ERROR "not installed: ${PREFIX}/${f}")
     endif()
