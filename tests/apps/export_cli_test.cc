@@ -24,9 +24,32 @@ TEST(export_cli, ExportedFileLoadsInTheController) {
   const std::string text = readFile(out);
   EXPECT_NE(text.find("git_revision: \"cli-test\""), std::string::npos);
   EXPECT_NE(text.find("  xdot_d: {value: 0.5, unit: \"m/s\"}"), std::string::npos);
-  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", out, "--check"});
+  r = runProcess({HOPTUNE_CONTROLLER_BINARY, "--params", out, "--limits",
+                  inTree("config/kenken_robot_limits.yaml"), "--check"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("xdot_d 0.5 m/s"), std::string::npos) << r.out;
+  std::remove(out.c_str());
+}
+
+// config/kenken_robot_limits.yaml is what `hoptune export --robot-limits`
+// writes from studies/models/kenken.yaml; after the model's limits change,
+// regenerate it with
+//   hoptune export --robot-limits config/kenken_robot_limits.yaml
+TEST(export_cli, TheCommittedRobotLimitsFileIsWhatExportWritesFromTheModel) {
+  const std::string out = tempPath("cli_robot_limits.yaml");
+  ProcessResult r = runProcess({HOPTUNE_BINARY, "export", "--robot-limits", out, "--model",
+                                "studies/models/kenken.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("export: wrote " + out), std::string::npos) << r.out;
+  EXPECT_EQ(readFile(out), readFile(inTree("config/kenken_robot_limits.yaml")));
+  // The default model is Kenken's.
+  r = runProcess({HOPTUNE_BINARY, "export", "--robot-limits", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(readFile(out), readFile(inTree("config/kenken_robot_limits.yaml")));
+  // It is a limits file, not a parameter export.
+  r = runProcess({HOPTUNE_BINARY, "export", "--robot-limits", out, "--params",
+                  inTree("studies/fsm_baseline.yaml")});
+  EXPECT_NE(r.exit_code, 0);
   std::remove(out.c_str());
 }
 
