@@ -11,8 +11,11 @@ namespace hoptune::common {
 std::string runGnuplot(const std::string& script, const std::string& dir) {
   if (!programOnPath("gnuplot")) return "gnuplot is not installed (apt-get install gnuplot-nox)";
   const std::string log = (dir.empty() ? "" : dir + "/") + script + ".log";
-  // No shell: the script's name goes to gnuplot as one argument.
-  if (runProgram({{"gnuplot", script}, dir, log}) != 0) return "gnuplot failed, see " + log;
+  // No shell, and no data on gnuplot's command line: the program is just
+  // "gnuplot", and the script (every path and title in it written as an
+  // escaped gnuplot string) is its standard input.
+  const std::string input = (dir.empty() || script.front() == '/' ? "" : dir + "/") + script;
+  if (runProgram({{"gnuplot"}, dir, log, input}) != 0) return "gnuplot failed, see " + log;
   std::remove(log.c_str());
   return "";
 }

@@ -1,6 +1,8 @@
 #pragma once
 /// @file
-/// Running gnuplot on a script file, without a shell. The plots of runs,
+/// Running gnuplot on a script, without a shell and without any data on its
+/// command line: the program is started as plain `gnuplot`, with the script
+/// file as its standard input. The plots of runs,
 /// Poincaré reports and studies all go through runGnuplot(); the strings
 /// they paste into a script go through gnuplotQuoted() (common/text.h).
 
@@ -8,8 +10,9 @@
 
 namespace hoptune::common {
 
-/// Runs `gnuplot <script>` with `dir` as its working directory ("" for the
-/// current one), gnuplot's messages going to `<script>.log` in that
+/// Runs `gnuplot < <script>` (no shell: stdin opened on the file) with
+/// `dir` as its working directory ("" for the current one; a relative
+/// `script` is taken in `dir`), gnuplot's messages going to `<script>.log` in that
 /// directory. Returns "" on success (the log is removed), otherwise why it
 /// failed: gnuplot not installed, or its exit status with the log's path
 /// (the log is kept).

@@ -23,7 +23,9 @@ pid_t spawn(const ProgramRun& run, int stdout_fd) {
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO,
+                                   run.stdin_file.empty() ? "/dev/null" : run.stdin_file.c_str(),
+                                   O_RDONLY, 0);
   if (stdout_fd >= 0)
     posix_spawn_file_actions_adddup2(&fa, stdout_fd, STDOUT_FILENO);
   else

@@ -8,6 +8,8 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <iterator>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -70,6 +72,40 @@ TEST(common_gnuplot, FailureNamesTheLogAndQuotedDataRunsNothing) {
   EXPECT_EQ(runGnuplot("title.gp", dir), "");
   std::ifstream x(dir + "/X");
   EXPECT_FALSE(x.good()) << "the title ran a command";
+}
+
+// Issue 18, finding 1: no data value reaches gnuplot's command line. A
+// stand-in `gnuplot` first on PATH records how many arguments it got and
+// what it read on stdin: the runner must give it none, and the script
+// (whose name holds shell and gnuplot syntax) as its input.
+TEST(common_gnuplot, TheScriptIsStandardInputAndTheCommandLineHoldsNoData) {
+  const std::string dir =
+      ::testing::TempDir() + "hoptune_gnuplot_argv_" + std::to_string(::getpid());
+  ASSERT_EQ(::mkdir(dir.c_str(), 0700) == 0 || errno == EEXIST, true);
+  {
+    std::ofstream fake(dir + "/gnuplot");
+    fake << "#!/bin/sh\nprintf '%s\\n' \"$#\" > \"$PWD/argc\"\ncat > \"$PWD/stdin\"\n";
+  }
+  ASSERT_EQ(::chmod((dir + "/gnuplot").c_str(), 0755), 0);
+  const std::string script_name = "p';touch X;'.gp";
+  const std::string script = "set title 'probe'\nplot x\n";
+  {
+    std::ofstream gp(dir + "/" + script_name);
+    gp << script;
+  }
+  const char* old_path = std::getenv("PATH");
+  const std::string saved = old_path ? old_path : "";
+  ASSERT_EQ(::setenv("PATH", (dir + ":" + saved).c_str(), 1), 0);
+  const std::string error = runGnuplot(script_name, dir);
+  ::setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(error, "");
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(dir + "/argc"), "0\n") << "gnuplot got arguments";
+  EXPECT_EQ(slurp(dir + "/stdin"), script);
+  EXPECT_FALSE(std::ifstream(dir + "/X").good());
 }
 
 }  // namespace
