@@ -67,7 +67,7 @@ add_dependencies(apps_check_runs_cli_test hoptune)
 # simulate's outputs: together or not at all, non-UTF-8 titles, stale plots.
 hoptune_add_test(apps_simulate_outputs_cli_test
   SOURCES simulate_outputs_cli_test.cc
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS nlohmann_json::nlohmann_json hoptune_common)
 target_compile_definitions(apps_simulate_outputs_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_simulate_outputs_cli_test hoptune)
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.h"
+#include "common/process.h"
 
 namespace hoptune::apps::test {
 namespace {
@@ -65,6 +66,30 @@ TEST(simulate_outputs_cli, RerunWithoutPlotsRemovesStalePlots) {
   for (const char* name : {"states.png", "hydraulics.png", "stick_figures.png"})
     EXPECT_FALSE(fs::exists(out + "/" + name)) << name;
   fs::remove_all(out);
+}
+
+// Issue 18, finding 1: a scenario title holding gnuplot syntax and an --out
+// path holding shell syntax ran `touch` (through gnuplot's `system` and the
+// shell), and a plain apostrophe in --out lost the plots with exit 0. Now
+// both stay data: the plots are written and no command runs.
+TEST(simulate_outputs_cli, HostileTitleAndOutPathRunNothingAndStillPlot) {
+  if (!common::programOnPath("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string root = tempPath("hostile");
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const std::string out = root + "/o';touch " + root + "/BY_SHELL;'x";
+  const std::string title = "x'; system \\\"touch " + root + "/BY_GNUPLOT\\\"; print '";
+  const ProcessResult r =
+      runProcess({HOPTUNE_BINARY, "simulate", "--scenario",
+                  writeScenario("hostile.yaml", title, "unused"), "--out", out, "--plot", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out + "/states.png")) << r.err;
+  EXPECT_TRUE(fs::exists(out + "/hydraulics.png")) << r.err;
+  EXPECT_FALSE(fs::exists(root + "/BY_SHELL"));
+  EXPECT_FALSE(fs::exists(root + "/BY_GNUPLOT"));
+  const auto summary = nlohmann::json::parse(readFile(out + "/summary.json"));
+  EXPECT_EQ(summary["title"], "x'; system \"touch " + root + "/BY_GNUPLOT\"; print '");
+  fs::remove_all(root);
 }
 
 // A state file that cannot be used ends the command with exit 2 before any
