@@ -8,6 +8,8 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
@@ -118,6 +120,59 @@ ResolvedRun fromScenario(const SimulateArgs& a) {
   if (r.options.initial.kind == sim::InitialCondition::Kind::kFile)
     r.options.initial.state_file = resolveDataPath(r.options.initial.state_file);
   return r;
+}
+
+/// No flag is silently ignored (issue 21): a flag this run would not use is
+/// refused, naming what it needs. --params, --speed or a sensor-noise flag
+/// without --controller selects the FSM controller (said on stderr), since
+/// the default open-loop run would otherwise fall with zero currents.
+void resolveFlags(const CLI::App& cmd, SimulateArgs& a) {
+  auto given = [&](const std::string& flag) { return cmd.count(flag) > 0; };
+  auto refuse = [](const std::string& flag, const std::string& why) {
+    throw CLI::ValidationError(flag, why);
+  };
+  const std::vector<std::string> fsm_only = {
+      "--params",      "--speed",           "--joint-resolution", "--boom-resolution",
+      "--pitch-resolution", "--joint-noise", "--boom-noise",        "--noise-seed"};
+  const std::vector<std::string> open_loop_only = {"--input", "--i1",        "--i2",
+                                                   "--step-time", "--frequency", "--csv"};
+  const std::vector<std::string> set_by_scenario = {
+      "--model",       "--duration", "--initial",  "--drop-height", "--leg-length",
+      "--initial-speed", "--accuracy", "--plot",     "--snapshots"};
+  if (given("--scenario")) {
+    for (const std::string& f : set_by_scenario)
+      if (given(f)) refuse(f, "is set by the --scenario file; edit the file instead");
+    for (const std::string& f : open_loop_only)
+      if (given(f)) refuse(f, "is set by the --scenario file (its input section)");
+  }
+  if (!given("--controller")) {
+    for (const std::string& f : fsm_only)
+      if (given(f)) {
+        a.controller = "fsm";
+        std::cerr << "simulate: " << f << " given: running the FSM controller (--controller fsm)\n";
+        break;
+      }
+  }
+  const std::string controller = "--controller " + a.controller;
+  if (a.controller != "fsm")
+    for (const std::string& f : fsm_only)
+      if (given(f)) refuse(f, "applies to --controller fsm only, not to " + controller);
+  if (a.controller != "open")
+    for (const std::string& f : open_loop_only)
+      if (given(f)) refuse(f, "sets open-loop currents, which " + controller + " replaces");
+  if (a.controller.rfind("udp://", 0) != 0 && given("--controller-timeout-ms"))
+    refuse("--controller-timeout-ms", "applies to --controller udp://HOST:PORT only");
+  if (given("--step-time") && a.input != "step") refuse("--step-time", "needs --input step");
+  if (given("--frequency") && a.input != "sine") refuse("--frequency", "needs --input sine");
+  for (const char* f : {"--i1", "--i2"})
+    if (given(f) && (a.input == "zero" || a.input == "csv"))
+      refuse(f, "needs --input constant, step or sine, not " + a.input);
+  if (given("--csv") && a.input != "csv") refuse("--csv", "needs --input csv");
+  if (a.input == "csv" && a.csv.empty()) refuse("--csv", "--input csv needs --csv FILE");
+  if (given("--drop-height") && a.initial != "drop") refuse("--drop-height", "needs --initial drop");
+  for (const char* f : {"--leg-length", "--initial-speed"})
+    if (given(f) && a.initial != "drop" && a.initial != "standing")
+      refuse(f, "needs --initial drop or standing; a state file sets the whole state");
 }
 
 int runSimulate(const SimulateArgs& a) {
@@ -298,10 +353,9 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--noise-seed", args->noise.seed, "Seed of the encoder noise");
   cmd->add_option("--snapshots", args->snapshots, "Times [s] of a stick-figure strip")
       ->check(realIn(0.0, 3600.0, "s"));
-  cmd->callback([args, out, &exit_code] {
+  cmd->callback([cmd, args, out, &exit_code] {
     args->out_given = out->count() > 0;
-    if (args->input == "csv" && args->csv.empty())
-      throw CLI::ValidationError("--csv", "--input csv needs --csv FILE");
+    resolveFlags(*cmd, *args);
     exit_code = runSimulate(*args);
   });
 }

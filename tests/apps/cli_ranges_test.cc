@@ -54,6 +54,19 @@ INSTANTIATE_TEST_SUITE_P(
                 "--settle: 2.5 is not a whole number in [1, 200]"},
         Refusal{{"actuator", "--load-force", "nan", "--out", "unused"},
                 "--load-force: nan is not a number in [-100000, 100000] N"},
+        // No flag is silently ignored (issue 21 item 2).
+        Refusal{{"simulate", "--controller", "open", "--params", "studies/fsm_baseline.yaml"},
+                "--params: applies to --controller fsm only, not to --controller open"},
+        Refusal{{"simulate", "--controller", "fsm", "--i1", "0.01"},
+                "--i1: sets open-loop currents, which --controller fsm replaces"},
+        Refusal{{"simulate", "--input", "constant", "--frequency", "3"},
+                "--frequency: needs --input sine"},
+        Refusal{{"simulate", "--initial", "standing", "--drop-height", "0.2"},
+                "--drop-height: needs --initial drop"},
+        Refusal{{"simulate", "--scenario", "any.yaml", "--duration", "2"},
+                "--duration: is set by the --scenario file"},
+        Refusal{{"simulate", "--controller-timeout-ms", "50"},
+                "--controller-timeout-ms: applies to --controller udp://HOST:PORT only"},
         Refusal{{"simulat"}, "hoptune: unknown command 'simulat'; did you mean 'simulate'?"},
         Refusal{{"simulate", "--durration", "1"},
                 "hoptune simulate: unknown option '--durration'; did you mean '--duration'?"}),
@@ -61,6 +74,23 @@ INSTANTIATE_TEST_SUITE_P(
       std::string name = info.param.args[0] + "_" + std::to_string(info.index);
       return name;
     });
+
+// The README's first closed-loop example: --params and --speed without
+// --controller used to run the default open loop (the robot fell at 0.8 s
+// with zero currents, exit 0); they now select the FSM controller.
+TEST(CliTest, ParamsWithoutAControllerRunTheFsm) {
+  const std::string out = tempPath("params_select_fsm");
+  const ProcessResult result =
+      runProcess({HOPTUNE_BINARY, "simulate", "--params", inTree("studies/fsm_baseline.yaml"),
+                  "--speed", "1.0", "--duration", "0.2", "--out", out, "--quiet"},
+                 120.0);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("--params given: running the FSM controller"), std::string::npos)
+      << result.err;
+  const std::string summary = readFile(out + "/summary.json");
+  EXPECT_NE(summary.find("\"input\": \"fsm\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"desired_speed\": 1.0"), std::string::npos) << summary;
+}
 
 TEST(CliTest, HelpExitsZero) {
   const ProcessResult result = runProcess({HOPTUNE_BINARY, "simulate", "--help"}, 20.0);
