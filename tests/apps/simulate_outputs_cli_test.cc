@@ -81,7 +81,7 @@ TEST(simulate_outputs_cli, HostileTitleAndOutPathRunNothingAndStillPlot) {
   const std::string title = "x'; system \\\"touch " + root + "/BY_GNUPLOT\\\"; print '";
   const ProcessResult r =
       runProcess({HOPTUNE_BINARY, "simulate", "--scenario",
-                  writeScenario("hostile.yaml", title, "unused"), "--out", out, "--plot", "--quiet"});
+                  writeScenario("hostile.yaml", title, "unused"), "--out", out, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out + "/states.png")) << r.err;
   EXPECT_TRUE(fs::exists(out + "/hydraulics.png")) << r.err;
