@@ -1,5 +1,6 @@
 add_library(hoptune_sim
   actuator_rig.cc
+  animation_frames.cc
   apex_watcher.cc
   build_info.cc
   control_sampler.cc

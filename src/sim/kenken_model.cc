@@ -171,6 +171,28 @@ SimTK::Vec2 KenkenModel::toeInBody(const SimTK::State& s) const {
   return {p_BT[0], p_BT[1]};
 }
 
+LinkPoints KenkenModel::linkPoints(const SimTK::State& s) const {
+  auto xz = [](const Vec3& p) { return SimTK::Vec2(p[0], p[1]); };
+  const auto& b = params_.body;
+  LinkPoints p;
+  p.p_WTail = xz(body_.findStationLocationInGround(s, Vec3(b.tail_x, 0, 0)));
+  p.p_WNose = xz(body_.findStationLocationInGround(s, Vec3(b.tail_x + b.length, 0, 0)));
+  p.p_WH = xz(thigh_.getBodyOriginLocation(s));
+  p.p_WK = xz(shank_.getBodyOriginLocation(s));
+  p.p_WA = xz(foot_.getBodyOriginLocation(s));
+  p.p_WT = xz(foot_.findStationLocationInGround(s, p_FT_));
+  p.p_WHeel = xz(foot_.findStationLocationInGround(s, p_FH_));
+  p.p_WS = xz(thigh_.findStationLocationInGround(s, p_TA_));
+  return p;
+}
+
+LinkPoints KenkenModel::linkPoints(const Configuration& q) const {
+  SimTK::State s = defaultState();
+  setConfiguration(s, q);
+  system_.realize(s, SimTK::Stage::Position);
+  return linkPoints(s);
+}
+
 Configuration KenkenModel::nominalPose(double leg_length, double toe_height) const {
   const double l = params_.leg.shank.length;
   const double c = (leg_length * leg_length / (l * l) - 5.0) / 4.0;

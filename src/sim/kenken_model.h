@@ -73,6 +73,15 @@ struct Sample {
   int phase = -1;                       ///< Controller phase, −1 for open loop.
 };
 
+/// The points a drawing of the robot needs, in W as (x, z) [m]: the body's
+/// ends, the three joints, the toe, and the leg spring's ends.
+struct LinkPoints {
+  SimTK::Vec2 p_WTail, p_WNose;  ///< Body ends (body.tail_x and tail_x + length along x_B).
+  SimTK::Vec2 p_WH, p_WK, p_WA;  ///< Hip, knee and ankle joints.
+  SimTK::Vec2 p_WT;              ///< Toe (the contact point).
+  SimTK::Vec2 p_WHeel, p_WS;     ///< The spring's heel end on the foot and anchor on the thigh.
+};
+
 /// Initial condition of a run.
 struct InitialCondition {
   enum class Kind { kDrop, kStanding, kFile };
@@ -139,6 +148,11 @@ class KenkenModel {
 
   /// Total mass of the robot [kg].
   double totalMass() const;
+
+  /// The drawing points of the robot (needs Stage::Position).
+  LinkPoints linkPoints(const SimTK::State& s) const;
+  /// The same for a configuration, through a scratch state of this model.
+  LinkPoints linkPoints(const Configuration& q) const;
 
   /// Toe position in the body frame B, (x_B, z_B) [m].
   SimTK::Vec2 toeInBody(const SimTK::State& s) const;
