@@ -40,6 +40,7 @@ struct SimulateArgs {
   std::string csv;
   double accuracy = 0.0;
   bool plot = false;
+  bool animate = false;
   bool quiet = false;
   std::string scenario;
   std::vector<double> snapshots;
@@ -199,6 +200,15 @@ int runSimulate(const SimulateArgs& a) {
   extra["metrics"] = sim::metricsJson(metrics);
   sim::writeRunOutputs(run.out, result, extra);
   sim::removeRunPlots(run.out);  // the plots below are of this run, or there are none
+  sim::removeRunAnimation(run.out);
+  if (a.animate) {
+    sim::AnimationInfo info;
+    info.title = run.title;
+    if (fsm) info.desired_speed = fsm->params().xdot_d;
+    std::string err;
+    if (!sim::writeRunAnimation(run.out, model, result.samples, info, &err))
+      std::cerr << "simulate: animation.gif skipped: " << err << "\n";
+  }
   if (run.plot) {
     std::string err;
     if (!sim::writeRunPlots(run.out, run.title, &err))
@@ -258,6 +268,9 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--csv", args->csv, "Schedule CSV with header t,i1,i2 (for --input csv)");
   cmd->add_option("--accuracy", args->accuracy, "Integrator accuracy (default: model file)");
   cmd->add_flag("--plot", args->plot, "Write PNG plots (needs gnuplot)");
+  cmd->add_flag("--animate", args->animate,
+                "Write the gait viewer animation.html (self-contained) and animation.gif "
+                "(needs gnuplot)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_option("--scenario", args->scenario,
                   "Scenario YAML (studies/...); replaces the run flags above");

@@ -1,6 +1,8 @@
 add_library(hoptune_sim
   actuator_rig.cc
   animation_frames.cc
+  animation_gif.cc
+  animation_page.cc
   apex_watcher.cc
   build_info.cc
   control_sampler.cc

@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/atomic_file.h"
 #include "common/gnuplot.h"
 #include "common/json_number.h"
 #include "common/text.h"
+#include "sim/animation_gif.h"
 
 namespace hoptune::sim {
 namespace {
@@ -171,6 +173,23 @@ nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
 void removeRunPlots(const std::string& dir) {
   for (const char* name : {"states.png", "hydraulics.png", "stick_figures.png"})
     std::remove((dir + "/" + name).c_str());
+}
+
+void removeRunAnimation(const std::string& dir) {
+  for (const char* name : {"animation.html", "animation.gif"})
+    std::remove((dir + "/" + name).c_str());
+}
+
+bool writeRunAnimation(const std::string& dir, const KenkenModel& model,
+                       const std::vector<Sample>& samples, const AnimationInfo& info,
+                       std::string* error) {
+  const std::vector<AnimationFrame> frames = animationFrames(model, samples);
+  try {
+    common::writeFileAtomic(dir + "/animation.html", animationHtml(frames, info));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("cannot write the animation: ") + e.what());
+  }
+  return writeAnimationGif(dir + "/animation.gif", frames, info, error);
 }
 
 bool writeRunPlots(const std::string& dir, const std::string& title, std::string* error) {

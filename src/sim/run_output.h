@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/animation_page.h"
 #include "sim/gait_metrics.h"
 #include "sim/simulation.h"
 
@@ -34,6 +35,19 @@ nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
 /// stick_figures.png) from `dir`, so that a rerun without plots leaves no
 /// stale picture beside its new data.
 void removeRunPlots(const std::string& dir);
+
+/// Removes the gait viewer's files (animation.html, animation.gif) from
+/// `dir`, so that a rerun without --animate leaves no stale animation.
+void removeRunAnimation(const std::string& dir);
+
+/// The gait viewer of a run: `dir/animation.html` (sim/animation_page.h,
+/// written atomically, frames at most kAnimationFrameRate per second of
+/// simulated time) and `dir/animation.gif` (sim/animation_gif.h). Throws
+/// std::runtime_error when the page cannot be written; returns false, with
+/// the reason in `error`, when only the GIF failed (gnuplot missing).
+bool writeRunAnimation(const std::string& dir, const KenkenModel& model,
+                       const std::vector<Sample>& samples, const AnimationInfo& info,
+                       std::string* error);
 
 /// Renders `dir/timeseries.csv` into `dir/states.png` (Fig. 21 layout) and
 /// `dir/hydraulics.png`. Returns false, with the reason in `error`, when

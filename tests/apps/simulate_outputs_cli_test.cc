@@ -1,8 +1,9 @@
 // `hoptune simulate`'s outputs appear together or not at all: an unwritable
 // summary leaves no time series without it and exits non-zero with a
 // labelled message; a title that is not UTF-8 still gets its summary; a
-// rerun without --plot leaves no stale plot beside its new data; a bad
-// state file is refused before anything is written.
+// rerun without --plot (or --animate) leaves no stale plot (or animation)
+// beside its new data; a bad state file is refused before anything is
+// written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,6 +65,27 @@ TEST(simulate_outputs_cli, RerunWithoutPlotsRemovesStalePlots) {
   EXPECT_TRUE(fs::exists(out + "/summary.json"));
   for (const char* name : {"states.png", "hydraulics.png", "stick_figures.png"})
     EXPECT_FALSE(fs::exists(out + "/" + name)) << name;
+  fs::remove_all(out);
+}
+
+// --animate writes the viewer and its GIF; a rerun without it removes both,
+// so no animation of an older run is left beside the new data.
+TEST(simulate_outputs_cli, AnimateWritesTheViewerAndARerunWithoutItRemovesIt) {
+  const std::string out = tempPath("animate");
+  fs::remove_all(out);
+  ProcessResult r = runProcess({HOPTUNE_BINARY, "simulate", "--duration", "0.05", "--out", out,
+                                "--animate", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = readFile(out + "/animation.html");
+  EXPECT_NE(html.find("hoptune-animation-1"), std::string::npos);
+  // The GIF needs gnuplot; without it simulate says so and still succeeds.
+  if (r.err.find("animation.gif skipped") == std::string::npos) {
+    EXPECT_EQ(readFile(out + "/animation.gif").substr(0, 6), "GIF89a");
+  }
+  r = runProcess({HOPTUNE_BINARY, "simulate", "--duration", "0.05", "--out", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(out + "/animation.html"));
+  EXPECT_FALSE(fs::exists(out + "/animation.gif"));
   fs::remove_all(out);
 }
 

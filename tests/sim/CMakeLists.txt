@@ -64,3 +64,8 @@ hoptune_add_test(sim_scenario_test
 hoptune_add_test(sim_state_file_test
   SOURCES state_file_test.cc
   LIBS hoptune_sim)
+# The gait viewer: frames, the self-contained page and the GIF (a 1.5 s
+# closed-loop hop).
+hoptune_add_test(sim_animation_test
+  SOURCES animation_test.cc
+  LIBS hoptune_sim)
