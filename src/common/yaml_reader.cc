@@ -25,6 +25,30 @@ std::string lineOf(const YAML::Node& node) {
   return "line " + std::to_string(node.Mark().line + 1);
 }
 
+// A key that is not a plain string as the file wrote it, near enough for a
+// message: a quoted scalar in quotes, a list or map in flow form.
+std::string keyText(const YAML::Node& key) {
+  if (key.IsScalar()) return "\"" + key.Scalar() + "\"";
+  YAML::Emitter out;
+  out << YAML::Flow << key;
+  return out.good() ? std::string(out.c_str()) : std::string("<not a string>");
+}
+
+// The value of a plain-number scalar `node`, ±inf as they are; refuses
+// anything else with "<source>: key '<key>' ...", stating `range`.
+double scalarNumber(const YAML::Node& node, const std::string& source, const std::string& key,
+                    const std::string& range) {
+  const auto fail = [&](const std::string& what) {
+    throw InputError(source + ": key '" + key + "' " + what);
+  };
+  if (!node.IsDefined()) fail("is missing (valid range " + range + ")");
+  if (!node.IsScalar()) fail("must be a number in " + range);
+  double v = 0;
+  if (!plainNumber(node, v))
+    fail("= '" + node.Scalar() + "' is not a number (valid range " + range + ")");
+  return v;
+}
+
 }  // namespace
 
 std::string readInputFile(const std::string& path, std::size_t max_bytes) {
@@ -95,8 +119,8 @@ YamlMap::YamlMap(YAML::Node node, std::string source, std::string path)
   std::set<std::string> seen;
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar() || kv.first.Tag() != "?")
-      fail(path_.empty() ? "<top level>" : path_,
-           "has a key at " + lineOf(kv.first) + " that is not a plain string");
+      fail(full(keyText(kv.first)),
+           "is a key at " + lineOf(kv.first) + " that is not a plain string");
     const std::string k = kv.first.Scalar();
     if (!seen.insert(k).second) fail(full(k), "is given twice (again at " + lineOf(kv.first) + ")");
   }
@@ -131,17 +155,28 @@ std::vector<std::string> YamlMap::keys() const {
 
 double readNumber(const YAML::Node& node, const std::string& source, const std::string& key,
                   double lo, double hi) {
-  const auto fail = [&](const std::string& what) {
-    throw InputError(source + ": key '" + key + "' " + what);
-  };
   const std::string range = rangeText(lo, hi);
-  if (!node.IsScalar()) fail("must be a number in " + range);
-  double v = 0;
-  if (!plainNumber(node, v))
-    fail("= '" + node.Scalar() + "' is not a number (valid range " + range + ")");
+  double v = scalarNumber(node, source, key, range);
   if (std::isinf(v)) v = std::copysign(kNoBound, v);
-  if (!(v >= lo && v <= hi)) fail("= " + node.Scalar() + " is outside the valid range " + range);
+  if (!(v >= lo && v <= hi))
+    throw InputError(source + ": key '" + key + "' = " + node.Scalar() +
+                     " is outside the valid range " + range);
   return v;
+}
+
+double readFieldNumber(const YAML::Node& node, const std::string& source, const std::string& key,
+                       double min, double max, Ends ends, const std::string& range_text) {
+  const double v = scalarNumber(node, source, key, range_text);
+  if (!inInterval(v, min, max, ends))
+    throw InputError(source + ": key '" + key + "' = " + node.Scalar() +
+                     " is outside the valid range " + range_text);
+  return v;
+}
+
+double YamlMap::fieldNumber(const std::string& key, double min, double max, Ends ends,
+                            const std::string& range_text) {
+  if (!has(key)) fail(full(key), "is missing (valid range " + range_text + ")");
+  return readFieldNumber(node_[key], source_, full(key), min, max, ends, range_text);
 }
 
 double YamlMap::number(const std::string& key, double fallback, double lo, double hi,

@@ -24,6 +24,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/field.h"
+
 namespace hoptune::common {
 
 /// The largest input file read whole [bytes]: 1 MiB, far above any real
@@ -40,6 +42,18 @@ class InputError : public std::runtime_error {
 /// be opened, is not a regular file, or holds more than `max_bytes`.
 std::string readInputFile(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
 
+/// Returns `f()`, an InputError from it rethrown as `Error` with the same
+/// message: the error type that the callers of one file kind catch
+/// (ModelParamError, ParamError, StudyError, ...).
+template <class Error, class F>
+auto rethrowAs(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw Error(e.what());
+  }
+}
+
 /// Parses `text` as exactly one YAML document whose top level is a map;
 /// `source` names it in errors. Throws InputError for text over
 /// kMaxInputFileBytes, invalid YAML, more than one document, or a top level
@@ -53,6 +67,13 @@ bool plainNumber(const YAML::Node& node, double& value);
 /// A closed range [lo, hi] as "[lo, hi]" with formatExactG's digits and
 /// ±1e300 (the study files' "no bound") as ±inf.
 std::string rangeText(double lo, double hi);
+
+/// The number `node` holds, in the range of a field record: `range_text`
+/// is that range as messages state it (common::rangeText(field, format),
+/// unit included). Unlike readNumber, ±inf stay infinite, so an open end at
+/// ±inf refuses them. `key` is the full key path in `source`.
+double readFieldNumber(const YAML::Node& node, const std::string& source, const std::string& key,
+                       double min, double max, Ends ends, const std::string& range_text);
 
 /// Strict reader of one YAML map. Each accessor marks its key as known;
 /// finish() then refuses the keys no accessor asked for.
@@ -83,6 +104,15 @@ class YamlMap {
   /// `required`). "inf" reads as 1e300 (the study files' "no bound").
   double number(const std::string& key, double fallback, double lo, double hi,
                 bool required = false);
+  /// The number at `key`, required, in the range of the record `field`
+  /// (readFieldNumber); `format` writes the range in messages.
+  template <class Struct>
+  double field(const Field<Struct>& field, NumberFormat format) {
+    return fieldNumber(field.key, field.min, field.max, field.ends, rangeText(field, format));
+  }
+  /// field() of a record given by its parts.
+  double fieldNumber(const std::string& key, double min, double max, Ends ends,
+                     const std::string& range_text);
   /// A number at `key` that must be a whole number in [lo, hi].
   int integer(const std::string& key, int fallback, int lo, int hi, bool required = false);
   /// The scalar at `key` as text.
