@@ -281,11 +281,16 @@ inline constexpr std::array<common::Field<SimulationParams>, 6> kSimulationField
     {"gravity", "m/s^2", 0, 30, &SimulationParams::gravity, "Gravitational acceleration."},
     {"accuracy", "-", 1e-12, 1e-1, &SimulationParams::accuracy,
      "Relative accuracy of the integrator."},
-    {"control_period", "s", 0, 0.1, &SimulationParams::control_period,
-     "Controller sample period; the command is held (zero-order hold) in between.",
-     common::Ends::kOpenMin},
-    {"output_interval", "s", 0, 1, &SimulationParams::output_interval,
-     "Sample interval of the time series.", common::Ends::kOpenMin},
+    {"control_period", "s", 1e-4, 0.01, &SimulationParams::control_period,
+     "Controller sample period; the command is held (zero-order hold) in between. Kenken's "
+     "timer runs at 0.5 ms (paper sec. 2.2). The range is ours: every sample restarts the "
+     "integrator (20–70 µs each, shared/DEPENDENCIES.md), so a period far below 0.1 ms makes a "
+     "run take hours (1 ns never ends in practice); above 10 ms the hold is slower than the "
+     "hop's stance phase can be controlled."},
+    {"output_interval", "s", 1e-5, 10, &SimulationParams::output_interval,
+     "Sample interval of the time series. The range is ours: at most 10^5 samples per "
+     "simulated second (below it the output, not the physics, sets the cost, and 1e-300 s "
+     "never ends), at least one sample every 10 s."},
     {"fall_hip_height", "m", 0, 1, &SimulationParams::fall_hip_height,
      "The run ends as a fall when the hip is lower."},
     {"fall_pitch", "rad", 0, 3.2, &SimulationParams::fall_pitch,
