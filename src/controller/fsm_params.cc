@@ -1,17 +1,12 @@
 #include "controller/fsm_params.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <charconv>
-#include <cmath>
 #include <cstddef>
 #include <fstream>
-#include <sstream>
 #include <string_view>
-#include <system_error>
 
-#include "controller/four_bar.h"
 #include "common/exact_number.h"
+#include "common/yaml_reader.h"
+#include "controller/four_bar.h"
 
 namespace hoptune::controller {
 
@@ -38,107 +33,26 @@ std::string formatRange(const FsmParamField& field, double min, double max,
          field.unit;
 }
 
-std::string validKeyList() {
-  std::string list;
-  for (const FsmParamField& field : kFsmParamFields) {
-    if (!list.empty()) list += ", ";
-    list += field.key;
-  }
-  return list;
-}
-
-// "source:line" when the position of the offending node is known.
-std::string where(const std::string& source, const YAML::Mark& mark) {
-  if (mark.is_null()) return source;
-  return source + ":" + std::to_string(mark.line + 1);
-}
-
 [[noreturn]] void throwOutOfRange(const std::string& source,
                                   const FsmParamField& field, double value,
                                   const std::string& range,
                                   const char* why = nullptr) {
-  std::string message = source + ": key '" + field.key + "': value " +
+  std::string message = source + ": key '" + field.key + "' = " +
                         common::formatExact(value) +
                         " is outside the valid range " + range;
   if (why != nullptr) message += std::string(" (") + why + ")";
   throw ParamError(message);
 }
 
-// Locale-independent parse of a plain YAML number; false unless the whole
-// text is one finite or non-finite decimal number.
-bool parseNumber(const std::string& text, double& value) {
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (first != last && *first == '+') ++first;  // YAML allows "+1.5"
-  if (first == last) return false;
-  const auto result = std::from_chars(first, last, value);
-  return result.ec == std::errc() && result.ptr == last;
-}
-
-std::string describeNode(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-      return "null";
-    case YAML::NodeType::Sequence:
-      return "a sequence";
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Undefined:
-      break;
-  }
-  return "undefined";
-}
-
-FsmParams fromNode(const YAML::Node& root, const std::string& source) {
-  if (!root.IsMap()) {
-    throw ParamError(source +
-                     ": expected a map of FsmParams keys at the top level, "
-                     "found " +
-                     describeNode(root));
-  }
+// Every key is required: the unknown ones are refused first (a misspelt key
+// is reported as itself, not as the key it was meant to be), then each
+// field is read in its record's range.
+FsmParams fromMap(common::YamlMap root, const std::string& source) {
+  for (const FsmParamField& field : kFsmParamFields) root.has(field.key);
+  root.finish();
   FsmParams params;
-  bool seen[kFsmParamFields.size()] = {};
-  for (const auto& entry : root) {
-    const YAML::Node& key_node = entry.first;
-    const YAML::Node& value_node = entry.second;
-    const std::string key =
-        key_node.IsScalar() ? key_node.Scalar() : describeNode(key_node);
-    const FsmParamField* field = findFsmParamField(key);
-    if (field == nullptr) {
-      throw ParamError(where(source, key_node.Mark()) + ": unknown key '" +
-                       key + "' (value " + describeNode(value_node) +
-                       "); valid keys are: " + validKeyList());
-    }
-    const std::size_t index =
-        static_cast<std::size_t>(field - kFsmParamFields.data());
-    if (seen[index]) {
-      throw ParamError(where(source, key_node.Mark()) + ": key '" + key +
-                       "' appears twice (value " + describeNode(value_node) +
-                       "); valid range " + formatRange(*field));
-    }
-    seen[index] = true;
-    double value = 0.0;
-    // A quoted scalar ("0.5") is a string in YAML, hence the tag test.
-    const bool plain_scalar =
-        value_node.IsScalar() && value_node.Tag() != "!";
-    if (!plain_scalar || !parseNumber(value_node.Scalar(), value)) {
-      throw ParamError(where(source, value_node.Mark()) + ": key '" + key +
-                       "': value " + describeNode(value_node) +
-                       " is not a plain number; expected a number in the "
-                       "valid range " +
-                       formatRange(*field));
-    }
-    params.*(field->member) = value;
-  }
-  for (std::size_t i = 0; i < kFsmParamFields.size(); ++i) {
-    if (!seen[i]) {
-      throw ParamError(source + ": missing key '" + kFsmParamFields[i].key +
-                       "' (no value given); expected a number in the valid "
-                       "range " +
-                       formatRange(kFsmParamFields[i]));
-    }
+  for (const FsmParamField& field : kFsmParamFields) {
+    params.*(field.member) = root.field(field, common::formatExact);
   }
   validate(params, source);
   return params;
@@ -192,21 +106,14 @@ void validate(const FsmParams& params, const std::string& source) {
 
 FsmParams fsmParamsFromYaml(const std::string& yaml_text,
                             const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ParamError(source + ": not valid YAML: " + e.what());
-  }
-  return fromNode(root, source);
+  return common::rethrowAs<ParamError>([&] {
+    return fromMap(common::YamlMap(common::parseYamlMap(yaml_text, source), source), source);
+  });
 }
 
 FsmParams readFsmParams(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ParamError(path + ": cannot open the parameter file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return fsmParamsFromYaml(text.str(), path);
+  return fsmParamsFromYaml(
+      common::rethrowAs<ParamError>([&] { return common::readInputFile(path); }), path);
 }
 
 std::string fsmParamsToYaml(const FsmParams& params) {

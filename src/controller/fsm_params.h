@@ -13,9 +13,11 @@
 /// value = a plain (unquoted) number in the SI unit of the field. No key
 /// carries a unit suffix, so nothing is converted on load; this keeps
 /// read(write(p)) == p bit for bit, which lets a study reproduce a candidate
-/// exactly from its file. Loading refuses unknown, missing and duplicate
-/// keys, values that are not plain numbers, and values outside the field's
-/// range; the message names the file, the key, the value and the range.
+/// exactly from its file. Loading follows the rules of every input file
+/// (common/yaml_reader.h: size cap, one document, plain string keys, one
+/// number grammar) and refuses unknown, missing and duplicate keys, values
+/// that are not plain numbers, and values outside the field's range; the
+/// message names the file, the key, the value and the range.
 ///
 /// kFsmParamFields is the single source of truth for the key, unit, valid
 /// range and meaning of each field (common/field.h); the member comments

@@ -5,16 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <limits>
-#include <set>
 #include <sstream>
 
 #include "optimize/search/search.h"
 #include "sim/stride_map.h"
 #include "common/exact_number.h"
 #include "common/text.h"
+#include "common/yaml_reader.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -28,134 +27,28 @@ std::string num(double v) {
   return common::formatExactG(v);
 }
 
-/// Strict reader of one YAML map: every key read is remembered, and
-/// `finish` refuses the keys that were not, and duplicates.
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, std::string origin, std::string path)
-      : node_(node), origin_(std::move(origin)), path_(std::move(path)) {
-    if (node_ && !node_.IsMap()) fail(path_.empty() ? "<top level>" : path_, "must be a map");
-    if (!node_) return;
-    std::set<std::string> seen;
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
-      if (!seen.insert(k).second) fail(full(k), "is given twice");
-    }
-  }
+using common::YamlMap;
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw StudyError(origin_ + ": key '" + key + "' " + what);
-  }
-  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  const std::string& origin() const { return origin_; }
+/// The text of a list entry in messages.
+std::string scalarText(const YAML::Node& n) {
+  return n.IsScalar() ? n.Scalar() : std::string("<not a scalar>");
+}
 
-  /// The reader of the map under `key` (absent: an empty map).
-  MapReader section(const std::string& key) { return MapReader(child(key), origin_, full(key)); }
-
-  /// The text of a list entry in messages.
-  static std::string scalarText(const YAML::Node& n) {
-    return n.IsScalar() ? n.Scalar() : std::string("<not a scalar>");
-  }
-  /// Entry `i` of the list `list` under the key path `list_key`, as a
-  /// number; refused with `hint` (the valid values) when it is not one.
-  double element(const YAML::Node& list, size_t i, const std::string& list_key,
-                 const std::string& hint) const {
-    try {
-      return list[i].as<double>();
-    } catch (const std::exception&) {
-      fail(list_key + "[" + std::to_string(i) + "]",
+/// Entry `i` of the list `list` under the key path `list_key` of `r`'s
+/// file, as a plain number; refused with `hint` (the valid values) when it
+/// is not one.
+double element(const YamlMap& r, const YAML::Node& list, size_t i, const std::string& list_key,
+               const std::string& hint) {
+  double v = 0;
+  if (!common::plainNumber(list[i], v))
+    r.fail(list_key + "[" + std::to_string(i) + "]",
            "= '" + scalarText(list[i]) + "' is not a number (" + hint + ")");
-    }
-  }
+  return v;
+}
 
-  bool has(const std::string& key) {
-    known_.insert(key);
-    return node_ && node_[key];
-  }
-  YAML::Node child(const std::string& key) {
-    known_.insert(key);
-    return node_ ? node_[key] : YAML::Node();
-  }
-
-  double number(const std::string& key, double def, double lo, double hi, bool required = false) {
-    if (!has(key)) {
-      if (required) fail(full(key), "is missing (valid range [" + num(lo) + ", " + num(hi) + "])");
-      return def;
-    }
-    const YAML::Node n = node_[key];
-    double v = 0;
-    if (!n.IsScalar()) fail(full(key), "must be a number in [" + num(lo) + ", " + num(hi) + "]");
-    const std::string text = n.Scalar();
-    if (text == "inf" || text == ".inf") {
-      v = kInf;
-    } else if (text == "-inf" || text == "-.inf") {
-      v = -kInf;
-    } else {
-      try {
-        size_t used = 0;
-        v = std::stod(text, &used);
-        if (used != text.size()) throw std::invalid_argument(text);
-      } catch (const std::exception&) {
-        fail(full(key), "= '" + text + "' is not a number (valid range [" + num(lo) + ", " +
-                            num(hi) + "])");
-      }
-    }
-    if (!(v >= lo && v <= hi))
-      fail(full(key), "= " + text + " is outside the valid range [" + num(lo) + ", " + num(hi) + "]");
-    return v;
-  }
-  int integer(const std::string& key, int def, int lo, int hi) {
-    const double v = number(key, def, lo, hi);
-    if (v != std::floor(v)) fail(full(key), "= " + num(v) + " must be an integer");
-    return static_cast<int>(v);
-  }
-  std::string text(const std::string& key, const std::string& def, bool required = false) {
-    if (!has(key)) {
-      if (required) fail(full(key), "is missing");
-      return def;
-    }
-    if (!node_[key].IsScalar()) fail(full(key), "must be a string");
-    return node_[key].Scalar();
-  }
-  bool flag(const std::string& key, bool def) {
-    if (!has(key)) return def;
-    const std::string t = node_[key].IsScalar() ? node_[key].Scalar() : "";
-    if (t == "true") return true;
-    if (t == "false") return false;
-    fail(full(key), "= '" + t + "' must be true or false");
-  }
-  std::string choice(const std::string& key, const std::string& def,
-                     const std::vector<std::string>& valid) {
-    const std::string v = text(key, def);
-    for (const auto& c : valid)
-      if (v == c) return v;
-    std::string list;
-    for (const auto& c : valid) list += (list.empty() ? "" : ", ") + c;
-    fail(full(key), "= '" + v + "' is not one of: " + list);
-  }
-
-  void finish() const {
-    if (!node_) return;
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
-      if (!known_.count(k)) {
-        std::string list;
-        for (const auto& c : known_) list += (list.empty() ? "" : ", ") + c;
-        fail(full(k), "is unknown (valid keys: " + list + ")");
-      }
-    }
-  }
-
- private:
-  YAML::Node node_;
-  std::string origin_;
-  std::string path_;
-  std::set<std::string> known_;
-};
-
-void readEnsemble(MapReader& parent, const std::string& key, EnsembleSpec& e) {
+void readEnsemble(YamlMap& parent, const std::string& key, EnsembleSpec& e) {
   if (!parent.has(key)) return;
-  MapReader r = parent.section(key);
+  YamlMap r = parent.map(key);
   e.members = r.integer("members", e.members, 0, 64);
   e.seed = static_cast<std::uint64_t>(r.number("seed", static_cast<double>(e.seed), 0, 4294967295.0));
   e.include_nominal = r.flag("include_nominal", e.include_nominal);
@@ -164,11 +57,9 @@ void readEnsemble(MapReader& parent, const std::string& key, EnsembleSpec& e) {
   e.drop_height = r.number("drop_height", e.drop_height, 0, 0.1);
   e.forward_speed = r.number("forward_speed", e.forward_speed, 0, 1.0);
   if (r.has("relative")) {
-    const YAML::Node rel = r.child("relative");
-    MapReader rr = r.section("relative");
+    YamlMap rr = r.map("relative");
     const std::vector<std::string> names = sim::modelFieldNames();
-    for (const auto& kv : rel) {
-      const std::string field = kv.first.as<std::string>();
+    for (const std::string& field : rr.keys()) {
       bool ok = false;
       for (const auto& n : names) ok = ok || n == field;
       if (!ok)
@@ -181,20 +72,8 @@ void readEnsemble(MapReader& parent, const std::string& key, EnsembleSpec& e) {
   r.finish();
 }
 
-/// The YAML text of a study file as a map. Throws StudyError.
-YAML::Node loadStudyYaml(const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw StudyError(origin + ": not valid YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw StudyError(origin + ": a study file must be a YAML map");
-  return root;
-}
-
 /// The study's name ([a-z0-9_-]+) and description.
-void readName(MapReader& top, Study& s) {
+void readName(YamlMap& top, Study& s) {
   s.name = top.text("name", "", true);
   for (char c : s.name)
     if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
@@ -207,7 +86,7 @@ void readName(MapReader& top, Study& s) {
 /// The model and start files, which must load (their paths resolved by
 /// `resolve`). Returns the start set: every untuned key, and the default
 /// initial values.
-controller::FsmParams readDataFiles(MapReader& top, Study& s,
+controller::FsmParams readDataFiles(YamlMap& top, Study& s,
                                     const std::function<std::string(const std::string&)>& resolve) {
   s.model_file = top.text("model", s.model_file);
   s.start_file = top.text("start", s.start_file);
@@ -228,7 +107,7 @@ controller::FsmParams readDataFiles(MapReader& top, Study& s,
 
 /// The FSM field of a tuned key of `parameters`: refused unless tunable
 /// (not a 0/1 switch, not xdot_d, which scenario.speeds sets).
-const controller::FsmParamField& tunableField(const MapReader& parameters, const std::string& key) {
+const controller::FsmParamField& tunableField(const YamlMap& parameters, const std::string& key) {
   const controller::FsmParamField* f = controller::findFsmParamField(key);
   if (!f || controller::isSwitch(*f) || key == "xdot_d") {
     std::string list;
@@ -242,7 +121,7 @@ const controller::FsmParamField& tunableField(const MapReader& parameters, const
 
 /// One tuned parameter `key` (field `f`) from its map `r`; its initial
 /// value defaults to `start_value` clamped to the bounds.
-TunedParameter readTunedParameter(MapReader& r, const std::string& key,
+TunedParameter readTunedParameter(YamlMap& r, const std::string& key,
                                   const controller::FsmParamField& f, double start_value) {
   TunedParameter t;
   t.key = key;
@@ -260,18 +139,16 @@ TunedParameter readTunedParameter(MapReader& r, const std::string& key,
 }
 
 /// `parameters`: the tuned keys, in the file's order.
-void readParameters(MapReader& top, const controller::FsmParams& start,
+void readParameters(YamlMap& top, const controller::FsmParams& start,
                     std::vector<TunedParameter>& tuned) {
   const YAML::Node params = top.child("parameters");
   if (!params || !params.IsMap() || params.size() == 0)
     top.fail("parameters", "must be a non-empty map of FSM parameter keys (e.g. k_p, phi_d, "
                            "i_c, k_f, theta_b) to {lower, upper, initial, scale}");
-  MapReader pr(params, top.origin(), "parameters");
-  for (const auto& kv : params) {
-    const std::string key = kv.first.as<std::string>();
+  YamlMap pr = top.map("parameters");
+  for (const std::string& key : pr.keys()) {
     const controller::FsmParamField& f = tunableField(pr, key);
-    pr.has(key);
-    MapReader r(kv.second, top.origin(), pr.full(key));
+    YamlMap r = pr.map(key);
     tuned.push_back(readTunedParameter(r, key, f, start.*(f.member)));
   }
   pr.finish();
@@ -279,15 +156,15 @@ void readParameters(MapReader& top, const controller::FsmParams& start,
 
 /// `scenario`: the desired speeds, the duration and window, and the
 /// initial condition.
-void readScenario(MapReader& top, Study& s) {
-  MapReader r = top.section("scenario");
+void readScenario(YamlMap& top, Study& s) {
+  YamlMap r = top.map("scenario");
   if (r.has("speeds")) {
     const YAML::Node sp = r.child("speeds");
     if (!sp.IsSequence() || sp.size() == 0)
       r.fail("scenario.speeds", "must be a non-empty list of desired speeds in [-3, 3] m/s");
     s.speeds.clear();
     for (size_t i = 0; i < sp.size(); ++i) {
-      const double v = r.element(sp, i, "scenario.speeds", "valid range [-3, 3] m/s");
+      const double v = element(r, sp, i, "scenario.speeds", "valid range [-3, 3] m/s");
       if (!(v >= -3 && v <= 3))
         r.fail("scenario.speeds[" + std::to_string(i) + "]",
                "= " + num(v) + " is outside the valid range [-3, 3] m/s");
@@ -298,7 +175,7 @@ void readScenario(MapReader& top, Study& s) {
   s.duration = r.number("duration", s.duration, 1, 120);
   s.window = r.integer("window", s.window, 2, 100);
   if (r.has("initial")) {
-    MapReader ir = r.section("initial");
+    YamlMap ir = r.map("initial");
     s.initial.drop_height = ir.number("drop_height", s.initial.drop_height, 0, 1);
     s.initial.leg_length = ir.number("leg_length", s.initial.leg_length, 0.31, 0.52);
     s.initial.forward_speed = ir.number("forward_speed", s.initial.forward_speed, -3, 3);
@@ -308,8 +185,8 @@ void readScenario(MapReader& top, Study& s) {
 }
 
 /// `objective`: the weights of the terms and their targets.
-void readObjective(MapReader& top, ObjectiveSpec& o) {
-  MapReader r = top.section("objective");
+void readObjective(YamlMap& top, ObjectiveSpec& o) {
+  YamlMap r = top.map("objective");
   o.speed_error = r.number("speed_error", o.speed_error, 0, 1e6);
   o.period = r.number("period", o.period, 0, 1e6);
   o.period_target = r.number("period_target", o.period_target, 0.05, 5);
@@ -326,7 +203,7 @@ void readObjective(MapReader& top, ObjectiveSpec& o) {
 
 /// stability.amplitude: one amplitude, or an ascending ladder
 /// (GaitStabilityOptions::amplitudes).
-void readAmplitude(MapReader& r, StabilitySpec& st) {
+void readAmplitude(YamlMap& r, StabilitySpec& st) {
   auto& g = st.regression;
   if (!(r.has("amplitude") && r.child("amplitude").IsSequence())) {
     g.amplitude = r.number("amplitude", g.amplitude, 1e-6, 10);
@@ -337,10 +214,10 @@ void readAmplitude(MapReader& r, StabilitySpec& st) {
   if (list.size() == 0) r.fail("stability.amplitude", "must be a number or " + range);
   st.amplitudes.clear();
   for (size_t i = 0; i < list.size(); ++i) {
-    const double v = r.element(list, i, "stability.amplitude", "valid: " + range);
+    const double v = element(r, list, i, "stability.amplitude", "valid: " + range);
     if (!(v >= 1e-6 && v <= 10) || (i > 0 && !(v > st.amplitudes.back())))
       r.fail("stability.amplitude[" + std::to_string(i) + "]",
-             "= " + MapReader::scalarText(list[i]) + " is out of place (valid: " + range + ")");
+             "= " + scalarText(list[i]) + " is out of place (valid: " + range + ")");
     st.amplitudes.push_back(v);
   }
   g.amplitude = st.amplitudes.front();
@@ -348,7 +225,7 @@ void readAmplitude(MapReader& r, StabilitySpec& st) {
 }
 
 /// stability.states: the section states the regression fits, each once.
-void readStates(MapReader& r, poincare::RegressionOptions& g) {
+void readStates(YamlMap& r, poincare::RegressionOptions& g) {
   if (!r.has("states")) return;
   const YAML::Node list = r.child("states");
   const auto& names = sim::KenkenStrideMap::names();
@@ -358,7 +235,7 @@ void readStates(MapReader& r, poincare::RegressionOptions& g) {
     r.fail("stability.states", "must be a non-empty list of section states (valid: " + valid + ")");
   g.states.clear();
   for (size_t i = 0; i < list.size(); ++i) {
-    const std::string v = MapReader::scalarText(list[i]);
+    const std::string v = scalarText(list[i]);
     if (std::find(names.begin(), names.end(), v) == names.end())
       r.fail("stability.states[" + std::to_string(i) + "]",
              "= '" + v + "' is not a section state (valid: " + valid + ")");
@@ -370,8 +247,8 @@ void readStates(MapReader& r, poincare::RegressionOptions& g) {
 
 /// `stability`: the map's integration and Newton settings, the method, and
 /// the regression's.
-void readStability(MapReader& top, StabilitySpec& st) {
-  MapReader r = top.section("stability");
+void readStability(YamlMap& top, StabilitySpec& st) {
+  YamlMap r = top.map("stability");
   st.accuracy = r.number("accuracy", st.accuracy, 1e-12, 1e-6);
   st.settle = r.integer("settle", st.settle, 1, 200);
   st.epsilon = r.number("epsilon", st.epsilon, 1e-8, 1e-2);
@@ -398,8 +275,8 @@ void readStability(MapReader& top, StabilitySpec& st) {
 }
 
 /// `constraints`: the bounds on each scenario's result.
-void readConstraints(MapReader& top, ConstraintSpec& c) {
-  MapReader r = top.section("constraints");
+void readConstraints(YamlMap& top, ConstraintSpec& c) {
+  YamlMap r = top.map("constraints");
   c.pitch_max = r.number("pitch_max", c.pitch_max, -1.5, kInf);
   c.pitch_min = r.number("pitch_min", c.pitch_min, -kInf, 1.5);
   c.leg_angle_max = r.number("leg_angle_max", c.leg_angle_max, 0, kInf);
@@ -411,7 +288,7 @@ void readConstraints(MapReader& top, ConstraintSpec& c) {
 
 /// Refuses what SimTK's CMA-ES would: fewer than 2 tuned parameters, a
 /// population of 1, or a budget below one generation.
-void checkCmaes(const MapReader& r, const AlgorithmSpec& a, int tuned) {
+void checkCmaes(const YamlMap& r, const AlgorithmSpec& a, int tuned) {
   if (tuned < 2)
     r.fail(r.full("name"), "= 'cmaes' needs at least 2 tuned parameters (SimTK CMAES); this "
                            "study tunes " + std::to_string(tuned));
@@ -427,8 +304,8 @@ void checkCmaes(const MapReader& r, const AlgorithmSpec& a, int tuned) {
 
 /// `algorithm`: the search, its budget and settings, for a study tuning
 /// `tuned` parameters.
-void readAlgorithm(MapReader& top, int tuned, AlgorithmSpec& a) {
-  MapReader r = top.section("algorithm");
+void readAlgorithm(YamlMap& top, int tuned, AlgorithmSpec& a) {
+  YamlMap r = top.map("algorithm");
   std::vector<std::string> names;
   for (const auto& info : search::supportedAlgorithms()) names.push_back(info.name);
   a.name = r.choice("name", a.name, names);
@@ -446,13 +323,13 @@ void readAlgorithm(MapReader& top, int tuned, AlgorithmSpec& a) {
 }
 
 /// acceptance.spectral_radius_except: speeds of the study `s`.
-void readRadiusExceptions(MapReader& r, const Study& s, std::vector<double>& except) {
+void readRadiusExceptions(YamlMap& r, const Study& s, std::vector<double>& except) {
   if (!r.has("spectral_radius_except")) return;
   const YAML::Node ex = r.child("spectral_radius_except");
   if (!ex.IsSequence())
     r.fail("acceptance.spectral_radius_except", "must be a list of the study's speeds");
   for (size_t i = 0; i < ex.size(); ++i) {
-    const double v = r.element(ex, i, "acceptance.spectral_radius_except",
+    const double v = element(r, ex, i, "acceptance.spectral_radius_except",
                                "one of the study's speeds: " + studySpeedList(s));
     if (findStudySpeed(s, v) == nullptr)
       r.fail("acceptance.spectral_radius_except[" + std::to_string(i) + "]",
@@ -462,8 +339,8 @@ void readRadiusExceptions(MapReader& r, const Study& s, std::vector<double>& exc
 }
 
 /// `acceptance`: what `hoptune check` verifies, for the speeds of `s`.
-void readAcceptance(MapReader& top, Study& s) {
-  MapReader r = top.section("acceptance");
+void readAcceptance(YamlMap& top, Study& s) {
+  YamlMap r = top.map("acceptance");
   auto& a = s.acceptance;
   a.duration = r.number("duration", a.duration, 1, 120);
   a.no_fall_up_to = r.number("no_fall_up_to", a.no_fall_up_to, -3, kInf);
@@ -497,12 +374,12 @@ int ConstraintSpec::count() const {
   return n;
 }
 
-Study parseStudy(const std::string& yaml_text, const std::string& origin,
-                 const std::function<std::string(const std::string&)>& resolve) {
-  const YAML::Node root = loadStudyYaml(yaml_text, origin);
+namespace {
+
+Study readStudy(YamlMap top, const std::string& origin,
+                const std::function<std::string(const std::string&)>& resolve) {
   Study s;
   s.file = origin;
-  MapReader top(root, origin, "");
   readName(top, s);
   const controller::FsmParams start = readDataFiles(top, s, resolve);
   readParameters(top, start, s.parameters);
@@ -518,13 +395,19 @@ Study parseStudy(const std::string& yaml_text, const std::string& origin,
   return s;
 }
 
+}  // namespace
+
+Study parseStudy(const std::string& yaml_text, const std::string& origin,
+                 const std::function<std::string(const std::string&)>& resolve) {
+  return common::rethrowAs<StudyError>([&] {
+    return readStudy(YamlMap(common::parseYamlMap(yaml_text, origin), origin), origin, resolve);
+  });
+}
+
 Study loadStudy(const std::string& path,
                 const std::function<std::string(const std::string&)>& resolve) {
-  std::ifstream in(path);
-  if (!in) throw StudyError(path + ": cannot open the study file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseStudy(ss.str(), path, resolve);
+  return parseStudy(common::rethrowAs<StudyError>([&] { return common::readInputFile(path); }),
+                    path, resolve);
 }
 
 namespace {

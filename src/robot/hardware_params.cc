@@ -3,12 +3,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
-#include <fstream>
-#include <sstream>
 
 #include "common/checksum.h"
 #include "common/exact_number.h"
 #include "common/text.h"
+#include "common/yaml_reader.h"
 
 namespace hoptune::robot {
 namespace {
@@ -37,80 +36,49 @@ std::string describe(const YAML::Node& node) {
 
 // Metadata strings: non-empty, no control characters (the file is line-based).
 void checkMetadata(const std::string& key, const std::string& value, const std::string& source) {
-  if (value.empty()) refuse(source, "field '" + key + "' is empty");
+  if (value.empty()) refuse(source, "key '" + key + "' is empty");
   for (const char c : value) {
     const auto u = static_cast<unsigned char>(c);
     if (u < 0x20 || u == 0x7f) {
-      refuse(source, "field '" + key + "' contains a control character");
+      refuse(source, "key '" + key + "' contains a control character");
     }
   }
 }
 
-// One {value, unit} entry of the limits or params section.
-double readEntry(const YAML::Node& entry, const std::string& section, const char* key,
-                 const char* unit, const std::string& source) {
-  const std::string name = section + "." + key;
-  if (!entry.IsMap()) {
-    refuse(source, "field '" + name + "': expected {value: <number>, unit: \"" + unit +
-                       "\"}, found " + describe(entry));
+// One {value, unit} entry of the limits or params section: the value a
+// plain number in the range of its record, the unit the record's.
+template <typename Field>
+double readEntry(common::YamlMap& section, const Field& field) {
+  const std::string name = section.full(field.key);
+  if (!section.has(field.key)) {
+    section.fail(name, std::string("is missing (expected {value: <number>, unit: \"") +
+                           field.unit + "\"})");
   }
-  bool have_value = false, have_unit = false;
-  double value = 0.0;
-  for (const auto& item : entry) {
-    const std::string item_key = item.first.IsScalar() ? item.first.Scalar() : describe(item.first);
-    const YAML::Node& item_value = item.second;
-    if (item_key == "value" && !have_value) {
-      have_value = true;
-      // A quoted scalar is a string in YAML, hence the tag test.
-      const bool plain = item_value.IsScalar() && item_value.Tag() != "!";
-      if (!plain || !common::parseExact(item_value.Scalar(), value)) {
-        refuse(source,
-               "field '" + name + "': value " + describe(item_value) + " is not a plain number");
-      }
-    } else if (item_key == "unit" && !have_unit) {
-      have_unit = true;
-      if (!item_value.IsScalar() || item_value.Scalar() != unit) {
-        refuse(source, "field '" + name + "': unit " + describe(item_value) + ", expected '" +
-                           unit + "' (a file from another schema?)");
-      }
-    } else {
-      refuse(source, "field '" + name + "': unexpected or repeated key '" + item_key +
-                         "'; expected exactly value and unit");
-    }
+  if (!section.child(field.key).IsMap()) {
+    section.fail(name, std::string("must be {value: <number>, unit: \"") + field.unit + "\"}");
   }
-  if (!have_value) refuse(source, "field '" + name + "': missing value");
-  if (!have_unit) refuse(source, "field '" + name + "': missing unit '" + std::string(unit) + "'");
+  common::YamlMap entry = section.map(field.key);
+  const std::string unit = entry.text("unit", "", true);
+  if (unit != field.unit) {
+    entry.fail(entry.full("unit"), "= '" + unit + "', expected '" + field.unit +
+                                       "' (a file from another schema?)");
+  }
+  if (!entry.has("value")) entry.fail(entry.full("value"), "is missing");
+  const double value = common::readFieldNumber(entry.child("value"), section.source(), name,
+                                               field.min, field.max, field.ends,
+                                               common::rangeText(field, common::formatExact));
+  entry.finish();
   return value;
 }
 
-// Reads a section whose fields are given by `fields` (key, unit, member).
+// Reads the section `key` of `root` whose fields are given by `fields`.
 template <typename Struct, typename Fields>
-void readSection(const YAML::Node& node, const std::string& section, const Fields& fields,
-                 Struct& out, const std::string& source) {
-  if (!node.IsMap()) {
-    refuse(source, "field '" + section + "': expected a map, found " + describe(node));
-  }
-  bool seen[std::tuple_size<Fields>::value] = {};
-  for (const auto& item : node) {
-    const std::string key = item.first.IsScalar() ? item.first.Scalar() : describe(item.first);
-    std::size_t index = fields.size();
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (key == fields[i].key) index = i;
-    }
-    if (index == fields.size()) {
-      refuse(source, "unknown field '" + section + "." + key + "'");
-    }
-    if (seen[index]) refuse(source, "field '" + section + "." + key + "' appears twice");
-    seen[index] = true;
-    out.*(fields[index].member) =
-        readEntry(item.second, section, fields[index].key, fields[index].unit, source);
-  }
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (!seen[i]) {
-      refuse(source,
-             "missing field '" + section + "." + fields[i].key + "' [" + fields[i].unit + "]");
-    }
-  }
+void readSection(common::YamlMap& root, const char* key, const Fields& fields, Struct& out) {
+  if (!root.child(key).IsMap()) root.fail(key, "must be a map of {value, unit} entries");
+  common::YamlMap section = root.map(key);
+  for (const auto& field : fields) section.has(field.key);
+  section.finish();
+  for (const auto& field : fields) out.*(field.member) = readEntry(section, field);
 }
 
 // validateForHardware(), its refusal raised as a HardwareFileError.
@@ -137,12 +105,11 @@ void writeSection(std::string& text, const char* section, const Fields& fields,
   }
 }
 
-std::string readString(const YAML::Node& node, const std::string& key, const std::string& source) {
-  if (!node.IsScalar()) {
-    refuse(source, "field '" + key + "': expected a string, found " + describe(node));
-  }
-  checkMetadata(key, node.Scalar(), source);
-  return node.Scalar();
+// A required metadata string of the top level.
+std::string readString(common::YamlMap& root, const char* key) {
+  const std::string value = root.text(key, "", true);
+  checkMetadata(key, value, root.source());
+  return value;
 }
 
 // Splits `text` into the body and the value of its final checksum line.
@@ -161,70 +128,59 @@ bool splitChecksum(std::string_view text, std::string_view& body, std::string_vi
   return true;
 }
 
-HardwareParams fromRoot(const YAML::Node& root, std::string_view text, const std::string& source) {
-  if (!root.IsMap()) refuse(source, "expected a map at the top level, found " + describe(root));
-
-  // The schema version decides how the rest (checksum included) is read.
-  const YAML::Node version_node = root["schema_version"];
-  if (!version_node) {
-    refuse(source, "missing field 'schema_version' (expected " +
-                       std::to_string(kHardwareSchemaVersion) + ")");
-  }
+// schema_version, read first: it decides how the rest (checksum included)
+// is read.
+void checkSchemaVersion(common::YamlMap& root) {
+  const std::string expected = std::to_string(kHardwareSchemaVersion);
+  if (!root.has("schema_version")) root.fail("schema_version", "is missing (expected " + expected + ")");
+  const YAML::Node node = root.child("schema_version");
   double version = 0.0;
-  if (!version_node.IsScalar() || !common::parseExact(version_node.Scalar(), version)) {
-    refuse(source, "field 'schema_version': value " + describe(version_node) +
-                       " is not a number (expected " + std::to_string(kHardwareSchemaVersion) +
-                       ")");
+  if (!common::plainNumber(node, version)) {
+    root.fail("schema_version", "= " + describe(node) + " is not a number (expected " + expected + ")");
   }
   if (version != kHardwareSchemaVersion) {
-    refuse(source, "field 'schema_version': value " + version_node.Scalar() + ", but this " +
-                       "controller reads schema " + std::to_string(kHardwareSchemaVersion) +
-                       (version < kHardwareSchemaVersion
-                            ? " (stale file: export the parameters again with hoptune export)"
-                            : " (file from a newer hoptune: update the controller)"));
+    root.fail("schema_version",
+              "= " + node.Scalar() + ", but this controller reads schema " + expected +
+                  (version < kHardwareSchemaVersion
+                       ? " (stale file: export the parameters again with hoptune export)"
+                       : " (file from a newer hoptune: update the controller)"));
   }
+}
 
-  // Checksum over every byte before the last line.
+// The checksum over every byte before the last line.
+void checkChecksum(std::string_view text, const std::string& source) {
   std::string_view body, stated;
   if (!splitChecksum(text, body, stated)) {
-    refuse(source, "missing field 'checksum': the last line must be checksum: \"fnv1a64:...\"");
+    refuse(source, "key 'checksum' is missing: the last line must be checksum: \"fnv1a64:...\"");
   }
   const std::string expected = hardwareChecksum(body);
   if (stated != expected) {
-    refuse(source, "field 'checksum': value '" + std::string(stated) +
+    refuse(source, "key 'checksum' = '" + std::string(stated) +
                        "' does not match the content, which hashes to '" + expected +
                        "' (the file was edited or corrupted; export it again)");
   }
+}
 
-  for (const auto& item : root) {
-    const std::string key = item.first.IsScalar() ? item.first.Scalar() : describe(item.first);
-    bool known = false;
-    for (const char* valid : kTopLevelKeys) known = known || key == valid;
-    if (!known) refuse(source, "unknown field '" + key + "'");
-  }
-  for (const char* key : kTopLevelKeys) {
-    if (!root[key]) refuse(source, std::string("missing field '") + key + "'");
-  }
-  // yaml-cpp keeps both entries of a repeated key; count them.
-  for (const char* key : kTopLevelKeys) {
-    int count = 0;
-    for (const auto& item : root) count += item.first.IsScalar() && item.first.Scalar() == key;
-    if (count > 1) refuse(source, std::string("field '") + key + "' appears twice");
-  }
+HardwareParams fromRoot(common::YamlMap root, std::string_view text, const std::string& source) {
+  checkSchemaVersion(root);
+  checkChecksum(text, source);
+  for (const char* key : kTopLevelKeys) root.has(key);
+  root.finish();
+  root.text("checksum", "", true);  // present, and a string; checkChecksum read its value
 
   HardwareParams hw;
   hw.schema_version = kHardwareSchemaVersion;
-  hw.robot_model = readString(root["robot_model"], "robot_model", source);
+  hw.robot_model = readString(root, "robot_model");
   if (hw.robot_model != kRobotModel) {
-    refuse(source, "field 'robot_model': value '" + hw.robot_model +
-                       "', but this controller is for '" + kRobotModel + "'");
+    root.fail("robot_model", "= '" + hw.robot_model + "', but this controller is for '" +
+                                 kRobotModel + "'");
   }
-  hw.model_file = readString(root["model_file"], "model_file", source);
-  hw.model_hash = readString(root["model_hash"], "model_hash", source);
-  hw.source_study = readString(root["source_study"], "source_study", source);
-  hw.git_revision = readString(root["git_revision"], "git_revision", source);
-  readSection(root["limits"], "limits", kHardwareLimitFields, hw.limits, source);
-  readSection(root["params"], "params", controller::kFsmParamFields, hw.params, source);
+  hw.model_file = readString(root, "model_file");
+  hw.model_hash = readString(root, "model_hash");
+  hw.source_study = readString(root, "source_study");
+  hw.git_revision = readString(root, "git_revision");
+  readSection(root, "limits", kHardwareLimitFields, hw.limits);
+  readSection(root, "params", controller::kFsmParamFields, hw.params);
   validateHardwareFile(hw, source);
   return hw;
 }
@@ -238,13 +194,13 @@ std::string hardwareChecksum(std::string_view body) {
 std::string hardwareParamsToText(const HardwareParams& hw) {
   const std::string source = "hardware parameters";
   if (hw.schema_version != kHardwareSchemaVersion) {
-    refuse(source, "field 'schema_version': value " + std::to_string(hw.schema_version) +
+    refuse(source, "key 'schema_version' = " + std::to_string(hw.schema_version) +
                        ", this code writes " + std::to_string(kHardwareSchemaVersion));
   }
   checkMetadata("robot_model", hw.robot_model, source);
   if (hw.robot_model != kRobotModel) {
     refuse(source,
-           "field 'robot_model': value '" + hw.robot_model + "', expected '" + kRobotModel + "'");
+           "key 'robot_model' = '" + hw.robot_model + "', expected '" + kRobotModel + "'");
   }
   checkMetadata("model_file", hw.model_file, source);
   checkMetadata("model_hash", hw.model_hash, source);
@@ -270,26 +226,15 @@ std::string hardwareParamsToText(const HardwareParams& hw) {
 }
 
 HardwareParams hardwareParamsFromText(std::string_view text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    refuse(source, std::string("not valid YAML: ") + e.what());
-  }
-  try {
-    return fromRoot(root, text, source);
-  } catch (const YAML::Exception& e) {
-    refuse(source, std::string("unexpected YAML structure: ") + e.what());
-  }
+  return common::rethrowAs<HardwareFileError>([&] {
+    const YAML::Node root = common::parseYamlMap(std::string(text), source);
+    return fromRoot(common::YamlMap(root, source), text, source);
+  });
 }
 
 HardwareParams readHardwareParams(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) refuse(path, "cannot open the hardware parameter file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (!file && !file.eof()) refuse(path, "read failed");
-  return hardwareParamsFromText(text.str(), path);
+  return hardwareParamsFromText(
+      common::rethrowAs<HardwareFileError>([&] { return common::readInputFile(path); }), path);
 }
 
 }  // namespace hoptune::robot

@@ -32,8 +32,10 @@
 ///    (exact_number.h), so that load(write(p)) == p bit for bit.
 ///  - robot_model must be kRobotModel.
 ///  - The parameters must pass validateForHardware() with the file's limits.
-/// Every refusal throws HardwareFileError naming the file, the field, the
-/// value and what was expected.
+/// The file is read by the strict reader of every input file
+/// (common/yaml_reader.h: size cap, one document, plain string keys, one
+/// number grammar). Every refusal throws HardwareFileError naming the file,
+/// the key, the value and what was expected.
 
 #include <string>
 #include <string_view>

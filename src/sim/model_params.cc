@@ -1,19 +1,16 @@
 #include "sim/model_params.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <iomanip>
 #include <map>
-#include <set>
 #include <sstream>
 #include <string_view>
 #include <type_traits>
 #include <vector>
 
 #include "common/exact_number.h"
+#include "common/yaml_reader.h"
 
 namespace hoptune::sim {
 namespace {
@@ -152,81 +149,55 @@ void validate(const ModelParams& params, const std::string& origin) {
   checkRules(params, origin);
 }
 
-ModelParams parseModelParams(const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    fail(origin, std::string("not valid YAML: ") + e.what());
-  }
-  if (!root.IsMap()) fail(origin, "the top level must be a map of sections");
+namespace {
 
-  ModelParams p;
-  std::map<std::string, std::set<std::string>> known;
-  forEachField(
-      p, [&](const char* section, const auto& field, double) { known[section].insert(field.key); });
-  forEachChoice(p, [&](const Choice& c, auto) { known[c.section].insert(c.key); });
-
-  for (const auto& sec : root) {
-    const auto name = sec.first.as<std::string>();
-    auto it = known.find(name);
-    if (it == known.end()) {
-      std::string list;
-      for (const auto& [k, _] : known) list += (list.empty() ? "" : ", ") + k;
-      fail(origin, "unknown section '" + name + "' (valid sections: " + list + ")");
-    }
-    if (!sec.second.IsMap()) fail(origin, "section '" + name + "' must be a map");
-    for (const auto& kv : sec.second) {
-      const auto key = kv.first.as<std::string>();
-      if (!it->second.count(key)) {
-        std::string list;
-        for (const auto& k : it->second) list += (list.empty() ? "" : ", ") + k;
-        fail(origin, "unknown key '" + name + "." + key + "' (valid keys: " + list + ")");
-      }
-    }
-  }
-
-  forEachChoice(p, [&](const Choice& c, auto& value) {
-    const std::string full = std::string(c.section) + "." + c.key;
-    const YAML::Node sec = root[c.section];
-    if (!sec || !sec[c.key])
-      fail(origin, "missing key '" + full + "' (one of: " + choiceList(c) + ")");
-    const YAML::Node node = sec[c.key];
-    const std::string name = node.IsScalar() ? node.Scalar() : std::string("<not a name>");
-    for (std::size_t i = 0; i < c.names.size(); ++i)
-      if (c.names[i] == name) {
-        value = static_cast<std::remove_reference_t<decltype(value)>>(i);
-        return;
-      }
-    fail(origin, "key '" + full + "' = '" + name + "' is not one of: " + choiceList(c));
+/// The readers of the sections of `root`, by name, each of its keys marked
+/// as known, after the keys nobody reads have been refused: an unknown or
+/// misspelt key is reported as itself before any missing key.
+std::map<std::string, common::YamlMap> sectionReaders(common::YamlMap& root, ModelParams& p) {
+  std::map<std::string, common::YamlMap> sections;
+  auto section = [&](const char* name) -> common::YamlMap& {
+    auto it = sections.find(name);
+    if (it == sections.end()) it = sections.emplace(name, root.map(name)).first;
+    return it->second;
+  };
+  forEachModelSection(p, [&](const char* name, const auto& fields, auto&) {
+    for (const auto& field : fields) section(name).has(field.key);
   });
+  forEachChoice(p, [&](const Choice& c, auto) { section(c.section).has(c.key); });
+  root.finish();
+  for (const auto& [name, reader] : sections) reader.finish();
+  return sections;
+}
 
-  forEachField(p, [&](const char* section, const auto& field, double& value) {
-    const std::string full = std::string(section) + "." + field.key;
-    const YAML::Node sec = root[section];
-    if (!sec || !sec[field.key])
-      fail(origin, "missing key '" + full + "' (valid range " + rangeText(field) + ")");
-    const YAML::Node node = sec[field.key];
-    if (!node.IsScalar())
-      fail(origin, "key '" + full + "' must be a number, valid range " + rangeText(field));
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(origin, "key '" + full + "' = '" + node.Scalar() + "' is not a number (valid range " +
-                       rangeText(field) + ")");
-    }
-    checkRange(origin, section, field, value);
+ModelParams readModel(common::YamlMap root, const std::string& origin) {
+  ModelParams p;
+  std::map<std::string, common::YamlMap> sections = sectionReaders(root, p);
+  forEachChoice(p, [&](const Choice& c, auto& value) {
+    common::YamlMap& sec = sections.at(c.section);
+    if (!sec.has(c.key)) sec.fail(sec.full(c.key), "is missing (one of: " + choiceList(c) + ")");
+    const std::string name = sec.choice(c.key, "", c.names);
+    for (std::size_t i = 0; i < c.names.size(); ++i)
+      if (c.names[i] == name) value = static_cast<std::remove_reference_t<decltype(value)>>(i);
+  });
+  forEachModelSection(p, [&](const char* name, const auto& fields, auto& part) {
+    for (const auto& field : fields) part.*(field.member) = sections.at(name).field(field, kFormat);
   });
   checkRules(p, origin);
   return p;
 }
 
+}  // namespace
+
+ModelParams parseModelParams(const std::string& yaml_text, const std::string& origin) {
+  return common::rethrowAs<ModelParamError>([&] {
+    return readModel(common::YamlMap(common::parseYamlMap(yaml_text, origin), origin), origin);
+  });
+}
+
 ModelParams loadModelParams(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) fail(path, "cannot open the model file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseModelParams(buffer.str(), path);
+  return parseModelParams(
+      common::rethrowAs<ModelParamError>([&] { return common::readInputFile(path); }), path);
 }
 
 std::string toYaml(const ModelParams& params) {

@@ -69,11 +69,7 @@ Scenario readScenario(const std::string& path) {
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
-  try {
-    return readScenario(path);
-  } catch (const common::InputError& e) {
-    throw ScenarioError(e.what());
-  }
+  return common::rethrowAs<ScenarioError>([&] { return readScenario(path); });
 }
 
 }  // namespace hoptune::sim

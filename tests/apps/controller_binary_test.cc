@@ -178,11 +178,11 @@ TEST(controller_binary, LoadsAGoodFileAndRefusesBadOnes) {
     std::string text;
     const char* expected;
   } cases[] = {
-      {"tampered", replaced("k_2: {value: 0.0605", "k_2: {value: 0.0606"), "field 'checksum'"},
+      {"tampered", replaced("k_2: {value: 0.0605", "k_2: {value: 0.0606"), "key 'checksum'"},
       {"schema", robot::test::reseal(replaced("schema_version: 1", "schema_version: 0")),
        "stale file"},
       {"missing", robot::test::reseal(replaced("  k_d: {value: 0.00055, unit: \"A/(rad/s)\"}\n", "")),
-       "missing field 'params.k_d'"},
+       "key 'params.k_d' is missing"},
       {"gain", robot::test::reseal(replaced("k_2: {value: 0.0605", "k_2: {value: 0.7")),
        "field 'k_2': value 0.7 is outside the hardware range"},
   };

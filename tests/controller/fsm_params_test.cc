@@ -127,7 +127,7 @@ TEST(controller_fsm_params, ValidateRefusesJustOutsideEveryRange) {
       p.*(field.member) = value;
       const std::string message = errorOf([&] { validate(p, "src.yaml"); });
       const std::string expected =
-          "src.yaml: key '" + std::string(field.key) + "': value " +
+          "src.yaml: key '" + std::string(field.key) + "' = " +
           common::formatExact(value) + " is outside the valid range " +
           common::rangeText(field, common::formatExact);
       EXPECT_EQ(message, expected);
@@ -279,16 +279,16 @@ TEST(controller_fsm_params, UnknownKeyIsRefused) {
   const std::string message = loadError(
       "unknown.yaml", fsmParamsToYaml(FsmParams{}) + "k_pp: 0.125\n", &path);
   EXPECT_NE(message.find(path), std::string::npos) << message;
-  EXPECT_NE(message.find("unknown key 'k_pp'"), std::string::npos) << message;
-  EXPECT_NE(message.find("0.125"), std::string::npos) << message;
-  EXPECT_NE(message.find("valid keys are"), std::string::npos) << message;
+  EXPECT_NE(message.find(": key 'k_pp' is unknown"), std::string::npos) << message;
+  EXPECT_NE(message.find("valid keys: "), std::string::npos) << message;
+  EXPECT_NE(message.find(" k_p,"), std::string::npos) << message;
 }
 
 TEST(controller_fsm_params, AngleInDegreesIsAnUnknownKey) {
   // The file is SI only; a `_deg` key is not silently converted.
   const std::string message = loadError(
       "deg.yaml", defaultsWithLine("phi_d", "phi_d_deg: -5.5"));
-  EXPECT_NE(message.find("unknown key 'phi_d_deg'"), std::string::npos)
+  EXPECT_NE(message.find("key 'phi_d_deg' is unknown"), std::string::npos)
       << message;
 }
 
@@ -297,39 +297,38 @@ TEST(controller_fsm_params, MissingKeyIsRefused) {
   const std::string message =
       loadError("missing.yaml", defaultsWithLine("r_ret", ""), &path);
   EXPECT_NE(message.find(path), std::string::npos) << message;
-  EXPECT_NE(message.find("missing key 'r_ret'"), std::string::npos) << message;
-  EXPECT_NE(message.find("no value"), std::string::npos) << message;
-  EXPECT_NE(message.find("[0.1, 1] m"), std::string::npos) << message;
+  EXPECT_NE(message.find("key 'r_ret' is missing (valid range [0.1, 1] m)"),
+            std::string::npos)
+      << message;
 }
 
 TEST(controller_fsm_params, DuplicateKeyIsRefused) {
   const std::string message = loadError(
       "duplicate.yaml", fsmParamsToYaml(FsmParams{}) + "k_1: 0.5\n");
-  EXPECT_NE(message.find("'k_1' appears twice"), std::string::npos) << message;
-  EXPECT_NE(message.find("0.5"), std::string::npos) << message;
+  EXPECT_NE(message.find("key 'k_1' is given twice (again at line "), std::string::npos)
+      << message;
 }
 
 TEST(controller_fsm_params, WrongTypesAreRefused) {
   struct Case {
     const char* line;
-    const char* shown;  // how the message shows the value
+    const char* shown;  // what the message says after the key
   };
   const Case cases[] = {
-      {"k_2: fast", "'fast'"},        {"k_2: '0.05'", "'0.05'"},
-      {"k_2: [0.05, 0.06]", "sequence"}, {"k_2: {a: 1}", "map"},
-      {"k_2:", "null"},               {"k_2: true", "'true'"},
-      {"k_2: 0.05 A/rad", "'0.05 A/rad'"},
+      {"k_2: fast", "= 'fast' is not a number (valid range [0, 1] A/rad)"},
+      {"k_2: '0.05'", "= '0.05' is not a number (valid range [0, 1] A/rad)"},
+      {"k_2: [0.05, 0.06]", "must be a number in [0, 1] A/rad"},
+      {"k_2: {a: 1}", "must be a number in [0, 1] A/rad"},
+      {"k_2:", "must be a number in [0, 1] A/rad"},
+      {"k_2: true", "= 'true' is not a number (valid range [0, 1] A/rad)"},
+      {"k_2: 0.05 A/rad", "= '0.05 A/rad' is not a number (valid range [0, 1] A/rad)"},
   };
   for (const Case& c : cases) {
     std::string path;
     const std::string message =
         loadError("wrong_type.yaml", defaultsWithLine("k_2", c.line), &path);
     EXPECT_NE(message.find(path), std::string::npos) << c.line << ": " << message;
-    EXPECT_NE(message.find("'k_2'"), std::string::npos) << c.line << ": " << message;
-    EXPECT_NE(message.find(c.shown), std::string::npos) << c.line << ": " << message;
-    EXPECT_NE(message.find("not a plain number"), std::string::npos)
-        << c.line << ": " << message;
-    EXPECT_NE(message.find("[0, 1] A/rad"), std::string::npos)
+    EXPECT_NE(message.find(": key 'k_2' " + std::string(c.shown)), std::string::npos)
         << c.line << ": " << message;
   }
 }
@@ -369,7 +368,7 @@ TEST(controller_fsm_params, MalformedFilesAreRefused) {
   std::string path;
   std::string message = loadError("not_a_map.yaml", "- 1\n- 2\n", &path);
   EXPECT_NE(message.find(path), std::string::npos) << message;
-  EXPECT_NE(message.find("expected a map"), std::string::npos) << message;
+  EXPECT_NE(message.find("the top level must be a YAML map"), std::string::npos) << message;
   message = loadError("syntax.yaml", "k_p: [0.05\n", &path);
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("not valid YAML"), std::string::npos) << message;

@@ -19,6 +19,11 @@ hoptune_add_test(optimize_search_test
 hoptune_add_test(optimize_study_test
   SOURCES study_test.cc
   LIBS hoptune_optimize)
+# The input rules of common/yaml_reader.h for every kind of input file
+# (model, FSM parameters, scenario, study, hardware); no simulation.
+hoptune_add_test(optimize_input_rules_test
+  SOURCES input_rules_test.cc
+  LIBS hoptune_optimize hoptune_robot)
 hoptune_add_test(optimize_study_evaluator_test
   SOURCES candidate_evaluator_test.cc
   LIBS hoptune_optimize)
@@ -48,7 +53,7 @@ hoptune_add_test(optimize_study_resume_test
 hoptune_add_test(optimize_radius_contract_test
   SOURCES radius_contract_test.cc
   LIBS hoptune_optimize)
-foreach(t optimize_study_test optimize_study_evaluator_test optimize_study_runner_test
+foreach(t optimize_study_test optimize_input_rules_test optimize_study_evaluator_test optimize_study_runner_test
           optimize_study_check_test optimize_study_checkpoint_test optimize_study_reports_test
           optimize_run_check_test optimize_study_resume_test optimize_radius_contract_test)
   # study_test_support.h: the data files of a test run by hand, outside CTest.

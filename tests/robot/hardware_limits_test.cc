@@ -185,7 +185,7 @@ TEST(robot_hardware_limits, ReferenceShowsTheLimitsFromTheModelWithoutDefault) {
 TEST(robot_hardware_limits, FsmRangesAreCheckedFirst) {
   controller::FsmParams p = baselineParams();
   p.k_1 = std::nan("");
-  expectContains(refusal(p), "key 'k_1': value nan");
+  expectContains(refusal(p), "key 'k_1' = nan");
 }
 
 }  // namespace

@@ -106,18 +106,18 @@ TEST(robot_hardware_params, RefusesATamperedChecksumOrContent) {
   // A value changed by hand, checksum left alone.
   std::string edited = replaceLine(text, "  k_1:", "  k_1: {value: 0.06, unit: \"A/rad\"}");
   std::string e = refusal(edited);
-  expectContains(e, "hw.yaml: field 'checksum'");
+  expectContains(e, "hw.yaml: key 'checksum'");
   expectContains(e, "does not match the content");
   // Even a comment counts.
   e = refusal("# note\n" + text);
-  expectContains(e, "field 'checksum'");
+  expectContains(e, "key 'checksum'");
   // The checksum itself altered.
   std::string tampered = text;
   tampered[tampered.size() - 3] = tampered[tampered.size() - 3] == '0' ? '1' : '0';
-  expectContains(refusal(tampered), "field 'checksum'");
+  expectContains(refusal(tampered), "key 'checksum'");
   // Removed, or not on the last line.
-  expectContains(refusal(replaceLine(text, "checksum:", "")), "missing field 'checksum'");
-  expectContains(refusal(text + "extra: 1\n"), "missing field 'checksum'");
+  expectContains(refusal(replaceLine(text, "checksum:", "")), "key 'checksum' is missing");
+  expectContains(refusal(text + "extra: 1\n"), "key 'checksum' is missing");
   // Truncated.
   expectContains(refusal(text.substr(0, text.size() / 2)), "hw.yaml");
 }
@@ -127,26 +127,26 @@ TEST(robot_hardware_params, RefusesAWrongSchemaVersion) {
   // Checked before the checksum, which belongs to the schema: a resealed
   // file of another version is still refused, and so is an unsealed one.
   std::string e = refusal(reseal(replaceLine(text, "schema_version:", "schema_version: 0")));
-  expectContains(e, "field 'schema_version': value 0");
+  expectContains(e, "key 'schema_version' = 0");
   expectContains(e, "stale file: export the parameters again");
   e = refusal(replaceLine(text, "schema_version:", "schema_version: 2"));
   expectContains(e, "file from a newer hoptune");
   e = refusal(reseal(replaceLine(text, "schema_version:", "schema_version: \"one\"")));
-  expectContains(e, "field 'schema_version'");
+  expectContains(e, "key 'schema_version' = 'one' is not a number");
   e = refusal(reseal(replaceLine(text, "schema_version:", "")));
-  expectContains(e, "missing field 'schema_version'");
+  expectContains(e, "key 'schema_version' is missing");
 }
 
 TEST(robot_hardware_params, RefusesAMissingField) {
   const std::string text = hardwareParamsToText(baselineHardware());
   std::string e = refusal(reseal(replaceLine(text, "  k_d:", "")));
-  expectContains(e, "missing field 'params.k_d' [A/(rad/s)]");
+  expectContains(e, "key 'params.k_d' is missing (expected {value: <number>, unit: \"A/(rad/s)\"})");
   e = refusal(reseal(replaceLine(text, "  joint_margin:", "")));
-  expectContains(e, "missing field 'limits.joint_margin'");
+  expectContains(e, "key 'limits.joint_margin' is missing");
   e = refusal(reseal(replaceLine(text, "git_revision:", "")));
-  expectContains(e, "missing field 'git_revision'");
+  expectContains(e, "key 'git_revision' is missing");
   e = refusal(reseal(replaceLine(text, "  k_d:", "  k_d: {unit: \"A/(rad/s)\"}")));
-  expectContains(e, "field 'params.k_d': missing value");
+  expectContains(e, "key 'params.k_d.value' is missing");
 }
 
 TEST(robot_hardware_params, RefusesAnOutOfLimitGain) {
@@ -167,20 +167,20 @@ TEST(robot_hardware_params, RefusesOtherInconsistencies) {
   const std::string text = hardwareParamsToText(baselineHardware());
   expectContains(
       refusal(reseal(replaceLine(text, "  k_1:", "  k_1: {value: 0.05, unit: \"A/deg\"}"))),
-      "unit 'A/deg', expected 'A/rad'");
+      "key 'params.k_1.unit' = 'A/deg', expected 'A/rad'");
   expectContains(
       refusal(reseal(replaceLine(text, "  k_1:", "  k_1: {value: \"0.05\", unit: \"A/rad\"}"))),
-      "is not a plain number");
+      "key 'params.k_1' = '0.05' is not a number (valid range [0, 1] A/rad)");
   expectContains(
       refusal(reseal(replaceLine(text, "  k_1:", "  k_one: {value: 0.05, unit: \"A/rad\"}"))),
-      "unknown field 'params.k_one'");
+      "key 'params.k_one' is unknown");
   expectContains(refusal(reseal(replaceLine(text, "robot_model:", "robot_model: \"other\""))),
                  "this controller is for 'kenken'");
   expectContains(refusal(reseal(replaceLine(text, "  current_max:",
                                             "  current_max: {value: 0.02, unit: \"A\"}\n"
                                             "  current_max: {value: 0.01, unit: \"A\"}"))),
-                 "appears twice");
-  expectContains(refusal(reseal("[1, 2]\n")), "expected a map at the top level");
+                 "key 'limits.current_max' is given twice");
+  expectContains(refusal("[1, 2]\n"), "hw.yaml: the top level must be a YAML map");
   expectContains(refusal(reseal("schema_version: 1\nparams: [\n")), "not valid YAML");
 }
 

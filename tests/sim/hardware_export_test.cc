@@ -181,7 +181,7 @@ TEST(HardwareExportTest, UnsafeOrIncompleteSetsWriteNothing) {
       {withLine("i1_max", "i1_max: 0.0"), "field 'i1_max'"},
       {withLine("rate_cutoff_frequency", "rate_cutoff_frequency: 300"),
        "field 'rate_cutoff_frequency'"},
-      {withLine("k_d", ""), "missing key 'k_d'"},
+      {withLine("k_d", ""), "key 'k_d' is missing"},
       {withLine("link_length", "link_length: 0.2"), "field 'link_length'"},
   };
   for (const auto& c : cases) {

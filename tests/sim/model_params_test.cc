@@ -187,21 +187,21 @@ TEST(ModelParamsTest, RejectsUnknownKeyNamingFileKeyAndValidKeys) {
   std::string path;
   const std::string msg =
       loadError("unknown_key.yaml", withExtraLine(kDefaultsYaml, "body", "  mas: 9.66"), &path);
-  expectMentions(msg, {path, "body.mas", "unknown key", "mass", "inertia_about_hip"});
+  expectMentions(msg, {path, "key 'body.mas' is unknown", "mass", "inertia_about_hip"});
 }
 
 TEST(ModelParamsTest, RejectsUnknownSectionNamingFileAndValidSections) {
   std::string path;
   const std::string msg =
       loadError("unknown_section.yaml", kDefaultsYaml + "bodyy:\n  mass: 1\n", &path);
-  expectMentions(msg, {path, "bodyy", "unknown section", "body", "hydraulics"});
+  expectMentions(msg, {path, "key 'bodyy' is unknown", "body", "hydraulics"});
 }
 
 TEST(ModelParamsTest, RejectsMissingKeyNamingFileKeyAndRange) {
   std::string path;
   const std::string msg =
       loadError("missing_key.yaml", withValue(kDefaultsYaml, "body", "mass", std::nullopt), &path);
-  expectMentions(msg, {path, "missing key", "body.mass", "(0, 100] kg"});
+  expectMentions(msg, {path, "key 'body.mass' is missing", "(0, 100] kg"});
 }
 
 TEST(ModelParamsTest, RejectsMissingSection) {
@@ -215,7 +215,7 @@ TEST(ModelParamsTest, RejectsMissingSection) {
   }
   std::string path;
   const std::string msg = loadError("missing_section.yaml", yaml, &path);
-  expectMentions(msg, {path, "missing key", "contact.friction_model", "regularized, stiction"});
+  expectMentions(msg, {path, "key 'contact.friction_model' is missing", "regularized, stiction"});
 }
 
 TEST(ModelParamsTest, RejectsNegativeMassNamingFileKeyValueAndRange) {
