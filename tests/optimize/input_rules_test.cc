@@ -58,8 +58,9 @@ std::string edit(const std::string& text, const std::string& prefix, const std::
          text.substr(end + 1);
 }
 
-/// One kind of input file: a valid text, one number of it (its line's
-/// prefix, its key path and its leaf line), and its parser.
+/// One kind of input file: a valid text, one number of it whose range holds
+/// -0.1 and 0 (its line's prefix, its key path and its leaf line), and its
+/// parser.
 struct Kind {
   std::string name;
   std::string source;  ///< What every message must name.
@@ -79,34 +80,34 @@ std::string sourceDir() { return optimize::testing::sourceDir(); }
 
 Kind modelKind() {
   const std::string base = sim::toYaml(sim::ModelParams{});
-  return {"model", "model.yaml", "body", "body.mass",
+  return {"model", "model.yaml", "body", "body.com_x",
           [base](const std::string& v, const std::string& x, const std::string& t) {
-            return edit(base, "  mass: ", v, x, "  ") + t;
+            return edit(base, "  com_x: ", v, x, "  ") + t;
           },
-          common::formatExactPlain(sim::ModelParams{}.body.mass),
-          [](const std::string& v) { return "mass: " + v; },
+          common::formatExactPlain(sim::ModelParams{}.body.com_x),
+          [](const std::string& v) { return "com_x: " + v; },
           [](const std::string& text) { sim::parseModelParams(text, "model.yaml"); }};
 }
 
 Kind fsmKind() {
   const std::string base = controller::fsmParamsToYaml(controller::FsmParams{});
-  return {"fsm", "fsm.yaml", "", "k_p",
+  return {"fsm", "fsm.yaml", "", "phi_d",
           [base](const std::string& v, const std::string& x, const std::string& t) {
-            return edit(base, "k_p: ", v, x, "") + t;
+            return edit(base, "phi_d: ", v, x, "") + t;
           },
-          common::formatExact(controller::FsmParams{}.k_p),
-          [](const std::string& v) { return "k_p: " + v; },
+          common::formatExact(controller::FsmParams{}.phi_d),
+          [](const std::string& v) { return "phi_d: " + v; },
           [](const std::string& text) { controller::fsmParamsFromYaml(text, "fsm.yaml"); }};
 }
 
 Kind scenarioKind(const std::string& path) {
   const std::string base =
-      "output: out\nduration: 1\ninitial:\n  kind: drop\n  drop_height: 0.1\n";
-  return {"scenario", path, "initial", "initial.drop_height",
+      "output: out\nduration: 1\ninitial:\n  kind: drop\n  forward_speed: 0.1\n";
+  return {"scenario", path, "initial", "initial.forward_speed",
           [base](const std::string& v, const std::string& x, const std::string& t) {
-            return edit(base, "  drop_height: ", v, x, "  ") + t;
+            return edit(base, "  forward_speed: ", v, x, "  ") + t;
           },
-          "0.1", [](const std::string& v) { return "drop_height: " + v; },
+          "0.1", [](const std::string& v) { return "forward_speed: " + v; },
           [path](const std::string& text) {
             writeFile(path, text);
             sim::loadScenario(path);
@@ -116,12 +117,12 @@ Kind scenarioKind(const std::string& path) {
 Kind studyKind() {
   const std::string base =
       "name: probe\nparameters:\n  k_f: {lower: 0.03, upper: 0.12}\n"
-      "  theta_b: {lower: 0.1, upper: 0.3}\nobjective:\n  speed_error: 1\n";
-  return {"study", "study.yaml", "objective", "objective.speed_error",
+      "  theta_b: {lower: 0.1, upper: 0.3}\nconstraints:\n  pitch_min: -1\n";
+  return {"study", "study.yaml", "constraints", "constraints.pitch_min",
           [base](const std::string& v, const std::string& x, const std::string& t) {
-            return edit(base, "  speed_error: ", v, x, "  ") + t;
+            return edit(base, "  pitch_min: ", v, x, "  ") + t;
           },
-          "1", [](const std::string& v) { return "speed_error: " + v; },
+          "-1", [](const std::string& v) { return "pitch_min: " + v; },
           [](const std::string& text) { optimize::parseStudy(text, "study.yaml", sourceResolver()); }};
 }
 
@@ -150,17 +151,17 @@ Kind hardwareKind() {
   const robot::HardwareParams hw = baselineHardware();
   const std::string full = robot::hardwareParamsToText(hw);
   const std::string base = full.substr(0, full.rfind("checksum: "));
-  // The rest of the k_p line after its value: ", unit: "A/rad"}".
-  const std::size_t k_p = base.find("\n  k_p: {value: ") + 1;
-  const std::size_t comma = base.find(',', k_p);
-  const std::string unit = base.substr(comma, base.find('\n', k_p) - comma);
-  return {"hardware", "hw.yaml", "params", "params.k_p",
+  // The rest of the phi_d line after its value: ", unit: "rad"}".
+  const std::size_t line = base.find("\n  phi_d: {value: ") + 1;
+  const std::size_t comma = base.find(',', line);
+  const std::string unit = base.substr(comma, base.find('\n', line) - comma);
+  return {"hardware", "hw.yaml", "params", "params.phi_d",
           [base](const std::string& v, const std::string& x, const std::string& t) {
-            const std::string body = edit(base, "  k_p: {value: ", v, x, "  ") + t;
+            const std::string body = edit(base, "  phi_d: {value: ", v, x, "  ") + t;
             return body + "checksum: \"" + robot::hardwareChecksum(body) + "\"\n";
           },
-          common::formatExact(hw.params.k_p),
-          [unit](const std::string& v) { return "k_p: {value: " + v + unit; },
+          common::formatExact(hw.params.phi_d),
+          [unit](const std::string& v) { return "phi_d: {value: " + v + unit; },
           [](const std::string& text) { robot::hardwareParamsFromText(text, "hw.yaml"); }};
 }
 
@@ -219,12 +220,16 @@ TEST_P(InputRulesTest, RefusesAQuotedNumber) {
   expectRefusedNaming(text("'" + kind_.value + "'"), "'" + kind_.key + "'");
 }
 
+// Each kind's number may be -0.1 and 0, so only the grammar refuses these.
 TEST_P(InputRulesTest, RefusesTwoSigns) {
+  EXPECT_EQ(refusal(text("-0.1")), "<no exception>");
   expectRefusedNaming(text("+-0.1"), "'" + kind_.key + "'");
 }
 
 TEST_P(InputRulesTest, RefusesAHexNumber) {
+  EXPECT_EQ(refusal(text("0")), "<no exception>");
   expectRefusedNaming(text("0x10"), "'" + kind_.key + "'");
+  expectRefusedNaming(text("0x0"), "'" + kind_.key + "'");
 }
 
 TEST_P(InputRulesTest, RefusesNaN) {
