@@ -26,7 +26,6 @@ double penalty(const std::vector<double>& g) {
 }
 
 /// A number the checkpoint may hold as null (a NaN mean), as a double.
-double fromNullable(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
 
 json toJson(const EvaluationRecord& r) {
   return {{"u", r.u},
@@ -52,13 +51,13 @@ EvaluationRecord fromJson(const json& j) {
   r.constraints = j.at("constraints").get<std::vector<double>>();
   r.failed = j.at("failed").get<bool>();
   r.reason = j.at("reason").get<std::string>();
-  r.speed_rms = fromNullable(j.at("speed_rms"));
-  r.mean_speed = fromNullable(j.at("mean_speed"));
-  r.period = fromNullable(j.at("period"));
-  r.pitch_min = fromNullable(j.at("pitch_min"));
-  r.pitch_max = fromNullable(j.at("pitch_max"));
-  r.cost_of_transport = fromNullable(j.at("cost_of_transport"));
-  r.spectral_radius = fromNullable(j.at("spectral_radius"));
+  r.speed_rms = common::numberOrNaN(j.at("speed_rms"));
+  r.mean_speed = common::numberOrNaN(j.at("mean_speed"));
+  r.period = common::numberOrNaN(j.at("period"));
+  r.pitch_min = common::numberOrNaN(j.at("pitch_min"));
+  r.pitch_max = common::numberOrNaN(j.at("pitch_max"));
+  r.cost_of_transport = common::numberOrNaN(j.at("cost_of_transport"));
+  r.spectral_radius = common::numberOrNaN(j.at("spectral_radius"));
   return r;
 }
 

@@ -17,12 +17,11 @@ using common::tableNumber;
 using nlohmann::json;
 
 /// A number of summary.json, which holds NaN as null, as a double.
-double fromNullable(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
 
 /// `object[key]` as a double; NaN when `object` is not an object or has no
 /// such key.
 double numberAt(const json& object, const char* key) {
-  return object.is_object() && object.contains(key) ? fromNullable(object[key]) : NAN;
+  return object.is_object() && object.contains(key) ? common::numberOrNaN(object[key]) : NAN;
 }
 
 /// The start of a gnuplot script that draws an 800×480 PNG into `png_path`.
@@ -93,8 +92,8 @@ std::string radiusCell(const ClaimedRadius& c) {
 /// The table of the start set's and the best set's costs, runs and radii.
 std::string comparisonTable(const Study& study, const json& summary, const AcceptanceResult& a) {
   std::string md = "| | start | tuned |\n|---|---|---|\n";
-  md += tableRow("study cost (penalized)", tableNumber(fromNullable(summary.at("start").at("penalized"))),
-                 tableNumber(fromNullable(summary.at("best").at("penalized"))));
+  md += tableRow("study cost (penalized)", tableNumber(common::numberOrNaN(summary.at("start").at("penalized"))),
+                 tableNumber(common::numberOrNaN(summary.at("best").at("penalized"))));
   md += tableRow("outcome", runOutcome(a.start_run), runOutcome(a.best_run));
   for (const MetricRow& m : kMetricRows)
     md += tableRow(m.name, tableNumber(m.value(a.start_run, study.window), m.format),
@@ -223,9 +222,9 @@ std::string secondCloudNote(const Study& study, const std::vector<LibraryRow>& r
     if (!r.first_cloud) continue;
     const json& f = *r.first_cloud;
     second += (second.empty() ? "" : "; ") + tableNumber(r.speed, "%.2f") + " m/s: " +
-              tableNumber(fromNullable(f["spectral_radius"]), "%.3f") + " [" +
-              tableNumber(fromNullable(f["lower"]), "%.2f") + ", " +
-              tableNumber(fromNullable(f["upper"]), "%.2f") + "] with " +
+              tableNumber(common::numberOrNaN(f["spectral_radius"]), "%.3f") + " [" +
+              tableNumber(common::numberOrNaN(f["lower"]), "%.2f") + ", " +
+              tableNumber(common::numberOrNaN(f["upper"]), "%.2f") + "] with " +
               std::to_string(f["pairs"].get<int>()) + " pairs";
   }
   if (second.empty()) return "";

@@ -12,6 +12,7 @@
 
 #include "common/atomic_file.h"
 #include "common/gnuplot.h"
+#include "common/json_number.h"
 #include "common/process.h"
 #include "common/text.h"
 #include "optimize/gait_stability.h"
@@ -31,7 +32,6 @@ const controller::FsmParamField& field(const std::string& key) {
   throw StudyError("unknown FSM parameter '" + key + "'");
 }
 
-double fromNullable(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
 
 /// What every step of a run shares: the study and the options, the model
 /// and the start set they name, and the results folder's study_info.json.
@@ -108,7 +108,7 @@ SpeedOutcome previousOutcome(const Study& study, const std::string& dir, double 
     so.evaluations = so.summary.at("evaluations").get<int>();
     so.failed = so.summary.at("failed_evaluations").get<int>();
     so.stop_reason = so.summary.at("stop_reason").get<std::string>();
-    so.best.cost = fromNullable(so.summary.at("best").at("cost"));
+    so.best.cost = common::numberOrNaN(so.summary.at("best").at("cost"));
     so.summary.at("best").at("eval").get<int>();
     so.summary.at("start").at("penalized");
     for (const auto& p : study.parameters)

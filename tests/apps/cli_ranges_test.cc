@@ -5,6 +5,7 @@
 // `--accuracy 1e300`, accepted `--speed 4` where xdot_d's range is
 // [-3, 3] m/s, and exited 105/106/109.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ struct Refusal {
   std::vector<std::string> args;  ///< After `hoptune`.
   std::string message;            ///< Expected in stderr.
 };
+
+// Names the case by its arguments in test output.
+void PrintTo(const Refusal& r, std::ostream* os) {
+  for (const std::string& a : r.args) *os << a << ' ';
+}
 
 class CliRefusalTest : public ::testing::TestWithParam<Refusal> {};
 

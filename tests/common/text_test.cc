@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iterator>
@@ -50,6 +51,13 @@ TEST(common_text, JsonNumberIsNullWhenNotFinite) {
   EXPECT_EQ(jsonNumber(0.5).dump(), "0.5");
   EXPECT_TRUE(jsonNumber(kNaN).is_null());
   EXPECT_TRUE(jsonNumber(kInf).is_null());
+}
+
+TEST(common_text, NumberOrNaNReadsWhatJsonNumberWrote) {
+  EXPECT_EQ(numberOrNaN(jsonNumber(0.25)), 0.25);
+  EXPECT_TRUE(std::isnan(numberOrNaN(jsonNumber(kNaN))));
+  EXPECT_TRUE(std::isnan(numberOrNaN(nlohmann::json("0.5"))));  // text is not a number
+  EXPECT_EQ(numberOrNaN(nlohmann::json(3)), 3.0);
 }
 
 // A script that gnuplot refuses: the runner says so and keeps the log. The
