@@ -21,6 +21,7 @@ struct ExportArgs {
   std::string git_revision;
   double speed = 0.0;
   bool have_speed = false;
+  bool retarget = false;
   std::string out;
   std::string robot_limits;
 };
@@ -50,6 +51,7 @@ int runExport(const ExportArgs& a) {
   request.model_file = a.model_file;
   request.git_revision = a.git_revision.empty() ? sourceRevision() : a.git_revision;
   if (a.have_speed) request.speed = a.speed;
+  request.retarget = a.retarget;
   request.resolve = resolveDataPath;
   const robot::HardwareParams hw = sim::exportHardwareParams(request, a.out);
   std::printf("export: wrote %s (schema %d, robot %s, model %s hash %s, source %s, revision %s)\n",
@@ -73,9 +75,14 @@ void addExportCommand(CLI::App& app, int& exit_code) {
   cmd->add_option(
       "--model", args->model_file,
       std::string("Model YAML the tuning used (default: the study's, else ") + kDefaultModel + ")");
-  cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")
-      ->check(desiredSpeed());
-  cmd->add_option("--git-revision", args->git_revision,
+  auto* speed =
+      cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")
+          ->check(desiredSpeed());
+  cmd->add_flag("--retarget", args->retarget,
+                "With --study and --speed: export the set for a speed other than the one it "
+                "was tuned for (refused without it)")
+      ->needs(speed);
+  auto* revision = cmd->add_option("--git-revision", args->git_revision,
                   "Revision to record when no study_info.json gives one (default: git describe "
                   "of the source tree)");
   auto* out = cmd->add_option("--out", args->out, "Hardware parameter file to write");
@@ -83,7 +90,8 @@ void addExportCommand(CLI::App& app, int& exit_code) {
       "--robot-limits", args->robot_limits,
       "Write the robot limits file of --model instead (the robot's own copy of its limits, "
       "for hoptune-controller --limits; config/kenken_robot_limits.yaml is Kenken's)");
-  robot_limits->excludes(params)->excludes(study)->excludes(out);
+  robot_limits->excludes(params)->excludes(study)->excludes(out)->excludes(speed)->excludes(
+      revision);
   cmd->callback([args, cmd, &exit_code] {
     if (!args->robot_limits.empty()) {
       exit_code = runExportRobotLimits(*args);

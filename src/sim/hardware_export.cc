@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -123,6 +124,18 @@ robot::HardwareParams prepareExport(const ExportRequest& request) {
                                              folders));
   }
   controller::FsmParams params = controller::readFsmParams(params_path);
+  if (request.speed && from_study && *request.speed != params.xdot_d && !request.retarget) {
+    std::string hint;
+    const fs::path library = fs::path(resolved(request, request.study_dir)).parent_path();
+    char folder[32];
+    std::snprintf(folder, sizeof folder, "v_%.2f", *request.speed);
+    if (fs::exists(library / folder / "best_params.yaml"))
+      hint = "export the library's set for it, " + (library / folder).string() + ", or ";
+    throw ExportError(params_path + ": key 'xdot_d': this set was tuned for " +
+                      common::formatExactG(params.xdot_d) + " m/s, not --speed " +
+                      common::formatExactG(*request.speed) + " m/s; " + hint +
+                      "give --retarget to export it for another speed anyway");
+  }
   if (request.speed) {
     params.xdot_d = *request.speed;
     controller::validate(params, params_path + " with --speed");

@@ -60,7 +60,11 @@ struct ExportRequest {
   std::string study_dir;        ///< A study folder; or empty, with params_file.
   std::string model_file;       ///< Empty: the study's, else kDefaultModelFile.
   std::string git_revision;     ///< Used when no study_info.json gives one.
-  std::optional<double> speed;  ///< Overrides xdot_d [m/s].
+  /// Overrides xdot_d [m/s]. A study's set was tuned for its own xdot_d:
+  /// another speed is refused unless `retarget` (the set would run at a
+  /// speed nobody tuned or analysed it for).
+  std::optional<double> speed;
+  bool retarget = false;
   /// Maps a relative data path to a readable one (the app's
   /// resolveDataPath); identity by default.
   std::function<std::string(const std::string&)> resolve;

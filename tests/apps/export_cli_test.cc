@@ -71,6 +71,42 @@ TEST(export_cli, StudyFolderExports) {
   std::remove(out.c_str());
 }
 
+// Issue 21: `export --study results/fast_gait --speed 1.0` silently exported
+// the 2.25 m/s tuning for 1.0 m/s. A study's set now exports at its own
+// speed; another needs --retarget, and a library's folder for that speed is
+// named when there is one.
+TEST(export_cli, AStudysSetIsNotExportedForAnotherSpeedUnasked) {
+  const std::string out = tempPath("cli_retarget.yaml");
+  ProcessResult r = runProcess({HOPTUNE_BINARY, "export", "--study", inTree("results/fast_gait"),
+                                "--speed", "1.0", "--out", out});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("best_params.yaml: key 'xdot_d': this set was tuned for 2.25 m/s, not "
+                       "--speed 1 m/s"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  r = runProcess({HOPTUNE_BINARY, "export", "--study",
+                  inTree("results/gait_library_period_one/v_0.50"), "--speed", "1.0", "--out",
+                  out});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("export the library's set for it, " +
+                       inTree("results/gait_library_period_one/v_1.00")),
+            std::string::npos)
+      << r.err;
+
+  // Its own speed, or an explicit retarget, exports.
+  r = runProcess({HOPTUNE_BINARY, "export", "--study", inTree("results/fast_gait"), "--speed",
+                  "2.25", "--out", out});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = runProcess({HOPTUNE_BINARY, "export", "--study", inTree("results/fast_gait"), "--speed",
+                  "1.0", "--retarget", "--out", out});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(readFile(out).find("xdot_d: {value: 1, unit: \"m/s\"}"), std::string::npos)
+      << readFile(out);
+  std::remove(out.c_str());
+}
+
 TEST(export_cli, RefusedExportExitsNonZeroAndWritesNothing) {
   const std::string params = tempPath("cli_unsafe.yaml");
   std::string text = readFile(inTree("studies/fsm_baseline.yaml"));
