@@ -12,14 +12,6 @@
 namespace hoptune::common {
 namespace {
 
-constexpr double kNoBound = 1e300;
-
-std::string numberText(double v) {
-  if (v >= kNoBound) return "inf";
-  if (v <= -kNoBound) return "-inf";
-  return formatExactG(v);
-}
-
 // Where a node stands in its file, for messages about keys.
 std::string lineOf(const YAML::Node& node) {
   return "line " + std::to_string(node.Mark().line + 1);
@@ -50,6 +42,12 @@ double scalarNumber(const YAML::Node& node, const std::string& source, const std
 }
 
 }  // namespace
+
+std::string boundText(double v) {
+  if (v >= kNoBound) return "inf";
+  if (v <= -kNoBound) return "-inf";
+  return formatExactG(v);
+}
 
 std::string readInputFile(const std::string& path, std::size_t max_bytes) {
   struct stat st {};
@@ -109,7 +107,7 @@ bool plainNumber(const YAML::Node& node, double& value) {
 }
 
 std::string rangeText(double lo, double hi) {
-  return "[" + numberText(lo) + ", " + numberText(hi) + "]";
+  return "[" + boundText(lo) + ", " + boundText(hi) + "]";
 }
 
 YamlMap::YamlMap(YAML::Node node, std::string source, std::string path)
@@ -190,7 +188,7 @@ double YamlMap::number(const std::string& key, double fallback, double lo, doubl
 
 int YamlMap::integer(const std::string& key, int fallback, int lo, int hi, bool required) {
   const double v = number(key, fallback, lo, hi, required);
-  if (v != std::floor(v)) fail(full(key), "= " + numberText(v) + " must be an integer");
+  if (v != std::floor(v)) fail(full(key), "= " + boundText(v) + " must be an integer");
   return static_cast<int>(v);
 }
 

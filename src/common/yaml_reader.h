@@ -64,6 +64,13 @@ YAML::Node parseYamlMap(const std::string& text, const std::string& source);
 /// grammar above. Quoted scalars, tags and other text give false.
 bool plainNumber(const YAML::Node& node, double& value);
 
+/// The number YamlMap::number reads for "inf": the study files' "no bound".
+inline constexpr double kNoBound = 1e300;
+
+/// `v` as an input file writes it: formatExactG's shortest round-trip digits,
+/// and ±kNoBound (or beyond) as ±inf.
+std::string boundText(double v);
+
 /// A closed range [lo, hi] as "[lo, hi]" with formatExactG's digits and
 /// ±1e300 (the study files' "no bound") as ±inf.
 std::string rangeText(double lo, double hi);

@@ -18,14 +18,10 @@
 namespace hoptune::optimize {
 namespace {
 
-constexpr double kInf = 1e300;
+constexpr double kInf = common::kNoBound;
 
 // Study-file text of a number: the ±1e300 that stand for "no bound" as inf.
-std::string num(double v) {
-  if (v >= kInf) return "inf";
-  if (v <= -kInf) return "-inf";
-  return common::formatExactG(v);
-}
+std::string num(double v) { return common::boundText(v); }
 
 using common::YamlMap;
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <limits>
 #include <string>
 
 namespace hoptune::common {
@@ -23,6 +24,14 @@ std::string errorOf(F f) {
 }
 
 YamlMap top(const std::string& text) { return YamlMap(parseYamlMap(text, "f.yaml"), "f.yaml"); }
+
+TEST(common_yaml_reader, BoundTextWritesNoBoundAsInf) {
+  EXPECT_EQ(boundText(kNoBound), "inf");
+  EXPECT_EQ(boundText(-kNoBound), "-inf");
+  EXPECT_EQ(boundText(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(boundText(0.1), "0.1");
+  EXPECT_EQ(boundText(-2.5e-7), "-2.5e-07");
+}
 
 TEST(common_yaml_reader, ReadsNumbersInOneGrammar) {
   YamlMap m = top("a: 0.25\nb: -1.0e-05\nc: inf\nd: 3\n");
