@@ -3,6 +3,8 @@ project(hoptune VERSION 0.1.0 LANGUAGES CXX)
 
 option(HOPTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HOPTUNE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(HOPTUNE_FUZZ
+       "Build only the libFuzzer targets of fuzz/ (clang; every library instrumented, no apps or tests)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -14,6 +16,17 @@ endif()
 include(cmake/HoptuneFlags.cmake)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(HOPTUNE_FUZZ)
+  # libFuzzer and its sanitizers (tools/fuzz.sh): coverage, ASan and UBSan
+  # (UB aborts) in every hoptune object; fuzz/ links -fsanitize=fuzzer.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HOPTUNE_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(yaml-cpp REQUIRED)
 find_package(Simbody REQUIRED)
@@ -29,10 +42,17 @@ add_subdirectory(src/robot)
 add_subdirectory(src/sim)
 add_subdirectory(src/poincare)
 add_subdirectory(src/optimize)
+
+if(HOPTUNE_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 add_subdirectory(apps)
 
 if(HOPTUNE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
 endif()
 include(cmake/HoptuneInstall.cmake)
