@@ -44,6 +44,12 @@ add_subdirectory(src/poincare)
 add_subdirectory(src/optimize)
 
 if(HOPTUNE_FUZZ)
+  # src/sim/build_info.cc casts a member function pointer to const void*
+  # (for dladdr), which gcc allows and clang refuses. Only the apps use it
+  # (--version, bench), and the fuzz build has no apps: leave it out.
+  get_target_property(sim_sources hoptune_sim SOURCES)
+  list(REMOVE_ITEM sim_sources build_info.cc)
+  set_property(TARGET hoptune_sim PROPERTY SOURCES ${sim_sources})
   add_subdirectory(fuzz)
   return()
 endif()
