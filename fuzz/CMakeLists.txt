@@ -21,9 +21,10 @@ function(hoptune_fuzz_target name)
     add_test(NAME fuzz_replay_${name}
              COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
     # The whole corpus (at most ~300 small files) replays in well under a
-    # second per target; 60 s is a hang, not a slow machine.
+    # second per target (a few seconds under ASan); 30 s is a hang, not a
+    # slow machine. replay_main.cc also limits each input to 10 s.
     set_tests_properties(fuzz_replay_${name} PROPERTIES
-      TIMEOUT 60
+      TIMEOUT 30
       LABELS fuzz
       ENVIRONMENT "HOPTUNE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()

@@ -5,6 +5,15 @@
 // normal (gcc) build without libFuzzer, so CTest replays the committed
 // corpus on every test run. A crash or a broken property aborts, and the
 // last "replay:" line names the input.
+//
+// Like libFuzzer's -timeout and -rss_limit_mb, each input gets 10 s
+// (SIGALRM ends the process) and, without ASan, the process 1 GiB of
+// address space (an allocation beyond it throws std::bad_alloc), so that an
+// input that makes a parser allocate without end fails the test quickly
+// instead of taking the shared machine's memory.
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -37,6 +46,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s FILE|DIR...\n", argv[0]);
     return 2;
   }
+#if !defined(__SANITIZE_ADDRESS__)
+  const rlimit limit{rlim_t{1} << 30, rlim_t{1} << 30};
+  setrlimit(RLIMIT_AS, &limit);
+#endif
   std::size_t count = 0;
   for (int i = 1; i < argc; ++i) {
     for (const auto& path : inputsOf(argv[i])) {
@@ -48,7 +61,9 @@ int main(int argc, char** argv) {
       const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       std::printf("replay: %s (%zu bytes)\n", path.c_str(), bytes.size());
       std::fflush(stdout);
+      alarm(10);
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+      alarm(0);
       ++count;
     }
   }
