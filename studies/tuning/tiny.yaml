@@ -1,6 +1,6 @@
 # The README's quick start: the smallest study that still shows every phase
 # (search, 20 s comparison runs, the best set's stability report) in about a
-# minute on 2 cores. CMA-ES over the three gains of the flight and pitch laws
+# minute on 2 cores (22-37 s measured with its reports). CMA-ES over the three gains of the flight and pitch laws
 # that set the forward speed most directly (phi_d, K_f, theta_b), four
 # generations of eight, 6 s runs at 1.0 m/s, from the committed repeating gait
 # of period_one_1ms (which runs a little slow, 0.95 m/s over 20 s).
