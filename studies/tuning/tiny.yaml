@@ -1,12 +1,13 @@
 # The README's quick start: the smallest study that still shows every phase
-# (search, 20 s comparison runs, the best set's stability report) in about a
-# minute on 2 cores (22-37 s measured with its reports). CMA-ES over the three gains of the flight and pitch laws
-# that set the forward speed most directly (phi_d, K_f, theta_b), four
-# generations of eight, 6 s runs at 1.0 m/s, from the committed repeating gait
-# of period_one_1ms (which runs a little slow, 0.95 m/s over 20 s).
-# Stability by the reduced-map regression with fast_gait's settings (12 pairs,
-# a second cloud of 24 when the first interval contains 1). Not committed
-# under results/; the quick start writes it to out/tiny.
+# (search, 20 s comparison runs, the best set's stability report) in under a
+# minute on 2 cores (22-37 s measured with its reports). CMA-ES over the
+# three gains of the flight and pitch laws that set the forward speed most
+# directly (phi_d, K_f, theta_b), four generations of eight, 6 s runs at
+# 1.0 m/s, from the committed repeating gait of period_one_1ms (which runs a
+# little slow, 0.95 m/s over 20 s). Stability by the reduced-map regression
+# with fast_gait's settings (12 pairs, a second cloud of 24 when the first
+# interval contains 1). Not committed under results/; the quick start writes
+# it to out/tiny.
 name: tiny
 description: "Quick start: CMA-ES over phi_d, K_f, theta_b at 1.0 m/s from period_one_1ms's gait, 32 evaluations"
 model: studies/models/kenken.yaml
