@@ -6,11 +6,54 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "common/exact_number.h"
 
 namespace hoptune::common {
 namespace {
+
+// Counts the documents of a YAML stream without building them, and whether
+// every document after the first held nothing but a null.
+struct DocumentCounter : YAML::EventHandler {
+  int documents = 0;
+  int events_in_document = 0;
+  bool null_only_document = true;
+  bool only_nulls_after_first = true;
+  void OnDocumentStart(const YAML::Mark&) override {
+    ++documents;
+    events_in_document = 0;
+    null_only_document = true;
+  }
+  void OnDocumentEnd() override {
+    if (documents > 1 && !(null_only_document && events_in_document <= 1))
+      only_nulls_after_first = false;
+  }
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { ++events_in_document; }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { other(); }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    other();
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    other();
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    other();
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void other() {
+    ++events_in_document;
+    null_only_document = false;
+  }
+};
 
 // Where a node stands in its file, for messages about keys.
 std::string lineOf(const YAML::Node& node) {
@@ -75,18 +118,34 @@ YAML::Node parseYamlMap(const std::string& text, const std::string& source) {
   if (text.size() > kMaxInputFileBytes)
     throw InputError(source + ": is " + std::to_string(text.size()) + " bytes, above the limit of " +
                      std::to_string(kMaxInputFileBytes) + " bytes for an input file");
-  std::vector<YAML::Node> documents;
+  // YAML::LoadAll is not used: yaml-cpp 0.7 reads a stray ',' at the top
+  // level as an endless run of empty documents and allocates without bound
+  // (found by fuzz_scenario). The documents are counted with a handler that
+  // builds nothing, up to kMaxDocuments, and only one is built.
+  constexpr int kMaxDocuments = 3;
+  DocumentCounter counter;
   try {
-    documents = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (counter.documents < kMaxDocuments && parser.HandleNextDocument(counter)) {
+    }
   } catch (const YAML::Exception& e) {
     throw InputError(source + ": not valid YAML: " + e.what());
   }
-  if (documents.size() > 1)
-    throw InputError(source + ": holds " + std::to_string(documents.size()) +
+  if (counter.documents >= kMaxDocuments && counter.only_nulls_after_first)
+    throw InputError(source + ": not valid YAML: a stray ',', ']' or '}' at the top level");
+  if (counter.documents > 1)
+    throw InputError(source + ": holds " + std::to_string(counter.documents) +
+                     (counter.documents >= kMaxDocuments ? " or more" : "") +
                      " YAML documents; an input file is one document (remove the '---' lines)");
-  if (documents.empty() || !documents.front().IsMap())
-    throw InputError(source + ": the top level must be a YAML map of keys");
-  return documents.front();
+  YAML::Node document;
+  try {
+    document = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": not valid YAML: " + e.what());
+  }
+  if (!document.IsMap()) throw InputError(source + ": the top level must be a YAML map of keys");
+  return document;
 }
 
 bool plainNumber(const YAML::Node& node, double& value) {

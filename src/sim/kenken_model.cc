@@ -442,7 +442,8 @@ nlohmann::json checkedStateJson(const KenkenModel& model, const std::string& pat
     throw StateFileError(e.what());
   }
   if (!j.is_object()) throw StateFileError(path + ": a state file is a JSON object");
-  if (j.value("format", std::string()) != "hoptune-state-1")
+  const auto format = j.find("format");  // value() would throw on a non-string
+  if (format == j.end() || !format->is_string() || *format != "hoptune-state-1")
     throw StateFileError(path + ": key 'format' must be \"hoptune-state-1\" (a file written by "
                          "simulate --save-state or poincare)");
   for (const Plausible& r : plausibleRanges(model.params())) stateNumber(j, r, path);

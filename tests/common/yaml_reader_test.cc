@@ -25,6 +25,20 @@ std::string errorOf(F f) {
 
 YamlMap top(const std::string& text) { return YamlMap(parseYamlMap(text, "f.yaml"), "f.yaml"); }
 
+// Found by fuzz_scenario: yaml-cpp 0.7's LoadAll reads a stray ',' as an
+// endless run of empty documents and allocated about 250 MB/s until killed.
+TEST(common_yaml_reader, AStrayCommaIsRefusedAtOnce) {
+  for (const char* text : {",", ",a", "]", "}"}) {
+    const std::string msg = errorOf([&] { parseYamlMap(text, "f.yaml"); });
+    EXPECT_EQ(msg.rfind("f.yaml: ", 0), 0u) << text << ": " << msg;
+  }
+  EXPECT_EQ(errorOf([] { parseYamlMap(",", "f.yaml"); }),
+            "f.yaml: not valid YAML: a stray ',', ']' or '}' at the top level");
+  EXPECT_NE(errorOf([] { parseYamlMap("a: 1\n---\nb: 2\n---\nc: 3\n", "f.yaml"); })
+                .find("holds 3 or more YAML documents"),
+            std::string::npos);
+}
+
 TEST(common_yaml_reader, BoundTextWritesNoBoundAsInf) {
   EXPECT_EQ(boundText(kNoBound), "inf");
   EXPECT_EQ(boundText(-kNoBound), "-inf");

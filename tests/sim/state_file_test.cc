@@ -72,6 +72,8 @@ TEST_F(StateFileTest, ImplausibleAndMalformedStatesAreRefused) {
   j = good_;
   j.erase("format");
   EXPECT_NE(errorOf(j).find(": key 'format' must be \"hoptune-state-1\""), std::string::npos);
+  j["format"] = 1;  // found by fuzz_state_file: nlohmann's type_error escaped
+  EXPECT_NE(errorOf(j).find(": key 'format' must be \"hoptune-state-1\""), std::string::npos);
   EXPECT_NE(errorOf(nlohmann::json::array()).find("a state file is a JSON object"), std::string::npos);
 }
 
