@@ -28,8 +28,9 @@ struct ExportArgs {
 
 // `git describe` of the source tree this binary was built from, or empty.
 std::string sourceRevision() {
-  const auto out = common::captureProgram(
-      {{"git", "-C", HOPTUNE_SOURCE_DIR, "describe", "--always", "--dirty", "--abbrev=40"}});
+  common::ProgramRun git;
+  git.argv = {"git", "-C", HOPTUNE_SOURCE_DIR, "describe", "--always", "--dirty", "--abbrev=40"};
+  const auto out = common::captureProgram(git);
   if (!out) return "";
   std::string text = *out;
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();

@@ -349,9 +349,11 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--sensor-log", args->sensor_log,
                   "Write every controller sample (sensor frame and applied currents) as a sensor "
                   "log for hoptune-controller --replay");
-  cmd->add_option("--params", args->params_file, "FSM parameter YAML (with --controller fsm)")
+  cmd->add_option("--params", args->params_file, "FSM parameter YAML; without --controller it selects the FSM controller")
       ->capture_default_str();
-  cmd->add_option("--speed", args->speed, "Desired forward speed, overrides xdot_d [m/s]")
+  cmd->add_option("--speed", args->speed,
+                  "Desired forward speed, overrides xdot_d [m/s]; without --controller it "
+                  "selects the FSM controller")
       ->check(desiredSpeed());
   cmd->add_option("--joint-resolution", args->noise.joint_resolution,
                   "Joint encoder quantum for the FSM [rad] (0 = ideal)")->check(realIn(0.0, 0.1, "rad"));

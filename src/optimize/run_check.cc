@@ -466,7 +466,7 @@ bool rerun(const std::vector<std::string>& argv, const std::vector<std::string>&
            const std::string& scratch, const std::string& out, const std::string& file,
            const FolderRows& rows) {
   const std::string err_log = scratch + "/stderr.txt";
-  const int exit_code = common::runProgram({argv, "", err_log});
+  const int exit_code = common::runProgram({argv, "", err_log, ""});
   const bool wrote = isFile(fs::path(out) / file);
   const bool ran = (exit_code == 0 || exit_code == 1) && wrote;
   std::string status = exit_code < 0 ? "cannot start " + argv[0] : "exit " + std::to_string(exit_code);

@@ -371,7 +371,7 @@ std::string gitRevision(const std::string& dir) {
   // git without a shell: `dir` is one argument, never parsed.
   auto run = [&](std::vector<std::string> args) {
     args.insert(args.begin(), {"git", "-C", dir});
-    std::string out = common::captureProgram({args, "", ""}).value_or("");
+    std::string out = common::captureProgram({args, "", "", ""}).value_or("");
     while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
     return out;
   };
