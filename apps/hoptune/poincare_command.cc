@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,6 +22,8 @@
 #include "poincare/map_pool.h"
 #include "poincare/poincare.h"
 #include "optimize/gait_stability.h"
+#include "optimize/study.h"
+#include "optimize/study_runner.h"
 #include "poincare/poincare_plots.h"
 #include "common/atomic_file.h"
 #include "sim/run_output.h"
@@ -48,9 +52,60 @@ struct PoincareArgs {
   double basin_tolerance = 1e-2;
   std::vector<std::string> basin_states = {"phi", "z",   "q1",  "q2",  "q3", "phid",
                                            "xd",  "zd",  "q1d", "q2d", "q3d"};
+  std::string study;  ///< --study DIR: the stability settings a result was analysed with.
+  int threads = 0;    ///< --threads; 0: OMP_NUM_THREADS or every core.
+  /// The study's analysis options, when --study is given.
+  std::optional<optimize::GaitStabilityOptions> from_study;
 };
 
+/// The flags that set what --study takes from the study's stability
+/// section; given together with --study they would be silently ignored.
+const std::vector<std::string>& studySettingFlags() {
+  static const std::vector<std::string> flags = {
+      "--settle", "--accuracy", "--epsilon", "--newton", "--method", "--orbit",
+      "--regression-amplitude", "--regression-pairs", "--regression-pairs-undecided",
+      "--regression-seed", "--regression-states", "--regression-min-explained",
+      "--regression-lead", "--regression-strides", "--regression-horizon"};
+  return flags;
+}
+
+/// --study DIR: a study's results folder, or one speed folder of a gait
+/// library (its study.yaml is one level up). Sets the parameter file (the
+/// folder's best_params.yaml unless --params is given), the model (the
+/// study's unless --model is given) and the analysis options of the study's
+/// stability section (optimize::gaitStabilityOptions, as the study's own
+/// report used them).
+void applyStudy(const CLI::App& cmd, PoincareArgs& a) {
+  namespace fs = std::filesystem;
+  for (const std::string& flag : studySettingFlags())
+    if (cmd.count(flag) > 0)
+      throw CLI::ValidationError(flag, "is taken from the study's stability section with "
+                                       "--study; drop one of the two");
+  const fs::path dir = resolveDataPath(a.study);
+  fs::path study_file = dir / "study.yaml";
+  if (!fs::exists(study_file)) study_file = dir.parent_path() / "study.yaml";
+  if (!fs::exists(study_file))
+    throw std::runtime_error(a.study + ": no study.yaml here or one level up (is this a study "
+                             "results folder, or a speed folder of one?)");
+  const optimize::Study study = optimize::loadStudy(study_file.string(), resolveDataPath);
+  if (cmd.count("--params") == 0) {
+    const fs::path best = dir / "best_params.yaml";
+    if (!fs::exists(best))
+      throw std::runtime_error(best.string() + ": missing; a study over several speeds keeps "
+                               "one per speed folder: give --study DIR/v_<speed>");
+    a.params = best.string();
+  }
+  if (cmd.count("--model") == 0) a.model = study.model_file;
+  a.from_study = optimize::gaitStabilityOptions(study, true);
+}
+
 optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
+  if (a.from_study) {
+    optimize::GaitStabilityOptions o = *a.from_study;
+    o.step_study = full;
+    o.check_decay = full;
+    return o;
+  }
   optimize::GaitStabilityOptions o;
   o.accuracy = a.accuracy;
   o.settle = a.settle;
@@ -69,19 +124,20 @@ optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
 
 optimize::GaitStability analyze(const sim::ModelParams& model, const controller::FsmParams& params,
                                 double speed, const PoincareArgs& a, bool full) {
-  if (*optimize::parseStabilityMethod(a.method) == optimize::StabilityMethod::kRegression)
+  const optimize::GaitStabilityOptions o = options(a, full);
+  if (o.method == optimize::StabilityMethod::kRegression)
     std::fprintf(stderr,
                  "poincare: x_d = %.2f m/s: settling (%d apexes), orbit (%d), regression cloud "
                  "(%s pairs, amplitude %g%s, %d threads)\n",
-                 speed, a.settle, a.orbit,
-                 a.regression.pairs > 0 ? std::to_string(a.regression.pairs).c_str() : "auto",
-                 a.amplitudes.front(), a.amplitudes.size() > 1 ? " and up the ladder" : "",
+                 speed, o.settle, o.orbit,
+                 o.regression.pairs > 0 ? std::to_string(o.regression.pairs).c_str() : "auto",
+                 o.regression.amplitude, o.amplitudes.size() > 1 ? " and up the ladder" : "",
                  omp_get_max_threads());
   else
     std::fprintf(stderr,
                  "poincare: x_d = %.2f m/s: settling (%d apexes), Newton (%d), Jacobians "
                  "(%d threads)\n",
-                 speed, a.settle, a.newton, omp_get_max_threads());
+                 speed, o.settle, o.newton, omp_get_max_threads());
   return optimize::analyzeGait(model, params, speed, options(a, full));
 }
 
@@ -90,7 +146,7 @@ optimize::GaitStability analyze(const sim::ModelParams& model, const controller:
 void writeBasin(const sim::ModelParams& model, controller::FsmParams params, double speed,
                 const optimize::GaitStability& g, const PoincareArgs& a) {
   params.xdot_d = speed;
-  auto map = std::make_shared<const sim::KenkenStrideMap>(model, params, a.accuracy);
+  auto map = std::make_shared<const sim::KenkenStrideMap>(model, params, options(a, false).accuracy);
   const double phase = g.start.clock_phase;
   poincare::MapPool pool([map, phase] {
     return std::make_unique<optimize::KenkenReturnMap>(map, phase);
@@ -285,7 +341,16 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
       ->delimiter(',')
       ->check(CLI::IsMember(sim::KenkenStrideMap::names()))
       ->capture_default_str();
-  cmd->callback([a, &exit_code] { exit_code = runPoincare(*a); });
+  cmd->add_option("--study", a->study,
+                  "A study's results folder (or a speed folder of a gait library): analyse its "
+                  "best set with the stability settings of its study.yaml");
+  cmd->add_option("--threads", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+      ->check(wholeIn(1, 256, "threads"));
+  cmd->callback([cmd, a, &exit_code] {
+    if (a->threads > 0) omp_set_num_threads(a->threads);
+    if (!a->study.empty()) applyStudy(*cmd, *a);
+    exit_code = runPoincare(*a);
+  });
 }
 
 }  // namespace hoptune::app

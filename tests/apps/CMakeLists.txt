@@ -83,3 +83,10 @@ hoptune_add_test(apps_cli_ranges_test
   LIBS hoptune_common)
 target_compile_definitions(apps_cli_ranges_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_cli_ranges_test hoptune)
+
+# poincare --study DIR: a result's own stability settings.
+hoptune_add_test(apps_poincare_study_cli_test
+  SOURCES poincare_study_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_poincare_study_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_poincare_study_cli_test hoptune)
