@@ -602,8 +602,10 @@ std::string regressionMarkdown(const GaitStability& r, const std::string& params
          "\n![multipliers](multipliers.png)\n" + rerunLine(r, params_file);
 }
 
-std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o,
-                           const std::string& params_file, const std::string& model_file) {
+}  // namespace
+
+std::string stabilityMarkdown(const GaitStability& r, const GaitStabilityOptions& o,
+                              const std::string& params_file, const std::string& model_file) {
   const auto& rep = r.report;
   std::ostringstream md;
   md.precision(4);
@@ -647,10 +649,19 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
       md << "\n";
     }
   }
-  md << "| quantity | value |\n|---|---|\n"
-     << "| verdict | **" << toString(fl.verdict) << "** |\n"
-     << "| spectral radius | " << fl.spectral_radius << " |\n"
-     << "| stride period | " << rep.fixed_point.period << " s |\n"
+  // Without a fixed point there is nothing to certify: no verdict, and no
+  // decay check (its "measured" rate would be the drift of a point that is
+  // not on the orbit).
+  const bool cycle = fp.residual <= 1e-3;
+  md << "| quantity | value |\n|---|---|\n";
+  if (cycle)
+    md << "| verdict | **" << toString(fl.verdict) << "** |\n"
+       << "| spectral radius | " << fl.spectral_radius << " |\n";
+  else
+    md << "| verdict | none: no fixed point was found |\n"
+       << "| spectral radius of the linearization at the last point (not a stability measure) | "
+       << fl.spectral_radius << " |\n";
+  md << "| stride period | " << rep.fixed_point.period << " s |\n"
      << "| fixed-point residual (scaled ∞-norm) | " << rep.fixed_point.residual << " after "
      << rep.fixed_point.iterations << " Newton iterations"
      << (rep.fixed_point.converged ? "" : " (not below the 1e-7 target)") << " |\n";
@@ -658,16 +669,15 @@ std::string markdownReport(const GaitStability& r, const GaitStabilityOptions& o
     md << "| step-size study, ε vs 10ε: matrix / multipliers / spectral radius | "
        << rep.step_study.matrix_disagreement << " / " << rep.step_study.multiplier_disagreement
        << " / " << rep.step_study.spectral_radius_disagreement << " |\n";
-  if (rep.decay_done)
+  if (rep.decay_done && cycle)
     md << "| decay along the dominant eigenvector: predicted / measured per stride | "
        << rep.decay.predicted << " / " << rep.decay.measured << " |\n";
-  md << "\n## Largest multipliers\n\n" << multiplierTable(fl) << "\n![multipliers](multipliers.png)\n\n";
-  if (rep.decay_done) md << "![decay](decay.png)\n";
+  md << "\n## Largest multipliers" << (cycle ? "" : " of the linearization at the last point")
+     << "\n\n" << multiplierTable(fl) << "\n![multipliers](multipliers.png)\n\n";
+  if (rep.decay_done && cycle) md << "![decay](decay.png)\n";
   md << rerunLine(r, params_file);
   return md.str();
 }
-
-}  // namespace
 
 void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
                           const controller::FsmParams& params_in,
@@ -678,12 +688,15 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
   nlohmann::json j = stabilityJson(g, model, params_file);
   if (extra.is_object()) j.update(extra);
   common::writeFileAtomic(dir + "/stability.json", j.dump(2) + "\n");
-  common::writeFileAtomic(dir + "/stability.md", markdownReport(g, options, params_file, model_file));
+  common::writeFileAtomic(dir + "/stability.md", stabilityMarkdown(g, options, params_file, model_file));
   if (!g.ok) return;
   char title[96];
   std::snprintf(title, sizeof title, "Floquet multipliers, x_d = %.2f m/s", g.desired_speed);
   poincare::writeMultiplierPlot(g.report.floquet, dir, "multipliers", title);
-  if (g.report.decay_done) poincare::writeDecayPlot(g.report.decay, dir);
+  // A decay plot only where there is an orbit to decay to (stabilityMarkdown).
+  const bool cycle = g.method == StabilityMethod::kRegression || g.report.fixed_point.residual <= 1e-3;
+  std::remove((dir + "/decay.png").c_str());
+  if (g.report.decay_done && cycle) poincare::writeDecayPlot(g.report.decay, dir);
   // The fixed point as a state file that `hoptune simulate --initial` reads.
   controller::FsmParams params = params_in;
   params.xdot_d = g.desired_speed;

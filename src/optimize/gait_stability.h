@@ -164,6 +164,12 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
                           const std::string& dir,
                           const nlohmann::json& extra = nlohmann::json::object());
 
+/// The text of stability.md. A Newton analysis without a fixed point (the
+/// residual above 1e-3) gets no verdict and no decay check: it says how far
+/// the last point still moves, and which states move most.
+std::string stabilityMarkdown(const GaitStability& g, const GaitStabilityOptions& options,
+                              const std::string& params_file, const std::string& model_file);
+
 /// The JSON written to stability.json.
 nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& model,
                              const std::string& params_file);

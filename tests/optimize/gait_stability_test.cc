@@ -205,6 +205,40 @@ TEST(GaitStabilityTest, RegressionReasonNamesWhichConditionFailed) {
   EXPECT_EQ(g.noCycleReason(1e-3), "");
 }
 
+// Issue 21: a report without a fixed point said "do not certify stability",
+// then "verdict **unstable**", then showed a decay plot "measured
+// 240889699957.8". Now it shows no verdict and no decay, and names the
+// states that still move.
+TEST(GaitStabilityTest, AReportWithoutAFixedPointHasNoVerdictAndNoDecay) {
+  GaitStability g;
+  g.ok = true;
+  g.desired_speed = 1.0;
+  auto& rep = g.report;
+  rep.fixed_point.residual = 0.3;
+  rep.fixed_point.iterations = 3;
+  rep.fixed_point.x = Eigen::VectorXd::Zero(2);
+  rep.fixed_point.image = (Eigen::VectorXd(2) << 0.01, 0.3).finished();
+  rep.scales = Eigen::VectorXd::Ones(2);
+  rep.names = {"z", "xd"};
+  rep.floquet.verdict = poincare::Verdict::kUnstable;
+  rep.floquet.spectral_radius = 2.5;
+  rep.decay_done = true;
+  rep.decay.measured = 240889699957.8;
+  GaitStabilityOptions o;
+  const std::string md = stabilityMarkdown(g, o, "p.yaml", "m.yaml");
+  EXPECT_NE(md.find("**No period-one limit cycle.**"), std::string::npos) << md;
+  EXPECT_NE(md.find("| verdict | none: no fixed point was found |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("**unstable**"), std::string::npos) << md;
+  EXPECT_EQ(md.find("decay"), std::string::npos) << md;
+  EXPECT_EQ(md.find("240889699957"), std::string::npos) << md;
+  EXPECT_LT(md.find("| xd | 0 | 0.3 |"), md.find("| z | 0 | 0.01 |")) << md;  // largest first
+
+  rep.fixed_point.residual = 1e-9;  // a fixed point: the verdict and decay are shown
+  const std::string cycle = stabilityMarkdown(g, o, "p.yaml", "m.yaml");
+  EXPECT_NE(cycle.find("| verdict | **unstable** |"), std::string::npos) << cycle;
+  EXPECT_NE(cycle.find("![decay](decay.png)"), std::string::npos) << cycle;
+}
+
 TEST(GaitStabilityTest, AFailedAnalysisReportsItsFailure) {
   GaitStability g;
   g.failure = "the gait did not settle: fell";
