@@ -652,7 +652,7 @@ std::string stabilityMarkdown(const GaitStability& r, const GaitStabilityOptions
   // Without a fixed point there is nothing to certify: no verdict, and no
   // decay check (its "measured" rate would be the drift of a point that is
   // not on the orbit).
-  const bool cycle = fp.residual <= 1e-3;
+  const bool cycle = r.hasCycle(1e-3);
   md << "| quantity | value |\n|---|---|\n";
   if (cycle)
     md << "| verdict | **" << toString(fl.verdict) << "** |\n"
@@ -694,7 +694,7 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
   std::snprintf(title, sizeof title, "Floquet multipliers, x_d = %.2f m/s", g.desired_speed);
   poincare::writeMultiplierPlot(g.report.floquet, dir, "multipliers", title);
   // A decay plot only where there is an orbit to decay to (stabilityMarkdown).
-  const bool cycle = g.method == StabilityMethod::kRegression || g.report.fixed_point.residual <= 1e-3;
+  const bool cycle = g.method == StabilityMethod::kRegression || g.hasCycle(1e-3);
   std::remove((dir + "/decay.png").c_str());
   if (g.report.decay_done && cycle) poincare::writeDecayPlot(g.report.decay, dir);
   // The fixed point as a state file that `hoptune simulate --initial` reads.

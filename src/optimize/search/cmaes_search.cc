@@ -223,8 +223,8 @@ Result runCmaes(const Problem& problem, const Settings& settings, EvaluationLedg
 
   const CmaesFileCleanup cleanup;
   PopulationRendezvous rendezvous(lambda);
-  RendezvousSystem system(n, rendezvous);
-  SimTK::Optimizer optimizer(system, SimTK::CMAES);
+  RendezvousSystem objective(n, rendezvous);
+  SimTK::Optimizer optimizer(objective, SimTK::CMAES);
   optimizer.setDiagnosticsLevel(0);
   optimizer.setMaxIterations(generations);
   optimizer.setConvergenceTolerance(settings.f_tolerance);  // stopTolFun
