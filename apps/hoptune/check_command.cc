@@ -90,14 +90,17 @@ int runCheck(const CheckArgs& a) {
     const optimize::CheckReport r =
         recorded ? optimize::checkRecordedRun(d, opt) : optimize::checkStudyResults(d, opt);
     all.rows.insert(all.rows.end(), r.rows.begin(), r.rows.end());
-    std::fprintf(stderr, "check %s: %s\n", d.c_str(),
-                 r.pass() ? "pass" : (std::to_string(r.failures()) + " failure(s)").c_str());
+    const std::string warned =
+        r.warnings() > 0 ? " (" + std::to_string(r.warnings()) + " warning(s): see 'warn' rows)" : "";
+    std::fprintf(stderr, "check %s: %s%s\n", d.c_str(),
+                 r.pass() ? "pass" : (std::to_string(r.failures()) + " failure(s)").c_str(),
+                 warned.c_str());
   }
   const std::string table = all.table();
   std::printf("%s", table.c_str());
   if (!a.report.empty()) common::writeFileAtomic(a.report, table);
-  std::printf("check: %zu study folder(s), %zu recorded run(s), %zu checks, %d failed\n",
-              work.size() - runs, runs, all.rows.size(), all.failures());
+  std::printf("check: %zu study folder(s), %zu recorded run(s), %zu checks, %d failed, %d warning(s)\n",
+              work.size() - runs, runs, all.rows.size(), all.failures(), all.warnings());
   return all.pass() ? 0 : 1;
 }
 

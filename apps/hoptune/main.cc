@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/progress.h"
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "optimize/study_runner.h"
@@ -66,6 +67,9 @@ int main(int argc, char** argv) {
     if (app.exit(e) == 0) return 0;
     std::cerr << hoptune::app::usageHint(app, std::vector<std::string>(argv + 1, argv + argc));
     return 2;
+  } catch (const hoptune::common::StopRequested& e) {
+    std::cerr << "hoptune: stopped: " << e.what() << "\n";
+    return hoptune::common::stopExitCode();
   } catch (const std::exception& e) {
     std::cerr << "hoptune: error: " << e.what() << "\n";
     return 2;

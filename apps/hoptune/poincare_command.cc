@@ -14,6 +14,7 @@
 #include <omp.h>
 
 #include "common/gnuplot.h"
+#include "common/progress.h"
 #include "common/text.h"
 #include "controller/fsm_params.h"
 #include "hoptune/cli_range.h"
@@ -122,9 +123,23 @@ optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
   return o;
 }
 
+/// Progress of a pool's loops on `line`, and the stop request of Ctrl-C.
+poincare::PoolMonitor monitorOn(common::ProgressLine& line) {
+  poincare::PoolMonitor m;
+  m.progress = [&line](const std::string& phase, int done, int total) {
+    line.update(phase, done, total);
+  };
+  m.stop = [] { return common::stopRequested(); };
+  return m;
+}
+
 optimize::GaitStability analyze(const sim::ModelParams& model, const controller::FsmParams& params,
                                 double speed, const PoincareArgs& a, bool full) {
-  const optimize::GaitStabilityOptions o = options(a, full);
+  optimize::GaitStabilityOptions o = options(a, full);
+  char label[48];
+  std::snprintf(label, sizeof label, "poincare v=%.2f", speed);
+  common::ProgressLine line(label);
+  o.monitor = monitorOn(line);
   if (o.method == optimize::StabilityMethod::kRegression)
     std::fprintf(stderr,
                  "poincare: x_d = %.2f m/s: settling (%d apexes), orbit (%d), regression cloud "
@@ -138,7 +153,7 @@ optimize::GaitStability analyze(const sim::ModelParams& model, const controller:
                  "poincare: x_d = %.2f m/s: settling (%d apexes), Newton (%d), Jacobians "
                  "(%d threads)\n",
                  speed, o.settle, o.newton, omp_get_max_threads());
-  return optimize::analyzeGait(model, params, speed, options(a, full));
+  return optimize::analyzeGait(model, params, speed, o);
 }
 
 /// Basin of attraction over apex height, forward speed and pitch offsets;
@@ -161,7 +176,13 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
   bo.distance_states = a.basin_states;
   std::fprintf(stderr, "poincare: basin, %d x %d x %d starts, up to %d strides each\n", n, n,
                n | 1, bo.max_strides);
+  common::ProgressLine line("poincare basin");
+  pool.setMonitor(monitorOn(line));
   const poincare::BasinTable t = poincare::estimateBasin(pool, g.report.fixed_point.x, bo);
+  line.finish();
+  if (pool.stopped())
+    throw common::StopRequested("the stability report is in " + a.out +
+                                "; the basin was not finished, so basin.csv/json are not written");
   poincare::writeBasinCsv(t, a.out + "/basin.csv");
   common::writeFileAtomic(a.out + "/basin.json",
                        poincare::toJson(t, sim::KenkenStrideMap::names()).dump(2) + "\n");
@@ -179,6 +200,7 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
 }
 
 int runPoincare(PoincareArgs a) {
+  common::installStopHandler();
   if (std::find(a.regression.states.begin(), a.regression.states.end(), "all") !=
       a.regression.states.end())
     a.regression.states.clear();
@@ -202,8 +224,11 @@ int runPoincare(PoincareArgs a) {
     // and one entry per speed.
     nlohmann::json rows = provenanceJson(a.model, model);
     rows["runs"] = nlohmann::json::array();
-    for (double v = lo; v <= hi + 1e-9; v += step) {
+    bool stopped = false;
+    for (double v = lo; v <= hi + 1e-9 && !stopped; v += step) {
       const optimize::GaitStability r = analyze(model, params, v, a, false);
+      // A stopped speed is left out: the files hold the speeds finished.
+      if ((stopped = r.stopped)) break;
       const double rho = r.ok ? r.report.floquet.spectral_radius : NAN;
       table << "| " << v << " | " << (r.ok ? std::to_string(rho) : "–") << " | "
             << (r.ok ? poincare::toString(r.report.floquet.verdict) : "–") << " | "
@@ -230,12 +255,18 @@ int runPoincare(PoincareArgs a) {
                            " w lp pt 7 lw 2 t 'spectral radius'\n";
     if (!common::runGnuplotScript(gp, a.out + "/sweep.gp", &err)) std::cerr << "poincare: " << err << "\n";
     std::printf("%s", table.str().c_str());
+    if (stopped)
+      throw common::StopRequested("sweep.md/json/dat in " + a.out +
+                                  " hold the speeds finished before the stop");
     return 0;
   }
   const double speed = std::isnan(a.speed) ? params.xdot_d : a.speed;
   const optimize::GaitStability r = analyze(model, params, speed, a, true);
   optimize::writeStabilityReport(r, model, params, options(a, true), a.params, a.model, a.out,
                                  provenanceJson(a.model, model));
+  if (r.stopped)
+    throw common::StopRequested("partial report (" + r.stopped_phase + " not finished) in " +
+                                a.out + "/stability.md and stability.json");
   if (r.ok) {
     std::printf("poincare: %s, spectral radius %.4f, period %.4f s, residual %.2g\n",
                 poincare::toString(r.report.floquet.verdict), r.report.floquet.spectral_radius,

@@ -1,14 +1,18 @@
 // `hoptune study`: run an optimization study (studies/*.yaml) and write its
 // results folder.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include <omp.h>
 
+#include "common/json_number.h"
+#include "common/progress.h"
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "optimize/study.h"
+#include "optimize/study_reports.h"
 #include "optimize/study_runner.h"
 
 namespace hoptune::app {
@@ -27,6 +31,7 @@ struct StudyArgs {
 };
 
 int runStudyCommand(const StudyArgs& a) {
+  common::installStopHandler();
   const optimize::Study study = optimize::loadStudy(resolveDataPath(a.file), resolveDataPath);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   optimize::StudyRunOptions opt;
@@ -49,9 +54,17 @@ int runStudyCommand(const StudyArgs& a) {
                  study.speeds.size(), omp_get_max_threads(), opt.out.c_str());
   const optimize::StudyOutcome out = optimize::runStudy(study, opt);
   for (const auto& s : out.speeds) {
-    std::printf("study %s: v = %.2f m/s: best cost %.5g after %d evaluations (%d failed; %s)\n",
-                study.name.c_str(), s.speed, s.best.cost, s.evaluations, s.failed,
+    // Both figures, labelled: the progress line ranks by the penalized cost.
+    const double penalized = s.summary.contains("best") && s.summary["best"].contains("penalized")
+                                 ? common::numberOrNaN(s.summary["best"]["penalized"])
+                                 : NAN;
+    std::printf("study %s: v = %.2f m/s: best cost %.5g (penalized %.5g) after %d evaluations "
+                "(%d failed; %s)\n",
+                study.name.c_str(), s.speed, s.best.cost, penalized, s.evaluations, s.failed,
                 s.stop_reason.c_str());
+    if (const std::string note = optimize::infeasibleNote(s.summary); !note.empty())
+      std::printf("study %s: v = %.2f m/s: WARNING: %s\n", study.name.c_str(), s.speed,
+                  note.c_str());
   }
   std::printf("study %s: results in %s\n", study.name.c_str(), opt.out.c_str());
   return 0;

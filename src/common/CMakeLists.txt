@@ -18,6 +18,8 @@ add_library(hoptune_common
   json_number.h
   process.h
   process.cc
+  progress.h
+  progress.cc
   text.h
   text.cc
   yaml_reader.h

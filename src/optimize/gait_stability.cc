@@ -145,9 +145,16 @@ void runLadder(poincare::MapPool& pool, const ::Eigen::VectorXd& center,
                poincare::StrideCache& cache, GaitStability& out) {
   out.amplitude_trials.clear();
   out.ladder_strides = 0;
-  for (double a : ladder) {
+  for (size_t k = 0; k < ladder.size(); ++k) {
+    const double a = ladder[k];
     poincare::RegressionOptions ro = regression;
     ro.amplitude = a;
+    std::ostringstream phase;
+    phase << "regression cloud";
+    if (ladder.size() > 1) phase << " " << k + 1 << "/" << ladder.size();
+    phase << " (amplitude " << a << ", " << (pairs > 0 ? std::to_string(pairs) : "auto")
+          << " pairs): starts";
+    pool.setPhase(phase.str());
     ro.pairs = pairs;
     poincare::RegressionResult t = poincare::regressionJacobian(pool, center, held, ro, &cache);
     out.ladder_strides += t.evaluations;
@@ -179,8 +186,15 @@ void fitLadders(poincare::MapPool& pool, const ::Eigen::VectorXd& center,
   // Pairs 0 means "twice the fitted coordinates" (RegressionOptions).
   const int used = o.regression.pairs > 0 ? o.regression.pairs
                                           : 2 * static_cast<int>(first.fitted.size());
-  if (o.pairs_undecided > used && first.ok && first.fit_adequate &&
-      regressionVerdict(first) == poincare::Verdict::kMarginal) {
+  const bool undecided = o.pairs_undecided > used && first.ok && first.fit_adequate &&
+                         regressionVerdict(first) == poincare::Verdict::kMarginal;
+  if (undecided && o.stop_without_cycle && !first.fixed_point_inside) {
+    // No cycle inside the first cloud's data: more pairs around the same
+    // centre narrow the interval of a map that has no fixed point there.
+    out.skipped_without_cycle = true;
+    return;
+  }
+  if (undecided) {
     out.first_pairs = used;
     out.first_radius = first.spectral_radius;
     out.first_lower = first.radius_lower;
@@ -240,6 +254,7 @@ void analyzeByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settl
   poincare::LimitCycleReport& rep = out.report;
   rep.names = pool.names();
   rep.scales = pool.scales();
+  pool.setPhase("averaged orbit");
   const AveragedOrbit orbit = averagedOrbit(pool, settled, o.orbit);
   if (!orbit.failure.empty()) {
     out.failure = orbit.failure;
@@ -303,6 +318,8 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
   GaitStability out;
   out.desired_speed = speed;
   params.xdot_d = speed;
+  const std::string settling = "settling (" + std::to_string(o.settle) + " apexes)";
+  if (o.monitor.progress) o.monitor.progress(settling, 0, 1);
   try {
     auto map = std::make_shared<const sim::KenkenStrideMap>(model, params, o.accuracy);
     const sim::StrideResult settled = map->converge(o.initial, o.settle);
@@ -310,12 +327,23 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
       out.failure = "the gait did not settle: " + settled.reason;
       return out;
     }
+    if (o.monitor.progress) o.monitor.progress(settling, 1, 1);
     out.start = settled.next;
     const double phase = settled.next.clock_phase;
     poincare::MapPool pool([map, phase] { return std::make_unique<KenkenReturnMap>(map, phase); });
+    pool.setMonitor(o.monitor);
     out.method = o.method;
+    // A requested stop overrides whatever the skipped tasks made fail.
+    auto noteStop = [&] {
+      if (!pool.stopped()) return;
+      out.stopped = true;
+      out.stopped_phase = pool.stoppedPhase();
+      out.ok = false;
+      out.failure = "stopped on request during " + out.stopped_phase + "; this report is partial";
+    };
     if (o.method == StabilityMethod::kRegression) {
       analyzeByRegression(pool, toEigen(settled.next.x), o, out);
+      noteStop();
       return out;
     }
     poincare::AnalysisOptions opt;
@@ -331,9 +359,13 @@ GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams p
     opt.decay.amplitude = 1e-3;
     opt.decay.floor = 1e-6;
     opt.decay.strides = 8;
+    if (o.stop_without_cycle) opt.linearize_below_residual = o.residual_max;
+    pool.setPhase("fixed-point search");
     out.report = poincare::analyzeLimitCycle(pool, toEigen(settled.next.x), opt);
     out.ok = out.report.floquet.ok;
+    out.skipped_without_cycle = out.report.skipped_without_cycle;
     if (!out.ok) out.failure = out.report.failure;
+    noteStop();
   } catch (const std::exception& e) {
     out.ok = false;
     out.failure = std::string("analysis failed: ") + e.what();
@@ -346,6 +378,15 @@ nlohmann::json stabilityJson(const GaitStability& g, const sim::ModelParams& mod
   nlohmann::json j = g.ok ? toJson(g.report) : nlohmann::json::object();
   j["ok"] = g.ok;
   j["failure"] = g.failure;
+  // An analysis that ended early keeps what it had done (the keys appear
+  // only then, so every other report is as before).
+  if (g.stopped) {
+    j["stopped"] = true;
+    j["stopped_phase"] = g.stopped_phase;
+  }
+  if (g.skipped_without_cycle) j["skipped_without_cycle"] = true;
+  if (!g.ok && (g.stopped || g.skipped_without_cycle) && g.report.fixed_point.image.size() > 0)
+    j["partial"] = toJson(g.report);
   j["desired_speed"] = g.desired_speed;
   j["params_file"] = params_file;
   j["model_hash"] = sim::modelHash(model);
@@ -596,6 +637,55 @@ std::string explainedTable(const GaitStability& r) {
   return md.str();
 }
 
+// Which coordinates still move over one stride at the fixed-point search's
+// last point, in their own units: it tells a gait that wanders from one
+// whose swing timing jitters by a sample. Empty without that point.
+std::string movingStatesTable(const poincare::LimitCycleReport& rep) {
+  const poincare::FixedPointResult& fp = rep.fixed_point;
+  const auto n = fp.x.size();
+  if (n == 0 || fp.image.size() != n || rep.scales.size() != n ||
+      rep.names.size() != static_cast<size_t>(n))
+    return "";
+  std::ostringstream md;
+  md.precision(4);
+  std::vector<int> idx(static_cast<size_t>(n));
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+  auto moved = [&](int i) { return std::abs(fp.image[i] - fp.x[i]) / rep.scales[i]; };
+  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return moved(a) > moved(b); });
+  md << "Largest changes over one stride at the reported point:\n\n"
+     << "| state | x | P(x) | change / scale |\n|---|---|---|---|\n";
+  for (size_t k = 0; k < idx.size() && k < 5; ++k) {
+    const int i = idx[k];
+    md << "| " << rep.names[static_cast<size_t>(i)] << " | " << fp.x[i] << " | " << fp.image[i]
+       << " | " << moved(i) << " |\n";
+  }
+  return md.str() + "\n";
+}
+
+// The report of an analysis that a stop request or stop_without_cycle
+// ended early: what it found before it ended.
+std::string endedEarlyMarkdown(const GaitStability& r, const GaitStabilityOptions& o) {
+  std::ostringstream md;
+  md.precision(4);
+  const poincare::FixedPointResult& fp = r.report.fixed_point;
+  if (r.stopped) {
+    md << "**Stopped on request** during " << r.stopped_phase
+       << ": this report is partial, and it certifies nothing. Done before the stop: the gait "
+          "settled for "
+       << o.settle << " apexes";
+    if (fp.image.size() > 0)
+      md << ", and the fixed-point search reached scaled residual " << fp.residual << " after "
+         << fp.iterations << " Newton iterations";
+    md << ". Run the command again for the whole analysis.\n\n";
+  } else {
+    md << "**No period-one limit cycle.** " << r.failure
+       << " (stability.stop_without_cycle): they would describe a point that is on no orbit. "
+          "There is no verdict.\n\n";
+  }
+  md << movingStatesTable(r.report);
+  return md.str();
+}
+
 std::string regressionMarkdown(const GaitStability& r, const std::string& params_file) {
   return regressionCloudText(r) + regressionLadderText(r) + "\n\n" + regressionTable(r) +
          explainedTable(r) + "\n## Multipliers\n\n" + multiplierTable(r.report.floquet) +
@@ -618,10 +708,16 @@ std::string stabilityMarkdown(const GaitStability& r, const GaitStabilityOptions
      << o.accuracy << ", finite-difference step ε = " << o.epsilon
      << " of each state's scale. The gait was settled for " << o.settle
      << " apexes first.\n\n";
+  if (!r.ok && (r.stopped || r.skipped_without_cycle))
+    return md.str() + endedEarlyMarkdown(r, o) + rerunLine(r, params_file);
   if (!r.ok) {
     md << "**Analysis failed:** " << r.failure << "\n";
     return md.str();
   }
+  if (r.method == StabilityMethod::kRegression && r.skipped_without_cycle)
+    md << "**No period-one cycle in the first cloud:** the fitted map's fixed point lies "
+          "outside the range of its data, so the second, larger cloud was skipped "
+          "(stability.stop_without_cycle).\n\n";
   if (r.method == StabilityMethod::kRegression) return md.str() + regressionMarkdown(r, params_file);
   const auto& fl = rep.floquet;
   const auto& fp = rep.fixed_point;
@@ -631,23 +727,7 @@ std::string stabilityMarkdown(const GaitStability& r, const GaitStabilityOptions
        << " (scaled ∞-norm) per stride, far above the map's noise: the gait is not periodic "
           "from stride to stride, and the multipliers below are those of the linearization at a "
           "point that is not a fixed point. They do not certify stability.\n\n";
-    // Which coordinates still move, in their own units: it tells a gait that
-    // wanders from one whose swing timing jitters by a sample.
-    const auto n = fp.x.size();
-    if (fp.image.size() == n && rep.scales.size() == n && rep.names.size() == static_cast<size_t>(n)) {
-      std::vector<int> idx(static_cast<size_t>(fp.x.size()));
-      for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
-      auto moved = [&](int i) { return std::abs(fp.image[i] - fp.x[i]) / rep.scales[i]; };
-      std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return moved(a) > moved(b); });
-      md << "Largest changes over one stride at the reported point:\n\n"
-         << "| state | x | P(x) | change / scale |\n|---|---|---|---|\n";
-      for (size_t k = 0; k < idx.size() && k < 5; ++k) {
-        const int i = idx[k];
-        md << "| " << rep.names[static_cast<size_t>(i)] << " | " << fp.x[i] << " | " << fp.image[i]
-           << " | " << moved(i) << " |\n";
-      }
-      md << "\n";
-    }
+    md << movingStatesTable(rep);
   }
   // Without a fixed point there is nothing to certify: no verdict, and no
   // decay check (its "measured" rate would be the drift of a point that is

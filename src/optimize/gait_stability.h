@@ -78,11 +78,29 @@ struct GaitStabilityOptions {
   /// look at the data: the chance of a wrong "stable" from two looks is
   /// somewhat above that of one 90 % interval.
   int pairs_undecided = 0;
+  /// Stop once the analysis finds no period-one cycle, saying so: with
+  /// "newton", after a fixed-point search that ends above `residual_max`
+  /// (no Jacobians, multipliers or decay check); with "regression", no
+  /// second cloud after a fit whose fixed point lies outside its data. A
+  /// study's report sets it from stability.stop_without_cycle.
+  bool stop_without_cycle = false;
+  double residual_max = 1e-3;  ///< The "newton" cycle test of stop_without_cycle.
+  /// Progress of the analysis's parallel loops, and the stop request
+  /// (poincare::PoolMonitor). A stopped analysis returns with `stopped` set
+  /// and what it had done.
+  poincare::PoolMonitor monitor;
 };
 
 struct GaitStability {
   bool ok = false;
   std::string failure;
+  /// A stop was requested (GaitStabilityOptions::monitor) during
+  /// `stopped_phase`: the result is partial, and `report` holds what was
+  /// done (the fixed-point search, when it had finished).
+  bool stopped = false;
+  std::string stopped_phase;
+  /// GaitStabilityOptions::stop_without_cycle ended the analysis.
+  bool skipped_without_cycle = false;
   double desired_speed = 0;
   sim::SectionPoint start;  ///< The settled apex point the analysis started from.
   /// With "regression", `report` holds the multipliers of the fit's block on

@@ -251,6 +251,7 @@ void readStability(YamlMap& top, StabilitySpec& st) {
   st.newton = r.integer("newton", st.newton, 0, 20);
   st.no_cycle_radius = r.number("no_cycle_radius", st.no_cycle_radius, 1, 100);
   st.residual_max = r.number("residual_max", st.residual_max, 1e-12, 1);
+  st.stop_without_cycle = r.flag("stop_without_cycle", st.stop_without_cycle);
   st.method = *parseStabilityMethod(r.choice("method", toString(st.method), {"newton", "regression"}));
   st.orbit = r.integer("orbit", st.orbit, 2, 200);
   auto& g = st.regression;
@@ -454,6 +455,8 @@ void writeStability(std::ostream& os, const StabilitySpec& st) {
      << "\n  epsilon: " << num(st.epsilon) << "\n  newton: " << st.newton
      << "\n  no_cycle_radius: " << num(st.no_cycle_radius)
      << "\n  residual_max: " << num(st.residual_max) << "\n";
+  // Only when off (the default is on), so that older studies keep their hash.
+  if (!st.stop_without_cycle) os << "  stop_without_cycle: false\n";
   // Written only when not the default, so that the checkpoint hash of a
   // Newton study is what it was before the regression method existed.
   if (st.method == StabilityMethod::kNewton) return;

@@ -111,6 +111,9 @@ struct StabilitySpec {
   /// GaitStabilityOptions::pairs_undecided: pairs of a second cloud when the
   /// first leaves the interval around 1 (0: off; else above `pairs`).
   int pairs_undecided = 0;
+  /// GaitStabilityOptions::stop_without_cycle of the report and the check:
+  /// end an analysis that finds no period-one cycle there, saying so.
+  bool stop_without_cycle = true;
 };
 
 /// Inequality constraints on each scenario's result (a fallen candidate

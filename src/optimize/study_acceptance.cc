@@ -1,6 +1,9 @@
 #include "optimize/study_acceptance.h"
 
 #include <cstdio>
+#include <memory>
+
+#include "common/progress.h"
 
 #include "optimize/study_runner.h"
 
@@ -34,7 +37,8 @@ FirstCloud firstCloud(const GaitStability& g, double residual_max) {
 
 AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model,
                                const controller::FsmParams& start,
-                               const controller::FsmParams& best, double speed, bool stability) {
+                               const controller::FsmParams& best, double speed, bool stability,
+                               bool progress) {
   const std::string label = speedLabel(study, speed);
   controller::FsmParams start_at = start;
   start_at.xdot_d = speed;
@@ -50,8 +54,22 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
   if (!stability) return r;
   r.stability = true;
   const double residual_max = study.stability.residual_max;
+  // Each analysis reports its phases with an ETA, and ends early (partial)
+  // on a stop request.
+  auto monitored = [&](bool report, const std::string& what, std::unique_ptr<common::ProgressLine>& line) {
+    GaitStabilityOptions o = gaitStabilityOptions(study, report);
+    line = std::make_unique<common::ProgressLine>(label + " " + what, progress);
+    common::ProgressLine* l = line.get();
+    o.monitor.progress = [l](const std::string& phase, int done, int total) {
+      l->update(phase, done, total);
+    };
+    o.monitor.stop = [] { return common::stopRequested(); };
+    return o;
+  };
+  std::unique_ptr<common::ProgressLine> line;
   std::fprintf(stderr, "study %s: stability of the best set\n", label.c_str());
-  r.best_gait = analyzeGait(model, best, speed, gaitStabilityOptions(study, true));
+  r.best_gait = analyzeGait(model, best, speed, monitored(true, "best set", line));
+  line.reset();
   r.best = claimedRadius(r.best_gait, residual_max, true);
   r.first_cloud = firstCloud(r.best_gait, residual_max);
   // In a library only the best set is analysed: the start set (the study's
@@ -62,9 +80,12 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
     r.start.note = "not analysed in a library";
     return r;
   }
+  if (r.best_gait.stopped) return r;  // the caller writes what there is, and stops
   std::fprintf(stderr, "study %s: stability of the start set\n", label.c_str());
-  r.start = claimedRadius(analyzeGait(model, start_at, speed, gaitStabilityOptions(study, false)),
-                          residual_max, false);
+  const GaitStability start_gait =
+      analyzeGait(model, start_at, speed, monitored(false, "start set", line));
+  r.start = claimedRadius(start_gait, residual_max, false);
+  r.stopped = start_gait.stopped;
   return r;
 }
 

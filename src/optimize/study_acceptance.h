@@ -50,6 +50,7 @@ struct AcceptanceResult {
   /// The best set's analysis, with its step-size study and decay check (the
   /// input of its stability report).
   GaitStability best_gait;
+  bool stopped = false;  ///< The start set's analysis was stopped on request.
 };
 
 /// Runs the start set `start` (xdot_d set to `speed`) and the best set
@@ -57,9 +58,12 @@ struct AcceptanceResult {
 /// and with `stability` analyses their gaits: the best set's with the full
 /// report's options, the start set's for its radius only, and in a gait
 /// library (several speeds) not the start set's at all. Says on stderr what
-/// it runs.
+/// it runs, and with `progress` each analysis's phases with an ETA. On a
+/// stop request (common::stopRequested) an analysis ends early: `stopped`
+/// or best_gait.stopped is then set and the result is partial.
 AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model,
                                const controller::FsmParams& start,
-                               const controller::FsmParams& best, double speed, bool stability);
+                               const controller::FsmParams& best, double speed, bool stability,
+                               bool progress = false);
 
 }  // namespace hoptune::optimize

@@ -13,6 +13,7 @@
 #include "optimize/candidate_evaluator.h"
 #include "optimize/gait_stability.h"
 #include "optimize/study.h"
+#include "optimize/study_reports.h"
 #include "optimize/study_runner.h"
 #include "sim/speed_sweep.h"
 #include "common/text.h"
@@ -247,6 +248,12 @@ void checkBestSet(const CheckedSet& set, const CheckOptions& opt, FolderCheck& f
   const std::string diff = recordedBestDifference(fc.study, set.summary, set.params);
   fc.add(set.label, "best_params.yaml = recorded best", "-",
          diff.empty() ? "identical" : "differs: " + diff, diff.empty());
+  // An infeasible best is a result a reader must be told of, not a broken
+  // one: it reproduces, and the acceptance criteria below judge the gait.
+  if (const std::string note = infeasibleNote(set.summary); !note.empty()) {
+    fc.add(set.label, "search's best set meets the study's constraints", "infeasible", note, true);
+    fc.report.rows.back().warning = true;
+  }
   const auto& ac = fc.study.acceptance;
   const sim::GaitMetrics& m = set.run.metrics;
   const double rms = speedRms(set.run.result.summary, set.speed, fc.study.window);
@@ -271,14 +278,22 @@ int CheckReport::failures() const {
   return static_cast<int>(std::count_if(rows.begin(), rows.end(), [](const CheckRow& r) { return !r.pass; }));
 }
 
+int CheckReport::warnings() const {
+  return static_cast<int>(
+      std::count_if(rows.begin(), rows.end(), [](const CheckRow& r) { return r.pass && r.warning; }));
+}
+
 std::string CheckReport::table() const {
   std::ostringstream os;
   os << "| result | study or run | ẋ_d | check | recorded | now |\n|---|---|---|---|---|---|\n";
-  for (int pass = 0; pass < 2; ++pass)
+  // 0: failures, 1: warnings, 2: the rows that pass.
+  auto group = [](const CheckRow& r) { return !r.pass ? 0 : (r.warning ? 1 : 2); };
+  for (int g = 0; g < 3; ++g)
     for (const auto& r : rows)
-      if (r.pass == (pass == 1))
-        os << "| " << (r.pass ? "ok" : "**FAIL**") << " | " << r.study << " | " << r.speed << " | "
-           << r.criterion << " | " << r.recorded << " | " << r.now << " |\n";
+      if (group(r) == g)
+        os << "| " << (g == 0 ? "**FAIL**" : (g == 1 ? "warn" : "ok")) << " | " << r.study
+           << " | " << r.speed << " | " << r.criterion << " | " << r.recorded << " | " << r.now
+           << " |\n";
   return os.str();
 }
 

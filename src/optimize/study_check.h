@@ -26,13 +26,18 @@ struct CheckRow {
   std::string recorded;   ///< Recorded value, or "-".
   std::string now;        ///< Recomputed value.
   bool pass = false;
+  /// A passing row that flags something a reader must know (an infeasible
+  /// best set): shown as "warn", not counted as a failure.
+  bool warning = false;
 };
 
 struct CheckReport {
   std::vector<CheckRow> rows;
   bool pass() const;
   int failures() const;
-  /// Markdown table of every row, failures first marked FAIL.
+  int warnings() const;
+  /// Markdown table of every row: failures first (FAIL), then warnings
+  /// (warn), then the rows that pass (ok).
   std::string table() const;
 };
 

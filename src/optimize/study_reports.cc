@@ -332,7 +332,14 @@ json searchSummary(const Study& study, double speed, const SpeedSearch& search,
                      {"cost", best.cost},
                      {"penalized", best.penalized},
                      {"feasible", feasible(best)},
+                     {"violations", json::object()},
                      {"values", json::object()}};
+  // What makes the best set infeasible: each violated constraint by how
+  // much (g > 0, in the constraint's unit), and a failure's reason.
+  for (size_t i = 0; i < best.constraints.size() && i < search.constraint_names.size(); ++i)
+    if (best.constraints[i] > 0)
+      summary["best"]["violations"][search.constraint_names[i]] = best.constraints[i];
+  if (best.failed) summary["best"]["failure"] = best.reason;
   const std::vector<double> best_values = tunedValues(study, best_params);
   for (size_t i = 0; i < study.parameters.size(); ++i)
     summary["best"]["values"][study.parameters[i].key] = best_values[i];
@@ -367,11 +374,32 @@ void addAcceptanceSummary(const Study& study, const AcceptanceResult& a, json& s
   summary["start_spectral_radius_note"] = a.start.note;
 }
 
+std::string infeasibleNote(const json& summary) {
+  if (!summary.contains("best") || !summary["best"].is_object()) return "";
+  const json& best = summary["best"];
+  if (!best.contains("feasible") || !best["feasible"].is_boolean() || best["feasible"].get<bool>())
+    return "";
+  std::string what;
+  if (best.contains("violations") && best["violations"].is_object())
+    for (const auto& [name, g] : best["violations"].items())
+      if (g.is_number())
+        what += (what.empty() ? "" : ", ") + name + " exceeded by " +
+                tableNumber(g.get<double>(), "%.3g");
+  if (best.contains("failure") && best["failure"].is_string())
+    what += (what.empty() ? "" : ", ") + std::string("failed: ") + best["failure"].get<std::string>();
+  if (what.empty()) what = "a constraint is violated (history.csv's g_ columns say which)";
+  return "the best set is infeasible: " + what +
+         "; its penalized cost is the one the search ranked by";
+}
+
 std::string comparisonMarkdown(const Study& study, const controller::FsmParams& start,
                                const SpeedOutcome& search, const AcceptanceResult& acceptance) {
   std::ostringstream md;
   md << "# " << study.name << " at ẋ_d = " << tableNumber(search.speed, "%.2f")
-     << " m/s: start set against the tuned set\n\n"
+     << " m/s: start set against the tuned set\n\n";
+  if (const std::string note = infeasibleNote(search.summary); !note.empty())
+    md << "> **Warning: " << note << ".**\n\n";
+  md
      << "Start set `" << study.start_file << "`; tuned set `best_params.yaml` (evaluation "
      << search.summary.at("best").at("eval").get<int>() << " of " << search.evaluations << ", "
      << study.algorithm.name << ", seed " << study.algorithm.seed << "). Runs of "

@@ -46,6 +46,12 @@ void addAcceptanceSummary(const Study& study, const AcceptanceResult& acceptance
 /// comparison.md of one speed: the start set `start` against the best set,
 /// their costs (from `search.summary`, the search's part of summary.json),
 /// their acceptance runs and radii, and the tuned values.
+/// "" when summary.json's best set is feasible (or the summary predates
+/// the record); otherwise one sentence saying which constraints it violates
+/// and by how much, or why it failed. The console, comparison.md and
+/// `hoptune check` flag an infeasible best with it.
+std::string infeasibleNote(const nlohmann::json& summary);
+
 std::string comparisonMarkdown(const Study& study, const controller::FsmParams& start,
                                const SpeedOutcome& search, const AcceptanceResult& acceptance);
 

@@ -14,6 +14,7 @@
 #include "common/gnuplot.h"
 #include "common/json_number.h"
 #include "common/process.h"
+#include "common/progress.h"
 #include "common/text.h"
 #include "optimize/gait_stability.h"
 #include "optimize/study_acceptance.h"
@@ -291,11 +292,20 @@ SpeedOutcome reportSpeed(const StudyRun& run, double speed, SearchedSpeed search
   const std::string dir = run.speedDir(speed);
   if (run.opt.compare) {
     const AcceptanceResult a = runAcceptance(run.study, run.model, run.start, searched.best_params,
-                                             speed, run.opt.report_stability);
+                                             speed, run.opt.report_stability, run.opt.progress);
     if (a.stability)
       writeStabilityReport(a.best_gait, run.model, searched.best_params,
                            gaitStabilityOptions(run.study, true), "best_params.yaml",
                            run.study.model_file, dir + "/stability");
+    // Stopped in the report phase: the search's files and the partial
+    // stability report stay; summary.json and comparison.md are not written,
+    // so nothing reads as a finished report.
+    if (a.best_gait.stopped || a.stopped || common::stopRequested())
+      throw common::StopRequested(
+          speedLabel(run.study, speed) + ": stopped during the report phase; the search's " +
+          "results are in " + dir + (a.stability ? " with a partial stability/ report" : "") +
+          "; finish the reports with `hoptune study " + run.study.file + " --out " + run.opt.out +
+          " --report-only`");
     addAcceptanceSummary(run.study, a, so.summary);
     common::writeFileAtomic(dir + "/comparison.md",
                             comparisonMarkdown(run.study, run.start, so, a));
@@ -460,6 +470,8 @@ GaitStabilityOptions gaitStabilityOptions(const Study& study, bool report) {
   go.regression = study.stability.regression;
   go.amplitudes = study.stability.amplitudes;
   go.pairs_undecided = study.stability.pairs_undecided;
+  go.stop_without_cycle = study.stability.stop_without_cycle;
+  go.residual_max = study.stability.residual_max;
   return go;
 }
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <utility>
 
+#include "common/progress.h"
 #include "common/text.h"
 #include "optimize/candidate_evaluator.h"
 #include "optimize/search/search.h"
@@ -17,18 +18,6 @@ namespace hoptune::optimize {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// `s` seconds as "1h02m03s" or "2m03s"; "--" when unknown.
-std::string hms(double s) {
-  if (!std::isfinite(s) || s < 0) return "--";
-  char b[32];
-  const int t = static_cast<int>(s + 0.5);
-  if (t >= 3600)
-    std::snprintf(b, sizeof b, "%dh%02dm%02ds", t / 3600, t / 60 % 60, t % 60);
-  else
-    std::snprintf(b, sizeof b, "%dm%02ds", t / 60, t % 60);
-  return b;
-}
 
 /// Live progress on stderr: one rewritten line on a terminal, a line per
 /// ten evaluations otherwise (CI logs).
@@ -43,14 +32,14 @@ class Progress {
   void update(int done, int simulated, double best, int failed) {
     if (!on_) return;
     const double el = std::chrono::duration<double>(Clock::now() - start_).count();
-    const double eta = simulated > 0 && done < budget_
-                           ? el / simulated * (budget_ - done)
-                           : (done >= budget_ ? 0.0 : NAN);
+    // Evaluations answered by the checkpoint cost nothing: the rate is
+    // that of the simulated ones.
+    const double eta = common::etaSeconds(el, simulated, simulated + budget_ - done);
     if (!tty_ && done % 10 != 0 && done != budget_) return;
-    std::fprintf(stderr, "%sstudy %s: eval %d/%d | best %s | failed %d | %s elapsed, ETA %s%s",
+    std::fprintf(stderr, "%sstudy %s: eval %d/%d | best penalized cost %s | failed %d | %s elapsed, ETA %s%s",
                  tty_ ? "\r" : "", label_.c_str(), done, budget_,
-                 common::tableNumber(best, "%.5g").c_str(), failed, hms(el).c_str(),
-                 hms(eta).c_str(), tty_ ? "   " : "\n");
+                 common::tableNumber(best, "%.5g").c_str(), failed, common::hms(el).c_str(),
+                 common::hms(eta).c_str(), tty_ ? "   " : "\n");
     std::fflush(stderr);
   }
   /// Ends the rewritten line.
@@ -78,6 +67,13 @@ class CheckpointedScorer {
 
   /// The evaluations of the candidates `us` (unit box), in their order.
   std::vector<EvaluationRecord> score(const std::vector<std::vector<double>>& us) {
+    // Between batches: every evaluation so far is in the checkpoint.
+    if (common::stopRequested()) {
+      checkpoint_.save();  // so that --resume finds it, even before any evaluation
+      throw common::StopRequested(
+          "stopped during the search after " + std::to_string(checkpoint_.size()) +
+          " evaluations, all in " + checkpoint_.path() + "; continue with --resume");
+    }
     std::vector<EvaluationRecord> recs(us.size());
     std::vector<int> todo;
     for (size_t i = 0; i < us.size(); ++i) {

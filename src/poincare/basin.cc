@@ -75,6 +75,7 @@ BasinTable estimateBasin(MapPool& pool, const ::Eigen::VectorXd& fixed_point,
     for (int i : distance_index) d = std::max(d, std::abs(x[i] - fixed_point[i]) * inv_scale[i]);
     return d;
   };
+  pool.setPhase("basin starts");
   const std::vector<std::string> errors = pool.parallelFor(total, [&](ReturnMap& map, int p) {
     BasinPoint& point = table.points[static_cast<std::size_t>(p)];
     ::Eigen::VectorXd x0 = fixed_point;

@@ -155,6 +155,8 @@ FixedPointResult findFixedPoint(MapPool& pool, const ::Eigen::VectorXd& guess,
       out.message = msg.str();
       return out;
     }
+    pool.setPhase("Newton iteration " + std::to_string(out.iterations + 1) + "/" +
+                  std::to_string(options.max_iterations) + ": Jacobian columns");
     const JacobianResult jac = finiteDifferenceJacobian(pool, out.x, options.fd_epsilon);
     out.evaluations += jac.evaluations;
     if (!jac.ok) {

@@ -69,7 +69,22 @@ void MapPool::ensureMaps(int count) {
   }
 }
 
-MapResult MapPool::apply(const ::Eigen::VectorXd& x) { return guardedApply(*maps_.front(), x); }
+bool MapPool::stopNow() {
+  if (!monitor_.stop || !monitor_.stop()) return false;
+#pragma omp critical(hoptune_map_pool_stop)
+  {
+    if (!stopped_) {
+      stopped_ = true;
+      stopped_phase_ = phase_;
+    }
+  }
+  return true;
+}
+
+MapResult MapPool::apply(const ::Eigen::VectorXd& x) {
+  if (stopNow()) return MapResult::failed(kStoppedMessage);
+  return guardedApply(*maps_.front(), x);
+}
 
 std::vector<std::string> MapPool::parallelFor(
     int count, const std::function<void(ReturnMap&, int)>& task) {
@@ -79,13 +94,28 @@ std::vector<std::string> MapPool::parallelFor(
   const int threads = std::max(1, std::min(count, available));
   ensureMaps(threads);
   last_threads_ = threads;
+  int done = 0;
   auto run = [&](ReturnMap& map, int i) {
+    if (stopNow()) {
+      errors[static_cast<std::size_t>(i)] = kStoppedMessage;
+      return;
+    }
     try {
       task(map, i);
     } catch (const std::exception& e) {
       errors[static_cast<std::size_t>(i)] = e.what();
     } catch (...) {
       errors[static_cast<std::size_t>(i)] = "unknown exception";
+    }
+    if (monitor_.progress) {
+#pragma omp critical(hoptune_map_pool_progress)
+      {
+        ++done;
+        try {
+          monitor_.progress(phase_, done, count);
+        } catch (...) {  // a report must never end the analysis
+        }
+      }
     }
   };
   if (threads == 1) {

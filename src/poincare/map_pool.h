@@ -20,7 +20,9 @@
 ///   on map 0.
 /// - A MapPool itself is not thread-safe: use one pool per calling thread.
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,6 +30,20 @@
 #include "poincare/return_map.h"
 
 namespace hoptune::poincare {
+
+/// Watches a pool's loops. `progress(phase, done, total)` is told after
+/// each completed task of a parallel loop (calls are serialized; `done`
+/// counts this loop's tasks). `stop()` is asked before each task and each
+/// single apply(); once it answers true the remaining tasks do not run and
+/// fail with kStoppedMessage, so an analysis ends promptly with what it has
+/// (MapPool::stopped() then says so). Either may be empty.
+struct PoolMonitor {
+  std::function<void(const std::string& phase, int done, int total)> progress;
+  std::function<bool()> stop;
+};
+
+/// The failure of a task or apply() skipped because a stop was requested.
+inline constexpr const char* kStoppedMessage = "stopped: a stop was requested";
 
 class MapPool {
  public:
@@ -55,6 +71,16 @@ class MapPool {
   std::vector<std::string> parallelFor(int count,
                                        const std::function<void(ReturnMap&, int)>& task);
 
+  /// The monitor of the loops that follow (PoolMonitor).
+  void setMonitor(PoolMonitor monitor) { monitor_ = std::move(monitor); }
+  /// Names the loops that follow in progress reports ("Jacobian columns").
+  void setPhase(std::string phase) { phase_ = std::move(phase); }
+  const std::string& phase() const { return phase_; }
+  /// Whether a task or apply() was skipped because a stop was requested,
+  /// and the phase it was in.
+  bool stopped() const { return stopped_; }
+  const std::string& stoppedPhase() const { return stopped_phase_; }
+
   /// Threads used by the last parallelFor (1 when it ran serially).
   int lastThreadCount() const { return last_threads_; }
   /// Maps made so far (for tests).
@@ -62,6 +88,8 @@ class MapPool {
 
  private:
   void ensureMaps(int count);
+  /// Asks the monitor whether to stop; records the first stop.
+  bool stopNow();
 
   MapFactory factory_;
   std::vector<std::unique_ptr<ReturnMap>> maps_;
@@ -69,6 +97,10 @@ class MapPool {
   std::vector<std::string> names_;
   ::Eigen::VectorXd scales_;
   int last_threads_ = 1;
+  PoolMonitor monitor_;
+  std::string phase_;
+  bool stopped_ = false;
+  std::string stopped_phase_;
 };
 
 }  // namespace hoptune::poincare

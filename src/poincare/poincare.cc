@@ -2,6 +2,7 @@
 #include "common/json_number.h"
 
 #include <cmath>
+#include <sstream>
 #include <utility>
 
 namespace hoptune::poincare {
@@ -74,9 +75,19 @@ LimitCycleReport analyzeLimitCycle(MapPool& pool, const ::Eigen::VectorXd& guess
     report.failure = "fixed point: " + fp.message;
     return report;
   }
+  if (fp.residual > options.linearize_below_residual) {
+    std::ostringstream why;
+    why << "no period-one cycle: the fixed-point search ended at scaled residual " << fp.residual
+        << " (above " << options.linearize_below_residual << ") after " << fp.iterations
+        << " Newton iterations; the Jacobians, multipliers and decay check were skipped";
+    report.failure = why.str();
+    report.skipped_without_cycle = true;
+    return report;
+  }
   const bool study = options.step_study_factor > 0 && options.step_study_factor != 1;
   std::vector<double> eps{options.epsilon};
   if (study) eps.push_back(options.step_study_factor * options.epsilon);
+  pool.setPhase(study ? "Jacobian columns at eps and 10 eps" : "Jacobian columns");
   std::vector<JacobianResult> jac = finiteDifferenceJacobians(pool, fp.x, eps);
   report.threads = pool.lastThreadCount();
   report.jacobian = jac.front();
@@ -96,6 +107,7 @@ LimitCycleReport analyzeLimitCycle(MapPool& pool, const ::Eigen::VectorXd& guess
   }
   report.ok = true;
   if (options.check_decay) {
+    pool.setPhase("decay check");
     report.decay = checkDecay(pool, fp.x, report.floquet, options.decay);
     report.decay_done = true;
   }

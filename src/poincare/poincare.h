@@ -22,6 +22,7 @@
 /// `fixed_point.max_iterations = 0` and `require_convergence = false`; the
 /// report then gives its residual.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,12 @@ struct AnalysisOptions {
   FixedPointOptions fixed_point;
   /// Go on to the Jacobian only if the fixed point converged.
   bool require_convergence = true;
+  /// Above this scaled residual the fixed-point search found no cycle, and
+  /// the analysis stops there (no Jacobian, multipliers or decay check),
+  /// saying so in `failure`: they would describe a point off any orbit.
+  /// Infinity (default): go on regardless (the linearization at the last
+  /// point is then reported as such).
+  double linearize_below_residual = std::numeric_limits<double>::infinity();
   /// Relative finite-difference step of the reported Jacobian (h_j = ε·scale_j).
   double epsilon = 1e-5;
   /// The step-size study's second Jacobian is at factor·ε; ≤ 0 or 1 skips it.
@@ -55,6 +62,9 @@ struct AnalysisOptions {
 struct LimitCycleReport {
   bool ok = false;              ///< Fixed point (if required), Jacobian and Floquet all succeeded.
   std::string failure;          ///< The first step that failed, and why.
+  /// The analysis stopped after the fixed-point search because its residual
+  /// was above AnalysisOptions::linearize_below_residual.
+  bool skipped_without_cycle = false;
   std::vector<std::string> names;
   ::Eigen::VectorXd scales;
   int threads = 1;              ///< OpenMP threads of the Jacobian batch (information only).

@@ -90,3 +90,8 @@ hoptune_add_test(apps_poincare_study_cli_test
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_poincare_study_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_poincare_study_cli_test hoptune)
+hoptune_add_test(apps_stop_cli_test
+  SOURCES stop_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_stop_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_stop_cli_test hoptune)

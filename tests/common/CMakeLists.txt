@@ -21,3 +21,6 @@ hoptune_add_test(common_yaml_reader_test
 hoptune_add_test(common_field_test
   SOURCES field_test.cc
   LIBS hoptune_common)
+hoptune_add_test(common_progress_test
+  SOURCES progress_test.cc
+  LIBS hoptune_common)

@@ -62,3 +62,7 @@ endforeach()
 target_compile_definitions(optimize_study_resume_test PRIVATE
   HOPTUNE_BINARY="$<TARGET_FILE:hoptune>")
 add_dependencies(optimize_study_resume_test hoptune)
+hoptune_add_test(optimize_malformed_corpus_test
+  SOURCES malformed_corpus_test.cc
+  LIBS hoptune_optimize hoptune_robot)
+target_compile_definitions(optimize_malformed_corpus_test PRIVATE HOPTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -246,5 +246,56 @@ TEST(GaitStabilityTest, AFailedAnalysisReportsItsFailure) {
   EXPECT_EQ(g.noCycleReason(1), g.failure);
 }
 
+// Issue 21 item 3: an analysis stopped by Ctrl-C writes a partial report
+// that says where it stopped and certifies nothing; one that ended for
+// want of a cycle (stop_without_cycle) says so and shows what moves.
+TEST(GaitStabilityTest, AStoppedAnalysisReportsWhatItHadAndNoVerdict) {
+  GaitStability g;
+  g.desired_speed = 1.0;
+  g.stopped = true;
+  g.stopped_phase = "Jacobian columns at eps and 10 eps";
+  g.failure = "stopped on request during " + g.stopped_phase + "; this report is partial";
+  auto& rep = g.report;
+  rep.fixed_point.residual = 2e-8;
+  rep.fixed_point.iterations = 2;
+  rep.fixed_point.x = Eigen::VectorXd::Zero(2);
+  rep.fixed_point.image = (Eigen::VectorXd(2) << 1e-8, 2e-8).finished();
+  rep.scales = Eigen::VectorXd::Ones(2);
+  rep.names = {"z", "xd"};
+  GaitStabilityOptions o;
+  const std::string md = stabilityMarkdown(g, o, "p.yaml", "m.yaml");
+  EXPECT_NE(md.find("**Stopped on request** during Jacobian columns at eps and 10 eps"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("residual 2e-08 after 2 Newton iterations"), std::string::npos) << md;
+  EXPECT_EQ(md.find("verdict"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Analysis failed"), std::string::npos) << md;
+  const nlohmann::json j = stabilityJson(g, sim::ModelParams{}, "p.yaml");
+  EXPECT_TRUE(j.at("stopped").get<bool>());
+  EXPECT_EQ(j.at("stopped_phase").get<std::string>(), g.stopped_phase);
+  EXPECT_DOUBLE_EQ(j.at("partial").at("fixed_point").at("residual").get<double>(), 2e-8);
+
+  GaitStability skipped;
+  skipped.desired_speed = 1.0;
+  skipped.skipped_without_cycle = true;
+  skipped.failure = "no period-one cycle: the fixed-point search ended at scaled residual 0.3";
+  skipped.report = rep;
+  skipped.report.fixed_point.image = (Eigen::VectorXd(2) << 0.01, 0.3).finished();
+  const std::string none = stabilityMarkdown(skipped, o, "p.yaml", "m.yaml");
+  EXPECT_NE(none.find("**No period-one limit cycle.**"), std::string::npos) << none;
+  EXPECT_NE(none.find("stability.stop_without_cycle"), std::string::npos) << none;
+  EXPECT_NE(none.find("There is no verdict"), std::string::npos) << none;
+  EXPECT_NE(none.find("| xd | 0 | 0.3 |"), std::string::npos) << none;
+  const nlohmann::json k = stabilityJson(skipped, sim::ModelParams{}, "p.yaml");
+  EXPECT_TRUE(k.at("skipped_without_cycle").get<bool>());
+  EXPECT_FALSE(k.contains("stopped"));
+
+  // A finished report carries none of these keys.
+  GaitStability plain;
+  const nlohmann::json f = stabilityJson(plain, sim::ModelParams{}, "p.yaml");
+  EXPECT_FALSE(f.contains("stopped"));
+  EXPECT_FALSE(f.contains("skipped_without_cycle"));
+  EXPECT_FALSE(f.contains("partial"));
+}
+
 }  // namespace
 }  // namespace hoptune::optimize

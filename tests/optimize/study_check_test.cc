@@ -215,6 +215,30 @@ TEST_F(StudyCheckTest, EveryEditOfTheRecordedBestSetFails) {
   }
 }
 
+// Issue 21 item 4: `check` printed "pass" on a study whose best set broke
+// its pitch constraint. The row is a warning: the result reproduces, and
+// the acceptance criteria judge the gait; the table shows it after the
+// failures, marked "warn".
+TEST_F(StudyCheckTest, AnInfeasibleBestSetIsAWarningRow) {
+  EXPECT_EQ(row(check(results_), "search's best set meets the study's constraints"), nullptr);
+  const std::string dir = copyOfResults("infeasible");
+  json s = json::parse(readFile(dir + "/summary.json"));
+  s["best"]["feasible"] = false;
+  s["best"]["violations"] = {{"pitch_max", 1.2}};
+  writeFile(dir + "/summary.json", s.dump(2) + "\n");
+  const CheckReport r = check(dir);
+  EXPECT_TRUE(r.pass()) << r.table();
+  EXPECT_EQ(r.warnings(), 1) << r.table();
+  const CheckRow* x = row(r, "search's best set meets the study's constraints");
+  ASSERT_NE(x, nullptr) << r.table();
+  EXPECT_TRUE(x->warning);
+  EXPECT_NE(x->now.find("pitch_max exceeded by 1.2"), std::string::npos) << x->now;
+  const std::string t = r.table();
+  const size_t warn = t.find("| warn | check-probe | 1.00 | search's best set");
+  ASSERT_NE(warn, std::string::npos) << t;
+  EXPECT_LT(warn, t.find("| ok |")) << t;
+}
+
 // No simulation: folders written by hand.
 // `--speed`: only the asked speeds are checked, and a speed the study does
 // not have fails with a row that lists the ones it has, before anything is

@@ -146,5 +146,26 @@ TEST(StudyReportsTest, ThePlotKeyNamesTheAcceptanceDuration) {
       << at_20;
 }
 
+// Issue 21 item 4: the tiny study's best set broke its 20° pitch
+// constraint, and only summary.json said so. infeasibleNote is what the
+// console, comparison.md and `hoptune check` flag it with.
+TEST(StudyReportsTest, AnInfeasibleBestSetIsNamedWithItsViolations) {
+  nlohmann::json feasible = {{"best", {{"feasible", true}, {"violations", nlohmann::json::object()}}}};
+  EXPECT_EQ(infeasibleNote(feasible), "");
+  EXPECT_EQ(infeasibleNote(nlohmann::json::object()), "");  // no record: nothing to flag
+
+  nlohmann::json bad = {{"best", {{"feasible", false}, {"violations", {{"pitch_max", 1.2}}}}}};
+  const std::string note = infeasibleNote(bad);
+  EXPECT_NE(note.find("infeasible"), std::string::npos) << note;
+  EXPECT_NE(note.find("pitch_max exceeded by 1.2"), std::string::npos) << note;
+
+  nlohmann::json fell = {{"best", {{"feasible", false}, {"failure", "fell at t = 1.2 s"}}}};
+  EXPECT_NE(infeasibleNote(fell).find("failed: fell at t = 1.2 s"), std::string::npos);
+
+  // A summary written before the violations were recorded still flags it.
+  nlohmann::json old = {{"best", {{"feasible", false}}}};
+  EXPECT_NE(infeasibleNote(old).find("history.csv"), std::string::npos) << infeasibleNote(old);
+}
+
 }  // namespace
 }  // namespace hoptune::optimize

@@ -328,6 +328,25 @@ TEST(StudyTest, ASecondCloudForUndecidedVerdictsRoundTrips) {
   EXPECT_EQ(toYaml(off).find("pairs_undecided"), std::string::npos);
 }
 
+// Issue 21 item 3: a study's report ends an analysis that finds no cycle,
+// saying so; stability.stop_without_cycle: false keeps the whole analysis.
+TEST(StudyTest, StopWithoutCycleIsOnByDefaultAndWrittenOnlyWhenOff) {
+  const Study on = parseStudy(valid(), kOrigin, sourceResolver());
+  EXPECT_TRUE(on.stability.stop_without_cycle);
+  EXPECT_TRUE(gaitStabilityOptions(on, true).stop_without_cycle);
+  EXPECT_EQ(gaitStabilityOptions(on, true).residual_max, on.stability.residual_max);
+  EXPECT_EQ(toYaml(on).find("stop_without_cycle"), std::string::npos);  // hash unchanged
+  const Study off = parseStudy(valid("stability: {stop_without_cycle: false, residual_max: 0.01}\n"),
+                               kOrigin, sourceResolver());
+  EXPECT_FALSE(off.stability.stop_without_cycle);
+  EXPECT_FALSE(gaitStabilityOptions(off, true).stop_without_cycle);
+  EXPECT_EQ(gaitStabilityOptions(off, true).residual_max, 0.01);
+  EXPECT_NE(toYaml(off).find("stop_without_cycle: false"), std::string::npos);
+  EXPECT_FALSE(parseStudy(toYaml(off), kOrigin, sourceResolver()).stability.stop_without_cycle);
+  EXPECT_THROW(parseStudy(valid("stability: {stop_without_cycle: 3}\n"), kOrigin, sourceResolver()),
+               StudyError);
+}
+
 TEST(StudyTest, ToYamlRoundTripsAMinimalStudy) {
   expectExactRoundTrip(parseStudy(valid(), kOrigin, sourceResolver()));
 }

@@ -129,5 +129,53 @@ TEST(MapPoolTest, IterateMapStopsAtFailureAndOnRequest) {
   EXPECT_EQ(stopped.strides(), 2);
 }
 
+TEST(MapPoolTest, MonitorIsToldOfEveryTaskWithTheLoopsPhase) {
+  MapPool pool(misbehavingFactory());
+  std::vector<int> dones;
+  std::vector<std::string> phases;
+  int total_seen = 0;
+  PoolMonitor m;
+  m.progress = [&](const std::string& phase, int done, int total) {
+    dones.push_back(done);
+    phases.push_back(phase);
+    total_seen = total;
+  };
+  pool.setMonitor(m);
+  pool.setPhase("columns");
+  std::vector<::Eigen::VectorXd> points;
+  for (int i = 0; i < 7; ++i) points.push_back(::Eigen::VectorXd::Constant(1, i + 1.0));
+  pool.applyAll(points);
+  // Serialized, counted 1..7 whatever the thread that finished each.
+  ASSERT_EQ(dones.size(), 7u);
+  for (int k = 0; k < 7; ++k) EXPECT_EQ(dones[static_cast<std::size_t>(k)], k + 1);
+  EXPECT_EQ(total_seen, 7);
+  for (const auto& p : phases) EXPECT_EQ(p, "columns");
+  EXPECT_FALSE(pool.stopped());
+}
+
+TEST(MapPoolTest, AStopRequestSkipsTheRemainingTasksAndSaysWhere) {
+  MapPool pool(misbehavingFactory());
+  std::atomic<int> ran{0};
+  PoolMonitor m;
+  m.stop = [&] { return ran.load() >= 3; };  // stop once three tasks ran
+  pool.setMonitor(m);
+  pool.setPhase("decay check");
+  omp_set_num_threads(1);  // serial, so exactly three run
+  const std::vector<std::string> errors =
+      pool.parallelFor(10, [&](ReturnMap&, int) { ++ran; });
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(ran.load(), 3);
+  for (int i = 0; i < 10; ++i)
+    EXPECT_EQ(errors[static_cast<std::size_t>(i)], i < 3 ? "" : kStoppedMessage) << i;
+  EXPECT_TRUE(pool.stopped());
+  EXPECT_EQ(pool.stoppedPhase(), "decay check");
+  // A single apply after the request fails the same way.
+  pool.setPhase("Newton line search");
+  const MapResult r = pool.apply(::Eigen::VectorXd::Constant(1, 1.0));
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.failure, kStoppedMessage);
+  EXPECT_EQ(pool.stoppedPhase(), "decay check");  // the first stop is the one recorded
+}
+
 }  // namespace
 }  // namespace hoptune::poincare::testing

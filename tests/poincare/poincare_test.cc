@@ -4,9 +4,11 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/LU>
@@ -115,6 +117,38 @@ TEST(PoincareTest, FailedFixedPointIsAReport) {
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.failure.find("fell"), std::string::npos) << r.failure;
   EXPECT_FALSE(toJson(r).at("ok").get<bool>());
+}
+
+// A drift P(x) = x + 0.5 has no fixed point: Newton cannot reduce the
+// residual, and with linearize_below_residual the analysis ends there.
+TEST(PoincareTest, NoCycleEndsBeforeTheJacobiansWhenAsked) {
+  std::atomic<int> applied{0};
+  MapPool pool(functionFactory({"q"}, ::Eigen::VectorXd::Ones(1), [&applied](const ::Eigen::VectorXd& x) {
+    ++applied;
+    return MapResult::success((x.array() + 0.5).matrix(), 1.0);
+  }));
+  AnalysisOptions o;
+  o.require_convergence = false;
+  o.fixed_point.max_iterations = 2;
+  o.linearize_below_residual = 1e-3;
+  const LimitCycleReport r = analyzeLimitCycle(pool, ::Eigen::VectorXd::Zero(1), o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.skipped_without_cycle);
+  EXPECT_NE(r.failure.find("no period-one cycle"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("skipped"), std::string::npos) << r.failure;
+  EXPECT_FALSE(r.floquet.ok);
+  EXPECT_FALSE(r.decay_done);
+  EXPECT_DOUBLE_EQ(r.fixed_point.residual, 0.5);
+  const int after_skip = applied.load();
+
+  // The same analysis without the option linearizes at the last point
+  // (more map evaluations: the Jacobians and the decay check).
+  applied = 0;
+  o.linearize_below_residual = std::numeric_limits<double>::infinity();
+  const LimitCycleReport full = analyzeLimitCycle(pool, ::Eigen::VectorXd::Zero(1), o);
+  EXPECT_FALSE(full.skipped_without_cycle);
+  EXPECT_TRUE(full.floquet.ok);
+  EXPECT_GT(applied.load(), after_skip);
 }
 
 // P(x) = x² + y·0, y ← 0.5 y: x* = (0, 0) attracts |x| < 1; |x| > 1 diverges
