@@ -22,6 +22,7 @@
 #include "poincare/map_pool.h"
 #include "poincare/poincare.h"
 #include "optimize/gait_stability.h"
+#include "optimize/result_folder.h"
 #include "optimize/study.h"
 #include "optimize/study_runner.h"
 #include "poincare/poincare_plots.h"
@@ -76,25 +77,14 @@ const std::vector<std::string>& studySettingFlags() {
 /// stability section (optimize::gaitStabilityOptions, as the study's own
 /// report used them).
 void applyStudy(const CLI::App& cmd, PoincareArgs& a) {
-  namespace fs = std::filesystem;
   for (const std::string& flag : studySettingFlags())
     if (cmd.count(flag) > 0)
       throw CLI::ValidationError(flag, "is taken from the study's stability section with "
                                        "--study; drop one of the two");
-  const fs::path dir = resolveDataPath(a.study);
-  fs::path study_file = dir / "study.yaml";
-  if (!fs::exists(study_file)) study_file = dir.parent_path() / "study.yaml";
-  if (!fs::exists(study_file))
-    throw std::runtime_error(a.study + ": no study.yaml here or one level up (is this a study "
-                             "results folder, or a speed folder of one?)");
-  const optimize::Study study = optimize::loadStudy(study_file.string(), resolveDataPath);
-  if (cmd.count("--params") == 0) {
-    const fs::path best = dir / "best_params.yaml";
-    if (!fs::exists(best))
-      throw std::runtime_error(best.string() + ": missing; a study over several speeds keeps "
-                               "one per speed folder: give --study DIR/v_<speed>");
-    a.params = best.string();
-  }
+  const std::string dir = resolveDataPath(a.study);
+  const optimize::Study study =
+      optimize::loadStudy(optimize::resultStudyFile(dir), resolveDataPath);
+  if (cmd.count("--params") == 0) a.params = optimize::resultBestParams(dir);
   if (cmd.count("--model") == 0) a.model = study.model_file;
   a.from_study = optimize::gaitStabilityOptions(study, true);
 }

@@ -14,14 +14,12 @@
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
-#include "sim/controller_state_json.h"
 #include "sim/fsm_source.h"
-#include "sim/recording_source.h"
-#include "sim/udp_source.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
 #include "sim/run_output.h"
 #include "sim/scenario.h"
+#include "sim/simulate_run.h"
 #include "sim/simulation.h"
 
 namespace hoptune::app {
@@ -68,19 +66,9 @@ sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
   return c;
 }
 
-/// What one run needs once the flags or a scenario file are resolved.
-struct ResolvedRun {
-  std::string model, out, title, input_kind;
-  sim::RunOptions options;
-  sim::OpenLoopSchedule schedule;
-  bool plot = false;
-  std::vector<double> snapshots;
-};
-
-ResolvedRun fromFlags(const SimulateArgs& a) {
-  ResolvedRun r;
-  r.model = a.model;
-  r.out = a.out;
+sim::SimulateSpec fromFlags(const SimulateArgs& a) {
+  sim::SimulateSpec r;
+  r.model_file = a.model;
   r.title = "hoptune simulate (" + a.input + ")";
   r.input_kind = a.input;
   r.plot = a.plot;
@@ -101,25 +89,6 @@ ResolvedRun fromFlags(const SimulateArgs& a) {
   opt.initial.drop_height = a.drop_height;
   opt.initial.leg_length = a.leg_length;
   opt.initial.forward_speed = a.initial_speed;
-  return r;
-}
-
-ResolvedRun fromScenario(const SimulateArgs& a) {
-  sim::Scenario sc = sim::loadScenario(resolveDataPath(a.scenario));
-  ResolvedRun r;
-  r.model = sc.model;
-  // --out, when given, redirects the scenario's output folder (`hoptune
-  // check` re-runs a recorded scenario into a scratch folder this way).
-  r.out = a.out_given ? a.out : sc.output;
-  r.title = sc.title.empty() ? a.scenario : sc.title;
-  r.input_kind = sc.input_kind;
-  r.plot = true;
-  r.snapshots = sc.snapshots;
-  r.schedule = sc.csv.empty() ? sim::OpenLoopSchedule(sc.hip, sc.knee)
-                              : sim::OpenLoopSchedule::fromCsv(resolveDataPath(sc.csv));
-  r.options = sc.run;
-  if (r.options.initial.kind == sim::InitialCondition::Kind::kFile)
-    r.options.initial.state_file = resolveDataPath(r.options.initial.state_file);
   return r;
 }
 
@@ -177,8 +146,18 @@ void resolveFlags(const CLI::App& cmd, SimulateArgs& a) {
 }
 
 int runSimulate(const SimulateArgs& a) {
-  ResolvedRun run = a.scenario.empty() ? fromFlags(a) : fromScenario(a);
-  const sim::ModelParams params = sim::loadModelParams(resolveDataPath(run.model));
+  sim::SimulateSpec run;
+  std::string out_dir = a.out;
+  if (a.scenario.empty()) {
+    run = fromFlags(a);
+  } else {
+    const sim::Scenario sc = sim::loadScenario(resolveDataPath(a.scenario));
+    run = sim::simulateSpecFromScenario(sc, a.scenario, resolveDataPath);
+    // --out, when given, redirects the scenario's output folder (`hoptune
+    // check` re-runs a recorded scenario into a scratch folder this way).
+    if (!a.out_given) out_dir = sc.output;
+  }
+  const sim::ModelParams params = sim::loadModelParams(resolveDataPath(run.model_file));
   sim::KenkenModel model(params);
   // A bad state file is refused here, exit 2, before any output is written.
   if (run.options.initial.kind == sim::InitialCondition::Kind::kFile)
@@ -196,84 +175,44 @@ int runSimulate(const SimulateArgs& a) {
         next_line = t + std::max(1.0, run.options.duration / 10.0);
       }
     };
-
-  std::unique_ptr<sim::FsmSource> fsm;
-  sim::InputSource* source = &run.schedule;
-  nlohmann::json extra;
+  run.controller = a.controller;
   if (a.controller == "fsm") {
     controller::FsmParams p = controller::readFsmParams(resolveDataPath(a.params_file));
     if (!std::isnan(a.speed)) p.xdot_d = a.speed;
     controller::validate(p, a.params_file);
-    fsm = std::make_unique<sim::FsmSource>(p, a.noise);
-    source = fsm.get();
-    run.input_kind = "fsm";
-    run.title = "FSM controller, xdot_d = " + std::to_string(p.xdot_d).substr(0, 4) + " m/s";
-    extra["params_file"] = a.params_file;
-    extra["desired_speed"] = p.xdot_d;
+    run.fsm_params = p;
+    run.params_file = a.params_file;
+    run.noise = a.noise;
   }
-  std::unique_ptr<sim::UdpSource> udp;
-  if (a.controller.rfind("udp://", 0) == 0) {
-    // Hardware in the loop: a running hoptune-controller is the controller.
-    udp = std::make_unique<sim::UdpSource>(robot::parseUdpUrl(a.controller),
-                                           a.controller_timeout_ms / 1000.0);
-    source = udp.get();
-    run.input_kind = "udp";
-    run.title = "FSM controller over " + a.controller;
-    extra["controller"] = a.controller;
-  }
-  if (run.options.initial.kind == sim::InitialCondition::Kind::kFile) {
-    // A state file written by `hoptune poincare` also holds the controller's
-    // memory and the time of its last sample: restore both, so the run
-    // continues the stride instead of restarting the controller.
-    const std::optional<sim::ControllerSnapshot> snap =
-        sim::readControllerSnapshot(run.options.initial.state_file);
-    if (snap && fsm) {
-      fsm->mutableState() = snap->fsm;
-      run.options.sample_at_start = false;
-      run.options.last_sample_time = snap->last_sample_time;
-      extra["controller_state"] = "restored from " + run.options.initial.state_file;
-    } else if (snap) {
-      std::cerr << "simulate: " << run.options.initial.state_file
-                << ": its controller memory is for --controller fsm and is not used here\n";
-    }
-  }
-  std::unique_ptr<sim::RecordingSource> recorder;
-  if (!a.sensor_log.empty()) {
-    recorder = std::make_unique<sim::RecordingSource>(*source);
-    source = recorder.get();
-  }
-  const sim::RunResult result = sim::runSimulation(model, source, run.options);
-  if (recorder) sim::writeSensorLog(a.sensor_log, recorder->rows());
+  run.controller_timeout = a.controller_timeout_ms / 1000.0;
+  run.sensor_log = a.sensor_log;
+  const sim::SimulateOutcome outcome = sim::runSimulateSpec(model, params, run);
+  for (const std::string& note : outcome.notes) std::cerr << "simulate: " << note << "\n";
+  const sim::RunResult& result = outcome.result;
+  const sim::GaitMetrics& metrics = outcome.metrics;
   if (!a.quiet && tty) std::fprintf(stderr, "\n");
-  extra["title"] = run.title;
-  extra.update(provenanceJson(run.model, params));  // command, model_file, model_hash, git_revision
-  extra["input"] = run.input_kind;
-  if (!a.scenario.empty()) extra["scenario"] = a.scenario;
-  sim::MetricOptions mo;
-  mo.desired_speed = fsm ? fsm->params().xdot_d : (std::isnan(a.speed) ? 0.0 : a.speed);
-  const sim::GaitMetrics metrics = sim::computeGaitMetrics(
-      result.summary, model.totalMass(), params.simulation.gravity, mo);
-  extra["metrics"] = sim::metricsJson(metrics);
-  sim::writeRunOutputs(run.out, result, extra);
-  sim::removeRunPlots(run.out);  // the plots below are of this run, or there are none
-  sim::removeRunAnimation(run.out);
+  nlohmann::json extra = outcome.extra;
+  extra.update(provenanceJson(run.model_file, params));  // command, model_file, model_hash, git_revision
+  sim::writeRunOutputs(out_dir, result, extra);
+  sim::removeRunPlots(out_dir);  // the plots below are of this run, or there are none
+  sim::removeRunAnimation(out_dir);
   if (a.animate) {
     sim::AnimationInfo info;
-    info.title = run.title;
-    if (fsm) info.desired_speed = fsm->params().xdot_d;
+    info.title = outcome.title;
+    if (outcome.desired_speed) info.desired_speed = *outcome.desired_speed;
     std::string err;
-    if (!sim::writeRunAnimation(run.out, model, result.samples, info, &err))
+    if (!sim::writeRunAnimation(out_dir, model, result.samples, info, &err))
       std::cerr << "simulate: animation.gif skipped: " << err << "\n";
   }
   if (run.plot) {
     std::string err;
-    if (!sim::writeRunPlots(run.out, run.title, &err))
+    if (!sim::writeRunPlots(out_dir, outcome.title, &err))
       std::cerr << "simulate: plots skipped: " << err << "\n";
   }
   if (!run.snapshots.empty()) {
     std::string err;
-    if (!sim::writeStickFigures(run.out + "/stick_figures.png", params, result.samples,
-                                run.snapshots, run.title, &err))
+    if (!sim::writeStickFigures(out_dir + "/stick_figures.png", params, result.samples,
+                                run.snapshots, outcome.title, &err))
       std::cerr << "simulate: stick figures skipped: " << err << "\n";
   }
   const auto& s = result.summary;
@@ -283,12 +222,12 @@ int runSimulate(const SimulateArgs& a) {
   if (metrics.hops > 0)
     std::printf("simulate: last %d hops: speed %.3f m/s, period %.3f s, apex %.3f m, pitch "
                 "[%.1f, %.1f] deg, %s, CoT %.2f\n",
-                std::min(mo.window, metrics.hops), metrics.mean_speed, metrics.mean_period,
+                std::min(sim::MetricOptions().window, metrics.hops), metrics.mean_speed, metrics.mean_period,
                 metrics.mean_apex_height, metrics.pitch_min * 180 / M_PI,
                 metrics.pitch_max * 180 / M_PI, metrics.steady ? "steady" : "not steady",
                 metrics.cost_of_transport);
-  std::printf("simulate: wrote %s/timeseries.csv and %s/summary.json\n", run.out.c_str(),
-              run.out.c_str());
+  std::printf("simulate: wrote %s/timeseries.csv and %s/summary.json\n", out_dir.c_str(),
+              out_dir.c_str());
   return 0;
 }
 

@@ -21,6 +21,7 @@ add_library(hoptune_sim
   run_output.cc
   scenario.cc
   sampled_integrator.cc
+  simulate_run.cc
   simulation.cc
   speed_sweep.cc
   stride_map.cc

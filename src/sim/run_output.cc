@@ -98,6 +98,18 @@ std::string timeSeriesCsv(const std::vector<Sample>& samples) {
   return os.str();
 }
 
+std::vector<std::pair<std::string, std::vector<double>>> timeSeriesColumns(
+    const std::vector<Sample>& samples) {
+  std::vector<std::pair<std::string, std::vector<double>>> columns;
+  for (const auto& c : kColumns) {
+    std::vector<double> values;
+    values.reserve(samples.size());
+    for (const auto& s : samples) values.push_back(c.get(s));
+    columns.emplace_back(c.name, std::move(values));
+  }
+  return columns;
+}
+
 nlohmann::json summaryJson(const RunSummary& sum) {
   nlohmann::json j;
   j["duration_requested"] = sum.duration_requested;

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/animation_page.h"
@@ -16,6 +17,11 @@ namespace hoptune::sim {
 
 /// The CSV header and rows (SI units, one row per sample).
 std::string timeSeriesCsv(const std::vector<Sample>& samples);
+
+/// The same time series by column: each CSV header name, in the CSV's
+/// order, with its value at every sample (the Python module's arrays).
+std::vector<std::pair<std::string, std::vector<double>>> timeSeriesColumns(
+    const std::vector<Sample>& samples);
 
 /// summary.json content: duration, end reason, integrator counters, wall
 /// time, realtime factor, and the per_hop array.

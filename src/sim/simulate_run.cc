@@ -1,0 +1,100 @@
+#include "sim/simulate_run.h"
+
+#include <memory>
+
+#include "robot/udp_link.h"
+#include "sim/controller_state_json.h"
+#include "sim/recording_source.h"
+#include "sim/run_output.h"
+#include "sim/udp_source.h"
+
+namespace hoptune::sim {
+
+SimulateSpec simulateSpecFromScenario(
+    const Scenario& sc, const std::string& file,
+    const std::function<std::string(const std::string&)>& resolve) {
+  SimulateSpec s;
+  s.model_file = sc.model;
+  s.title = sc.title.empty() ? file : sc.title;
+  s.input_kind = sc.input_kind;
+  s.scenario = file;
+  s.plot = true;
+  s.snapshots = sc.snapshots;
+  s.schedule = sc.csv.empty() ? OpenLoopSchedule(sc.hip, sc.knee)
+                              : OpenLoopSchedule::fromCsv(resolve(sc.csv));
+  s.options = sc.run;
+  if (s.options.initial.kind == InitialCondition::Kind::kFile)
+    s.options.initial.state_file = resolve(s.options.initial.state_file);
+  return s;
+}
+
+SimulateOutcome runSimulateSpec(KenkenModel& model, const ModelParams& model_params,
+                                const SimulateSpec& spec) {
+  SimulateOutcome out;
+  out.title = spec.title;
+  std::string input_kind = spec.input_kind;
+  RunOptions options = spec.options;
+  nlohmann::json& extra = out.extra;
+  extra = nlohmann::json::object();
+
+  // The input source: the schedule, or a controller in its place.
+  OpenLoopSchedule schedule = spec.schedule;
+  InputSource* source = &schedule;
+  std::unique_ptr<FsmSource> fsm;
+  std::unique_ptr<UdpSource> udp;
+  if (spec.controller == "fsm") {
+    fsm = std::make_unique<FsmSource>(spec.fsm_params, spec.noise);
+    source = fsm.get();
+    input_kind = "fsm";
+    out.title = "FSM controller, xdot_d = " +
+                std::to_string(spec.fsm_params.xdot_d).substr(0, 4) + " m/s";
+    out.desired_speed = spec.fsm_params.xdot_d;
+    extra["params_file"] = spec.params_file;
+    extra["desired_speed"] = spec.fsm_params.xdot_d;
+  } else if (spec.controller.rfind("udp://", 0) == 0) {
+    // Hardware in the loop: a running hoptune-controller is the controller.
+    udp = std::make_unique<UdpSource>(robot::parseUdpUrl(spec.controller),
+                                      spec.controller_timeout);
+    source = udp.get();
+    input_kind = "udp";
+    out.title = "FSM controller over " + spec.controller;
+    extra["controller"] = spec.controller;
+  }
+
+  if (options.initial.kind == InitialCondition::Kind::kFile) {
+    // A state file written by `hoptune poincare` also holds the controller's
+    // memory and the time of its last sample: restore both, so the run
+    // continues the stride instead of restarting the controller.
+    const std::optional<ControllerSnapshot> snap =
+        readControllerSnapshot(options.initial.state_file);
+    if (snap && fsm) {
+      fsm->mutableState() = snap->fsm;
+      options.sample_at_start = false;
+      options.last_sample_time = snap->last_sample_time;
+      extra["controller_state"] = "restored from " + options.initial.state_file;
+    } else if (snap) {
+      out.notes.push_back(options.initial.state_file +
+                          ": its controller memory is for the FSM controller and is not used here");
+    }
+  }
+
+  std::unique_ptr<RecordingSource> recorder;
+  if (!spec.sensor_log.empty()) {
+    recorder = std::make_unique<RecordingSource>(*source);
+    source = recorder.get();
+  }
+  out.result = runSimulation(model, source, options);
+  if (recorder) writeSensorLog(spec.sensor_log, recorder->rows());
+
+  extra["title"] = out.title;
+  extra["input"] = input_kind;
+  if (!spec.scenario.empty()) extra["scenario"] = spec.scenario;
+  MetricOptions mo;
+  mo.desired_speed = out.desired_speed.value_or(0.0);
+  out.metrics = computeGaitMetrics(out.result.summary, model.totalMass(),
+                                   model_params.simulation.gravity, mo);
+  extra["metrics"] = metricsJson(out.metrics);
+  return out;
+}
+
+}  // namespace hoptune::sim
