@@ -3,6 +3,7 @@ project(hoptune VERSION 0.1.0 LANGUAGES CXX)
 
 option(HOPTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HOPTUNE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# HOPTUNE_PYTHON (AUTO, ON, OFF): the Python module, cmake/HoptunePython.cmake.
 option(HOPTUNE_FUZZ
        "Build only the libFuzzer targets of fuzz/ (clang; every library instrumented, no apps or tests)" OFF)
 
@@ -55,6 +56,12 @@ if(HOPTUNE_FUZZ)
 endif()
 
 add_subdirectory(apps)
+
+# The Python module `import hoptune` (python/, docs/python.md).
+include(cmake/HoptunePython.cmake)
+if(HOPTUNE_PYTHON_BUILT)
+  add_subdirectory(python)
+endif()
 
 if(HOPTUNE_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,7 @@ PACKAGES=(
   libsimbody-dev libnlopt-cxx-dev coinor-libipopt-dev libeigen3-dev libpagmo-dev
   libomp-dev libgtest-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest
   gnuplot-nox
   chromium
 )

@@ -12,7 +12,9 @@
 #                the path compiled into the binary (HOPTUNE_ROBOT_LIMITS_FILE)
 #   robot_limits config/kenken_robot_limits.yaml as
 #                <prefix>/etc/hoptune/robot_limits.yaml
-# `cmake --install build --prefix P` installs all four.
+#   python       the Python module `hoptune` (when built, cmake/HoptunePython.cmake)
+#                as <prefix>/lib/python3/dist-packages/hoptune, Debian's path
+# `cmake --install build --prefix P` installs all of them.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -98,6 +100,18 @@ install(TARGETS hoptune-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} C
 install(FILES ${PROJECT_SOURCE_DIR}/docs/robot_protocol.md
   DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/hoptune-controller
   COMPONENT controller)
+
+# The Python module: the package folder, its compiled half with the same run
+# path rule as `hoptune`. Not in a .deb: the only package CPack makes is the
+# robot's (below), and a module built against the Simbody of .ci/simbody.sh
+# links a library no Debian package provides.
+if(HOPTUNE_PYTHON_BUILT)
+  set_target_properties(hoptune_python PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+  install(TARGETS hoptune_python
+    LIBRARY DESTINATION ${HOPTUNE_PYTHON_INSTALL_DIR}/hoptune COMPONENT python)
+  install(FILES ${PROJECT_SOURCE_DIR}/python/hoptune/__init__.py
+    DESTINATION ${HOPTUNE_PYTHON_INSTALL_DIR}/hoptune COMPONENT python)
+endif()
 
 # The robot's own limits (src/robot/robot_limits.h). A prefix install puts
 # them under <prefix>/etc/hoptune, which is the compiled-in default
