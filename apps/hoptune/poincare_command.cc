@@ -84,7 +84,8 @@ void applyStudy(const CLI::App& cmd, PoincareArgs& a) {
   const std::string dir = resolveDataPath(a.study);
   const optimize::Study study =
       optimize::loadStudy(optimize::resultStudyFile(dir), resolveDataPath);
-  if (cmd.count("--params") == 0) a.params = optimize::resultBestParams(dir);
+  if (cmd.count("--params") == 0)
+    a.params = optimize::resultBestParams(dir, "--study DIR/v_<speed>");
   if (cmd.count("--model") == 0) a.model = study.model_file;
   a.from_study = optimize::gaitStabilityOptions(study, true);
 }

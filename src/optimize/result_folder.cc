@@ -16,11 +16,11 @@ std::string resultStudyFile(const std::string& dir) {
   return study_file.string();
 }
 
-std::string resultBestParams(const std::string& dir) {
+std::string resultBestParams(const std::string& dir, const std::string& speed_folder) {
   const std::filesystem::path best = std::filesystem::path(dir) / "best_params.yaml";
   if (!std::filesystem::exists(best))
     throw std::runtime_error(best.string() + ": missing; a study over several speeds keeps "
-                             "one per speed folder: give the folder DIR/v_<speed>");
+                             "one per speed folder: give " + speed_folder);
   return best.string();
 }
 

@@ -14,7 +14,9 @@ namespace hoptune::optimize {
 std::string resultStudyFile(const std::string& dir);
 
 /// `dir`/best_params.yaml. Throws std::runtime_error when it is missing (a
-/// study over several speeds keeps one per speed folder).
-std::string resultBestParams(const std::string& dir);
+/// study over several speeds keeps one per speed folder); the message ends
+/// "give <speed_folder>", e.g. "--study DIR/v_<speed>" for a command line.
+std::string resultBestParams(const std::string& dir,
+                             const std::string& speed_folder = "DIR/v_<speed>");
 
 }  // namespace hoptune::optimize
