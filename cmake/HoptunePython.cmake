@@ -33,16 +33,18 @@ if(NOT HOPTUNE_PYTHON STREQUAL "OFF")
     # FindPython mode) instead of looking for its own.
     find_package(pybind11 2.6 CONFIG QUIET)
   endif()
-  if(NOT pybind11_FOUND)
+  if(Python3_FOUND AND NOT pybind11_FOUND)
     list(APPEND _hoptune_python_missing "pybind11 (pybind11-dev)")
   endif()
   if(_hoptune_python_missing)
     list(JOIN _hoptune_python_missing ", " _hoptune_python_missing)
+    set(_hoptune_python_missing
+        "not found for ${Python3_EXECUTABLE}: ${_hoptune_python_missing}")
     if(HOPTUNE_PYTHON STREQUAL "ON")
-      message(FATAL_ERROR "HOPTUNE_PYTHON is ON, but not found: ${_hoptune_python_missing}")
+      message(FATAL_ERROR "HOPTUNE_PYTHON is ON, but ${_hoptune_python_missing}")
     endif()
-    message(STATUS "hoptune: python module: off (not found: ${_hoptune_python_missing}; "
-                   ".ci/deps.sh installs them)")
+    message(STATUS "hoptune: python module: off (${_hoptune_python_missing}; "
+                   ".ci/deps.sh installs Debian's for /usr/bin/python3)")
   else()
     set(HOPTUNE_PYTHON_BUILT ON)
     set(HOPTUNE_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}")
