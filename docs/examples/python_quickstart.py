@@ -3,8 +3,8 @@
 
     PYTHONPATH=build/python /usr/bin/python3 docs/examples/python_quickstart.py
 
-(or with no PYTHONPATH once the package is installed). About 30 s on 2 cores,
-most of it the stability analysis.
+(or with no PYTHONPATH once the package is installed). 6-25 s on 2 cores (idle to
+loaded), most of it the stability analysis.
 """
 import numpy as np
 

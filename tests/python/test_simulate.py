@@ -130,7 +130,7 @@ def test_simulation_releases_the_gil():
     ticks = 0
 
     def run():
-        hoptune.simulate(duration=1.0, params=PARAMS)
+        hoptune.simulate(duration=5.0, params=PARAMS)
         done.set()
 
     worker = threading.Thread(target=run)
@@ -141,10 +141,11 @@ def test_simulation_releases_the_gil():
         time.sleep(0.002)
     worker.join()
     elapsed = time.monotonic() - start
-    # A 1 s run takes a few hundred ms or more; holding the GIL, the loop
-    # above could not tick while it ran (one tick per 2 ms when free).
-    assert elapsed > 0.05
-    assert ticks > 0.25 * elapsed / 0.002, (ticks, elapsed)
+    # A 5 s run takes about 0.5 s or more (realtime factor about 10). Holding
+    # the GIL, the loop above could tick once or twice while it ran; free, it
+    # ticks about every 2 ms (a quarter of that rate is asked, for a loaded
+    # machine).
+    assert ticks >= 10 and ticks > 0.25 * elapsed / 0.002, (ticks, elapsed)
 
 
 def test_out_writes_the_same_files(tmp_path, py_run):
