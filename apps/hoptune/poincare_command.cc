@@ -114,23 +114,13 @@ optimize::GaitStabilityOptions options(const PoincareArgs& a, bool full) {
   return o;
 }
 
-/// Progress of a pool's loops on `line`, and the stop request of Ctrl-C.
-poincare::PoolMonitor monitorOn(common::ProgressLine& line) {
-  poincare::PoolMonitor m;
-  m.progress = [&line](const std::string& phase, int done, int total) {
-    line.update(phase, done, total);
-  };
-  m.stop = [] { return common::stopRequested(); };
-  return m;
-}
-
 optimize::GaitStability analyze(const sim::ModelParams& model, const controller::FsmParams& params,
                                 double speed, const PoincareArgs& a, bool full) {
   optimize::GaitStabilityOptions o = options(a, full);
   char label[48];
   std::snprintf(label, sizeof label, "poincare v=%.2f", speed);
   common::ProgressLine line(label);
-  o.monitor = monitorOn(line);
+  o.monitor = optimize::progressMonitor(line);
   if (o.method == optimize::StabilityMethod::kRegression)
     std::fprintf(stderr,
                  "poincare: x_d = %.2f m/s: settling (%d apexes), orbit (%d), regression cloud "
@@ -168,7 +158,7 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
   std::fprintf(stderr, "poincare: basin, %d x %d x %d starts, up to %d strides each\n", n, n,
                n | 1, bo.max_strides);
   common::ProgressLine line("poincare basin");
-  pool.setMonitor(monitorOn(line));
+  pool.setMonitor(optimize::progressMonitor(line));
   const poincare::BasinTable t = poincare::estimateBasin(pool, g.report.fixed_point.x, bo);
   line.finish();
   if (pool.stopped())

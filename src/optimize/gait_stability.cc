@@ -313,6 +313,15 @@ GaitStability analyzeOrbitByRegression(poincare::MapPool& pool, const ::Eigen::V
   return out;
 }
 
+poincare::PoolMonitor progressMonitor(common::ProgressLine& line) {
+  poincare::PoolMonitor m;
+  m.progress = [&line](const std::string& phase, int done, int total) {
+    line.update(phase, done, total);
+  };
+  m.stop = [] { return common::stopRequested(); };
+  return m;
+}
+
 GaitStability analyzeGait(const sim::ModelParams& model, controller::FsmParams params,
                           double speed, const GaitStabilityOptions& o) {
   GaitStability out;

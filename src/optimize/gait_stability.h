@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/progress.h"
 #include "controller/fsm_params.h"
 #include "poincare/poincare.h"
 #include "poincare/regression_jacobian.h"
@@ -146,6 +147,11 @@ struct GaitStability {
   /// regression's two conditions failed.
   std::string noCycleReason(double residual_max) const;
 };
+
+/// A monitor that shows an analysis's phases on `line` (with an ETA) and
+/// stops it on a stop request (common::stopRequested, Ctrl-C). `line` must
+/// outlive the analysis.
+poincare::PoolMonitor progressMonitor(common::ProgressLine& line);
 
 /// Never throws for a gait that falls or fails to settle: that is in
 /// `failure`. Parallel over the Jacobian columns with OpenMP when called

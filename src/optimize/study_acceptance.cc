@@ -1,7 +1,6 @@
 #include "optimize/study_acceptance.h"
 
 #include <cstdio>
-#include <memory>
 
 #include "common/progress.h"
 
@@ -56,20 +55,14 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
   const double residual_max = study.stability.residual_max;
   // Each analysis reports its phases with an ETA, and ends early (partial)
   // on a stop request.
-  auto monitored = [&](bool report, const std::string& what, std::unique_ptr<common::ProgressLine>& line) {
+  auto analyze = [&](const controller::FsmParams& params, bool report, const std::string& what) {
+    common::ProgressLine line(label + " " + what, progress);
     GaitStabilityOptions o = gaitStabilityOptions(study, report);
-    line = std::make_unique<common::ProgressLine>(label + " " + what, progress);
-    common::ProgressLine* l = line.get();
-    o.monitor.progress = [l](const std::string& phase, int done, int total) {
-      l->update(phase, done, total);
-    };
-    o.monitor.stop = [] { return common::stopRequested(); };
-    return o;
+    o.monitor = progressMonitor(line);
+    return analyzeGait(model, params, speed, o);
   };
-  std::unique_ptr<common::ProgressLine> line;
   std::fprintf(stderr, "study %s: stability of the best set\n", label.c_str());
-  r.best_gait = analyzeGait(model, best, speed, monitored(true, "best set", line));
-  line.reset();
+  r.best_gait = analyze(best, true, "best set");
   r.best = claimedRadius(r.best_gait, residual_max, true);
   r.first_cloud = firstCloud(r.best_gait, residual_max);
   // In a library only the best set is analysed: the start set (the study's
@@ -82,8 +75,7 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
   }
   if (r.best_gait.stopped) return r;  // the caller writes what there is, and stops
   std::fprintf(stderr, "study %s: stability of the start set\n", label.c_str());
-  const GaitStability start_gait =
-      analyzeGait(model, start_at, speed, monitored(false, "start set", line));
+  const GaitStability start_gait = analyze(start_at, false, "start set");
   r.start = claimedRadius(start_gait, residual_max, false);
   r.stopped = start_gait.stopped;
   return r;

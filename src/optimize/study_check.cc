@@ -250,7 +250,16 @@ void checkBestSet(const CheckedSet& set, const CheckOptions& opt, FolderCheck& f
          diff.empty() ? "identical" : "differs: " + diff, diff.empty());
   // An infeasible best is a result a reader must be told of, not a broken
   // one: it reproduces, and the acceptance criteria below judge the gait.
-  if (const std::string note = infeasibleNote(set.summary); !note.empty()) {
+  json summary = set.summary;
+  if (summary.contains("best") && summary["best"].is_object() && !summary["best"].contains("violations") &&
+      summary["best"].contains("eval") && summary["best"]["eval"].is_number_integer()) {
+    std::ifstream in(set.dir + "/history.csv");
+    std::ostringstream text;
+    text << in.rdbuf();
+    summary["best"]["violations"] =
+        violationsFromHistory(text.str(), summary["best"]["eval"].get<int>());
+  }
+  if (const std::string note = infeasibleNote(summary); !note.empty()) {
     fc.add(set.label, "search's best set meets the study's constraints", "infeasible", note, true);
     fc.report.rows.back().warning = true;
   }

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/exact_number.h"
 #include "common/json_number.h"
@@ -374,6 +378,46 @@ void addAcceptanceSummary(const Study& study, const AcceptanceResult& a, json& s
   summary["start_spectral_radius_note"] = a.start.note;
 }
 
+namespace {
+
+/// The unit of a constraint's g (ConstraintSpec): how much of the bound's
+/// own unit one unit of g is, and that unit.
+std::pair<double, const char*> constraintScale(const std::string& name) {
+  if (name == "current_max") return {1e-3, "A"};
+  if (name == "speed_rms_max") return {0.1, "m/s"};
+  if (name == "spectral_radius_max") return {0.1, ""};
+  return {0.1, "rad"};  // pitch_max, pitch_min, leg_angle_max
+}
+
+}  // namespace
+
+json violationsFromHistory(const std::string& history_csv, int eval) {
+  json out = json::object();
+  std::istringstream in(history_csv);
+  std::string header, line;
+  if (!std::getline(in, header)) return out;
+  auto split = [](const std::string& s) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ss(s);
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    return cells;
+  };
+  const std::vector<std::string> names = split(header);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    if (cells.empty() || cells[0] != std::to_string(eval)) continue;
+    for (size_t i = 0; i < names.size() && i < cells.size(); ++i) {
+      if (names[i].rfind("g_", 0) != 0 || cells[i].empty()) continue;
+      char* end = nullptr;
+      const double g = std::strtod(cells[i].c_str(), &end);
+      if (end && *end == '\0' && g > 0) out[names[i].substr(2)] = g;
+    }
+    break;
+  }
+  return out;
+}
+
 std::string infeasibleNote(const json& summary) {
   if (!summary.contains("best") || !summary["best"].is_object()) return "";
   const json& best = summary["best"];
@@ -382,9 +426,11 @@ std::string infeasibleNote(const json& summary) {
   std::string what;
   if (best.contains("violations") && best["violations"].is_object())
     for (const auto& [name, g] : best["violations"].items())
-      if (g.is_number())
+      if (g.is_number()) {
+        const auto [scale, unit] = constraintScale(name);
         what += (what.empty() ? "" : ", ") + name + " exceeded by " +
-                tableNumber(g.get<double>(), "%.3g");
+                tableNumber(g.get<double>() * scale, "%.3g") + (*unit ? " " : "") + unit;
+      }
   if (best.contains("failure") && best["failure"].is_string())
     what += (what.empty() ? "" : ", ") + std::string("failed: ") + best["failure"].get<std::string>();
   if (what.empty()) what = "a constraint is violated (history.csv's g_ columns say which)";

@@ -52,6 +52,11 @@ void addAcceptanceSummary(const Study& study, const AcceptanceResult& acceptance
 /// `hoptune check` flag an infeasible best with it.
 std::string infeasibleNote(const nlohmann::json& summary);
 
+/// The violated constraints (g > 0) of evaluation `eval` (1-based, as
+/// summary.json's best.eval) in history.csv's text, as best.violations
+/// records them: {name: g}. For a summary written before that record.
+nlohmann::json violationsFromHistory(const std::string& history_csv, int eval);
+
 std::string comparisonMarkdown(const Study& study, const controller::FsmParams& start,
                                const SpeedOutcome& search, const AcceptanceResult& acceptance);
 

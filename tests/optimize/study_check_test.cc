@@ -232,7 +232,7 @@ TEST_F(StudyCheckTest, AnInfeasibleBestSetIsAWarningRow) {
   const CheckRow* x = row(r, "search's best set meets the study's constraints");
   ASSERT_NE(x, nullptr) << r.table();
   EXPECT_TRUE(x->warning);
-  EXPECT_NE(x->now.find("pitch_max exceeded by 1.2"), std::string::npos) << x->now;
+  EXPECT_NE(x->now.find("pitch_max exceeded by 0.12 rad"), std::string::npos) << x->now;
   const std::string t = r.table();
   const size_t warn = t.find("| warn | check-probe | 1.00 | search's best set");
   ASSERT_NE(warn, std::string::npos) << t;

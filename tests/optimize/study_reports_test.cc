@@ -157,14 +157,25 @@ TEST(StudyReportsTest, AnInfeasibleBestSetIsNamedWithItsViolations) {
   nlohmann::json bad = {{"best", {{"feasible", false}, {"violations", {{"pitch_max", 1.2}}}}}};
   const std::string note = infeasibleNote(bad);
   EXPECT_NE(note.find("infeasible"), std::string::npos) << note;
-  EXPECT_NE(note.find("pitch_max exceeded by 1.2"), std::string::npos) << note;
+  EXPECT_NE(note.find("pitch_max exceeded by 0.12 rad"), std::string::npos) << note;  // g in 0.1 rad
 
   nlohmann::json fell = {{"best", {{"feasible", false}, {"failure", "fell at t = 1.2 s"}}}};
   EXPECT_NE(infeasibleNote(fell).find("failed: fell at t = 1.2 s"), std::string::npos);
 
-  // A summary written before the violations were recorded still flags it.
+  // A summary written before the violations were recorded still flags it,
+  // and history.csv's g_ columns of its best evaluation say which.
   nlohmann::json old = {{"best", {{"feasible", false}}}};
   EXPECT_NE(infeasibleNote(old).find("history.csv"), std::string::npos) << infeasibleNote(old);
+  const std::string history =
+      "eval,cost,penalized,failed,k_f,g_pitch_max,g_pitch_min,reason\n"
+      "1,1.5,2.5,0,0.1,-3,0.5,\n"
+      "2,1.2,1.2,0,0.1,-2,-1,\n";
+  EXPECT_EQ(violationsFromHistory(history, 1), (nlohmann::json{{"pitch_min", 0.5}}));
+  EXPECT_EQ(violationsFromHistory(history, 2), nlohmann::json::object());
+  EXPECT_EQ(violationsFromHistory(history, 7), nlohmann::json::object());
+  old["best"]["violations"] = violationsFromHistory(history, 1);
+  EXPECT_NE(infeasibleNote(old).find("pitch_min exceeded by 0.05 rad"), std::string::npos)
+      << infeasibleNote(old);
 }
 
 }  // namespace
