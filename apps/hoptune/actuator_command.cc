@@ -73,21 +73,26 @@ int runActuator(ActuatorArgs a) {
   common::writeFileAtomic(a.out + "/summary.json", j.dump(2) + "\n");
 
   if (a.plot) {
-    const std::string f = a.out + "/actuator.csv";
-    std::string gp =
-        "set datafile separator ','\nset terminal pngcairo size 900,900 font 'Sans,9'\n"
-        "set output " + common::gnuplotQuoted(a.out + "/actuator.png") + "\nset grid\n"
-        "set multiplot layout 4,1 title " + common::gnuplotQuoted("Servo-actuator bench (" + a.mode + ")") + "\n"
-        "set lmargin 12\nf=" + common::gnuplotQuoted(f) + "\n"
-        "plot f u 't':(column('x')*1000) w l lw 1.5 t 'x1 [mm]', f u 't':(column('x_ref')*1000) "
-        "w l dt 2 t 'reference [mm]'\n"
-        "plot f u 't':'xdot' w l lw 1.5 t 'x1D [m/s]'\n"
-        "plot f u 't':'force' w l lw 1.5 t 'f1 [N]'\n"
-        "set xlabel 't [s]'\nplot f u 't':(column('current')*1000) w steps lw 1.5 t 'i1 [mA]'\n"
+    // Fig. 14's layout; the figure reads actuator.csv beside it.
+    common::Figure fig;
+    fig.stem = "actuator";
+    fig.body =
+        "set datafile separator ','\nset encoding utf8\nset termoption noenhanced\n"
+        "set grid\nset key outside right top vertical Left reverse\n"
+        "set multiplot layout 4,1 title " +
+        common::gnuplotQuoted("Servo-actuator bench (" + a.mode + ")") +
+        "\nset lmargin 12; set rmargin 28\nset xlabel 'time t (s)' offset 0,0.5\nf = 'actuator.csv'\n"
+        "set ylabel 'x1 (mm)'\nplot f u 't':(column('x')*1000) w l lw 1.5 t 'piston x1', "
+        "f u 't':(column('x_ref')*1000) w l dt 2 t 'reference'\n"
+        "set ylabel 'ẋ1 (m/s)'\nplot f u 't':'xdot' w l lw 1.5 t 'piston speed'\n"
+        "set ylabel 'f1 (N)'\nplot f u 't':'force' w l lw 1.5 t 'piston force'\n"
+        "set ylabel 'i1 (mA)'\nplot f u 't':(column('current')*1000) w steps lw 1.5 t 'valve current'\n"
         "unset multiplot\n";
-    std::string err;
-    if (!common::runGnuplotScript(gp, a.out + "/actuator.gp", &err))
-      std::cerr << "actuator: plot skipped: " << err << "\n";
+    fig.width = 1000;
+    fig.height = 1000;
+    fig.font_size = 9;
+    const std::string err = common::writeFigure(fig, a.out);
+    if (!err.empty()) std::cerr << "actuator: plot skipped: " << err << "\n";
   }
   std::printf("actuator: %s; max |v| = %.3f m/s, max |F| = %.0f N%s\n",
               r.error.empty() ? "completed" : r.error.c_str(), max_speed, max_force,
@@ -128,7 +133,7 @@ void addActuatorCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--load-force", a->rig.load_force, "Constant force against extension [N]")
       ->check(realIn(-1e5, 1e5, "N"));
   cmd->add_flag("--blocked", a->rig.blocked, "Hold the piston still");
-  cmd->add_flag("--plot", a->plot, "Write a PNG like Fig. 14 (needs gnuplot)");
+  cmd->add_flag("--plot", a->plot, "Write actuator.png and .svg like Fig. 14 (needs gnuplot)");
   cmd->callback([a, &exit_code] { exit_code = runActuator(*a); });
 }
 

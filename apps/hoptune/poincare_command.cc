@@ -195,7 +195,9 @@ int runPoincare(PoincareArgs a) {
     std::istringstream in(a.sweep);
     if (!(in >> lo >> c1 >> hi >> c2 >> step) || c1 != ':' || c2 != ':' || step <= 0 || hi < lo)
       throw std::runtime_error("--sweep '" + a.sweep + "' must be LO:HI:STEP with STEP > 0");
-    std::ostringstream table, dat;
+    std::ostringstream table;
+    std::vector<double> speeds, radii;
+    std::vector<bool> cycles;
     table << "| ẋ_d [m/s] | spectral radius | verdict | period [s] | residual | note |\n"
           << "|---|---|---|---|---|---|\n";
     // sweep.json: the command line, model and revision (for `hoptune check`)
@@ -213,7 +215,9 @@ int runPoincare(PoincareArgs a) {
                     ? r.noCycleReason(1e-3) + ": the radius is that of the last settled point"
                     : r.noCycleReason(1e-3))
             << " |\n";
-      if (r.ok) dat << v << " " << rho << "\n";
+      speeds.push_back(v);
+      radii.push_back(rho);
+      cycles.push_back(r.ok && r.hasCycle(1e-3));
       rows["runs"].push_back(
           {{"speed", v}, {"ok", r.ok}, {"failure", r.failure},
            {"spectral_radius", r.ok ? nlohmann::json(rho) : nlohmann::json(nullptr)},
@@ -221,14 +225,9 @@ int runPoincare(PoincareArgs a) {
     }
     common::writeFileAtomic(a.out + "/sweep.md", table.str());
     common::writeFileAtomic(a.out + "/sweep.json", rows.dump(2) + "\n");
-    common::writeFileAtomic(a.out + "/sweep.dat", dat.str());
-    std::string err;
-    const std::string gp = "set terminal pngcairo size 700,450 font 'Sans,10'\nset output " +
-                           common::gnuplotQuoted(a.out + "/sweep.png") + "\nset grid\nset xlabel 'desired speed [m/s]'\n"
-                           "set ylabel 'spectral radius'\nset arrow from graph 0, first 1 to "
-                           "graph 1, first 1 nohead dt 2\nplot " + common::gnuplotQuoted(a.out + "/sweep.dat") +
-                           " w lp pt 7 lw 2 t 'spectral radius'\n";
-    if (!common::runGnuplotScript(gp, a.out + "/sweep.gp", &err)) std::cerr << "poincare: " << err << "\n";
+    // sweep.dat, .gp, .png, .svg; a log axis when the radii span decades.
+    const poincare::PlotResult plot = poincare::writeSweepPlot(speeds, radii, cycles, a.out);
+    if (!plot.ok) std::cerr << "poincare: sweep plot: " << plot.message << "\n";
     std::printf("%s", table.str().c_str());
     return 0;
   }

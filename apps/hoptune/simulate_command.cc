@@ -267,13 +267,15 @@ int runSimulate(const SimulateArgs& a) {
   }
   if (run.plot) {
     std::string err;
-    if (!sim::writeRunPlots(run.out, run.title, &err))
+    sim::RunPlotInfo plot_info;
+    plot_info.title = run.title;
+    if (fsm) plot_info.desired_speed = fsm->params().xdot_d;
+    if (!sim::writeRunPlots(run.out, result, plot_info, &err))
       std::cerr << "simulate: plots skipped: " << err << "\n";
   }
   if (!run.snapshots.empty()) {
     std::string err;
-    if (!sim::writeStickFigures(run.out + "/stick_figures.png", params, result.samples,
-                                run.snapshots, run.title, &err))
+    if (!sim::writeStickFigures(run.out, model, result.samples, run.snapshots, run.title, &err))
       std::cerr << "simulate: stick figures skipped: " << err << "\n";
   }
   const auto& s = result.summary;

@@ -14,6 +14,7 @@
 #include "hoptune/commands.h"
 #include "common/atomic_file.h"
 #include "sim/hardware_export.h"
+#include "sim/kenken_model.h"
 #include "sim/run_output.h"
 #include "sim/speed_sweep.h"
 
@@ -110,11 +111,15 @@ int runSweep(const SweepArgs& a) {
     sim::removeRunPlots(dir);  // the plots below are of this run, or there are none
     if (a.plot) {
       std::string err;
-      if (!sim::writeRunPlots(dir, "FSM controller, desired speed " + std::string(name).substr(6) + " m/s", &err))
+      const std::string speed_text = std::string(name).substr(6);
+      sim::RunPlotInfo plot_info;
+      plot_info.title = "FSM controller, desired speed " + speed_text + " m/s";
+      plot_info.desired_speed = r.desired_speed;
+      if (!sim::writeRunPlots(dir, r.result, plot_info, &err))
         std::cerr << "sweep: plots skipped: " << err << "\n";
       if (!a.snapshots.empty() &&
-          !sim::writeStickFigures(dir + "/stick_figures.png", model, r.result.samples,
-                                  a.snapshots, "FSM stride, desired speed " + std::string(name).substr(6) + " m/s", &err))
+          !sim::writeStickFigures(dir, sim::KenkenModel(model), r.result.samples, a.snapshots,
+                                  "FSM stride, desired speed " + speed_text + " m/s", &err))
         std::cerr << "sweep: stick figures skipped: " << err << "\n";
     }
     all["runs"].push_back({{"desired_speed", r.desired_speed},

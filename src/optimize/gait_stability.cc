@@ -13,6 +13,7 @@
 #include "poincare/map_pool.h"
 #include "poincare/poincare_plots.h"
 #include "common/atomic_file.h"
+#include "common/gnuplot.h"
 #include "sim/controller_state_json.h"
 
 namespace hoptune::optimize {
@@ -674,7 +675,7 @@ std::string stabilityMarkdown(const GaitStability& r, const GaitStabilityOptions
        << rep.decay.predicted << " / " << rep.decay.measured << " |\n";
   md << "\n## Largest multipliers" << (cycle ? "" : " of the linearization at the last point")
      << "\n\n" << multiplierTable(fl) << "\n![multipliers](multipliers.png)\n\n";
-  if (rep.decay_done && cycle) md << "![decay](decay.png)\n";
+  if (rep.decay_done && cycle) md << "![decay](decay.png)\n\n![return map](return_map.png)\n";
   md << rerunLine(r, params_file);
   return md.str();
 }
@@ -695,8 +696,25 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
   poincare::writeMultiplierPlot(g.report.floquet, dir, "multipliers", title);
   // A decay plot only where there is an orbit to decay to (stabilityMarkdown).
   const bool cycle = g.method == StabilityMethod::kRegression || g.hasCycle(1e-3);
-  std::remove((dir + "/decay.png").c_str());
-  if (g.report.decay_done && cycle) poincare::writeDecayPlot(g.report.decay, dir);
+  common::removeFigure(dir, "decay");
+  common::removeFigure(dir, "return_map");
+  if (g.report.decay_done && cycle) {
+    poincare::writeDecayPlot(g.report.decay, dir);
+    // The return map of the body's apex state that the decay moves most.
+    static const std::vector<std::pair<std::string, std::string>> kBody = {
+        {"xd", "m/s"}, {"z", "m"}, {"phi", "rad"}, {"phid", "rad/s"}, {"zd", "m/s"}};
+    std::vector<std::string> among;
+    for (const auto& b : kBody) among.push_back(b.first);
+    const int i = poincare::returnMapCoordinate(g.report.decay, g.report.scales, g.report.names, among);
+    std::string unit;
+    for (const auto& b : kBody)
+      if (b.first == g.report.names[static_cast<std::size_t>(i)]) unit = b.second;
+    char map_title[64];
+    std::snprintf(map_title, sizeof map_title, "Return map, x_d = %.2f m/s", g.desired_speed);
+    poincare::writeReturnMapPlot(g.report.decay, g.report.fixed_point.x, i,
+                                 g.report.names[static_cast<std::size_t>(i)], unit, dir,
+                                 "return_map", map_title);
+  }
   // The fixed point as a state file that `hoptune simulate --initial` reads.
   controller::FsmParams params = params_in;
   params.xdot_d = g.desired_speed;

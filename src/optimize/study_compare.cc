@@ -83,7 +83,11 @@ std::string compareConvergence(const std::vector<std::string>& dirs, const std::
     for (; k < h.penalized.size(); ++k) best = std::min(best, h.penalized[k]);
     md << " " << common::tableNumber(best) << " |\n";
   }
-  // Best-so-far curves, one data block per run.
+  // Best-so-far curves, one data block per run; the figure's files sit
+  // beside out_stem.md and name each other without a folder.
+  const std::filesystem::path stem_path(out_stem);
+  const std::string dir = stem_path.has_parent_path() ? stem_path.parent_path().string() : ".";
+  const std::string stem = stem_path.filename().string();
   std::ostringstream dat, plot;
   for (size_t r = 0; r < hs.size(); ++r) {
     double best = INFINITY;
@@ -92,18 +96,21 @@ std::string compareConvergence(const std::vector<std::string>& dirs, const std::
       dat << k + 1 << " " << best << "\n";
     }
     dat << "\n\n";
-    plot << (r ? ", " : "plot ") << common::gnuplotQuoted(out_stem + ".dat") << " index " << r
+    plot << (r ? ", " : "plot ") << common::gnuplotQuoted(stem + ".dat") << " index " << r
          << " w steps lw 2 t " << common::gnuplotQuoted(hs[r].name);
   }
-  common::writeFileAtomic(out_stem + ".dat", dat.str());
   common::writeFileAtomic(out_stem + ".md", md.str());
-  const std::string gp = "set terminal pngcairo size 800,480 font 'Sans,10'\nset output " +
-                         common::gnuplotQuoted(out_stem + ".png") + "\nset grid\nset logscale y\nset key noenhanced\n"
-                         "set xlabel 'evaluation'\nset ylabel 'best cost so far (penalized)'\n" +
-                         plot.str() + "\n";
-  std::string err;
-  if (!common::runGnuplotScript(gp, out_stem + ".gp", &err))
-    std::fprintf(stderr, "compare: plot: %s\n", err.c_str());
+  common::Figure fig;
+  fig.stem = stem;
+  fig.data = dat.str();
+  fig.body = "set encoding utf8\nset termoption noenhanced\nset grid\nset logscale y\n"
+             "set key outside right top vertical Left reverse\n"
+             "set xlabel 'evaluation'\nset ylabel 'best cost so far, penalized (1)'\n" +
+             plot.str() + "\n";
+  fig.width = 900;
+  fig.height = 480;
+  const std::string err = common::writeFigure(fig, dir);
+  if (!err.empty()) std::fprintf(stderr, "compare: plot: %s\n", err.c_str());
   return md.str();
 }
 

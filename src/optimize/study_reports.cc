@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "common/exact_number.h"
@@ -24,10 +25,11 @@ double numberAt(const json& object, const char* key) {
   return object.is_object() && object.contains(key) ? common::numberOrNaN(object[key]) : NAN;
 }
 
-/// The start of a gnuplot script that draws an 800×480 PNG into `png_path`.
-std::string pngTerminal(const std::string& png_path) {
-  return "set terminal pngcairo size 800,480 font 'Sans,10'\nset output " +
-         common::gnuplotQuoted(png_path) + "\n";
+/// A number for a gnuplot script.
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
 }
 
 /// The metrics of an acceptance run as summary.json records them.
@@ -305,16 +307,24 @@ std::string convergenceData(const std::vector<EvaluationRecord>& history) {
   return dat.str();
 }
 
-std::string convergencePlotScript(const std::string& data_path, const std::string& png_path,
-                                  const std::string& title) {
-  return pngTerminal(png_path) + "set title " + common::gnuplotQuoted(title) +
-         " noenhanced\nset grid\nset logscale y\nset xlabel 'evaluation'\n"
-         "set ylabel 'cost (penalized)'\nset key top right\n"
-         "plot " +
-         common::gnuplotQuoted(data_path) +
-         " u 1:($4==0?$2:1/0) w p pt 7 ps 0.6 lc rgb '#7f7f7f' "
-         "t 'candidate', '' u 1:($4==1?$2:1/0) w p pt 2 ps 0.8 lc rgb '#d62728' t 'failed (fell)', "
-         "'' u 1:3 w steps lw 2 lc rgb '#1f77b4' t 'best so far'\n";
+common::Figure convergenceFigure(const std::vector<EvaluationRecord>& history,
+                                 const std::string& title) {
+  std::vector<double> costs;
+  for (const auto& r : history) costs.push_back(r.penalized);
+  common::Figure fig;
+  fig.stem = "convergence";
+  fig.data = convergenceData(history);
+  fig.body = "set encoding utf8\nset termoption noenhanced\nset title " +
+             common::gnuplotQuoted(title) + "\nset grid\n" +
+             (common::spansDecades(costs, 1.0) ? "set logscale y\n" : "") +
+             "set xlabel 'evaluation'\nset ylabel 'cost, penalized (1)'\n"
+             "set key outside right top vertical Left reverse\n"
+             "plot 'convergence.dat' u 1:($4==0?$2:1/0) w p pt 7 ps 0.6 lc rgb '#7f7f7f' "
+             "t 'candidate', '' u 1:($4==1?$2:1/0) w p pt 2 ps 0.8 lc rgb '#d62728' t 'failed (fell)', "
+             "'' u 1:3 w steps lw 2 lc rgb '#1f77b4' t 'best so far'\n";
+  fig.width = 900;
+  fig.height = 480;
+  return fig;
 }
 
 json searchSummary(const Study& study, double speed, const SpeedSearch& search,
@@ -392,7 +402,7 @@ std::string libraryMarkdown(const Study& study, const std::vector<SpeedOutcome>&
   std::string md = libraryHeader(study);
   for (const LibraryRow& r : by_speed) md += libraryTableRow(r);
   return md + secondCloudNote(study, by_speed) + reachSentence(study, by_speed, tuned_order) +
-         "\n![library](library.png)\n";
+         "\n![library](library.png)\n\n![tuned parameters against speed](library_gains.png)\n";
 }
 
 std::string libraryData(const std::vector<SpeedOutcome>& speeds) {
@@ -403,40 +413,102 @@ std::string libraryData(const std::vector<SpeedOutcome>& speeds) {
   return dat.str();
 }
 
-std::string libraryPlotScript(const Study& study, const std::vector<SpeedOutcome>& speeds,
-                              const std::string& data_path, const std::string& png_path) {
-  bool any_radius = false, any_interval = false;
+common::Figure libraryFigure(const Study& study, const std::vector<SpeedOutcome>& speeds) {
+  bool any_interval = false;
+  std::vector<double> radii;
+  double top = 1.2;
   for (const LibraryRow& r : libraryRows(speeds)) {
-    any_radius = any_radius || std::isfinite(rowRadius(r));
     any_interval = any_interval || std::isfinite(rowUpper(r));
+    if (!std::isfinite(rowRadius(r))) continue;
+    radii.push_back(rowRadius(r));
+    top = std::max({top, 1.1 * rowRadius(r), std::isfinite(rowUpper(r)) ? 1.1 * rowUpper(r) : 0.0});
   }
-  // Achieved against desired speed (the diagonal is perfect tracking), the
-  // per-hop RMS error as bars, falls marked; the spectral radius on the
-  // right axis where a speed has a period-one cycle, with its interval as
-  // bars when it has one, against the line ρ = 1. The key goes below the
-  // plot, clear of the points.
-  const std::string d = common::gnuplotQuoted(data_path);
-  std::string gp = pngTerminal(png_path) +
-                   "set grid\n"
-                   "set key below horizontal noenhanced\n"
-                   "set xlabel 'desired speed [m/s]'\n"
-                   "set ylabel 'achieved mean speed [m/s]'\n"
-                   "set xrange [-0.1:*]\n"
-                   "set yrange [*:*]\n";
-  std::string plot = "plot x w l dt 2 lc rgb '#7f7f7f' t 'achieved = desired', " + d +
-                     " u 1:($4==0?$2:1/0):3 w yerrorbars pt 7 lc rgb '#1f77b4' "
-                     "t 'mean speed, bar = per-hop RMS error', " +
-                     d + " u 1:($4==1?$2:1/0) w p pt 2 ps 2 lc rgb '#d62728' t " +
-                     common::gnuplotQuoted("fell within " +
-                                           common::formatExactG(study.acceptance.duration) + " s");
+  const bool any_radius = !radii.empty();
+  // Panel 1: achieved against desired speed (the diagonal is perfect
+  // tracking), the per-hop RMS error as bars, falls marked. Panel 2: the
+  // spectral radius where a speed has a period-one cycle, its interval as
+  // bars when it has one, against the line ρ = 1 inside the frame. Keys
+  // go outside, clear of the points.
+  const std::string d = "'library.dat'";
+  std::string gp = "set encoding utf8\nset termoption noenhanced\n";
+  if (any_radius) gp += "set multiplot layout 2,1\n";
+  gp += "set grid\nset key outside right top vertical Left reverse\n"
+        "set lmargin 10; set rmargin 36\n"
+        "set xlabel 'desired speed ẋ_d (m/s)'\nset ylabel 'achieved mean speed (m/s)'\n"
+        "set xrange [-0.1:*]\n"
+        "plot x w l dt 2 lc rgb '#7f7f7f' t 'achieved = desired', " + d +
+        " u 1:($4==0?$2:1/0):3 w yerrorbars pt 7 lc rgb '#1f77b4' "
+        "t 'mean speed, bar = per-hop RMS error', " +
+        d + " u 1:($4==1?$2:1/0) w p pt 2 ps 2 lc rgb '#d62728' t " +
+        common::gnuplotQuoted("fell within " + common::formatExactG(study.acceptance.duration) +
+                              " s") + "\n";
   if (any_radius) {
-    gp += "set y2label 'spectral radius'\nset y2tics\nset ytics nomirror\nset y2range [0:*]\n";
-    plot += ", " + d + " u 1:5 axes x1y2 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius'";
+    gp += "set ylabel 'spectral radius ρ (1)'\n";
+    gp += common::spansDecades(radii) ? "set logscale y\nset yrange [*:*]\n"
+                                      : "set yrange [0:" + num(top) + "]\n";
+    gp += "plot " + d + " u 1:5 w lp pt 5 lc rgb '#2ca02c' t 'spectral radius'";
     if (any_interval)
-      plot += ", " + d + " u 1:5:6:7 axes x1y2 w yerrorbars pt 5 lc rgb '#2ca02c' t 'its interval'";
-    plot += ", 1 axes x1y2 w l dt 3 lc rgb '#2ca02c' t 'radius 1'";
+      gp += ", " + d + " u 1:5:6:7 w yerrorbars pt 5 lc rgb '#2ca02c' t 'its interval'";
+    gp += ", 1 w l lw 1.5 dt 2 lc rgb 'black' t 'ρ = 1 (stability boundary)'\nunset multiplot\n";
   }
-  return gp + plot + "\n";
+  common::Figure fig;
+  fig.stem = "library";
+  fig.data = libraryData(speeds);
+  fig.body = gp;
+  fig.width = 900;
+  fig.height = any_radius ? 800 : 480;
+  return fig;
+}
+
+std::string libraryGainsData(const Study& study, const std::vector<SpeedOutcome>& speeds) {
+  std::vector<const SpeedOutcome*> order;
+  for (const auto& s : speeds) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const SpeedOutcome* a, const SpeedOutcome* b) { return a->speed < b->speed; });
+  std::ostringstream dat;
+  dat.precision(10);
+  dat << "# desired_speed";
+  for (const auto& p : study.parameters) dat << " " << p.key;
+  dat << "\n";
+  for (const SpeedOutcome* s : order) {
+    dat << s->speed;
+    for (std::size_t i = 0; i < study.parameters.size(); ++i)
+      dat << " " << (i < s->best_values.size() ? s->best_values[i] : NAN);
+    dat << "\n";
+  }
+  return dat.str();
+}
+
+common::Figure libraryGainsFigure(const Study& study, const std::vector<SpeedOutcome>& speeds) {
+  const int n = static_cast<int>(study.parameters.size());
+  const int cols = n <= 3 ? 1 : 2;
+  const int rows = (n + cols - 1) / cols;
+  std::ostringstream gp;
+  gp << "set encoding utf8\nset termoption noenhanced\n"
+     << "set multiplot layout " << rows << "," << cols << " title "
+     << common::gnuplotQuoted("Gait library " + study.name + ": tuned parameters against speed")
+     << "\nset grid\nset key outside below horizontal\nset xlabel 'desired speed ẋ_d (m/s)'\n"
+     << "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
+  for (int i = 0; i < n; ++i) {
+    const TunedParameter& p = study.parameters[static_cast<std::size_t>(i)];
+    const controller::FsmParamField* field = controller::findFsmParamField(p.key);
+    const std::string unit = field != nullptr && std::string(field->unit) != "-"
+                                 ? std::string(" (") + field->unit + ")"
+                                 : std::string();
+    gp << "set ylabel " << common::gnuplotQuoted(p.key + unit) << "\n"
+       << (p.log_scale ? "set logscale y\n" : "unset logscale y\n")
+       << "plot 'library_gains.dat' u 1:" << i + 2 << " w lp pt 7 lw 2 lc rgb '#1f77b4' t "
+       << common::gnuplotQuoted(p.key) << ", " << num(p.lower) << " w l dt 2 lc rgb '#7f7f7f' t "
+       << "'search bounds', " << num(p.upper) << " w l dt 2 lc rgb '#7f7f7f' notitle\n";
+  }
+  gp << "unset multiplot\n";
+  common::Figure fig;
+  fig.stem = "library_gains";
+  fig.data = libraryGainsData(study, speeds);
+  fig.body = n > 0 ? gp.str() : "";
+  fig.width = cols == 1 ? 800 : 1200;
+  fig.height = 120 + 300 * rows;
+  return fig;
 }
 
 }  // namespace hoptune::optimize

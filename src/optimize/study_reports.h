@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// The reports of a study run, as text: history.csv, the convergence plot's
-/// data and gnuplot script, summary.json, comparison.md, and a gait
-/// library's library.md, its data and plot script. Pure functions: each
+/// The reports of a study run, as text: history.csv, the convergence
+/// figure and its data, summary.json, comparison.md, and a gait library's
+/// library.md with its figures (library, library_gains) and their data. Pure functions: each
 /// takes the results and returns what the file holds; the runner
 /// (study_runner.h) writes them.
 
@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/gnuplot.h"
 #include "controller/fsm_params.h"
 #include "optimize/study.h"
 #include "optimize/study_acceptance.h"
@@ -28,10 +29,12 @@ std::string historyCsv(const Study& study, const std::vector<EvaluationRecord>& 
 /// convergence.dat: per evaluation its number, penalized cost, the best so
 /// far and whether it failed.
 std::string convergenceData(const std::vector<EvaluationRecord>& history);
-/// The gnuplot script that plots `data_path` (convergenceData) into
-/// `png_path` under `title`.
-std::string convergencePlotScript(const std::string& data_path, const std::string& png_path,
-                                  const std::string& title);
+/// The convergence figure (common/gnuplot.h, stem `convergence`, data
+/// convergenceData): every candidate, the failed ones marked, and the best so
+/// far against the evaluation, under `title`; a log cost axis when the
+/// costs span more than a decade and are all positive, else a linear one.
+common::Figure convergenceFigure(const std::vector<EvaluationRecord>& history,
+                                 const std::string& title);
 
 /// The search's part of a speed's summary.json: the study, the speed, the
 /// algorithm and its budget, and the best and start evaluations of `search`,
@@ -57,9 +60,21 @@ std::string libraryMarkdown(const Study& study, const std::vector<SpeedOutcome>&
 /// RMS error, whether it fell, and the radius with its interval (NaN where
 /// there is none).
 std::string libraryData(const std::vector<SpeedOutcome>& speeds);
-/// The gnuplot script that plots `data_path` (libraryData) into `png_path`;
-/// its key names the study's acceptance duration ("fell within 20 s").
-std::string libraryPlotScript(const Study& study, const std::vector<SpeedOutcome>& speeds,
-                              const std::string& data_path, const std::string& png_path);
+/// The library figure (stem `library`, data libraryData), two panels over
+/// the desired speed: the achieved mean speed with its per-hop RMS error
+/// as bars against the line achieved = desired, falls marked (the key names
+/// the acceptance duration, "fell within 20 s"); and, when some speed has a
+/// period-one cycle, the spectral radius (with its interval, when recorded)
+/// against the line ρ = 1, which the y range always shows inside the frame
+/// (to 1.2 at least, or a log axis when the radii span more than two decades).
+common::Figure libraryFigure(const Study& study, const std::vector<SpeedOutcome>& speeds);
+/// library_gains.dat: per speed in ascending order, the desired speed and
+/// the best value of each tuned parameter in the study's order (a comment
+/// line names the columns).
+std::string libraryGainsData(const Study& study, const std::vector<SpeedOutcome>& speeds);
+/// The library's gains against speed (stem `library_gains`): one panel per
+/// tuned parameter, its best value against ẋ_d with the search bounds as
+/// dashed lines, the y axis labelled with the key and its unit.
+common::Figure libraryGainsFigure(const Study& study, const std::vector<SpeedOutcome>& speeds);
 
 }  // namespace hoptune::optimize

@@ -132,12 +132,12 @@ controller::FsmParams previousBest(const Study& study, const std::string& dir, c
   return p;
 }
 
-/// Writes `script` to `script_path` and runs gnuplot on it; says on stderr
-/// why `what` was not drawn if it fails.
-void plot(const std::string& script, const std::string& script_path, const char* what) {
-  std::string err;
-  if (!common::runGnuplotScript(script, script_path, &err))
-    std::fprintf(stderr, "study: %s: %s\n", what, err.c_str());
+/// Draws `figure` into `dir` (PNG and SVG beside its .gp and .dat); says on
+/// stderr why it was not drawn if it fails.
+void plot(const common::Figure& figure, const std::string& dir) {
+  if (figure.body.empty()) return;  // nothing to draw (a library without tuned keys)
+  const std::string err = common::writeFigure(figure, dir);
+  if (!err.empty()) std::fprintf(stderr, "study: %s plot: %s\n", figure.stem.c_str(), err.c_str());
 }
 
 /// Report-only: refuses, before anything is written, a study that searches
@@ -253,9 +253,8 @@ SearchedSpeed searchAndRecord(const StudyRun& run, double speed,
   common::writeFileAtomic(dir + "/history.csv",
                           historyCsv(study, search.history, search.constraint_names));
   common::writeFileAtomic(dir + "/convergence.dat", convergenceData(search.history));
-  plot(convergencePlotScript(dir + "/convergence.dat", dir + "/convergence.png",
-                             speedLabel(study, speed) + ": " + study.algorithm.name),
-       dir + "/convergence.gp", "convergence plot");
+  plot(convergenceFigure(search.history, speedLabel(study, speed) + ": " + study.algorithm.name),
+       dir);
   so.summary = searchSummary(study, speed, search, out.best_params);
   run_info["speeds"].push_back(
       {{"speed", speed},
@@ -304,13 +303,14 @@ SpeedOutcome reportSpeed(const StudyRun& run, double speed, SearchedSpeed search
   return std::move(so);
 }
 
-/// Writes a gait library's library.md, library.dat and library.png.
+/// Writes a gait library's library.md and its figures library and
+/// library_gains (each .dat, .gp, .png, .svg).
 void writeLibrary(const Study& study, const std::vector<SpeedOutcome>& speeds,
                   const std::string& out) {
   common::writeFileAtomic(out + "/library.md", libraryMarkdown(study, speeds));
   common::writeFileAtomic(out + "/library.dat", libraryData(speeds));
-  plot(libraryPlotScript(study, speeds, out + "/library.dat", out + "/library.png"),
-       out + "/library.gp", "library plot");
+  plot(libraryFigure(study, speeds), out);
+  plot(libraryGainsFigure(study, speeds), out);
 }
 
 }  // namespace

@@ -75,6 +75,7 @@ void runTrajectory(ReturnMap& map, const ::Eigen::VectorXd& fixed_point,
     const auto [state, modal] = norms((x - fixed_point).cwiseProduct(inv_scale));
     tr.deviation.push_back(state);
     tr.modal_deviation.push_back(modal);
+    tr.points.push_back(x);
     return modal;
   };
   record(x0);

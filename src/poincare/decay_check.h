@@ -55,6 +55,9 @@ struct DecayTrajectory {
   std::string failure;                  ///< A map failure or "no stride above the floor".
   std::vector<double> deviation;        ///< Scaled state norm d_k, k = 0 … (all recorded).
   std::vector<double> modal_deviation;  ///< Modal norm, same strides.
+  /// The iterates x_k themselves [units of x], same strides: the points of
+  /// the return map x_k → x_{k+1} that the report plots.
+  std::vector<::Eigen::VectorXd> points;
   int strides_used = 0;                 ///< K: strides between floor and ceiling.
   double measured = 0;                  ///< (modal d_K / d_0)^(1/K).
   double measured_state_norm = 0;       ///< (state d_K / d_0)^(1/K).

@@ -1,5 +1,6 @@
 #include "sim/run_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -171,8 +172,9 @@ nlohmann::json writeRunOutputs(const std::string& dir, const RunResult& result,
 }
 
 void removeRunPlots(const std::string& dir) {
-  for (const char* name : {"states.png", "hydraulics.png", "stick_figures.png"})
-    std::remove((dir + "/" + name).c_str());
+  for (const std::string& stem : runFigureStems()) common::removeFigure(dir, stem);
+  common::removeFigure(dir, "stick_figures");
+  std::remove((dir + "/plots.gp").c_str());  // the single script of older versions
 }
 
 void removeRunAnimation(const std::string& dir) {
@@ -192,117 +194,303 @@ bool writeRunAnimation(const std::string& dir, const KenkenModel& model,
   return writeAnimationGif(dir + "/animation.gif", frames, info, error);
 }
 
-bool writeRunPlots(const std::string& dir, const std::string& title, std::string* error) {
-  // Layout of the paper's Fig. 21: one column of states against time.
-  std::ostringstream gp;
-  gp << "set datafile separator ','\n"
-     << "set terminal pngcairo size 900,1500 font 'Sans,9' noenhanced\n"
-     << "set output " << common::gnuplotQuoted(dir + "/states.png") << "\n"
-     << "set multiplot layout 9,1 title " << common::gnuplotQuoted(title) << "\n"
-     << "set lmargin 12; set rmargin 3; set tmargin 0.5; set bmargin 1.5\n"
-     << "set grid; set key right top horizontal\n"
-     << "f = " << common::gnuplotQuoted(dir + "/timeseries.csv") << "\n"
-     << "plot f using 't':'x' with lines lw 1.5 title 'x [m]'\n"
-     << "plot f using 't':'xd' with lines lw 1.5 title 'XD [m/s]'\n"
-     << "plot f using 't':'z' with lines lw 1.5 title 'z [m]'\n"
-     << "plot f using 't':'zd' with lines lw 1.5 title 'ZD [m/s]'\n"
-     << "plot f using 't':(column('phi')*180/pi) with lines lw 1.5 title 'phi [deg]'\n"
-     << "plot f using 't':'r' with lines lw 1.5 title 'r [m]', "
-        "f using 't':'r_ideal' with lines dt 2 title 'r if q3=q2'\n"
-     << "plot f using 't':(column('theta')*180/pi) with lines lw 1.5 title 'theta [deg]', "
-        "f using 't':(column('theta_ideal')*180/pi) with lines dt 2 title 'theta if q3=q2'\n"
-     << "set yrange [-0.2:1.2]\n"
-     << "plot f using 't':'foot_switch' with steps lw 1.5 title 'foot SW'\n"
-     << "set autoscale y; set xlabel 't [s]'\n"
-     << "plot f using 't':(column('i1')*1000) with steps lw 1.5 title 'i1 [mA]', "
-        "f using 't':(column('i2')*1000) with steps lw 1.5 title 'i2 [mA]'\n"
-     << "unset multiplot\n"
-     << "set terminal pngcairo size 900,900 font 'Sans,9' noenhanced\n"
-     << "set output " << common::gnuplotQuoted(dir + "/hydraulics.png") << "\n"
-     << "unset xlabel\n"
-     << "set multiplot layout 4,1 title " << common::gnuplotQuoted(title + ": actuators") << "\n"
-     << "plot f using 't':(column('hip_P1')/1e6) with lines title 'hip P1 [MPa]', "
-        "f using 't':(column('hip_P2')/1e6) with lines title 'hip P2 [MPa]', "
-        "f using 't':(column('knee_P1')/1e6) with lines title 'knee P1 [MPa]', "
-        "f using 't':(column('knee_P2')/1e6) with lines title 'knee P2 [MPa]'\n"
-     << "plot f using 't':'hip_force' with lines title 'hip F [N]', "
-        "f using 't':'knee_force' with lines title 'knee F [N]'\n"
-     << "plot f using 't':'grf_z' with lines title 'GRF z [N]', "
-        "f using 't':'grf_x' with lines title 'GRF x [N]'\n"
-     << "set xlabel 't [s]'\n"
-     << "plot f using 't':(column('hip_supply_energy')+column('knee_supply_energy')) "
-        "with lines title 'supply energy [J]', f using 't':'mechanical_energy' with lines "
-        "title 'mechanical energy [J]'\n"
-     << "unset multiplot\n";
-  return common::runGnuplotScript(gp.str(), dir + "/plots.gp", error);
+std::vector<std::pair<double, double>> stanceIntervals(const std::vector<Sample>& samples) {
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const bool on = samples[k].foot_switch;
+    const bool was = k > 0 && samples[k - 1].foot_switch;
+    if (on && !was) out.push_back({samples[k].t, samples[k].t});
+    if (on) out.back().second = samples[k].t;
+  }
+  return out;
 }
 
-bool writeStickFigures(const std::string& png_path, const ModelParams& params,
+const std::vector<std::string>& runFigureStems() {
+  static const std::vector<std::string> kStems = {"states", "hydraulics", "speed_per_hop",
+                                                  "phase_portrait"};
+  return kStems;
+}
+
+namespace {
+
+/// A number for a gnuplot script (shortest round trip).
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+/// The start of a time-series panel column: CSV input, UTF-8 labels taken
+/// literally, a shared time axis labelled with its unit on every panel, the
+/// key outside on the right (clear of the traces), and the stance phases of
+/// `stances` as grey bands behind the data.
+std::string timePanelsPreamble(const std::vector<Sample>& samples,
+                               const std::vector<std::pair<double, double>>& stances,
+                               int rows, const std::string& title) {
+  std::ostringstream gp;
+  gp << "set datafile separator ','\nset encoding utf8\nset termoption noenhanced\n"
+     << "f = 'timeseries.csv'\n"
+     << "set multiplot layout " << rows << ",1 title " << common::gnuplotQuoted(title) << "\n"
+     << "set lmargin 12; set rmargin 30; set tmargin 0.8; set bmargin 3\n"
+     << "set grid\nset key outside right top vertical Left reverse width -2\n"
+     << "set xlabel 'time t (s)' offset 0,0.5\n";
+  if (!samples.empty()) gp << "set xrange [" << num(samples.front().t) << ":" << num(samples.back().t) << "]\n";
+  int id = 1;
+  for (const auto& [t0, t1] : stances)
+    gp << "set object " << id++ << " rect from " << num(t0) << ", graph 0 to " << num(t1)
+       << ", graph 1 behind fillcolor rgb '#e6e6e6' fillstyle solid 1.0 noborder\n";
+  return gp.str();
+}
+
+/// The key entry that explains the stance shading.
+const char* const kStanceKey = "keyentry w boxes fillcolor rgb '#e6e6e6' fillstyle solid 1.0 "
+                               "noborder t 'stance (foot switch on)'";
+
+std::string desiredSpeedLine(double desired) {
+  return std::isfinite(desired) ? ", " + num(desired) +
+                                      " w l lw 1.5 dt 2 lc rgb 'black' t " +
+                                      common::gnuplotQuoted("desired ẋ_d = " + num(desired) + " m/s")
+                                : std::string();
+}
+
+common::Figure statesFigure(const RunResult& r, const RunPlotInfo& info,
+                            const std::vector<std::pair<double, double>>& stances) {
+  // Layout of the paper's Fig. 21: one column of states against time.
+  std::ostringstream gp;
+  gp << timePanelsPreamble(r.samples, stances, 9, info.title)
+     << "set ylabel 'x (m)'\nplot f u 't':'x' w l lw 1.5 t 'hip x', " << kStanceKey << "\n"
+     << "set ylabel 'ẋ (m/s)'\nplot f u 't':'xd' w l lw 1.5 t 'hip ẋ'"
+     << desiredSpeedLine(info.desired_speed) << "\n"
+     << "set ylabel 'z (m)'\nplot f u 't':'z' w l lw 1.5 t 'hip z'\n"
+     << "set ylabel 'ż (m/s)'\nplot f u 't':'zd' w l lw 1.5 t 'hip ż'\n"
+     << "set ylabel 'φ (deg)'\nplot f u 't':(column('phi')*180/pi) w l lw 1.5 t 'body pitch φ'\n"
+     << "set ylabel 'r (m)'\nplot f u 't':'r' w l lw 1.5 t 'leg length r', "
+        "f u 't':'r_ideal' w l dt 2 t 'r if q3 = q2'\n"
+     << "set ylabel 'θ (deg)'\nplot f u 't':(column('theta')*180/pi) w l lw 1.5 t 'leg angle θ', "
+        "f u 't':(column('theta_ideal')*180/pi) w l dt 2 t 'θ if q3 = q2'\n"
+     << "set ylabel 'foot switch'\nset yrange [-0.2:1.2]\nset ytics ('off' 0, 'on' 1)\n"
+        "plot f u 't':'foot_switch' w steps lw 1.5 t 'foot switch'\n"
+     << "set autoscale y\nset ytics autofreq\nset ylabel 'i (mA)'\n"
+        "plot f u 't':(column('i1')*1000) w steps lw 1.5 t 'hip valve i1', "
+        "f u 't':(column('i2')*1000) w steps lw 1.5 t 'knee valve i2'\n"
+     << "unset multiplot\n";
+  common::Figure fig;
+  fig.stem = "states";
+  fig.body = gp.str();
+  fig.width = 1000;
+  fig.height = 1700;
+  fig.font_size = 9;
+  return fig;
+}
+
+common::Figure hydraulicsFigure(const RunResult& r, const RunPlotInfo& info,
+                                const std::vector<std::pair<double, double>>& stances) {
+  std::ostringstream gp;
+  gp << timePanelsPreamble(r.samples, stances, 4, info.title + ": actuators")
+     << "set ylabel 'pressure (MPa)'\n"
+        "plot f u 't':(column('hip_P1')/1e6) w l t 'hip P1', "
+        "f u 't':(column('hip_P2')/1e6) w l t 'hip P2', "
+        "f u 't':(column('knee_P1')/1e6) w l t 'knee P1', "
+        "f u 't':(column('knee_P2')/1e6) w l t 'knee P2', " << kStanceKey << "\n"
+     << "set ylabel 'force (N)'\n"
+        "plot f u 't':'hip_force' w l t 'hip actuator', f u 't':'knee_force' w l t 'knee actuator'\n"
+     << "set ylabel 'ground force (N)'\n"
+        "plot f u 't':'grf_z' w l t 'vertical', f u 't':'grf_x' w l t 'horizontal'\n"
+     << "set ylabel 'energy (J)'\n"
+        "plot f u 't':(column('hip_supply_energy')+column('knee_supply_energy')) w l "
+        "t 'supply energy', f u 't':'mechanical_energy' w l t 'mechanical energy'\n"
+     << "unset multiplot\n";
+  common::Figure fig;
+  fig.stem = "hydraulics";
+  fig.body = gp.str();
+  fig.width = 1000;
+  fig.height = 1000;
+  fig.font_size = 9;
+  return fig;
+}
+
+common::Figure speedPerHopFigure(const RunResult& r, const RunPlotInfo& info) {
+  std::ostringstream dat;
+  dat.precision(10);
+  dat << "# hop touchdown_s forward_speed_m/s period_s apex_height_m\n";
+  int n = 0;
+  for (const HopRecord& h : r.summary.hops)
+    if (std::isfinite(h.forward_speed))
+      dat << ++n << " " << h.touchdown << " " << h.forward_speed << " " << h.period() << " "
+          << h.apex_height << "\n";
+  common::Figure fig;
+  fig.stem = "speed_per_hop";
+  if (n == 0) return fig;  // no complete hop: no figure (empty body)
+  fig.data = dat.str();
+  fig.body = "set encoding utf8\nset termoption noenhanced\nset title " +
+             common::gnuplotQuoted(info.title + ": forward speed per hop") +
+             "\nset grid\nset key outside right top vertical Left reverse\n"
+             "set xlabel 'hop'\nset ylabel 'forward speed (m/s)'\n"
+             "set xrange [0.5:" + num(n + 0.5) + "]\n" + (n <= 20 ? "set xtics 1\n" : "") +
+             "plot 'speed_per_hop.dat' u 1:3 w lp pt 7 ps 0.8 lw 1.5 lc rgb '#1f77b4' "
+             "t 'hop travel / hop period'" + desiredSpeedLine(info.desired_speed) + "\n";
+  fig.width = 800;
+  fig.height = 420;
+  return fig;
+}
+
+common::Figure phasePortraitFigure(const RunResult& r, const RunPlotInfo& info) {
+  const std::string last = std::to_string(r.samples.empty() ? 0 : r.samples.size() - 1);
+  common::Figure fig;
+  fig.stem = "phase_portrait";
+  fig.body =
+      "set datafile separator ','\nset encoding utf8\nset termoption noenhanced\n"
+      "f = 'timeseries.csv'\nset title " +
+      common::gnuplotQuoted(info.title + ": body pitch phase portrait") +
+      "\nset grid\nset key outside right top vertical Left reverse\n"
+      "set xlabel 'body pitch φ (deg)'\nset ylabel 'pitch rate φ̇ (deg/s)'\n"
+      "d(c) = column(c)*180/pi\n"
+      "plot f u (d('phi')):(column('foot_switch') > 0.5 ? 1/0 : d('phid')) w l lw 1.2 "
+      "lc rgb '#1f77b4' t 'flight', "
+      "f u (d('phi')):(column('foot_switch') > 0.5 ? d('phid') : 1/0) w l lw 1.2 "
+      "lc rgb '#d62728' t 'stance', "
+      "f every ::0::0 u (d('phi')):(d('phid')) w p pt 7 ps 1.5 lc rgb 'black' t 'start', "
+      "f every ::" + last + "::" + last +
+      " u (d('phi')):(d('phid')) w p pt 6 ps 1.5 lw 2 lc rgb 'black' t 'end'\n";
+  fig.width = 760;
+  fig.height = 560;
+  return fig;
+}
+
+}  // namespace
+
+std::vector<common::Figure> runFigures(const RunResult& result, const RunPlotInfo& info) {
+  const auto stances = stanceIntervals(result.samples);
+  std::vector<common::Figure> out = {statesFigure(result, info, stances),
+                                     hydraulicsFigure(result, info, stances)};
+  common::Figure hops = speedPerHopFigure(result, info);
+  if (!hops.body.empty()) out.push_back(hops);
+  out.push_back(phasePortraitFigure(result, info));
+  return out;
+}
+
+bool writeRunPlots(const std::string& dir, const RunResult& result, const RunPlotInfo& info,
+                   std::string* error) {
+  std::string why;
+  for (const common::Figure& f : runFigures(result, info)) {
+    const std::string e = common::writeFigure(f, dir);
+    if (!e.empty()) why += (why.empty() ? "" : "; ") + f.stem + ": " + e;
+  }
+  if (!why.empty() && error) *error = why;
+  return why.empty();
+}
+
+namespace {
+
+/// The sample nearest to time `t` (samples in time order, not empty).
+const Sample& nearestSample(const std::vector<Sample>& samples, double t) {
+  std::size_t k = 0;
+  while (k + 1 < samples.size() && samples[k + 1].t <= t) ++k;
+  if (k + 1 < samples.size() && samples[k + 1].t - t < t - samples[k].t) ++k;
+  return samples[k];
+}
+
+/// Snapshot `i` of `n`'s colour as a gnuplot integer RGB: from light to
+/// dark blue, so that time reads from pale to dark.
+long snapshotColour(int i, int n) {
+  const double a = n > 1 ? static_cast<double>(i) / (n - 1) : 1.0;
+  auto mix = [a](int from, int to) { return static_cast<long>(std::lround(from + a * (to - from))); };
+  return (mix(0x9e, 0x08) << 16) | (mix(0xca, 0x30) << 8) | mix(0xe1, 0x6b);
+}
+
+}  // namespace
+
+common::Figure stickFigure(const KenkenModel& model, const std::vector<Sample>& samples,
+                           const std::vector<double>& times, const std::string& title) {
+  if (samples.empty() || times.empty())
+    throw std::invalid_argument("a stick-figure strip needs samples and snapshot times");
+  // One index per kind of mark, one block per snapshot (blank line between
+  // blocks, two between indexes), all in the world frame W.
+  std::ostringstream body, leg, spring, force, labels;
+  for (auto* os : {&body, &leg, &spring, &force, &labels}) os->precision(6);
+  double x_lo = INFINITY, x_hi = -INFINITY, z_hi = 0.5;
+  int arrows = 0;
+  const int n = static_cast<int>(times.size());
+  for (int i = 0; i < n; ++i) {
+    const Sample& s = nearestSample(samples, times[static_cast<std::size_t>(i)]);
+    const LinkPoints p = model.linkPoints(s.q);
+    for (const SimTK::Vec2& v : {p.p_WTail, p.p_WNose, p.p_WH, p.p_WK, p.p_WA, p.p_WT, p.p_WHeel}) {
+      x_lo = std::min(x_lo, v[0]);
+      x_hi = std::max(x_hi, v[0]);
+      z_hi = std::max(z_hi, v[1]);
+    }
+    const long c = snapshotColour(i, n);
+    auto row = [](std::ostringstream& os, const SimTK::Vec2& v, long colour) {
+      os << v[0] << " " << v[1] << " " << colour << "\n";
+    };
+    body << "# t = " << s.t << "\n";
+    row(body, p.p_WTail, c);
+    row(body, p.p_WNose, c);
+    body << "\n";
+    // The leg as one polyline: hip, knee, ankle, toe, back to the ankle, heel.
+    for (const SimTK::Vec2& v : {p.p_WH, p.p_WK, p.p_WA, p.p_WT, p.p_WA, p.p_WHeel}) row(leg, v, c);
+    leg << "\n";
+    row(spring, p.p_WS, c);
+    row(spring, p.p_WHeel, c);
+    spring << "\n";
+    // Ground reaction force on the toe, 1 mm per 4 N.
+    if (std::hypot(s.grf_x, s.grf_z) > 1.0) {
+      force << p.p_WT[0] << " " << p.p_WT[1] << " " << s.grf_x / 4000.0 << " " << s.grf_z / 4000.0
+            << "\n\n";
+      ++arrows;
+    }
+    char label[48];
+    std::snprintf(label, sizeof label, "t = %.2f s", s.t);
+    // A data file's string column is double-quoted (the label holds none).
+    labels << p.p_WH[0] << " " << std::max(p.p_WTail[1], p.p_WNose[1]) + 0.06 << " \"" << label
+           << "\"\n";
+  }
+  if (arrows == 0) force << "NaN NaN 0 0\n";
+  common::Figure fig;
+  fig.stem = "stick_figures";
+  fig.data = body.str() + "\n\n" + leg.str() + "\n\n" + spring.str() + "\n\n" + force.str() +
+             "\n\n" + labels.str();
+  const double margin = 0.15;
+  x_lo -= margin;
+  x_hi += margin;
+  const double z_lo = -0.06;
+  z_hi += 0.12;
+  std::ostringstream gp;
+  const std::string d = "'stick_figures.dat'";
+  gp << "set encoding utf8\nset termoption noenhanced\n"
+     << "set title " << common::gnuplotQuoted(title + " (world frame; later snapshots darker)") << "\n"
+     << "set size ratio -1\nset xrange [" << num(x_lo) << ":" << num(x_hi) << "]\nset yrange ["
+     << num(z_lo) << ":" << num(z_hi) << "]\n"
+     << "set xlabel 'x (m)'\nset ylabel 'z (m)'\nset grid\n"
+     << "set key outside below horizontal Left reverse\n"
+     << "set object 1 rect from graph 0, first " << num(z_lo) << " to graph 1, first 0 behind "
+        "fillcolor rgb '#d9d9d9' fillstyle solid 1.0 noborder\n"
+     << "plot 0 w l lw 1.5 lc rgb 'black' t 'ground z = 0', "
+     << d << " index 0 u 1:2:3 w l lw 4 lc rgb variable t 'body', "
+     << d << " index 1 u 1:2:3 w lp lw 3 pt 7 ps 0.6 lc rgb variable "
+        "t 'leg (dots: hip, knee, ankle, toe, heel)', "
+     << d << " index 2 u 1:2 w l lw 1.5 dt 2 lc rgb '#d62728' t 'leg spring', ";
+  if (arrows > 0)
+    gp << d << " index 3 u 1:2:3:4 w vectors head filled size 0.02,20 lw 2 lc rgb '#2ca02c' "
+              "t 'ground reaction force (1 mm per 4 N)', ";
+  gp << d << " index 4 u 1:2:3 w labels font ',8' notitle\n";
+  fig.body = gp.str();
+  const double aspect = (x_hi - x_lo) / (z_hi - z_lo);
+  fig.height = 520;
+  fig.width = static_cast<int>(std::clamp(140 + 400 * aspect, 520.0, 3000.0));
+  return fig;
+}
+
+bool writeStickFigures(const std::string& dir, const KenkenModel& model,
                        const std::vector<Sample>& samples, const std::vector<double>& times,
                        const std::string& title, std::string* error) {
   if (samples.empty() || times.empty()) {
     if (error) *error = "no samples or no snapshot times";
     return false;
   }
-  const auto& leg = params.leg;
-  const auto& body = params.body;
-  std::ostringstream data;      // one block of polylines per snapshot
-  std::ostringstream plots;
-  data.precision(6);
-  int panel = 0;
-  for (double t : times) {
-    // Nearest sample (samples are in time order).
-    size_t k = 0;
-    while (k + 1 < samples.size() && samples[k + 1].t <= t) ++k;
-    if (k + 1 < samples.size() && samples[k + 1].t - t < t - samples[k].t) ++k;
-    const Sample& s = samples[k];
-    // Absolute link angles measured counter-clockwise from −z (conventions.md).
-    auto dir = [](double a) { return std::pair<double, double>{std::sin(a), -std::cos(a)}; };
-    const double a1 = s.q.phi - s.q.q1, a2 = a1 + s.q.q2, a3 = a2 - s.q.q3;
-    const double hx = s.q.x, hz = s.q.z;
-    const double cx = std::cos(s.q.phi), cz = std::sin(s.q.phi);
-    auto [d1x, d1z] = dir(a1);
-    auto [d2x, d2z] = dir(a2);
-    auto [d3x, d3z] = dir(a3);
-    const double kx = hx + leg.thigh.length * d1x, kz = hz + leg.thigh.length * d1z;
-    const double ax = kx + leg.shank.length * d2x, az = kz + leg.shank.length * d2z;
-    const double tx = ax + leg.foot.length * d3x, tz = az + leg.foot.length * d3z;
-    const double ex = ax - leg.spring_lever * d3x, ez = az - leg.spring_lever * d3z;
-    const double sx = kx - leg.spring_lever * d1x, sz = kz - leg.spring_lever * d1z;
-    const double tail = body.tail_x, nose = body.tail_x + body.length;
-    data << "# t = " << s.t << "\n";
-    data << hx + tail * cx << " " << hz + tail * cz << "\n"
-         << hx + nose * cx << " " << hz + nose * cz << "\n\n";  // body
-    data << hx << " " << hz << "\n" << kx << " " << kz << "\n" << ax << " " << az << "\n"
-         << tx << " " << tz << "\n" << ax << " " << az << "\n" << ex << " " << ez << "\n\n";
-    data << sx << " " << sz << "\n" << ex << " " << ez << "\n\n";  // spring
-    // Ground reaction force arrow, 1 mm per 4 N.
-    data << tx << " " << tz << "\n"
-         << tx + s.grf_x / 4000.0 << " " << tz + s.grf_z / 4000.0 << "\n\n\n";
-    char label[64];
-    std::snprintf(label, sizeof label, "t = %.2f s", s.t);
-    plots << "set title " << common::gnuplotQuoted(label) << "\n"
-          << "set xrange [" << hx - 0.45 << ":" << hx + 0.75 << "]\n"
-          << "plot f index " << panel << " every :::0::0 w l lw 4 lc rgb '#444444' notitle, "
-          << "f index " << panel << " every :::1::1 w lp lw 3 pt 7 ps 0.6 lc rgb '#1f77b4' notitle, "
-          << "f index " << panel << " every :::2::2 w l lw 1.5 dt 2 lc rgb '#d62728' notitle, "
-          << "f index " << panel << " every :::3::3 w l lw 2 lc rgb '#2ca02c' notitle, "
-          << "0 w l lc rgb 'black' notitle\n";
-    ++panel;
-  }
-  const std::string data_path = png_path + ".dat";
-  common::writeFileAtomic(data_path, data.str());
-  std::ostringstream gp;
-  gp << "set terminal pngcairo size " << 260 * panel << ",420 font 'Sans,9' noenhanced\n"
-     << "set output " << common::gnuplotQuoted(png_path) << "\n"
-     << "set multiplot layout 1," << panel << " title " << common::gnuplotQuoted(title) << "\n"
-     << "set size ratio -1; unset key; set yrange [-0.05:0.95]; set xtics 0.3; set ytics 0.3\n"
-     << "f = " << common::gnuplotQuoted(data_path) << "\n"
-     << plots.str() << "unset multiplot\n";
-  const bool ok = common::runGnuplotScript(gp.str(), png_path + ".gp", error);
-  std::remove(data_path.c_str());
-  std::remove((png_path + ".gp").c_str());
-  return ok;
+  const std::string why = common::writeFigure(stickFigure(model, samples, times, title), dir);
+  if (!why.empty() && error) *error = why;
+  return why.empty();
 }
 
 }  // namespace hoptune::sim

@@ -21,3 +21,6 @@ hoptune_add_test(common_yaml_reader_test
 hoptune_add_test(common_field_test
   SOURCES field_test.cc
   LIBS hoptune_common)
+hoptune_add_test(common_gnuplot_test
+  SOURCES gnuplot_test.cc
+  LIBS hoptune_common)

@@ -1,6 +1,6 @@
 // Tests of study_reports.h on hand-made results (no simulation): history.csv
 // and convergence.dat, and a gait library's library.md, library.dat and
-// plot script: rows in ascending speed whatever the tuning order, the reach
+// figures (library, library_gains): rows in ascending speed whatever the tuning order, the reach
 // stopping at the first fall, the fastest gait (the first tuned on a tie),
 // the second-cloud footnote, and the plot's key naming the study's
 // acceptance duration.
@@ -126,24 +126,102 @@ TEST(StudyReportsTest, ARadiusFromASecondCloudIsMarkedAndExplained) {
             std::string::npos)
       << md;
   EXPECT_NE(libraryData(speeds).find("1 0.95 0.125 0 0.8 0.61 0.97\n"), std::string::npos);
-  const std::string gp = libraryPlotScript(study, speeds, "lib.dat", "lib.png");
+  const std::string gp = libraryFigure(study, speeds).body;
   EXPECT_NE(gp.find("t 'spectral radius'"), std::string::npos) << gp;
   EXPECT_NE(gp.find("t 'its interval'"), std::string::npos) << gp;
 }
 
 TEST(StudyReportsTest, ThePlotKeyNamesTheAcceptanceDuration) {
   const std::vector<SpeedOutcome> speeds = {speedOutcome(0.5, 0.5, true, NAN)};
-  const std::string at_20 = libraryPlotScript(libraryStudy(), speeds, "lib.dat", "lib.png");
-  EXPECT_NE(at_20.find(" t 'fell within 20 s'"), std::string::npos) << at_20;
-  const std::string at_2_5 = libraryPlotScript(libraryStudy("acceptance: {duration: 2.5}\n"),
-                                               speeds, "lib.dat", "lib.png");
+  const common::Figure at_20 = libraryFigure(libraryStudy(), speeds);
+  EXPECT_NE(at_20.body.find(" t 'fell within 20 s'"), std::string::npos) << at_20.body;
+  const std::string at_2_5 =
+      libraryFigure(libraryStudy("acceptance: {duration: 2.5}\n"), speeds).body;
   EXPECT_NE(at_2_5.find(" t 'fell within 2.5 s'"), std::string::npos) << at_2_5;
-  // No gait with a cycle: no radius axis.
-  EXPECT_EQ(at_20.find("y2label"), std::string::npos) << at_20;
-  EXPECT_EQ(at_20.rfind("set terminal pngcairo size 800,480 font 'Sans,10'\nset output 'lib.png'\n",
-                        0),
-            0u)
-      << at_20;
+  // No gait with a cycle: no radius panel.
+  EXPECT_EQ(at_20.body.find("spectral radius"), std::string::npos) << at_20.body;
+  EXPECT_EQ(at_20.body.find("multiplot"), std::string::npos) << at_20.body;
+  EXPECT_EQ(at_20.stem, "library");
+  EXPECT_EQ(at_20.data, libraryData(speeds));
+}
+
+// Issue 21 item 5: library.png had two y-axes and its radius-1 line lay on
+// the border. The radius now has its own panel, no second axis, and a y
+// range that shows ρ = 1 inside the frame; keys sit outside the data.
+TEST(StudyReportsTest, TheRadiusHasItsOwnPanelWithTheLineOneInsideTheFrame) {
+  const std::vector<SpeedOutcome> speeds = {speedOutcome(0.5, 0.5, false, 0.5),
+                                            speedOutcome(1.0, 0.9, false, 0.95)};
+  const std::string gp = libraryFigure(libraryStudy(), speeds).body;
+  EXPECT_NE(gp.find("set multiplot layout 2,1"), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("y2"), std::string::npos) << "a second y axis: " << gp;
+  EXPECT_NE(gp.find("set yrange [0:1.2]"), std::string::npos) << gp;
+  EXPECT_NE(gp.find(", 1 w l"), std::string::npos) << "no line ρ = 1: " << gp;
+  EXPECT_NE(gp.find("set key outside"), std::string::npos) << gp;
+  // A radius above 1.2 raises the top past it; radii over decades go to a log axis.
+  const std::string high =
+      libraryFigure(libraryStudy(), {speedOutcome(0.5, 0.5, false, 0.5),
+                                     speedOutcome(1.0, 0.9, false, 2.0)})
+          .body;
+  EXPECT_NE(high.find("set yrange [0:2.2]"), std::string::npos) << high;
+  const std::string decades =
+      libraryFigure(libraryStudy(), {speedOutcome(0.5, 0.5, false, 0.8),
+                                     speedOutcome(1.0, 0.9, false, 2300.0)})
+          .body;
+  EXPECT_NE(decades.find("set logscale y"), std::string::npos) << decades;
+}
+
+// The library's gains against speed: one series (and one panel) per tuned
+// parameter, labelled with its key and unit, the bounds drawn, the data in
+// ascending speed whatever the tuning order.
+TEST(StudyReportsTest, LibraryGainsHaveOneSeriesPerTunedParameter) {
+  const Study study = parseStudy(
+      "name: gains-probe\n"
+      "parameters:\n"
+      "  k_f: {lower: 0.03, upper: 0.12}\n"
+      "  k_p: {lower: 0.01, upper: 0.5}\n"
+      "  phi_d: {lower: -0.1, upper: 0.1}\n"
+      "scenario: {speeds: [1.0, 0.5], duration: 1.2, window: 2}\n"
+      "algorithm: {name: neldermead, max_evaluations: 4}\n",
+      "gains.yaml", sourceResolver());
+  std::vector<SpeedOutcome> speeds = {speedOutcome(1.0, 0.9, false, NAN),
+                                      speedOutcome(0.5, 0.5, false, NAN)};
+  speeds[0].best_values = {0.1, 0.2, 0.05};
+  speeds[1].best_values = {0.05, 0.3, -0.02};
+  EXPECT_EQ(libraryGainsData(study, speeds),
+            "# desired_speed k_f k_p phi_d\n"
+            "0.5 0.05 0.3 -0.02\n"
+            "1 0.1 0.2 0.05\n");
+  const common::Figure fig = libraryGainsFigure(study, speeds);
+  EXPECT_EQ(fig.stem, "library_gains");
+  EXPECT_EQ(fig.data, libraryGainsData(study, speeds));
+  auto count = [&](const std::string& what) {
+    int n = 0;
+    for (auto p = fig.body.find(what); p != std::string::npos; p = fig.body.find(what, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("plot 'library_gains.dat'"), 3) << fig.body;
+  for (int column : {2, 3, 4})
+    EXPECT_NE(fig.body.find("'library_gains.dat' u 1:" + std::to_string(column) + " "),
+              std::string::npos)
+        << column;
+  EXPECT_NE(fig.body.find("set ylabel 'k_p (A/rad)'"), std::string::npos) << fig.body;
+  EXPECT_NE(fig.body.find("set ylabel 'phi_d (rad)'"), std::string::npos) << fig.body;
+  EXPECT_NE(fig.body.find("0.12 w l dt 2"), std::string::npos) << "no upper bound: " << fig.body;
+  EXPECT_EQ(count("set xlabel 'desired speed ẋ_d (m/s)'"), 1);
+  EXPECT_NE(libraryMarkdown(study, speeds).find("![tuned parameters against speed](library_gains.png)"),
+            std::string::npos);
+}
+
+// Convergence: a log cost axis only for costs over more than a decade.
+TEST(StudyReportsTest, ConvergenceUsesALogAxisOnlyOverDecades) {
+  EvaluationRecord a, b;
+  a.penalized = 2.0;
+  b.penalized = 1.5;
+  const common::Figure flat = convergenceFigure({a, b}, "flat");
+  EXPECT_EQ(flat.body.find("logscale"), std::string::npos) << flat.body;
+  EXPECT_EQ(flat.data, convergenceData({a, b}));
+  b.penalized = 0.05;
+  EXPECT_NE(convergenceFigure({a, b}, "steep").body.find("set logscale y"), std::string::npos);
 }
 
 }  // namespace

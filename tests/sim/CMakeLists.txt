@@ -69,3 +69,6 @@ hoptune_add_test(sim_state_file_test
 hoptune_add_test(sim_animation_test
   SOURCES animation_test.cc
   LIBS hoptune_sim)
+hoptune_add_test(sim_run_output_test
+  SOURCES run_output_test.cc
+  LIBS hoptune_sim)
