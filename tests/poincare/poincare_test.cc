@@ -4,10 +4,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -178,7 +183,7 @@ bool isPng(const std::string& path) {
   return in && std::string(head + 1, 3) == "PNG";
 }
 
-TEST(PlotTest, WritesMultiplierDecayAndBasinPngs) {
+TEST(PlotTest, WritesMultiplierDecayReturnMapAndBasinFigures) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   const Spiral spiral;
   MapPool pool(spiral.factory());
@@ -187,14 +192,24 @@ TEST(PlotTest, WritesMultiplierDecayAndBasinPngs) {
   char tmpl[] = "/tmp/hoptune_plot_test_XXXXXX";
   ASSERT_NE(mkdtemp(tmpl), nullptr);
   const std::string dir = std::string(tmpl) + "/with 'quote";
+  auto allFiles = [&](const std::string& stem) {
+    for (const char* ext : {".png", ".svg", ".gp", ".dat"})
+      EXPECT_TRUE(std::ifstream(dir + "/" + stem + ext).good()) << stem << ext;
+  };
   const PlotResult m = writeMultiplierPlot(r.floquet, dir);
   ASSERT_TRUE(m.ok) << m.message;
   EXPECT_TRUE(isPng(m.png));
-  EXPECT_TRUE(std::ifstream(dir + "/multipliers.gp").good());
-  EXPECT_TRUE(std::ifstream(dir + "/multipliers.dat").good());
+  allFiles("multipliers");
   const PlotResult d = writeDecayPlot(r.decay, dir);
   ASSERT_TRUE(d.ok) << d.message;
   EXPECT_TRUE(isPng(d.png));
+  allFiles("decay");
+  const PlotResult rm = writeReturnMapPlot(r.decay, r.fixed_point.x, 0, "a", "m", dir);
+  ASSERT_TRUE(rm.ok) << rm.message;
+  allFiles("return_map");
+  const PlotResult sw = writeSweepPlot({0.0, 0.5, 1.0}, {0.8, 6.0, 2300.0}, {true, true, false}, dir);
+  ASSERT_TRUE(sw.ok) << sw.message;
+  allFiles("sweep");
 
   MapPool square(squareFactory());
   BasinOptions options;
@@ -203,9 +218,125 @@ TEST(PlotTest, WritesMultiplierDecayAndBasinPngs) {
   const PlotResult b = writeBasinPlot(t, dir);
   ASSERT_TRUE(b.ok) << b.message;
   EXPECT_TRUE(isPng(b.png));
+  allFiles("basin");
   writeBasinCsv(t, dir + "/basin.csv");
   EXPECT_TRUE(std::ifstream(dir + "/basin.csv").good());
   std::system(("rm -rf '" + std::string(tmpl) + "'").c_str());
+}
+
+/// The rows of index `index` of a gnuplot .dat (indexes separated by two
+/// blank lines; comment lines skipped).
+std::vector<std::pair<double, double>> indexRows(const std::string& dat, int index) {
+  std::istringstream in(dat);
+  std::string line;
+  int blanks = 0, current = 0;
+  std::vector<std::pair<double, double>> out;
+  while (std::getline(in, line)) {
+    if (line.empty()) {
+      ++blanks;
+      continue;
+    }
+    if (blanks >= 2) ++current;
+    blanks = 0;
+    if (line[0] == '#' || current != index) continue;
+    std::istringstream row(line);
+    double a, b;
+    row >> a >> b;
+    out.push_back({a, b});
+  }
+  return out;
+}
+
+// A real dominant multiplier 0.6 on the diagonal map x ↦ x* + diag(0.6, 0.3)
+// (x − x*): the decay check's iterates of the return map lie on the line of
+// slope 0.6 through x*, and the figure's data holds that line, the identity
+// line across the data's range and the fixed point on it.
+TEST(PlotTest, ReturnMapDataHoldsTheIdentityLineTheIteratesAndTheSlope) {
+  ::Eigen::Matrix2d A;
+  A << 0.6, 0, 0, 0.3;
+  const ::Eigen::Vector2d x_star(2.0, -1.0), scales(1.0, 1.0);
+  MapPool pool(affineFactory(A, x_star, {"u", "v"}, scales));
+  const LimitCycleReport r = analyzeLimitCycle(pool, x_star);
+  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(r.decay_done);
+  EXPECT_EQ(returnMapCoordinate(r.decay, r.scales), 0) << "the dominant mode moves u";
+  EXPECT_EQ(returnMapCoordinate(r.decay, r.scales, r.names, {"v"}), 1) << "restricted to v";
+  const common::Figure fig =
+      returnMapFigure(r.decay, r.fixed_point.x, 0, "u", "m", "return_map", "probe");
+  ASSERT_FALSE(fig.body.empty());
+  const auto pairs = indexRows(fig.data, 0);
+  ASSERT_GE(pairs.size(), 2u) << fig.data;
+  for (const auto& [a, b] : pairs) EXPECT_NEAR(b - 2.0, 0.6 * (a - 2.0), 1e-9) << a;
+  const auto identity = indexRows(fig.data, 1);
+  ASSERT_EQ(identity.size(), 2u) << fig.data;
+  for (const auto& [a, b] : identity) EXPECT_EQ(a, b);
+  double lo = 1e300, hi = -1e300;
+  for (const auto& [a, b] : pairs) {
+    lo = std::min({lo, a, b});
+    hi = std::max({hi, a, b});
+  }
+  EXPECT_LT(identity[0].first, lo);  // across the whole range of the data
+  EXPECT_GT(identity[1].first, hi);
+  const auto fixed = indexRows(fig.data, 2);
+  ASSERT_EQ(fixed.size(), 1u);
+  EXPECT_NEAR(fixed[0].first, 2.0, 1e-9);
+  const auto slope = indexRows(fig.data, 3);
+  ASSERT_EQ(slope.size(), 2u);
+  EXPECT_NEAR((slope[1].second - slope[0].second) / (slope[1].first - slope[0].first), 0.6, 1e-9);
+  EXPECT_NE(fig.body.find("t 'identity x_k+1 = x_k'"), std::string::npos) << fig.body;
+  EXPECT_NE(fig.body.find("set xlabel 'u (m) at apex k'"), std::string::npos) << fig.body;
+  // A complex pair has no slope line.
+  const Spiral spiral;
+  MapPool spiral_pool(spiral.factory());
+  const LimitCycleReport s = analyzeLimitCycle(spiral_pool, spiral.x_star);
+  ASSERT_TRUE(s.ok);
+  const common::Figure sf =
+      returnMapFigure(s.decay, s.fixed_point.x, 0, "a", "", "return_map", "probe");
+  EXPECT_TRUE(indexRows(sf.data, 3).empty()) << sf.data;
+  EXPECT_EQ(sf.body.find("slope"), std::string::npos);
+}
+
+// Issue 21: the Poincaré sweep was on a linear scale up to 2300. Radii over
+// more than two decades go to a log axis; the line ρ = 1 is inside the
+// range either way, and speeds without a cycle are marked apart.
+TEST(PlotTest, SweepUsesALogAxisWhenTheRadiiSpanDecades) {
+  const common::Figure wide =
+      sweepFigure({0.0, 0.75, 1.25}, {0.87, 6.0, 2300.0}, {true, true, false}, "sweep", "t");
+  EXPECT_NE(wide.body.find("set logscale y"), std::string::npos) << wide.body;
+  EXPECT_NE(wide.body.find("set yrange [0.435:4600]"), std::string::npos) << wide.body;
+  EXPECT_NE(wide.body.find(", 1 w l"), std::string::npos) << wide.body;
+  EXPECT_EQ(wide.data, "0 0.87 1\n0.75 6 1\n1.25 2300 0\n");
+  EXPECT_NE(wide.body.find("no fixed point"), std::string::npos);
+  const common::Figure narrow =
+      sweepFigure({0.0, 0.75, 1.25, 1.5}, {0.87, 6.0, 3.6, NAN}, {}, "sweep", "t");
+  EXPECT_EQ(narrow.body.find("logscale"), std::string::npos) << narrow.body;
+  EXPECT_NE(narrow.body.find("set yrange [0:6.9]"), std::string::npos) << narrow.body;
+  EXPECT_EQ(narrow.data, "0 0.87 1\n0.75 6 1\n1.25 3.6 1\n") << "NaN (no analysis) left out";
+  const common::Figure below = sweepFigure({0.0}, {0.5}, {}, "sweep", "t");
+  EXPECT_NE(below.body.find("set yrange [0:1.15]"), std::string::npos) << "ρ = 1 off the border";
+}
+
+// A multiplier of modulus 200 no longer shrinks the unit circle to a dot:
+// the complex plane is clipped and says what lies outside; the moduli
+// panel goes to a log axis.
+TEST(PlotTest, MultiplierFigureClipsThePlaneAndLogsTheModuli) {
+  FloquetResult f;
+  f.ok = true;
+  auto add = [&](std::complex<double> v, MultiplierKind k) {
+    Multiplier m;
+    m.value = v;
+    m.modulus = std::abs(v);
+    m.kind = k;
+    f.multipliers.push_back(m);
+  };
+  add({203.1, 0}, MultiplierKind::kUnstable);
+  add({0.3, 0.2}, MultiplierKind::kStable);
+  add({1e-3, 0}, MultiplierKind::kStable);
+  const common::Figure fig = multiplierFigure(f, "multipliers", "t");
+  EXPECT_NE(fig.body.find("set xrange [-1.2:1.2]"), std::string::npos) << fig.body;
+  EXPECT_NE(fig.body.find("off scale: |λ| = 203.1"), std::string::npos) << fig.body;
+  EXPECT_NE(fig.body.find("set logscale y"), std::string::npos) << fig.body;
+  EXPECT_NE(fig.body.find("set multiplot layout 1,2"), std::string::npos);
 }
 
 }  // namespace

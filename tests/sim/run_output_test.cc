@@ -150,6 +150,14 @@ TEST(sim_run_output, PhasePortraitIsPitchRateAgainstPitch) {
   EXPECT_NE(pp.body.find("(d('phi')):"), std::string::npos);
   EXPECT_NE(pp.body.find("t 'stance'"), std::string::npos);
   EXPECT_NE(pp.body.find("t 'flight'"), std::string::npos);
+  // Start and end marked from the figure's own data, in degrees.
+  const Sample& first = hopRun().result.samples.front();
+  std::ostringstream start;
+  start.precision(10);
+  start << first.q.phi * 180 / M_PI << "," << first.u.phid * 180 / M_PI << "\n";
+  EXPECT_NE(pp.data.find("\n" + start.str()), std::string::npos) << pp.data;
+  EXPECT_NE(pp.body.find("t 'start'"), std::string::npos);
+  EXPECT_NE(pp.body.find("t 'end'"), std::string::npos);
 }
 
 /// The first point (the hip) of each block of index `index` in a .dat.
@@ -225,7 +233,7 @@ TEST(sim_run_output, WritesEveryFigureAsPngAndSvgAndRemovesThem) {
     }
     EXPECT_FALSE(fs::exists(dir + "/" + stem + ".gp.log")) << stem;
   }
-  for (const char* stem : {"speed_per_hop", "stick_figures"})
+  for (const char* stem : {"speed_per_hop", "phase_portrait", "stick_figures"})
     EXPECT_TRUE(fs::exists(dir + "/" + std::string(stem) + ".dat")) << stem;
   removeRunPlots(dir);
   for (const std::string& stem : stems)
