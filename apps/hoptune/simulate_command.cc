@@ -327,7 +327,7 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--csv", args->csv, "Schedule CSV with header t,i1,i2 (for --input csv)");
   cmd->add_option("--accuracy", args->accuracy, "Integrator accuracy (default: model file)")
       ->check(realIn(1e-12, 0.1, ""));
-  cmd->add_flag("--plot", args->plot, "Write PNG plots (needs gnuplot)");
+  cmd->add_flag("--plot", args->plot, "Write the run's figures, PNG and SVG (needs gnuplot)");
   cmd->add_flag("--animate", args->animate,
                 "Write the gait viewer animation.html (self-contained) and animation.gif "
                 "(needs gnuplot)");

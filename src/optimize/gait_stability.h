@@ -4,7 +4,8 @@
 /// on the flight-apex Poincaré section: converge the gait by simulation,
 /// then run the generic limit-cycle analysis (poincare.h) on the Kenken
 /// stride map, and write the report (`stability.json`, `stability.md`, the
-/// multiplier and decay plots, and the fixed point as a state file).
+/// multiplier, decay and return-map figures, and the fixed point as a state
+/// file).
 ///
 /// Used by `hoptune poincare`, by the stability term of a study's objective
 /// (a cheap variant: no Newton, no step-size study, no decay check) and by
@@ -153,7 +154,8 @@ void checkSecondCloud(int pairs, int pairs_undecided, const std::string& first,
 GaitStability analyzeOrbitByRegression(poincare::MapPool& pool, const ::Eigen::VectorXd& settled,
                                        const GaitStabilityOptions& options);
 
-/// Writes stability.json, stability.md, multipliers.png, decay.png and
+/// Writes stability.json, stability.md, the multipliers, decay and
+/// return_map figures (poincare_plots.h: .png, .svg, .gp, .dat) and
 /// fixed_point_state.json into `dir` (created). `params_file` and
 /// `model_file` only label the report. `extra` is merged into
 /// stability.json (`hoptune poincare` records its command line, model and

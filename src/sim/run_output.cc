@@ -335,9 +335,16 @@ common::Figure speedPerHopFigure(const RunResult& r, const RunPlotInfo& info) {
 }
 
 common::Figure phasePortraitFigure(const RunResult& r, const RunPlotInfo& info) {
-  const std::string last = std::to_string(r.samples.empty() ? 0 : r.samples.size() - 1);
   common::Figure fig;
   fig.stem = "phase_portrait";
+  // The start and end points as the figure's own data (deg, deg/s); the
+  // trajectory itself is read from timeseries.csv.
+  std::ostringstream ends;
+  ends.precision(10);
+  ends << "# phi_deg,phid_deg/s: start, end (comma-separated like timeseries.csv)\n";
+  for (const Sample* s : {&r.samples.front(), &r.samples.back()})
+    ends << s->q.phi * 180 / M_PI << "," << s->u.phid * 180 / M_PI << "\n";
+  fig.data = ends.str();
   fig.body =
       "set datafile separator ','\nset encoding utf8\nset termoption noenhanced\n"
       "f = 'timeseries.csv'\nset title " +
@@ -349,9 +356,10 @@ common::Figure phasePortraitFigure(const RunResult& r, const RunPlotInfo& info) 
       "lc rgb '#1f77b4' t 'flight', "
       "f u (d('phi')):(column('foot_switch') > 0.5 ? d('phid') : 1/0) w l lw 1.2 "
       "lc rgb '#d62728' t 'stance', "
-      "f every ::0::0 u (d('phi')):(d('phid')) w p pt 7 ps 1.5 lc rgb 'black' t 'start', "
-      "f every ::" + last + "::" + last +
-      " u (d('phi')):(d('phid')) w p pt 6 ps 1.5 lw 2 lc rgb 'black' t 'end'\n";
+      "'phase_portrait.dat' every ::0::0 u 1:2 w p pt 7 ps 1.5 "
+      "lc rgb 'black' t 'start', "
+      "'phase_portrait.dat' every ::1::1 u 1:2 w p pt 6 ps 1.5 lw 2 "
+      "lc rgb 'black' t 'end'\n";
   fig.width = 760;
   fig.height = 560;
   return fig;
@@ -365,7 +373,7 @@ std::vector<common::Figure> runFigures(const RunResult& result, const RunPlotInf
                                      hydraulicsFigure(result, info, stances)};
   common::Figure hops = speedPerHopFigure(result, info);
   if (!hops.body.empty()) out.push_back(hops);
-  out.push_back(phasePortraitFigure(result, info));
+  if (!result.samples.empty()) out.push_back(phasePortraitFigure(result, info));
   return out;
 }
 
