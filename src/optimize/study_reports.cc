@@ -433,7 +433,7 @@ common::Figure libraryFigure(const Study& study, const std::vector<SpeedOutcome>
   std::string gp = "set encoding utf8\nset termoption noenhanced\n";
   if (any_radius) gp += "set multiplot layout 2,1\n";
   gp += "set grid\nset key outside right top vertical Left reverse\n"
-        "set lmargin 10; set rmargin 36\n"
+        "set lmargin 10; set rmargin 46\n"
         "set xlabel 'desired speed ẋ_d (m/s)'\nset ylabel 'achieved mean speed (m/s)'\n"
         "set xrange [-0.1:*]\n"
         "plot x w l dt 2 lc rgb '#7f7f7f' t 'achieved = desired', " + d +

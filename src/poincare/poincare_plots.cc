@@ -61,7 +61,7 @@ common::Figure multiplierFigure(const FloquetResult& floquet, const std::string&
   for (const auto& m : floquet.multipliers) {
     data << m.value.real() << " " << m.value.imag() << " " << m.modulus << " "
          << classIndex(m.kind) << " " << ++rank << "\n";
-    moduli.push_back(m.modulus);
+    if (m.modulus > 0) moduli.push_back(m.modulus);  // a log axis shows these
     if (std::abs(m.value.real()) > kPlaneMax || std::abs(m.value.imag()) > kPlaneMax) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.4g", m.modulus);
@@ -99,11 +99,22 @@ common::Figure multiplierFigure(const FloquetResult& floquet, const std::string&
      << "unset parametric\nunset label 1\nset size nosquare\nset autoscale\n"
      << "set xlabel 'rank (largest first)'\nset ylabel '|λ|'\n"
      << "set xrange [0.5:" << num(rank + 0.5) << "]\n";
+  // |λ| = 1 inside the frame, never on its border.
+  double top = 1.0, bottom = 1.0;
+  for (double m : moduli) {
+    top = std::max(top, m);
+    bottom = std::min(bottom, m);
+  }
   if (common::spansDecades(moduli))
-    gp << "set logscale y\nset format y '1e%T'\n";
+    gp << "set logscale y\nset format y '%g'\nset yrange [" << num(bottom / 3) << ":"
+       << num(top * 3) << "]\n";
   else
-    gp << "set yrange [0:*]\n";
-  gp << "plot 1 w l lw 1.5 dt 2 lc rgb 'black' t '|λ| = 1'";
+    gp << "set yrange [0:" << num(std::max(1.2, 1.1 * top)) << "]\n";
+  if (rank <= 12) gp << "set xtics 1\n";
+  // One key (the first panel's) for both; the reference line is labelled
+  // where it is drawn.
+  gp << "unset key\nset label 2 '|λ| = 1' at graph 0.98, first 1 right offset 0,0.7 front\n"
+     << "plot 1 w l lw 1.5 dt 2 lc rgb 'black' notitle";
   for (const auto& c : classes)
     gp << ", " << f << " u 5:($4==" << c[0] << " && $3>0?$3:1/0) w p " << c[1] << " notitle";
   gp << "\nunset multiplot\n";
@@ -141,7 +152,7 @@ common::Figure decayFigure(const DecayCheck& decay, const std::string& stem,
      << "set title " << common::gnuplotQuoted(title + ": predicted |λ| " + num(decay.predicted) +
                                               ", measured " + num(decay.measured))
      << "\n"
-     << "set logscale y\nset format y '1e%T'\nset grid\nset xlabel 'stride k'\n"
+     << "set logscale y\nset format y '%g'\nset grid\nset xlabel 'stride k'\n"
      << "set ylabel 'scaled deviation from x* (1)'\nset key outside right top vertical Left reverse\n"
      << "plot ";
   for (std::size_t i = 0; i < decay.trajectories.size(); ++i) {
@@ -262,22 +273,33 @@ common::Figure returnMapFigure(const DecayCheck& decay, const ::Eigen::VectorXd&
     data << "\n\n# index 3: x_k+1 = x* + λ (x_k − x*), λ = " << l << "\n"
          << lo << " " << c + l * (lo - c) << "\n" << hi << " " << c + l * (hi - c) << "\n";
   }
+  // The data holds the values themselves; the axes show their offset from
+  // the fixed point, whose value the title gives (a perturbation of 1e-5 on
+  // a value near 1 leaves no readable tick labels otherwise).
   const std::string f = common::gnuplotQuoted(stem + ".dat");
-  const std::string label = name + (unit.empty() ? "" : " (" + unit + ")");
+  const std::string c = num(fixed_point[i]);
+  const std::string u = unit.empty() ? "" : " (" + unit + ")";
+  const std::string off = name + " − " + name + "*";
+  const std::string xy = " u ($1-c):($2-c)";
   std::ostringstream gp;
   gp << "set encoding utf8\nset termoption noenhanced\n"
-     << "set title " << common::gnuplotQuoted(title + ": " + name + " from one apex to the next") << "\n"
-     << "set size square\nset grid\nset key outside right top vertical Left reverse\n"
-     << "set xrange [" << num(lo) << ":" << num(hi) << "]\nset yrange [" << num(lo) << ":" << num(hi)
-     << "]\n"
-     << "set xlabel " << common::gnuplotQuoted(label + " at apex k") << "\n"
-     << "set ylabel " << common::gnuplotQuoted(label + " at apex k+1") << "\n"
-     << "plot " << f << " index 1 u 1:2 w l lw 1.5 dt 2 lc rgb 'black' t 'identity x_k+1 = x_k', "
-     << f << " index 0 u 1:2 w lp pt 7 ps 0.9 lc rgb '#1f77b4' t 'decay-check iterates', ";
+     << "set title " << common::gnuplotQuoted(title + ": " + name + " from one apex to the next, " +
+                                              name + "* = " + c + (unit.empty() ? "" : " " + unit))
+     << "\nc = " << c << "\n"
+     // The lines end on the frame's corners: clip two draws a segment whose
+     // ends both round to just outside it.
+     << "set size square\nset grid\nset clip two\nset key outside right top vertical Left reverse\n"
+     << "set xrange [" << num(lo - fixed_point[i]) << ":" << num(hi - fixed_point[i])
+     << "]\nset yrange [" << num(lo - fixed_point[i]) << ":" << num(hi - fixed_point[i]) << "]\n"
+     << "set format x '%g'\nset format y '%g'\nset xtics rotate by -30\n"
+     << "set xlabel " << common::gnuplotQuoted(off + " at apex k" + u) << "\n"
+     << "set ylabel " << common::gnuplotQuoted(off + " at apex k+1" + u) << "\n"
+     << "plot " << f << " index 1" << xy << " w l lw 1.5 dt 2 lc rgb 'black' t 'identity x_k+1 = x_k', "
+     << f << " index 0" << xy << " w lp pt 7 ps 0.9 lc rgb '#1f77b4' t 'decay-check iterates', ";
   if (real)
-    gp << f << " index 3 u 1:2 w l lw 1.2 lc rgb '#d62728' t "
+    gp << f << " index 3" << xy << " w l lw 1.2 lc rgb '#d62728' t "
        << common::gnuplotQuoted("slope λ = " + num(decay.dominant.real())) << ", ";
-  gp << f << " index 2 u 1:2 w p pt 6 ps 2 lw 2 lc rgb 'black' t 'fixed point x*'\n";
+  gp << f << " index 2" << xy << " w p pt 6 ps 2 lw 2 lc rgb 'black' t 'fixed point x*'\n";
   fig.data = data.str();
   fig.body = gp.str();
   fig.width = 820;
@@ -312,12 +334,12 @@ common::Figure sweepFigure(const std::vector<double>& speeds, const std::vector<
   std::ostringstream gp;
   gp << "set encoding utf8\nset termoption noenhanced\n"
      << "set title " << common::gnuplotQuoted(title) << "\n"
-     << "set grid\nset key outside below horizontal\n"
+     << "set grid\nset key outside below vertical Left reverse\n"
      << "set xlabel 'desired speed ẋ_d (m/s)'\nset ylabel 'spectral radius ρ (1)'\n"
      << "set offsets graph 0.05, graph 0.05, 0, 0\n";
   // ρ = 1 always inside the range, off the border.
   if (log)
-    gp << "set logscale y\nset format y '1e%T'\nset yrange [" << num(lo / 2) << ":" << num(hi * 2)
+    gp << "set logscale y\nset format y '%g'\nset yrange [" << num(lo / 2) << ":" << num(hi * 2)
        << "]\n";
   else
     gp << "set yrange [0:" << num(1.15 * hi) << "]\n";

@@ -30,7 +30,7 @@ struct PlotResult {
 /// coloured by class (stable, unstable, marginal, neutral), the view clipped
 /// to |Re|, |Im| ≤ 2.5 with the moduli of those outside it written in the
 /// panel; and every non-zero |λ| by rank against the line |λ| = 1, on a log
-/// axis when the moduli span more than two decades.
+/// axis when the non-zero moduli span more than two decades.
 common::Figure multiplierFigure(const FloquetResult& floquet, const std::string& stem,
                                 const std::string& title);
 PlotResult writeMultiplierPlot(const FloquetResult& floquet, const std::string& dir,

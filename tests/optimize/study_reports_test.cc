@@ -6,13 +6,18 @@
 // acceptance duration.
 #include "optimize/study_reports.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/process.h"
 #include "optimize/study.h"
 #include "study_test_support.h"
 
@@ -222,6 +227,29 @@ TEST(StudyReportsTest, ConvergenceUsesALogAxisOnlyOverDecades) {
   EXPECT_EQ(flat.data, convergenceData({a, b}));
   b.penalized = 0.05;
   EXPECT_NE(convergenceFigure({a, b}, "steep").body.find("set logscale y"), std::string::npos);
+}
+
+// End to end with gnuplot: the library's two figures render to PNG and SVG
+// beside their kept script and data.
+TEST(StudyReportsTest, LibraryFiguresRenderToPngAndSvg) {
+  if (!common::programOnPath("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  std::vector<SpeedOutcome> speeds = {speedOutcome(0.5, 0.45, false, 0.6),
+                                      speedOutcome(1.0, 0.9, false, 0.97),
+                                      speedOutcome(1.5, 1.2, true, NAN)};
+  for (auto& s : speeds) s.best_values = {0.03 + 0.05 * s.speed};
+  std::vector<EvaluationRecord> history(2);
+  history[0].penalized = 3.0;
+  history[1].penalized = 2.0;
+  const std::string dir = ::testing::TempDir() + "hoptune_library_figures_" +
+                          std::to_string(::getpid());
+  for (const common::Figure& f : {libraryFigure(libraryStudy(), speeds),
+                                  libraryGainsFigure(libraryStudy(), speeds),
+                                  convergenceFigure(history, "probe")}) {
+    ASSERT_EQ(common::writeFigure(f, dir), "") << f.stem;
+    for (const std::string& ext : common::figureExtensions())
+      EXPECT_TRUE(std::filesystem::exists(dir + "/" + f.stem + ext)) << f.stem << ext;
+  }
+  if (std::getenv("HOPTUNE_KEEP_TEST_FIGURES") == nullptr) std::filesystem::remove_all(dir);
 }
 
 }  // namespace

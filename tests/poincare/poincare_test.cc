@@ -221,7 +221,9 @@ TEST(PlotTest, WritesMultiplierDecayReturnMapAndBasinFigures) {
   allFiles("basin");
   writeBasinCsv(t, dir + "/basin.csv");
   EXPECT_TRUE(std::ifstream(dir + "/basin.csv").good());
-  std::system(("rm -rf '" + std::string(tmpl) + "'").c_str());
+  // HOPTUNE_KEEP_TEST_FIGURES keeps the pictures to look at.
+  if (std::getenv("HOPTUNE_KEEP_TEST_FIGURES") == nullptr)
+    std::system(("rm -rf '" + std::string(tmpl) + "'").c_str());
 }
 
 /// The rows of index `index` of a gnuplot .dat (indexes separated by two
@@ -284,7 +286,7 @@ TEST(PlotTest, ReturnMapDataHoldsTheIdentityLineTheIteratesAndTheSlope) {
   ASSERT_EQ(slope.size(), 2u);
   EXPECT_NEAR((slope[1].second - slope[0].second) / (slope[1].first - slope[0].first), 0.6, 1e-9);
   EXPECT_NE(fig.body.find("t 'identity x_k+1 = x_k'"), std::string::npos) << fig.body;
-  EXPECT_NE(fig.body.find("set xlabel 'u (m) at apex k'"), std::string::npos) << fig.body;
+  EXPECT_NE(fig.body.find("set xlabel 'u − u* at apex k (m)'"), std::string::npos) << fig.body;
   // A complex pair has no slope line.
   const Spiral spiral;
   MapPool spiral_pool(spiral.factory());
@@ -337,6 +339,15 @@ TEST(PlotTest, MultiplierFigureClipsThePlaneAndLogsTheModuli) {
   EXPECT_NE(fig.body.find("off scale: |λ| = 203.1"), std::string::npos) << fig.body;
   EXPECT_NE(fig.body.find("set logscale y"), std::string::npos) << fig.body;
   EXPECT_NE(fig.body.find("set multiplot layout 1,2"), std::string::npos);
+  EXPECT_NE(fig.body.find("set yrange [0.0003333333333:609.3]"), std::string::npos) << fig.body;
+  // Moduli within two decades: a linear axis reaching past |λ| = 1.
+  const auto all = f.multipliers;
+  f.multipliers = {all[0]};
+  EXPECT_NE(multiplierFigure(f, "multipliers", "t").body.find("set yrange [0:223.41]"),
+            std::string::npos);
+  f.multipliers = {all[1]};
+  EXPECT_NE(multiplierFigure(f, "multipliers", "t").body.find("set yrange [0:1.2]"),
+            std::string::npos);
 }
 
 }  // namespace
