@@ -418,6 +418,13 @@ common::Figure stickFigure(const KenkenModel& model, const std::vector<Sample>& 
   for (auto* os : {&body, &leg, &spring, &force, &labels}) os->precision(6);
   double x_lo = INFINITY, x_hi = -INFINITY, z_hi = 0.5;
   int arrows = 0;
+  double hip_lo = INFINITY, hip_hi = -INFINITY, robot_width = 0;
+  std::vector<std::string> panel_titles;
+  auto label_of = [](double t) {
+    char label[48];
+    std::snprintf(label, sizeof label, "t = %.2f s", t);
+    return std::string(label);
+  };
   const int n = static_cast<int>(times.size());
   for (int i = 0; i < n; ++i) {
     const Sample& s = nearestSample(samples, times[static_cast<std::size_t>(i)]);
@@ -441,19 +448,28 @@ common::Figure stickFigure(const KenkenModel& model, const std::vector<Sample>& 
     row(spring, p.p_WS, c);
     row(spring, p.p_WHeel, c);
     spring << "\n";
-    // Ground reaction force on the toe, 1 mm per 4 N.
+    // Ground reaction force on the toe, 1 mm per 4 N; a block for every
+    // snapshot (NaN in flight) so that block i is snapshot i's.
     if (std::hypot(s.grf_x, s.grf_z) > 1.0) {
       force << p.p_WT[0] << " " << p.p_WT[1] << " " << s.grf_x / 4000.0 << " " << s.grf_z / 4000.0
             << "\n\n";
       ++arrows;
+    } else {
+      force << "NaN NaN 0 0\n\n";
     }
-    char label[48];
-    std::snprintf(label, sizeof label, "t = %.2f s", s.t);
+    hip_lo = std::min(hip_lo, p.p_WH[0]);
+    hip_hi = std::max(hip_hi, p.p_WH[0]);
+    double lo = INFINITY, hi = -INFINITY;
+    for (const SimTK::Vec2& v : {p.p_WTail, p.p_WNose, p.p_WH, p.p_WK, p.p_WA, p.p_WT, p.p_WHeel}) {
+      lo = std::min(lo, v[0]);
+      hi = std::max(hi, v[0]);
+    }
+    robot_width = std::max(robot_width, hi - lo);
+    panel_titles.push_back(label_of(s.t));
     // A data file's string column is double-quoted (the label holds none).
-    labels << p.p_WH[0] << " " << std::max(p.p_WTail[1], p.p_WNose[1]) + 0.06 << " \"" << label
-           << "\"\n";
+    labels << p.p_WH[0] << " " << std::max(p.p_WTail[1], p.p_WNose[1]) + 0.06 << " \""
+           << label_of(s.t) << "\"\n";
   }
-  if (arrows == 0) force << "NaN NaN 0 0\n";
   common::Figure fig;
   fig.stem = "stick_figures";
   fig.data = body.str() + "\n\n" + leg.str() + "\n\n" + spring.str() + "\n\n" + force.str() +
@@ -463,29 +479,57 @@ common::Figure stickFigure(const KenkenModel& model, const std::vector<Sample>& 
   x_hi += margin;
   const double z_lo = -0.06;
   z_hi += 0.12;
-  std::ostringstream gp;
+  // One world frame either way. A robot that travels further than half its
+  // own width over the strip is drawn in one panel, the snapshots side by
+  // side where they were; one that stays in place (a stance experiment) gets
+  // a panel per snapshot, every panel with the same world axes, so that the
+  // figures do not pile up on each other.
+  const bool overlay = n == 1 || hip_hi - hip_lo > 0.5 * robot_width;
   const std::string d = "'stick_figures.dat'";
+  auto plot = [&](const std::string& block, bool with_labels) {
+    std::ostringstream p;
+    p << "plot 0 w l lw 1.5 lc rgb 'black' t 'ground z = 0', "
+      << d << " index 0" << block << " u 1:2:3 w l lw 4 lc rgb variable t 'body', "
+      << d << " index 1" << block << " u 1:2:3 w lp lw 3 pt 7 ps 0.6 lc rgb variable "
+         "t 'leg (dots: hip, knee, ankle, toe, heel)', "
+      << d << " index 2" << block << " u 1:2 w l lw 1.5 dt 2 lc rgb '#d62728' t 'leg spring'";
+    if (arrows > 0)
+      p << ", " << d << " index 3" << block
+        << " u 1:2:3:4 w vectors head filled size 0.02,20 lw 2 lc rgb '#2ca02c' "
+           "t 'ground reaction force (1 mm per 4 N)'";
+    if (with_labels) p << ", " << d << " index 4 u 1:2:3 w labels font ',8' notitle";
+    return p.str() + "\n";
+  };
+  std::ostringstream gp;
   gp << "set encoding utf8\nset termoption noenhanced\n"
-     << "set title " << common::gnuplotQuoted(title + " (world frame; later snapshots darker)") << "\n"
      << "set size ratio -1\nset xrange [" << num(x_lo) << ":" << num(x_hi) << "]\nset yrange ["
      << num(z_lo) << ":" << num(z_hi) << "]\n"
      << "set xlabel 'x (m)'\nset ylabel 'z (m)'\nset grid\n"
-     << "set key outside below horizontal Left reverse\n"
      << "set object 1 rect from graph 0, first " << num(z_lo) << " to graph 1, first 0 behind "
-        "fillcolor rgb '#d9d9d9' fillstyle solid 1.0 noborder\n"
-     << "plot 0 w l lw 1.5 lc rgb 'black' t 'ground z = 0', "
-     << d << " index 0 u 1:2:3 w l lw 4 lc rgb variable t 'body', "
-     << d << " index 1 u 1:2:3 w lp lw 3 pt 7 ps 0.6 lc rgb variable "
-        "t 'leg (dots: hip, knee, ankle, toe, heel)', "
-     << d << " index 2 u 1:2 w l lw 1.5 dt 2 lc rgb '#d62728' t 'leg spring', ";
-  if (arrows > 0)
-    gp << d << " index 3 u 1:2:3:4 w vectors head filled size 0.02,20 lw 2 lc rgb '#2ca02c' "
-              "t 'ground reaction force (1 mm per 4 N)', ";
-  gp << d << " index 4 u 1:2:3 w labels font ',8' notitle\n";
-  fig.body = gp.str();
+        "fillcolor rgb '#d9d9d9' fillstyle solid 1.0 noborder\n";
   const double aspect = (x_hi - x_lo) / (z_hi - z_lo);
-  fig.height = 520;
-  fig.width = static_cast<int>(std::clamp(140 + 400 * aspect, 520.0, 3000.0));
+  if (overlay) {
+    gp << "set title " << common::gnuplotQuoted(title + " (world frame; later snapshots darker)")
+       << "\nset key outside below horizontal Left reverse\n"
+       << plot("", true);
+    fig.height = 520;
+    fig.width = static_cast<int>(std::clamp(140 + 400 * aspect, 520.0, 3000.0));
+  } else {
+    // The key once, across the bottom; fixed margins keep the panels alike.
+    gp << "set multiplot layout 1," << n << " title "
+       << common::gnuplotQuoted(title + " (one world frame in every panel)") << "\n"
+       << "set lmargin 7; set rmargin 1; set tmargin 2; set bmargin 9\n"
+       << "set key at screen 0.5, screen 0.02 center bottom horizontal Left reverse maxrows 2\n";
+    for (int i = 0; i < n; ++i) {
+      gp << "set title " << common::gnuplotQuoted(panel_titles[static_cast<std::size_t>(i)]) << "\n";
+      if (i == 1) gp << "unset key\nunset ylabel\n";
+      gp << plot(" every :::" + std::to_string(i) + "::" + std::to_string(i), false);
+    }
+    gp << "unset multiplot\n";
+    fig.width = static_cast<int>(std::clamp(n * (60 + 260 * aspect), 520.0, 4000.0));
+    fig.height = 560;
+  }
+  fig.body = gp.str();
   return fig;
 }
 

@@ -202,7 +202,8 @@ TEST(sim_run_output, StickFiguresAreDrawnInOneWorldFrame) {
   const Sample& last = run.result.samples.back();
   EXPECT_NEAR(hips.back().first, last.q.x, 1e-5);
   EXPECT_NEAR(hips.back().second, last.q.z, 1e-5);
-  // A single world-frame panel, ground drawn, and a key naming the marks.
+  // Travelling further than half its width: one world-frame panel, ground
+  // drawn, and a key naming the marks.
   EXPECT_EQ(fig.body.find("multiplot"), std::string::npos);
   EXPECT_NE(fig.body.find("set size ratio -1"), std::string::npos);
   for (const char* mark : {"t 'ground z = 0'", "t 'body'", "t 'leg (dots: hip, knee, ankle, toe, heel)'",
@@ -210,6 +211,26 @@ TEST(sim_run_output, StickFiguresAreDrawnInOneWorldFrame) {
     EXPECT_NE(fig.body.find(mark), std::string::npos) << mark;
   EXPECT_EQ(fig.body.find("notitle, "), std::string::npos) << "an unexplained mark: " << fig.body;
   EXPECT_THROW(stickFigure(run.model, {}, times, "x"), std::invalid_argument);
+}
+
+// Snapshots close in time (the robot nearly in place, as in a stance
+// experiment) get a panel each, but every panel has the same world axes:
+// the x range is set once, before the panels, and never re-centred.
+TEST(sim_run_output, StickFiguresInPlaceGetPanelsThatShareTheWorldAxes) {
+  const HopRun& run = hopRun();
+  const common::Figure fig =
+      stickFigure(run.model, run.result.samples, {0.60, 0.62, 0.64}, "probe");
+  EXPECT_NE(fig.body.find("set multiplot layout 1,3"), std::string::npos) << fig.body;
+  EXPECT_EQ(count(fig.body, "set xrange"), 1) << fig.body;
+  EXPECT_LT(fig.body.find("set xrange"), fig.body.find("set multiplot"));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NE(fig.body.find("index 1 every :::" + std::to_string(i) + "::" + std::to_string(i)),
+              std::string::npos)
+        << i;
+  EXPECT_NE(fig.body.find("set title 't = 0.62 s'"), std::string::npos) << fig.body;
+  const auto hips = firstPoints(fig.data, 1);
+  ASSERT_EQ(hips.size(), 3u);
+  for (const auto& h : hips) EXPECT_GT(h.first, 0.1) << "re-centred on the hip";
 }
 
 // End to end with gnuplot: every run figure and the stick figures write
