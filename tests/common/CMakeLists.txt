@@ -24,3 +24,6 @@ hoptune_add_test(common_field_test
 hoptune_add_test(common_gnuplot_test
   SOURCES gnuplot_test.cc
   LIBS hoptune_common)
+hoptune_add_test(common_progress_test
+  SOURCES progress_test.cc
+  LIBS hoptune_common)
