@@ -206,13 +206,15 @@ int runSimulate(const SimulateArgs& a) {
   }
   if (run.plot) {
     std::string err;
-    if (!sim::writeRunPlots(out_dir, outcome.title, &err))
+    sim::RunPlotInfo plot_info;
+    plot_info.title = outcome.title;
+    if (outcome.desired_speed) plot_info.desired_speed = *outcome.desired_speed;
+    if (!sim::writeRunPlots(out_dir, result, plot_info, &err))
       std::cerr << "simulate: plots skipped: " << err << "\n";
   }
   if (!run.snapshots.empty()) {
     std::string err;
-    if (!sim::writeStickFigures(out_dir + "/stick_figures.png", params, result.samples,
-                                run.snapshots, outcome.title, &err))
+    if (!sim::writeStickFigures(out_dir, model, result.samples, run.snapshots, outcome.title, &err))
       std::cerr << "simulate: stick figures skipped: " << err << "\n";
   }
   const auto& s = result.summary;
@@ -264,7 +266,7 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--csv", args->csv, "Schedule CSV with header t,i1,i2 (for --input csv)");
   cmd->add_option("--accuracy", args->accuracy, "Integrator accuracy (default: model file)")
       ->check(realIn(1e-12, 0.1, ""));
-  cmd->add_flag("--plot", args->plot, "Write PNG plots (needs gnuplot)");
+  cmd->add_flag("--plot", args->plot, "Write the run's figures, PNG and SVG (needs gnuplot)");
   cmd->add_flag("--animate", args->animate,
                 "Write the gait viewer animation.html (self-contained) and animation.gif "
                 "(needs gnuplot)");
