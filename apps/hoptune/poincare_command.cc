@@ -39,15 +39,26 @@ struct PoincareArgs {
   std::string params = "studies/fsm_baseline.yaml";
   double speed = std::numeric_limits<double>::quiet_NaN();
   std::string out = "out/poincare";
-  int settle = 12;
-  double accuracy = 1e-9;
+  // The defaults are the analysis that works on Kenken's tuned gaits (the
+  // committed fast gait, the gait library and the quick start's tiny study
+  // use it): the reduced-map regression, settled for 20 apexes at accuracy
+  // 1e-6, a cloud of 12 pairs up the amplitude ladder 0.05, 0.1, 0.2 and a
+  // second cloud of 24 pairs for an undecided interval. Newton's method
+  // needs a map that is smooth to 1e-5 of the scales, which the sampled
+  // controller's jumps break on most of these gaits (docs/studies.md).
+  int settle = 20;
+  double accuracy = 1e-6;
   double epsilon = 1e-5;
   int newton = 3;
-  std::string method = "newton";  ///< Checked by CLI11 against toString(StabilityMethod).
+  std::string method = "regression";  ///< Checked by CLI11 against toString(StabilityMethod).
   int orbit = 8;
-  poincare::RegressionOptions regression = optimize::GaitStabilityOptions::kenkenRegressionDefaults();
-  std::vector<double> amplitudes{0.2};  ///< --regression-amplitude: one, or a ladder
-  int pairs_undecided = 0;              ///< --regression-pairs-undecided
+  poincare::RegressionOptions regression = [] {
+    poincare::RegressionOptions r = optimize::GaitStabilityOptions::kenkenRegressionDefaults();
+    r.pairs = 12;
+    return r;
+  }();
+  std::vector<double> amplitudes{0.05, 0.1, 0.2};  ///< --regression-amplitude: one, or a ladder
+  int pairs_undecided = 24;                        ///< --regression-pairs-undecided
   std::string sweep;
   int basin = 0;
   int basin_strides = 12;

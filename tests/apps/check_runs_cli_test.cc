@@ -155,7 +155,8 @@ TEST(check_runs_cli, ActuatorSweepAndPoincareRunsReproduce) {
   const std::vector<std::string> regression = {
       "--settle",           "1",   "--method",           "regression", "--orbit", "2",
       "--regression-pairs", "4",   "--regression-states", "z,xd,phi",  "--regression-lead",
-      "0",                  "--regression-strides",       "1",          "--accuracy", "1e-4"};
+      "0",                  "--regression-strides",       "1",          "--accuracy", "1e-4",
+      "--regression-amplitude", "0.2", "--regression-pairs-undecided", "0"};
   std::vector<std::vector<std::string>> commands = {
       {HOPTUNE_BINARY, "actuator", "--mode", "step", "--current", "0.01", "--duration", "0.2",
        "--out", root + "/actuator"},

@@ -33,7 +33,8 @@ TEST(poincare_regression_cli, ReducedMapReportOfARepeatingGait) {
       {HOPTUNE_BINARY, "poincare", "--params", inTree("studies/tuning/starts/period_one_1ms.yaml"),
        "--model", inTree("studies/models/kenken.yaml"), "--speed", "1.0", "--settle", "6",
        "--orbit", "2", "--method", "regression", "--regression-pairs", "6",
-       "--regression-strides", "1", "--out", out},
+       "--regression-strides", "1", "--accuracy", "1e-9", "--regression-amplitude", "0.2",
+       "--regression-pairs-undecided", "0", "--out", out},
       600.0);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const nlohmann::json j = nlohmann::json::parse(slurp(out + "/stability.json"));

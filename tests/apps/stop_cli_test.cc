@@ -38,7 +38,7 @@ TEST(stop_cli, PoincareStoppedDuringNewtonWritesAPartialReportAndExits130) {
   // within seconds and its 3 iterations would take minutes.
   ChildProcess child({HOPTUNE_BINARY, "poincare", "--params",
                       inTree("results/period_one_1ms/best_params.yaml"), "--speed", "1.0",
-                      "--settle", "3", "--accuracy", "1e-6", "--threads", "2", "--out", out});
+                      "--method", "newton", "--settle", "3", "--accuracy", "1e-6", "--threads", "2", "--out", out});
   // The first progress line of the Newton Jacobians: the pool is at work.
   ASSERT_TRUE(waitForStderr(child, "Newton iteration 1/3: Jacobian columns", 120))
       << child.errors();
