@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds hoptune and its tests with gcc's AddressSanitizer and
 # UndefinedBehaviorSanitizer into ./build-asan and runs the test suite
-# without the four slow results_check shards (docs/fuzzing.md).
+# without the four slow results_check shards and install.consumer
+# (docs/fuzzing.md).
 #
 # Same Simbody as .ci/build.sh (the Release build that .ci/simbody.sh
 # caches), so NDEBUG follows that library exactly as in the normal build
@@ -53,7 +54,10 @@ export UBSAN_OPTIONS=print_stacktrace=1
 read -r -a EXTRA <<<"${HOPTUNE_CTEST_ARGS:-}"
 LOG="$BUILD/sanitize-ctest.log"
 status=0
-ctest --test-dir "$BUILD" -E results_check -j"$JOBS" --output-on-failure "${EXTRA[@]}" \
+# install.consumer is left out: it builds a separate CMake project against
+# the installed (instrumented) static libraries without the sanitizer
+# runtime, which cannot link (docs/fuzzing.md).
+ctest --test-dir "$BUILD" -E "results_check|install.consumer" -j"$JOBS" --output-on-failure "${EXTRA[@]}" \
   >"$LOG" 2>&1 || status=$?
 echo "== sanitize.sh summary (full log $LOG)"
 grep -E 'tests passed|tests failed|Total Test time' "$LOG" || true

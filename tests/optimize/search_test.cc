@@ -210,7 +210,10 @@ TEST(SearchTest, RejectsAnEvaluatorThatBreaksItsContract) {
   wrong_count.evaluate = [](const std::vector<Point>&) { return std::vector<Evaluation>{}; };
   EXPECT_THROW(runSearch(wrong_count, settingsFor("cmaes", 50)), std::runtime_error);
   Problem missing_constraint = hs071Problem();
-  missing_constraint.evaluate = serial(sphere);
+  // No constraint values for a problem that has two. (Not sphere(): it
+  // reads kSphereCentre, of dimension 3, at each of HS071's 4 coordinates,
+  // which ASan found reading past its end.)
+  missing_constraint.evaluate = serial([](const Point&) { return Evaluation{}; });
   EXPECT_THROW(runSearch(missing_constraint, settingsFor("ipopt", 50)), std::runtime_error);
 }
 

@@ -126,7 +126,10 @@ TEST(sim_run_output, StatesLabelEveryTimeAxisKeepTheKeyOutsideAndShadeStances) {
 
 TEST(sim_run_output, SpeedPerHopHasAPointPerHopAndTheDesiredSpeed) {
   const HopRun& run = hopRun();
-  const common::Figure& hops = figure(runFigures(run.result, info()), "speed_per_hop");
+  // The figures outlive the reference into them (a temporary vector here
+  // left `hops` dangling: a flaky failure under load).
+  const std::vector<common::Figure> figures = runFigures(run.result, info());
+  const common::Figure& hops = figure(figures, "speed_per_hop");
   int complete = 0;
   for (const auto& h : run.result.summary.hops) complete += std::isfinite(h.forward_speed) ? 1 : 0;
   ASSERT_GE(complete, 1);
@@ -144,7 +147,8 @@ TEST(sim_run_output, SpeedPerHopHasAPointPerHopAndTheDesiredSpeed) {
 }
 
 TEST(sim_run_output, PhasePortraitIsPitchRateAgainstPitch) {
-  const common::Figure& pp = figure(runFigures(hopRun().result, info()), "phase_portrait");
+  const std::vector<common::Figure> figures = runFigures(hopRun().result, info());
+  const common::Figure& pp = figure(figures, "phase_portrait");
   EXPECT_NE(pp.body.find("set xlabel 'body pitch φ (deg)'"), std::string::npos) << pp.body;
   EXPECT_NE(pp.body.find("set ylabel 'pitch rate φ̇ (deg/s)'"), std::string::npos) << pp.body;
   EXPECT_NE(pp.body.find("(d('phi')):"), std::string::npos);
