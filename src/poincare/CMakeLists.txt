@@ -4,6 +4,8 @@
 # OpenMP (one map per thread). Eigen, OpenMP, nlohmann_json and
 # hoptune_common only: nothing of Kenken and no Simbody.
 add_library(hoptune_poincare
+  attractor_basin.h
+  attractor_basin.cc
   basin.h
   basin.cc
   decay_check.h

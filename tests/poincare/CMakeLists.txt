@@ -31,6 +31,11 @@ hoptune_add_test(poincare_poincare_test
 hoptune_add_test(poincare_regression_jacobian_test
   SOURCES regression_jacobian_test.cc
   LIBS hoptune_poincare_validation)
+# Monte-Carlo basin with attractor classification, validated on a map with
+# a fixed point, period-2 and period-4 orbits of known basins.
+hoptune_add_test(poincare_attractor_basin_test
+  SOURCES attractor_basin_test.cc
+  LIBS hoptune_poincare_validation)
 
 # The test-support integrator itself.
 hoptune_add_test(poincare_dormand_prince_test
