@@ -319,19 +319,26 @@ TailClass classifyTrajectory(const std::vector<::Eigen::VectorXd>& states,
     c.outcome = Outcome::kReturned;
     return c;
   }
+  c.outcome = Outcome::kWandering;
+  c.recurrence = std::numeric_limits<double>::infinity();
   for (int k = 1; k <= period_max && 2 * k <= last; ++k) {
     // The last two periods repeat: x_j against x_{j−k} for j = K−k … K.
     double worst = 0;
-    for (int j = last - k; j <= last && worst <= recurrence_tolerance; ++j)
+    for (int j = last - k; j <= last; ++j)
       worst = std::max(worst, scaledDistance(at(j), at(j - k), inv_scale, distance_index));
     if (worst <= recurrence_tolerance) {
       c.outcome = Outcome::kPeriodic;
       c.period = k;
       c.recurrence = worst;
+      c.nearest_period = 0;
       return c;
     }
+    if (worst < c.recurrence) {
+      c.recurrence = worst;
+      c.nearest_period = k;
+    }
   }
-  c.outcome = Outcome::kWandering;
+  if (c.nearest_period == 0) c.recurrence = 0;  // no period could be tested
   return c;
 }
 
@@ -366,6 +373,8 @@ AttractorBasin estimateAttractorBasin(MapPool& pool, const ::Eigen::VectorXd& fi
       return twice;
     });
     s.strides = orbit.strides();
+    for (const auto& x : orbit.states)
+      s.distances.push_back(scaledDistance(x, fixed_point, inv_scale, ix.distance));
     if (!orbit.ok) {
       s.outcome = Outcome::kFell;
       s.failure = orbit.failure;
@@ -378,6 +387,7 @@ AttractorBasin estimateAttractorBasin(MapPool& pool, const ::Eigen::VectorXd& fi
     s.period = c.period;
     s.distance = c.distance;
     s.recurrence = c.recurrence;
+    s.nearest_period = c.nearest_period;
     if (c.outcome != Outcome::kPeriodic) return;
     Tail& tail = tails[static_cast<std::size_t>(i)];
     const int last = orbit.strides();
@@ -424,11 +434,21 @@ std::vector<OutcomeClass> outcomeClasses(const AttractorBasin& b, const std::str
     c.orbit = static_cast<int>(o);
     out.push_back(c);
   }
-  if (b.wandering.successes > 0)
-    out.push_back({"wandering", "neither returned nor periodic (k ≤ " +
-                                    std::to_string(b.options.period_max) + ") after " +
-                                    std::to_string(b.options.strides) + " strides",
-                   b.wandering, b.wandering_representative, -1});
+  if (b.wandering.successes > 0) {
+    // The wandering start closest to periodic, to tell a noisy orbit just
+    // above the recurrence tolerance from a drift.
+    const BasinStart* nearest = nullptr;
+    for (const BasinStart& s : b.starts)
+      if (s.outcome == Outcome::kWandering && s.nearest_period > 0 &&
+          (!nearest || s.recurrence < nearest->recurrence))
+        nearest = &s;
+    std::string d = "neither returned nor periodic (k ≤ " + std::to_string(b.options.period_max) +
+                    ") after " + std::to_string(b.options.strides) + " strides";
+    if (nearest)
+      d += "; closest to periodic: #" + std::to_string(nearest->index) + ", k = " +
+           std::to_string(nearest->nearest_period) + " within " + number(nearest->recurrence, "%.3g");
+    out.push_back({"wandering", d, b.wandering, b.wandering_representative, -1});
+  }
   if (b.fell.successes > 0) {
     std::string kinds;
     for (const FallKind& f : b.falls) kinds += (kinds.empty() ? "" : "; ") + f.kind + " " + std::to_string(f.share.successes);
@@ -504,7 +524,9 @@ nlohmann::json toJson(const AttractorBasin& b, const std::string& speed_state) {
                       {"outcome", toString(s.outcome)}, {"class", class_of[static_cast<std::size_t>(s.index)]},
                       {"period", s.period}, {"orbit", s.orbit}, {"strides", s.strides},
                       {"distance", common::jsonNumber(s.distance)},
-                      {"recurrence", common::jsonNumber(s.recurrence)}, {"failure", s.failure}});
+                      {"distances", doubles(s.distances)},
+                      {"recurrence", common::jsonNumber(s.recurrence)},
+                      {"nearest_period", s.nearest_period}, {"failure", s.failure}});
   std::vector<std::string> distance_states = b.options.distance_states;
   if (distance_states.empty()) distance_states = b.names;
   return {{"starts", b.options.starts}, {"seed", b.options.seed},
@@ -566,13 +588,13 @@ std::string attractorBasinCsv(const AttractorBasin& b, const std::string& speed_
   std::ostringstream out;
   out << std::setprecision(17) << "index,";
   for (const StartSpread& s : b.options.spread) out << s.state << ",";
-  out << "outcome,class,period,strides,distance,recurrence,failure\n";
+  out << "outcome,class,period,strides,distance,recurrence,nearest_period,failure\n";
   for (const BasinStart& s : b.starts) {
     out << s.index << ",";
     for (double v : s.offsets) out << v << ",";
     out << toString(s.outcome) << "," << class_of[static_cast<std::size_t>(s.index)] << ","
         << s.period << "," << s.strides << "," << s.distance << "," << s.recurrence << ","
-        << csvQuote(s.failure) << "\n";
+        << s.nearest_period << "," << csvQuote(s.failure) << "\n";
   }
   return out.str();
 }

@@ -109,7 +109,11 @@ struct TailClass {
   Outcome outcome = Outcome::kWandering;
   int period = 0;           ///< k, for kPeriodic.
   double distance = 0;      ///< Scaled distance of the last state from x*.
-  double recurrence = 0;    ///< Scaled residual of the period-k test (kPeriodic).
+  /// kPeriodic: the residual of the period-k test. kWandering: the smallest
+  /// residual over k ≤ period_max, at k = nearest_period (how far from
+  /// periodic it is, e.g. a noisy period-4 orbit just above the tolerance).
+  double recurrence = 0;
+  int nearest_period = 0;
 };
 
 /// Classifies x_0 … x_K of a trajectory that did not fail (the rules in the
@@ -130,7 +134,9 @@ struct BasinStart {
   int orbit = -1;               ///< Index into AttractorBasin::orbits, for kPeriodic.
   int strides = 0;              ///< Strides simulated (up to the failed one).
   double distance = 0;          ///< Scaled distance of the last state reached from x*.
-  double recurrence = 0;        ///< Residual of the period test, for kPeriodic.
+  std::vector<double> distances;  ///< Scaled distance from x* of x_0 … x_last (a slow approach or a drift shows here).
+  double recurrence = 0;        ///< Residual of the period test (TailClass::recurrence).
+  int nearest_period = 0;       ///< For kWandering: TailClass::nearest_period.
   std::string failure;          ///< The map's reason, for kFell.
 };
 
@@ -196,8 +202,8 @@ std::vector<OutcomeClass> outcomeClasses(const AttractorBasin& basin,
                                          const std::string& speed_state = "");
 
 /// JSON of the options, counts with intervals, orbits, fall kinds, classes
-/// and every start (offsets, outcome, period, orbit, strides, distance,
-/// failure).
+/// and every start (offsets, outcome, period, orbit, strides, distance and
+/// its trajectory, recurrence, failure).
 nlohmann::json toJson(const AttractorBasin& basin, const std::string& speed_state = "");
 
 /// A markdown section ("## Basin of attraction (Monte Carlo)"): the
@@ -210,7 +216,7 @@ std::string attractorBasinMarkdown(const AttractorBasin& basin, const std::strin
                                    const std::function<std::string(const OutcomeClass&)>& replay = {});
 
 /// CSV: index, one column per spread state (offset), outcome, class, period,
-/// strides, distance, recurrence, failure (quoted).
+/// strides, distance, recurrence, nearest_period, failure (quoted).
 std::string attractorBasinCsv(const AttractorBasin& basin, const std::string& speed_state = "");
 
 /// Plots the starts on two spread states (offsets), one colour per class,

@@ -123,7 +123,11 @@ TEST(ClassifyTrajectoryTest, ReturnedPeriodicAndWandering) {
   // A period-2 sequence is also 4-periodic: the smallest period wins.
   EXPECT_EQ(classify({1, 2, 1, 2, 1, 2, 1, 2, 1}).period, 2);
   // x_K = x_{K−2} alone is not enough: the last two periods must repeat.
-  EXPECT_EQ(classify({5, 7, 1, 2, 1, 6, 1, 2, 1}, 3).outcome, Outcome::kWandering);
+  const TailClass almost = classify({5, 7, 1, 2, 1, 6, 1, 2, 1}, 3);
+  EXPECT_EQ(almost.outcome, Outcome::kWandering);
+  // How far from periodic it is: k = 1 within 1 (k = 2: 4, k = 3: 5).
+  EXPECT_EQ(almost.nearest_period, 1);
+  EXPECT_EQ(almost.recurrence, 1.0);
   // Period 3 needs six strides: with five it is wandering.
   EXPECT_EQ(classify({2, 3, 1, 2, 3, 1}, 4).outcome, Outcome::kWandering);
   // A fixed point other than x* is period 1.
