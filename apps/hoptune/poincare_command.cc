@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,6 +21,7 @@
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "optimize/kenken_return_map.h"
+#include "poincare/attractor_basin.h"
 #include "poincare/map_pool.h"
 #include "poincare/poincare.h"
 #include "optimize/gait_stability.h"
@@ -29,6 +31,8 @@
 #include "poincare/poincare_plots.h"
 #include "common/atomic_file.h"
 #include "sim/run_output.h"
+#include "sim/controller_state_json.h"
+#include "sim/kenken_model.h"
 #include "sim/stride_map.h"
 
 namespace hoptune::app {
@@ -54,6 +58,14 @@ struct PoincareArgs {
   double basin_tolerance = 1e-2;
   std::vector<std::string> basin_states = {"phi", "z",   "q1",  "q2",  "q3", "phid",
                                            "xd",  "zd",  "q1d", "q2d", "q3d"};
+  // The Monte-Carlo basin (--basin-starts); it shares --basin-strides (K),
+  // --basin-tolerance (returned) and --basin-states (distances) with the grid.
+  int basin_starts = 0;
+  std::uint64_t basin_seed = 1;
+  std::string basin_spread = "z=0.01,xd=0.1,phi=0.05,phid=0.5";
+  int basin_period_max = 8;
+  double basin_recurrence = 0.01;
+  std::vector<std::string> basin_plot_axes = {"xd", "z"};
   std::string study;  ///< --study DIR: the stability settings a result was analysed with.
   int threads = 0;    ///< --threads; 0: OMP_NUM_THREADS or every core.
   /// The study's analysis options, when --study is given.
@@ -180,8 +192,137 @@ void writeBasin(const sim::ModelParams& model, controller::FsmParams params, dou
               t.points.size(), t.failed);
 }
 
+/// The Monte-Carlo basin's options from the flags; throws a
+/// CLI::ValidationError naming the flag (checked before anything runs).
+poincare::AttractorBasinOptions monteCarloOptions(const PoincareArgs& a) {
+  poincare::AttractorBasinOptions o;
+  o.starts = a.basin_starts;
+  o.seed = a.basin_seed;
+  try {
+    o.spread = poincare::parseSpread(a.basin_spread);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--basin-spread", e.what());
+  }
+  const auto& names = sim::KenkenStrideMap::names();
+  for (const auto& s : o.spread)
+    if (std::find(names.begin(), names.end(), s.state) == names.end())
+      throw CLI::ValidationError("--basin-spread", "'" + s.state + "' is not a section state");
+  for (const auto& axis : a.basin_plot_axes)
+    if (std::none_of(o.spread.begin(), o.spread.end(), [&](const auto& s) { return s.state == axis; }))
+      throw CLI::ValidationError("--basin-plot-axes", "'" + axis + "' is not a --basin-spread state");
+  o.strides = a.basin_strides;
+  o.period_max = a.basin_period_max;
+  if (o.strides < 2 * o.period_max)
+    throw CLI::ValidationError(
+        "--basin-strides", std::to_string(o.strides) + " strides confirm periods up to " +
+                               std::to_string(o.strides / 2) + " only (a period k is confirmed "
+                               "over the last 2k strides): give at least " +
+                               std::to_string(2 * o.period_max) + " or a smaller --basin-period-max");
+  o.return_tolerance = a.basin_tolerance;
+  o.recurrence_tolerance = a.basin_recurrence;
+  o.distance_states = a.basin_states;
+  return o;
+}
+
+/// The whole text of a file this command wrote; throws std::runtime_error.
+std::string readOutput(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot be read back");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// A section point as a state file that `hoptune simulate --initial` reads
+/// (the plant state, the controller's memory and its clock phase), as
+/// optimize::writeStabilityReport saves the fixed point.
+void saveSectionState(const sim::ModelParams& model, controller::FsmParams params, double speed,
+                      double accuracy, sim::SectionPoint p, const ::Eigen::VectorXd& x,
+                      const std::string& path) {
+  params.xdot_d = speed;
+  const sim::KenkenStrideMap map(model, params, accuracy);
+  sim::KenkenModel km(model);
+  p.x = optimize::fromEigen(x);
+  SimTK::State s;
+  controller::FsmState fsm;
+  map.unpack(km, p, s, fsm);
+  const sim::ControllerSnapshot snapshot{fsm, 0.0};
+  sim::saveStateJson(km, s, path, &snapshot);
+}
+
+/// Monte-Carlo basin with attractor classification (--basin-starts): random
+/// starts around the analysed point, each classified after up to K strides.
+/// Writes basin_mc.csv, basin_mc.png, basin_start_<class>.json (one replayable
+/// start per class) and adds its section to stability.md and its key
+/// "basin_monte_carlo" to stability.json.
+void writeMonteCarloBasin(const sim::ModelParams& model, controller::FsmParams params, double speed,
+                          const optimize::GaitStability& g, const PoincareArgs& a) {
+  const poincare::AttractorBasinOptions bo = monteCarloOptions(a);
+  params.xdot_d = speed;
+  const double accuracy = options(a, false).accuracy;
+  auto map = std::make_shared<const sim::KenkenStrideMap>(model, params, accuracy);
+  const double phase = g.start.clock_phase;
+  poincare::MapPool pool([map, phase] {
+    return std::make_unique<optimize::KenkenReturnMap>(map, phase);
+  });
+  std::fprintf(stderr, "poincare: basin (Monte Carlo), %d starts within %s, up to %d strides each\n",
+               bo.starts, a.basin_spread.c_str(), bo.strides);
+  common::ProgressLine line("poincare basin (Monte Carlo)");
+  pool.setMonitor(optimize::progressMonitor(line));
+  const poincare::AttractorBasin b =
+      poincare::estimateAttractorBasin(pool, g.report.fixed_point.x, bo);
+  line.finish();
+  if (pool.stopped())
+    throw common::StopRequested("the stability report is in " + a.out +
+                                "; the Monte-Carlo basin was not finished and is not written");
+  namespace fs = std::filesystem;
+  for (const auto& e : fs::directory_iterator(a.out)) {  // a previous run's replay files
+    const std::string f = e.path().filename().string();
+    if (f.rfind("basin_start_", 0) == 0 && e.path().extension() == ".json") fs::remove(e.path());
+  }
+  const std::vector<poincare::OutcomeClass> classes = poincare::outcomeClasses(b, "xd");
+  for (const auto& c : classes)
+    saveSectionState(model, params, speed, accuracy, g.start,
+                     b.starts[static_cast<std::size_t>(c.representative)].x0,
+                     a.out + "/basin_start_" + c.name + ".json");
+  common::writeFileAtomic(a.out + "/basin_mc.csv", poincare::attractorBasinCsv(b, "xd"));
+  const std::string y = a.basin_plot_axes.size() > 1 ? a.basin_plot_axes[1] : "";
+  const std::string plot_error = poincare::writeAttractorBasinPlot(
+      b, a.basin_plot_axes.front(), y, a.out, "basin_mc",
+      "Basin, " + std::to_string(bo.starts) + " random starts: outcome after up to " +
+          std::to_string(bo.strides) + " strides",
+      "xd");
+  if (!plot_error.empty()) std::cerr << "poincare: " << plot_error << "\n";
+  // Replay: K strides of the gait's period and one more second.
+  char duration[32];
+  std::snprintf(duration, sizeof duration, "%.0f",
+                std::ceil((bo.strides + 1) * g.report.fixed_point.period + 1));
+  const auto replay = [&](const poincare::OutcomeClass& c) {
+    return "`hoptune simulate --controller fsm --params " + a.params + " --speed " +
+           common::tableNumber(speed, "%g") + " --duration " + duration + " --initial basin_start_" +
+           c.name + ".json`";
+  };
+  nlohmann::json j = nlohmann::json::parse(readOutput(a.out + "/stability.json"));
+  j["basin_monte_carlo"] = poincare::toJson(b, "xd");
+  common::writeFileAtomic(a.out + "/stability.json", j.dump(2) + "\n");
+  common::writeFileAtomic(a.out + "/stability.md",
+                          readOutput(a.out + "/stability.md") +
+                              poincare::attractorBasinMarkdown(
+                                  b, "xd", plot_error.empty() ? "basin_mc.png" : "", replay));
+  std::printf("poincare: basin (Monte Carlo), %d starts:", bo.starts);
+  for (const auto& c : classes)
+    std::printf(" %s %d (%.0f %%, [%.0f, %.0f] %%)%s", c.name.c_str(), c.share.successes,
+                100 * c.share.fraction, 100 * c.share.lower, 100 * c.share.upper,
+                &c == &classes.back() ? "\n" : ";");
+  for (const auto& o : b.orbits)
+    std::printf("poincare: period-%d orbit: mean xd %.3f m/s, xd %.3f to %.3f m/s, %d starts\n",
+                o.period, o.mean[pool.indexOf("xd")], o.min[pool.indexOf("xd")],
+                o.max[pool.indexOf("xd")], o.share.successes);
+}
+
 int runPoincare(PoincareArgs a) {
   common::installStopHandler();
+  if (a.basin_starts > 0) monteCarloOptions(a);  // refused before anything runs
   if (std::find(a.regression.states.begin(), a.regression.states.end(), "all") !=
       a.regression.states.end())
     a.regression.states.clear();
@@ -260,6 +401,7 @@ int runPoincare(PoincareArgs a) {
                   "the %d-pair cloud's)\n",
                   r.first_pairs, r.first_lower, r.first_upper, r.regression.pairs);
     if (a.basin > 0) writeBasin(model, params, speed, r, a);
+    if (a.basin_starts > 0) writeMonteCarloBasin(model, params, speed, r, a);
   } else {
     std::printf("poincare: analysis failed: %s\n", r.failure.c_str());
   }
@@ -351,6 +493,31 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
                   "e.g. z,xd,phi,phid for the gait without the swinging leg's rates)")
       ->delimiter(',')
       ->check(CLI::IsMember(sim::KenkenStrideMap::names()))
+      ->capture_default_str();
+  cmd->add_option("--basin-starts", a->basin_starts,
+                  "Monte-Carlo basin: N seeded random starts around the analysed point, each "
+                  "classified after up to --basin-strides strides as returned (within "
+                  "--basin-tolerance over --basin-states), on another periodic orbit, "
+                  "wandering or fell; 0: off")
+      ->check(wholeIn(0, 100000, "starts"))->capture_default_str();
+  cmd->add_option("--basin-seed", a->basin_seed, "Seed of the Monte-Carlo starts")
+      ->capture_default_str();
+  cmd->add_option("--basin-spread", a->basin_spread,
+                  "Monte-Carlo starts: offsets uniform within ±HALF_WIDTH per state, "
+                  "STATE=HALF_WIDTH,... [units of the states]")
+      ->capture_default_str();
+  cmd->add_option("--basin-period-max", a->basin_period_max,
+                  "Longest period k of an orbit the Monte-Carlo basin looks for (needs "
+                  "--basin-strides >= 2k)")
+      ->check(wholeIn(1, 50, "strides"))->capture_default_str();
+  cmd->add_option("--basin-recurrence", a->basin_recurrence,
+                  "Periodic: the last two periods repeat within this fraction of the scales "
+                  "over --basin-states")
+      ->check(realIn(1e-9, 1.0, ""))->capture_default_str();
+  cmd->add_option("--basin-plot-axes", a->basin_plot_axes,
+                  "Two --basin-spread states the Monte-Carlo plot shows the starts on")
+      ->delimiter(',')
+      ->expected(1, 2)
       ->capture_default_str();
   cmd->add_option("--study", a->study,
                   "A study's results folder (or a speed folder of a gait library): analyse its "

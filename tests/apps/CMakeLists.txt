@@ -95,3 +95,11 @@ hoptune_add_test(apps_stop_cli_test
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_stop_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_stop_cli_test hoptune)
+
+# poincare --basin-starts N: the Monte-Carlo basin on the 1.0 m/s gait (a
+# short run), its report, replay files and flag refusals.
+hoptune_add_test(apps_poincare_basin_mc_cli_test
+  SOURCES poincare_basin_mc_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_poincare_basin_mc_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_poincare_basin_mc_cli_test hoptune)
