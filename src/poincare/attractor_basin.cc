@@ -550,8 +550,13 @@ std::string attractorBasinMarkdown(const AttractorBasin& b, const std::string& s
   std::string spread;
   for (const StartSpread& s : o.spread)
     spread += (spread.empty() ? "" : ", ") + s.state + " ±" + number(s.half_width);
+  // The distance states with their scales, which the tolerances are in.
   std::string states;
-  for (const auto& s : o.distance_states) states += (states.empty() ? "" : ", ") + s;
+  for (const auto& name : o.distance_states) {
+    const auto it = std::find(b.names.begin(), b.names.end(), name);
+    const double scale = it == b.names.end() ? NAN : b.scales[it - b.names.begin()];
+    states += (states.empty() ? "" : ", ") + name + " (scale " + number(scale) + ")";
+  }
   if (states.empty()) states = "every state";
   md << "\n## Basin of attraction (Monte Carlo)\n\n"
      << o.starts << " starts x* + δ, δ uniform and independent per state within " << spread
