@@ -512,7 +512,8 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
       ->check(wholeIn(1, 50, "strides"))->capture_default_str();
   cmd->add_option("--basin-recurrence", a->basin_recurrence,
                   "Periodic: the last two periods repeat within this fraction of the scales "
-                  "over --basin-states")
+                  "over --basin-states (keep it above the map's stride-to-stride jitter and "
+                  "below --basin-tolerance; see the wandering class's closest residual)")
       ->check(realIn(1e-9, 1.0, ""))->capture_default_str();
   cmd->add_option("--basin-plot-axes", a->basin_plot_axes,
                   "Two --basin-spread states the Monte-Carlo plot shows the starts on")

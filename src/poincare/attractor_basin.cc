@@ -635,8 +635,9 @@ std::string writeAttractorBasinPlot(const AttractorBasin& b, const std::string& 
     return e.what();
   }
   // Fixed colours for the fixed classes; the orbits take a qualitative
-  // palette (ColorBrewer's Dark2 without its orange and green).
-  static const char* kOrbitColours[] = {"#4575b4", "#7570b3", "#e7298a", "#66a61e", "#a6761d", "#666666"};
+  // palette (ColorBrewer's Dark2 without its orange and green, blue first),
+  // neighbours far apart in hue.
+  static const char* kOrbitColours[] = {"#4575b4", "#e7298a", "#a6761d", "#7570b3", "#66a61e", "#666666"};
   std::ostringstream gp;
   gp << "set terminal pngcairo size 750,650 font 'Sans,10'\n"
      << "set output " << common::gnuplotQuoted(dir + "/" + stem + ".png") << "\n"
