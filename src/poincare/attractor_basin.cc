@@ -10,7 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/atomic_file.h"
 #include "common/gnuplot.h"
 #include "common/json_number.h"
 #include "common/text.h"
@@ -627,24 +626,19 @@ std::string writeAttractorBasinPlot(const AttractorBasin& b, const std::string& 
     data << s.offsets[static_cast<std::size_t>(ax)] << " "
          << (ay < 0 ? 0.0 : s.offsets[static_cast<std::size_t>(ay)]) << " " << c << "\n";
   }
-  const std::string dat = dir + "/" + stem + ".dat";
-  try {
-    common::makeDirectories(dir);
-    common::writeFileAtomic(dat, data.str());
-  } catch (const std::exception& e) {
-    return e.what();
-  }
   // Fixed colours for the fixed classes; the orbits take a qualitative
   // palette (ColorBrewer's Dark2 without its orange and green, blue first),
   // neighbours far apart in hue.
   static const char* kOrbitColours[] = {"#4575b4", "#e7298a", "#a6761d", "#7570b3", "#66a61e", "#666666"};
+  // The figure writer's conventions (common/gnuplot.h): files named without
+  // a folder, keys outside, strings quoted.
+  const std::string dat = common::gnuplotQuoted(stem + ".dat");
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 750,650 font 'Sans,10'\n"
-     << "set output " << common::gnuplotQuoted(dir + "/" + stem + ".png") << "\n"
+  gp << "set encoding utf8\nset termoption noenhanced\n"
      << "set title " << common::gnuplotQuoted(title) << "\n"
      << "set xlabel " << common::gnuplotQuoted("offset of " + x_state) << "\n"
      << "set ylabel " << common::gnuplotQuoted(y_state.empty() ? "" : "offset of " + y_state) << "\n"
-     << "set grid\nset key outside bottom center horizontal\n"
+     << "set grid\nset key outside below horizontal\n"
      << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot ";
   for (std::size_t c = 0; c < classes.size(); ++c) {
     const OutcomeClass& k = classes[c];
@@ -652,14 +646,17 @@ std::string writeAttractorBasinPlot(const AttractorBasin& b, const std::string& 
                                : k.name == "wandering" ? "#fdae61"
                                : k.name == "fell"      ? "#d73027"
                                                        : kOrbitColours[k.orbit % 6];
-    gp << (c ? ", \\\n  " : "") << common::gnuplotQuoted(dat) << " using 1:($3==" << c
-       << "?$2:1/0) with points pt 7 ps 1.2 lc rgb '" << colour << "' title "
-       << common::gnuplotQuoted(k.name + " (" + std::to_string(k.share.successes) + ")");
+    gp << (c ? ", \\\n  " : "") << dat << " u 1:($3==" << c << "?$2:1/0) w p pt 7 ps 1.2 lc rgb '"
+       << colour << "' t " << common::gnuplotQuoted(k.name + " (" + std::to_string(k.share.successes) + ")");
   }
   gp << "\n";
-  std::string error;
-  if (!common::runGnuplotScript(gp.str(), dir + "/" + stem + ".gp", &error)) return error;
-  return "";
+  common::Figure fig;
+  fig.stem = stem;
+  fig.data = data.str();
+  fig.body = gp.str();
+  fig.width = 750;
+  fig.height = 650;
+  return common::writeFigure(fig, dir);
 }
 
 }  // namespace hoptune::poincare

@@ -219,9 +219,10 @@ std::string attractorBasinMarkdown(const AttractorBasin& basin, const std::strin
 /// strides, distance, recurrence, nearest_period, failure (quoted).
 std::string attractorBasinCsv(const AttractorBasin& basin, const std::string& speed_state = "");
 
-/// Plots the starts on two spread states (offsets), one colour per class,
-/// to <dir>/<stem>.png with its data <stem>.dat (gnuplot). Returns "" or why
-/// no plot was made (gnuplot missing, an axis not among the spread states).
+/// Plots the starts on two spread states (offsets; one when `y_state` is
+/// empty), one colour per class, as a figure of common/gnuplot.h:
+/// <dir>/<stem>.png and .svg beside its .gp and .dat. Returns "" or why no
+/// plot was made (gnuplot missing, an axis not among the spread states).
 std::string writeAttractorBasinPlot(const AttractorBasin& basin, const std::string& x_state,
                                     const std::string& y_state, const std::string& dir,
                                     const std::string& stem, const std::string& title,

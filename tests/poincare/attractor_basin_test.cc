@@ -392,7 +392,8 @@ TEST(AttractorBasinTest, ReportsJsonCsvMarkdownAndPlot) {
   const std::string dir = std::string(tmpl) + "/with 'quote";
   EXPECT_EQ(writeAttractorBasinPlot(b, "x", "y", dir, "basin_mc", "it's a title", "x"), "");
   EXPECT_TRUE(isPng(dir + "/basin_mc.png"));
-  EXPECT_TRUE(std::ifstream(dir + "/basin_mc.dat").good());
+  for (const char* ext : {".svg", ".gp", ".dat"})
+    EXPECT_TRUE(std::ifstream(dir + "/basin_mc" + ext).good()) << ext;
   std::filesystem::remove_all(tmpl);
 }
 
