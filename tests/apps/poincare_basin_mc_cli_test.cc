@@ -3,8 +3,8 @@
 // to 12 strides at accuracy 1e-6 after 20 settling strides, so that the
 // analysed point is on the gait and starts can return to it): its section of
 // stability.md/json, basin_mc.csv and .png, a replayable start per class
-// that `simulate --initial` runs, and the refusal of bad flags before any
-// work. The classifier itself is validated in
+// that `simulate --initial` runs, `check` reproducing a recorded basin, and
+// the refusal of bad flags before any work. The classifier itself is validated in
 // tests/poincare/attractor_basin_test.cc.
 #include <gtest/gtest.h>
 
@@ -96,6 +96,25 @@ TEST(poincare_basin_mc_cli, ClassifiesStartsAndWritesReplayableRepresentatives) 
   EXPECT_EQ(summary.value("controller_state", std::string()),
             "restored from " + out + "/basin_start_" + first + ".json");
   fs::remove_all(run);
+  fs::remove_all(out);
+}
+
+// `hoptune check` re-runs a recorded poincare command and compares its
+// stability.json, the Monte-Carlo basin's key included (4 starts here).
+TEST(poincare_basin_mc_cli, CheckReproducesARecordedBasin) {
+  const std::string out = tempPath("cli_basin_mc_check");
+  const ProcessResult r = runProcess(
+      {HOPTUNE_BINARY, "poincare", "--params", inTree("results/period_one_1ms/best_params.yaml"),
+       "--model", inTree("studies/models/kenken.yaml"), "--speed", "1.0", "--settle", "20",
+       "--newton", "0", "--accuracy", "1e-6", "--basin-starts", "4", "--basin-strides", "12",
+       "--basin-period-max", "6", "--basin-states", "z,xd,phi,phid", "--basin-tolerance", "0.05",
+       "--out", out},
+      600.0);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const ProcessResult c = runProcess({HOPTUNE_BINARY, "check", out}, 600.0);
+  EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
+  EXPECT_NE(c.out.find("basin_monte_carlo.points"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("0 failed"), std::string::npos) << c.out;
   fs::remove_all(out);
 }
 
