@@ -538,6 +538,11 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
       ->check(wholeIn(1, 256, "threads"));
   cmd->callback([cmd, a, &exit_code] {
     if (a->threads > 0) omp_set_num_threads(a->threads);
+    // The Monte-Carlo basin confirms a period k over the last 2k strides:
+    // without --basin-strides it runs long enough for --basin-period-max
+    // (16 strides for the default 8) instead of refusing the grid's 12.
+    if (a->basin_starts > 0 && cmd->count("--basin-strides") == 0)
+      a->basin_strides = std::max(a->basin_strides, 2 * a->basin_period_max);
     if (!a->study.empty()) applyStudy(*cmd, *a);
     exit_code = runPoincare(*a);
   });

@@ -26,8 +26,8 @@ TEST(poincare_basin_mc_cli, ClassifiesStartsAndWritesReplayableRepresentatives) 
   const std::string params = inTree("results/period_one_1ms/best_params.yaml");
   const ProcessResult r = runProcess(
       {HOPTUNE_BINARY, "poincare", "--params", params, "--model",
-       inTree("studies/models/kenken.yaml"), "--speed", "1.0", "--settle", "20", "--newton", "0",
-       "--accuracy", "1e-6", "--basin-starts", "16", "--basin-seed", "5", "--basin-spread",
+       inTree("studies/models/kenken.yaml"), "--speed", "1.0", "--method", "newton", "--settle", "20",
+       "--newton", "0", "--accuracy", "1e-6", "--basin-starts", "16", "--basin-seed", "5", "--basin-spread",
        "z=0.01,xd=0.1,phi=0.05,phid=0.5", "--basin-strides", "12", "--basin-period-max", "6",
        "--basin-states", "z,xd,phi,phid", "--basin-tolerance", "0.05", "--basin-recurrence",
        "0.01", "--out", out},
@@ -105,8 +105,8 @@ TEST(poincare_basin_mc_cli, CheckReproducesARecordedBasin) {
   const std::string out = tempPath("cli_basin_mc_check");
   const ProcessResult r = runProcess(
       {HOPTUNE_BINARY, "poincare", "--params", inTree("results/period_one_1ms/best_params.yaml"),
-       "--model", inTree("studies/models/kenken.yaml"), "--speed", "1.0", "--settle", "20",
-       "--newton", "0", "--accuracy", "1e-6", "--basin-starts", "4", "--basin-strides", "12",
+       "--model", inTree("studies/models/kenken.yaml"), "--speed", "1.0", "--method", "newton",
+       "--settle", "20", "--newton", "0", "--accuracy", "1e-6", "--basin-starts", "4", "--basin-strides", "12",
        "--basin-period-max", "6", "--basin-states", "z,xd,phi,phid", "--basin-tolerance", "0.05",
        "--out", out},
       600.0);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -257,7 +258,7 @@ TEST(PlotTest, WritesMultiplierDecayReturnMapAndBasinFigures) {
   EXPECT_TRUE(std::ifstream(dir + "/basin.csv").good());
   // HOPTUNE_KEEP_TEST_FIGURES keeps the pictures to look at.
   if (std::getenv("HOPTUNE_KEEP_TEST_FIGURES") == nullptr)
-    std::system(("rm -rf '" + std::string(tmpl) + "'").c_str());
+    std::filesystem::remove_all(std::string(tmpl));  // no shell
 }
 
 /// The rows of index `index` of a gnuplot .dat (indexes separated by two
