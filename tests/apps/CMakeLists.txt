@@ -100,6 +100,6 @@ add_dependencies(apps_stop_cli_test hoptune)
 # short run), its report, replay files and flag refusals.
 hoptune_add_test(apps_poincare_basin_mc_cli_test
   SOURCES poincare_basin_mc_cli_test.cc
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS hoptune_common nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_poincare_basin_mc_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_poincare_basin_mc_cli_test hoptune)

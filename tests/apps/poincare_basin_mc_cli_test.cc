@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/process.h"
 #include "child_process.h"
 
 namespace hoptune::apps::test {
@@ -78,7 +79,7 @@ TEST(poincare_basin_mc_cli, ClassifiesStartsAndWritesReplayableRepresentatives) 
   EXPECT_NE(md.find("## Largest multipliers"), std::string::npos);  // the report is kept
   EXPECT_NE(md.find("## Basin of attraction (Monte Carlo)"), std::string::npos);
   EXPECT_NE(md.find("--initial basin_start_"), std::string::npos);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+  if (common::programOnPath("gnuplot")) {
     EXPECT_TRUE(fs::exists(out + "/basin_mc.png"));
     EXPECT_NE(md.find("(basin_mc.png)"), std::string::npos);
   }

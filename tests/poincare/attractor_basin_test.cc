@@ -3,6 +3,7 @@
 // whole Monte-Carlo basin on a closed-form map whose coexisting attractors
 // (a stable fixed point, two stable period-2 orbits, a stable period-4
 // orbit) and their basins are known exactly, with 1 and 2 threads.
+#include "common/process.h"
 #include "poincare/attractor_basin.h"
 
 #include <omp.h>
@@ -386,7 +387,7 @@ TEST(AttractorBasinTest, ReportsJsonCsvMarkdownAndPlot) {
   EXPECT_NE(md.find("![basin, Monte Carlo](basin_mc.png)"), std::string::npos);
 
   EXPECT_NE(writeAttractorBasinPlot(b, "x", "nope", "/tmp", "unused", "t"), "");
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!common::programOnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
   char tmpl[] = "/tmp/hoptune_attractor_basin_XXXXXX";
   ASSERT_NE(mkdtemp(tmpl), nullptr);
   const std::string dir = std::string(tmpl) + "/with 'quote";

@@ -1,5 +1,6 @@
 // Tests of poincare.h (the whole analysis and its JSON), decay_check.h,
 // basin.h and poincare_plots.h on closed-form maps.
+#include "common/process.h"
 #include "poincare/poincare.h"
 
 #include <unistd.h>
@@ -219,7 +220,7 @@ bool isPng(const std::string& path) {
 }
 
 TEST(PlotTest, WritesMultiplierDecayReturnMapAndBasinFigures) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!common::programOnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
   const Spiral spiral;
   MapPool pool(spiral.factory());
   const LimitCycleReport r = analyzeLimitCycle(pool, spiral.x_star);

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/process.h"
 #include "controller/fsm_params.h"
 #include "sim/animation_frames.h"
 #include "sim/animation_gif.h"
@@ -179,7 +180,7 @@ TEST(animation, TitleCannotEndTheDataScript) {
 }
 
 TEST(animation, GifIsAnAnimatedGifOfAtMostTheFrameLimit) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!common::programOnPath("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
   const HopRun& run = hopRun();
   const std::string path =
       ::testing::TempDir() + "hoptune_animation_" + std::to_string(::getpid()) + ".gif";
