@@ -26,6 +26,15 @@ std::string yamlQuoted(const std::string& text) {
   return out + "\"";
 }
 
+std::string csvQuoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
+}
+
 std::string gnuplotQuoted(const std::string& text) {
   std::string out = "'";
   for (const char c : text) {

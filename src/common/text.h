@@ -19,6 +19,10 @@ std::string tableNumber(double value, const char* format = "%.4g");
 /// any string reads back as itself.
 std::string yamlQuoted(const std::string& text);
 
+/// A CSV field in double quotes (RFC 4180: a quote inside is doubled), with
+/// newlines turned into spaces so that a record stays on one line.
+std::string csvQuoted(const std::string& text);
+
 /// A gnuplot single-quoted string literal ('' stands for a quote inside), so
 /// that a title or a path is data to gnuplot, never a command.
 std::string gnuplotQuoted(const std::string& text);

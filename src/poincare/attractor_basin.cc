@@ -43,14 +43,6 @@ double scaledDistance(const ::Eigen::VectorXd& a, const ::Eigen::VectorXd& b,
   return d;
 }
 
-std::string csvQuote(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c == '\n' ? ' ' : c;
-  }
-  return out + "\"";
-}
 
 std::string number(double v, const char* format = "%.4g") { return common::tableNumber(v, format); }
 
@@ -598,7 +590,7 @@ std::string attractorBasinCsv(const AttractorBasin& b, const std::string& speed_
     for (double v : s.offsets) out << v << ",";
     out << toString(s.outcome) << "," << class_of[static_cast<std::size_t>(s.index)] << ","
         << s.period << "," << s.strides << "," << s.distance << "," << s.recurrence << ","
-        << s.nearest_period << "," << csvQuote(s.failure) << "\n";
+        << s.nearest_period << "," << common::csvQuoted(s.failure) << "\n";
   }
   return out.str();
 }

@@ -7,21 +7,9 @@
 #include <stdexcept>
 
 #include "common/atomic_file.h"
+#include "common/text.h"
 
 namespace hoptune::poincare {
-
-namespace {
-
-std::string csvQuote(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c == '\n' ? ' ' : c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 BasinTable estimateBasin(MapPool& pool, const ::Eigen::VectorXd& fixed_point,
                          const BasinOptions& options) {
@@ -122,7 +110,7 @@ std::string basinCsv(const BasinTable& table) {
   for (const auto& p : table.points) {
     for (double o : p.offsets) out << o << ",";
     out << (p.recovered ? 1 : 0) << "," << p.strides << "," << p.final_distance << ","
-        << csvQuote(p.failure) << "\n";
+        << common::csvQuoted(p.failure) << "\n";
   }
   return out.str();
 }

@@ -41,6 +41,13 @@ TEST(common_text, YamlQuotedReadsBackAsItself) {
   }
 }
 
+TEST(common_text, CsvQuotedDoublesTheQuoteAndKeepsOneLine) {
+  EXPECT_EQ(csvQuoted("fell"), "\"fell\"");
+  EXPECT_EQ(csvQuoted("say \"no\", twice"), "\"say \"\"no\"\", twice\"");
+  EXPECT_EQ(csvQuoted("two\nlines"), "\"two lines\"");
+  EXPECT_EQ(csvQuoted(""), "\"\"");
+}
+
 TEST(common_text, GnuplotQuotedDoublesTheQuote) {
   EXPECT_EQ(gnuplotQuoted("states.png"), "'states.png'");
   EXPECT_EQ(gnuplotQuoted("x'; system \"touch X\"; print '"),
