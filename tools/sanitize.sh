@@ -56,8 +56,10 @@ LOG="$BUILD/sanitize-ctest.log"
 status=0
 # install.consumer is left out: it builds a separate CMake project against
 # the installed (instrumented) static libraries without the sanitizer
-# runtime, which cannot link (docs/fuzzing.md).
-ctest --test-dir "$BUILD" -E "results_check|install.consumer" -j"$JOBS" --output-on-failure "${EXTRA[@]}" \
+# runtime, which cannot link. So are the Python tests (label python): an
+# instrumented extension module cannot load into the uninstrumented
+# interpreter (ASan's runtime must come first). docs/fuzzing.md.
+ctest --test-dir "$BUILD" -E "results_check|install.consumer" -LE python -j"$JOBS" --output-on-failure "${EXTRA[@]}" \
   >"$LOG" 2>&1 || status=$?
 echo "== sanitize.sh summary (full log $LOG)"
 grep -E 'tests passed|tests failed|Total Test time' "$LOG" || true
