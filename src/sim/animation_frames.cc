@@ -8,7 +8,7 @@ namespace {
 
 AnimationFrame frameOf(const KenkenModel& model, SimTK::State& scratch, const Sample& s) {
   model.setConfiguration(scratch, s.q);
-  model.system().realize(scratch, SimTK::Stage::Position);
+  model.multibodySystem().realize(scratch, SimTK::Stage::Position);
   AnimationFrame f;
   f.t = s.t;
   f.points = model.linkPoints(scratch);

@@ -18,7 +18,7 @@ SimTK::Real ApexWatcher::getValue(const SimTK::State& state) const {
 
 void ApexWatcher::handleEvent(SimTK::State& state, SimTK::Real /*accuracy*/,
                               bool& should_terminate) const {
-  model_.system().realize(state, SimTK::Stage::Velocity);
+  model_.multibodySystem().realize(state, SimTK::Stage::Velocity);
   // An apex only in flight: the toe is above the ground (no contact force).
   if (model_.contact().evaluate(state).penetration > 0) return;
   if (state.getTime() < earliest_) return;

@@ -13,7 +13,7 @@ ControlSampler::ControlSampler(const KenkenModel& model, double period)
 void ControlSampler::sampleNow(SimTK::State& state) const {
   if (source_ == nullptr || state.getTime() == last_sample_time_) return;
   last_sample_time_ = state.getTime();
-  model_.system().realize(state, SimTK::Stage::Velocity);
+  model_.multibodySystem().realize(state, SimTK::Stage::Velocity);
   controller::CurrentCommand cmd;
   try {
     cmd = source_->update(model_.readSensors(state));

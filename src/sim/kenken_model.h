@@ -100,8 +100,8 @@ class KenkenModel {
   ~KenkenModel();
 
   const ModelParams& params() const { return params_; }
-  SimTK::MultibodySystem& system() { return system_; }
-  const SimTK::MultibodySystem& system() const { return system_; }
+  SimTK::MultibodySystem& multibodySystem() { return system_; }
+  const SimTK::MultibodySystem& multibodySystem() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const HydraulicForce& hip() const { return *hip_; }
   const HydraulicForce& knee() const { return *knee_; }

@@ -77,7 +77,7 @@ class Stepper {
 class RkmStepper final : public Stepper {
  public:
   RkmStepper(KenkenModel& model, double accuracy)
-      : integ_(model.system()), stepper_(model.system(), integ_) {
+      : integ_(model.multibodySystem()), stepper_(model.multibodySystem(), integ_) {
     integ_.setAccuracy(accuracy);
   }
   void initialize(const SimTK::State& s) override { stepper_.initialize(s); }
@@ -106,7 +106,7 @@ class RkmStepper final : public Stepper {
 class SampledStepper final : public Stepper {
  public:
   SampledStepper(KenkenModel& model, double accuracy)
-      : integ_(model.system(), accuracy, model.params().simulation.control_period) {
+      : integ_(model.multibodySystem(), accuracy, model.params().simulation.control_period) {
     const ControlSampler& sampler = model.sampler();
     integ_.setSampleHandler([&sampler](SimTK::State& s) {
       sampler.sampleNow(s);
@@ -196,7 +196,7 @@ std::optional<RunEnd> stopAt(KenkenModel& model, const InputSource* source, cons
     return RunEnd{EndReason::kFell,
                   "controller entered its safe state (FALLEN) at t = " + std::to_string(s.getTime())};
   if (options.stop_on_fall) {
-    model.system().realize(s, SimTK::Stage::Position);
+    model.multibodySystem().realize(s, SimTK::Stage::Position);
     if (auto why = model.fallReason(s))
       return RunEnd{EndReason::kFell, *why + " at t = " + std::to_string(s.getTime())};
   }

@@ -189,7 +189,7 @@ StrideResult KenkenStrideMap::apply(const SectionPoint& start, double max_time) 
     FsmSource source(params_);
     SimTK::State s;
     unpack(model, start, s, source.mutableState());
-    model.system().realize(s, SimTK::Stage::Position);
+    model.multibodySystem().realize(s, SimTK::Stage::Position);
     RunOptions opt;
     opt.duration = max_time;
     opt.record = false;

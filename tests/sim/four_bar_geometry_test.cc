@@ -28,7 +28,7 @@ TEST(FourBarGeometryTest, ControllerToeMatchesSimbodyToe) {
     c.q3 = ankle(rng);
     c.phi = 0.3 * (k % 7 - 3);  // the body pose must not matter in B
     model.setConfiguration(s, c);
-    model.system().realize(s, SimTK::Stage::Position);
+    model.multibodySystem().realize(s, SimTK::Stage::Position);
     const SimTK::Vec2 sim = model.toeInBody(s);
     const controller::PlanarPoint ctl =
         controller::toePositionInBody(c.q1, c.q2, c.q3, leg.shank.length);
@@ -52,7 +52,7 @@ TEST(FourBarGeometryTest, IdealLinkageIsTheSimulatedLegWhenQ3EqualsQ2) {
       c.q2 = q->q2;
       c.q3 = q->q2;  // ideal parallel four-bar
       model.setConfiguration(s, c);
-      model.system().realize(s, SimTK::Stage::Position);
+      model.multibodySystem().realize(s, SimTK::Stage::Position);
       const SimTK::Vec2 toe = model.toeInBody(s);
       EXPECT_NEAR(std::hypot(toe[0], toe[1]), r, 1e-12);
       EXPECT_NEAR(std::atan2(toe[0], -toe[1]), theta, 1e-12);

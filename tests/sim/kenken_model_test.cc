@@ -49,7 +49,7 @@ double legInertiaAboutHip(const KenkenModel& model, double q1, double q2) {
   c.q2 = q2;
   c.q3 = q2;
   model.setConfiguration(s, c);
-  model.system().realize(s, SimTK::Stage::Position);
+  model.multibodySystem().realize(s, SimTK::Stage::Position);
   SimTK::Matrix M;
   model.matter().calcM(s, M);
   const SimTK::MobilizedBody& shank = model.foot().getParentMobilizedBody();
@@ -77,7 +77,7 @@ double legInertiaByHand(const ModelParams& p, double q1, double q2) {
 TEST(KenkenModelTest, TotalMassMatchesTable1) {
   const KenkenModel model{ModelParams{}};
   const SimTK::State s = model.defaultState();
-  model.system().realize(s, SimTK::Stage::Position);
+  model.multibodySystem().realize(s, SimTK::Stage::Position);
   // Table 1: total 13.26 kg, leg 3.60 kg; a sum of four masses, so only
   // rounding separates them (1e-9 kg).
   EXPECT_NEAR(model.matter().calcSystemMass(s), 13.26, 1e-9);
@@ -138,7 +138,7 @@ TEST(KenkenModelTest, IdealLinkageVirtualLegMatchesConventions) {
       c.q2 = q2;
       c.q3 = q2;
       model.setConfiguration(s, c);
-      model.system().realize(s, SimTK::Stage::Position);
+      model.multibodySystem().realize(s, SimTK::Stage::Position);
       const SimTK::Vec2 p_BT = model.toeInBody(s);
       const double r = l * std::sqrt(5 + 4 * std::cos(q2));
       const double theta = -q1 + std::atan2(std::sin(q2), 2 + std::cos(q2));
@@ -169,7 +169,7 @@ TEST(KenkenModelTest, ToePositionMatchesLinkAnglesForAnyAnkle) {
     c.q2 = -1.1;
     c.q3 = q3;
     model.setConfiguration(s, c);
-    model.system().realize(s, SimTK::Stage::Velocity);
+    model.multibodySystem().realize(s, SimTK::Stage::Velocity);
     const LinkAngles a = linkAngles(c.q1, c.q2, c.q3);
     const P2 toe = leg.thigh.length * dir(a.a1) + leg.shank.length * dir(a.a2) +
                    leg.foot.length * dir(a.a3);
@@ -267,7 +267,7 @@ TEST(KenkenModelTest, ReadSensorsReproducesConfiguration) {
   s.setTime(1.25);
   model.setConfiguration(s, c);
   model.setVelocity(s, v);
-  model.system().realize(s, SimTK::Stage::Velocity);
+  model.multibodySystem().realize(s, SimTK::Stage::Velocity);
   const controller::SensorReading r = model.readSensors(s);
   // Encoders read the coordinates as they are: exact.
   EXPECT_EQ(r.t, 1.25);
@@ -293,7 +293,7 @@ TEST(KenkenModelTest, FootSwitchClosesAboveThreshold) {
     const Configuration c = model.nominalPose(0.45, -factor * delta_switch);
     SimTK::State s = model.defaultState();
     model.setConfiguration(s, c);
-    model.system().realize(s, SimTK::Stage::Velocity);
+    model.multibodySystem().realize(s, SimTK::Stage::Velocity);
     EXPECT_EQ(model.readSensors(s).foot_switch, factor > 1.0) << "δ = " << factor << " δ_switch";
     const Sample smp = model.sample(s);
     const double delta = factor * delta_switch;
@@ -319,7 +319,7 @@ TEST(KenkenModelTest, BallisticFlightOfTheCentreOfMass) {
   v.q1d = -2.0;  // the leg swings against the stiff closed-valve actuators
   v.q2d = 1.5;
   model.setVelocity(s, v);
-  model.system().realize(s, SimTK::Stage::Velocity);
+  model.multibodySystem().realize(s, SimTK::Stage::Velocity);
   const SimTK::Vec3 c0 = model.matter().calcSystemMassCenterLocationInGround(s);
   const SimTK::Vec3 v0 = model.matter().calcSystemMassCenterVelocityInGround(s);
   RunOptions opt;

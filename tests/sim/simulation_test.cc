@@ -97,7 +97,7 @@ SimTK::State tippedOver(const KenkenModel& model) {
   model.setConfiguration(s, c);
   c.z += 0.001 - model.sample(s).toe_z;  // toe 1 mm above the ground
   model.setConfiguration(s, c);
-  model.system().realize(s, SimTK::Stage::Position);
+  model.multibodySystem().realize(s, SimTK::Stage::Position);
   return s;
 }
 

@@ -266,14 +266,14 @@ TEST(StictionTest, StandingRobotDoesNotCreep) {
     InitialCondition standing;
     standing.kind = InitialCondition::Kind::kStanding;
     SimTK::State s = model.initialState(standing);
-    model.system().realize(s, SimTK::Stage::Velocity);
+    model.multibodySystem().realize(s, SimTK::Stage::Velocity);
     const double x0 = model.contact().evaluate(s).p_WT[0];
-    SimTK::RungeKuttaMersonIntegrator integ(model.system());
+    SimTK::RungeKuttaMersonIntegrator integ(model.multibodySystem());
     integ.setAccuracy(1e-6);
-    SimTK::TimeStepper ts(model.system(), integ);
+    SimTK::TimeStepper ts(model.multibodySystem(), integ);
     ts.initialize(s);
     ts.stepTo(0.3);
-    model.system().realize(ts.getState(), SimTK::Stage::Velocity);
+    model.multibodySystem().realize(ts.getState(), SimTK::Stage::Velocity);
     return std::abs(model.contact().evaluate(ts.getState()).p_WT[0] - x0);
   };
   const double held = creep(FrictionModel::kStiction);
