@@ -24,6 +24,7 @@
 #include "poincare/attractor_basin.h"
 #include "poincare/map_pool.h"
 #include "poincare/poincare.h"
+#include "optimize/gait_basin.h"
 #include "optimize/gait_stability.h"
 #include "optimize/result_folder.h"
 #include "optimize/study.h"
@@ -214,121 +215,48 @@ poincare::AttractorBasinOptions monteCarloOptions(const PoincareArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw CLI::ValidationError("--basin-spread", e.what());
   }
-  const auto& names = sim::KenkenStrideMap::names();
-  for (const auto& s : o.spread)
-    if (std::find(names.begin(), names.end(), s.state) == names.end())
-      throw CLI::ValidationError("--basin-spread", "'" + s.state + "' is not a section state");
-  for (const auto& axis : a.basin_plot_axes)
-    if (std::none_of(o.spread.begin(), o.spread.end(), [&](const auto& s) { return s.state == axis; }))
-      throw CLI::ValidationError("--basin-plot-axes", "'" + axis + "' is not a --basin-spread state");
   o.strides = a.basin_strides;
   o.period_max = a.basin_period_max;
-  if (o.strides < 2 * o.period_max)
-    throw CLI::ValidationError(
-        "--basin-strides", std::to_string(o.strides) + " strides confirm periods up to " +
-                               std::to_string(o.strides / 2) + " only (a period k is confirmed "
-                               "over the last 2k strides): give at least " +
-                               std::to_string(2 * o.period_max) + " or a smaller --basin-period-max");
   o.return_tolerance = a.basin_tolerance;
   o.recurrence_tolerance = a.basin_recurrence;
   o.distance_states = a.basin_states;
+  try {
+    optimize::checkKenkenBasinOptions(o, a.basin_plot_axes, "basin");
+  } catch (const std::invalid_argument& e) {
+    // The flag the refused value came from.
+    const std::string m = e.what();
+    const char* flag = m.find("plot axis") != std::string::npos       ? "--basin-plot-axes"
+                       : m.find("distance state") != std::string::npos ? "--basin-states"
+                       : m.find("strides") != std::string::npos        ? "--basin-strides"
+                                                                        : "--basin-spread";
+    throw CLI::ValidationError(flag, m);
+  }
   return o;
 }
 
-/// The whole text of a file this command wrote; throws std::runtime_error.
-std::string readOutput(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot be read back");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// A section point as a state file that `hoptune simulate --initial` reads
-/// (the plant state, the controller's memory and its clock phase), as
-/// optimize::writeStabilityReport saves the fixed point.
-void saveSectionState(const sim::ModelParams& model, controller::FsmParams params, double speed,
-                      double accuracy, sim::SectionPoint p, const ::Eigen::VectorXd& x,
-                      const std::string& path) {
-  params.xdot_d = speed;
-  const sim::KenkenStrideMap map(model, params, accuracy);
-  sim::KenkenModel km(model);
-  p.x = optimize::fromEigen(x);
-  SimTK::State s;
-  controller::FsmState fsm;
-  map.unpack(km, p, s, fsm);
-  const sim::ControllerSnapshot snapshot{fsm, 0.0};
-  sim::saveStateJson(km, s, path, &snapshot);
-}
-
 /// Monte-Carlo basin with attractor classification (--basin-starts): random
-/// starts around the analysed point, each classified after up to K strides.
-/// Writes basin_mc.csv, basin_mc.png, basin_start_<class>.json (one replayable
-/// start per class) and adds its section to stability.md and its key
-/// "basin_monte_carlo" to stability.json.
-void writeMonteCarloBasin(const sim::ModelParams& model, controller::FsmParams params, double speed,
-                          const optimize::GaitStability& g, const PoincareArgs& a) {
+/// starts around the analysed point, each classified after up to K strides,
+/// written beside the stability report (optimize/gait_basin.h).
+void writeMonteCarloBasin(const sim::ModelParams& model, const controller::FsmParams& params,
+                          double speed, const optimize::GaitStability& g, const PoincareArgs& a) {
   const poincare::AttractorBasinOptions bo = monteCarloOptions(a);
-  params.xdot_d = speed;
   const double accuracy = options(a, false).accuracy;
-  auto map = std::make_shared<const sim::KenkenStrideMap>(model, params, accuracy);
-  const double phase = g.start.clock_phase;
-  poincare::MapPool pool([map, phase] {
-    return std::make_unique<optimize::KenkenReturnMap>(map, phase);
-  });
   std::fprintf(stderr, "poincare: basin (Monte Carlo), %d starts within %s, up to %d strides each\n",
                bo.starts, a.basin_spread.c_str(), bo.strides);
   common::ProgressLine line("poincare basin (Monte Carlo)");
-  pool.setMonitor(optimize::progressMonitor(line));
   const poincare::AttractorBasin b =
-      poincare::estimateAttractorBasin(pool, g.report.fixed_point.x, bo);
+      optimize::runGaitBasin(model, params, speed, accuracy, g, bo, optimize::progressMonitor(line));
   line.finish();
-  if (pool.stopped())
+  if (b.stopped)
     throw common::StopRequested("the stability report is in " + a.out +
                                 "; the Monte-Carlo basin was not finished and is not written");
-  namespace fs = std::filesystem;
-  for (const auto& e : fs::directory_iterator(a.out)) {  // a previous run's replay files
-    const std::string f = e.path().filename().string();
-    if (f.rfind("basin_start_", 0) == 0 && e.path().extension() == ".json") fs::remove(e.path());
-  }
-  const std::vector<poincare::OutcomeClass> classes = poincare::outcomeClasses(b, "xd");
-  for (const auto& c : classes)
-    saveSectionState(model, params, speed, accuracy, g.start,
-                     b.starts[static_cast<std::size_t>(c.representative)].x0,
-                     a.out + "/basin_start_" + c.name + ".json");
-  common::writeFileAtomic(a.out + "/basin_mc.csv", poincare::attractorBasinCsv(b, "xd"));
-  const std::string y = a.basin_plot_axes.size() > 1 ? a.basin_plot_axes[1] : "";
-  const std::string plot_error = poincare::writeAttractorBasinPlot(
-      b, a.basin_plot_axes.front(), y, a.out, "basin_mc",
-      "Basin, " + std::to_string(bo.starts) + " random starts: outcome after up to " +
-          std::to_string(bo.strides) + " strides",
-      "xd");
+  const std::string plot_error = optimize::writeGaitBasin(b, model, params, speed, accuracy, g,
+                                                          a.basin_plot_axes, a.params, a.out);
   if (!plot_error.empty()) std::cerr << "poincare: " << plot_error << "\n";
-  // Replay: K strides of the gait's period and one more second.
-  char duration[32];
-  std::snprintf(duration, sizeof duration, "%.0f",
-                std::ceil((bo.strides + 1) * g.report.fixed_point.period + 1));
-  const auto replay = [&](const poincare::OutcomeClass& c) {
-    return "`hoptune simulate --controller fsm --params " + a.params + " --speed " +
-           common::tableNumber(speed, "%g") + " --duration " + duration + " --initial basin_start_" +
-           c.name + ".json`";
-  };
-  nlohmann::json j = nlohmann::json::parse(readOutput(a.out + "/stability.json"));
-  j["basin_monte_carlo"] = poincare::toJson(b, "xd");
-  common::writeFileAtomic(a.out + "/stability.json", j.dump(2) + "\n");
-  common::writeFileAtomic(a.out + "/stability.md",
-                          readOutput(a.out + "/stability.md") +
-                              poincare::attractorBasinMarkdown(
-                                  b, "xd", plot_error.empty() ? "basin_mc.png" : "", replay));
-  std::printf("poincare: basin (Monte Carlo), %d starts:", bo.starts);
-  for (const auto& c : classes)
-    std::printf(" %s %d (%.0f %%, [%.0f, %.0f] %%)%s", c.name.c_str(), c.share.successes,
-                100 * c.share.fraction, 100 * c.share.lower, 100 * c.share.upper,
-                &c == &classes.back() ? "\n" : ";");
-  for (const auto& o : b.orbits)
-    std::printf("poincare: period-%d orbit: mean xd %.3f m/s, xd %.3f to %.3f m/s, %d starts\n",
-                o.period, o.mean[pool.indexOf("xd")], o.min[pool.indexOf("xd")],
-                o.max[pool.indexOf("xd")], o.share.successes);
+  std::istringstream lines(optimize::gaitBasinSummary(b));
+  std::string text;
+  for (bool first = true; std::getline(lines, text); first = false)
+    std::printf("poincare: %s%s\n", first ? "basin (Monte Carlo), " : "", text.c_str());
 }
 
 int runPoincare(PoincareArgs a) {

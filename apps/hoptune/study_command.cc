@@ -2,6 +2,7 @@
 // results folder.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -65,6 +66,22 @@ int runStudyCommand(const StudyArgs& a) {
     if (const std::string note = optimize::infeasibleNote(s.summary); !note.empty())
       std::printf("study %s: v = %.2f m/s: WARNING: %s\n", study.name.c_str(), s.speed,
                   note.c_str());
+  }
+  // One speed: the comparison of the start set and the tuned set, as the
+  // reader would want to see it first (comparison.md has it all).
+  if (out.speeds.size() == 1) {
+    std::ifstream md(opt.out + "/comparison.md");
+    std::string line;
+    bool shown = false;
+    while (md && std::getline(md, line)) {
+      if (line.rfind("## ", 0) == 0) break;
+      if (line.rfind("|", 0) == 0 || line.rfind("The tuned set ", 0) == 0) {
+        if (!shown) std::printf("\n");
+        std::printf("%s\n", line.c_str());
+        shown = true;
+      }
+    }
+    if (shown) std::printf("\n");
   }
   std::printf("study %s: results in %s\n", study.name.c_str(), opt.out.c_str());
   return 0;

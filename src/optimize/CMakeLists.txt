@@ -6,6 +6,8 @@ add_library(hoptune_optimize
   candidate_evaluator.cc
   gait_stability.h
   gait_stability.cc
+  gait_basin.h
+  gait_basin.cc
   kenken_return_map.h
   kenken_return_map.cc
   result_folder.h

@@ -215,6 +215,15 @@ double speedRms(const sim::RunSummary& run, double desired, int window) {
   return std::sqrt(sum / n);
 }
 
+double meanHopSpeed(const sim::RunSummary& run, int window) {
+  const int n = std::min<int>(window, static_cast<int>(run.hops.size()));
+  if (n == 0) return std::nan("");
+  double sum = 0;
+  for (int k = static_cast<int>(run.hops.size()) - n; k < static_cast<int>(run.hops.size()); ++k)
+    sum += run.hops[k].forward_speed;
+  return sum / n;
+}
+
 double hopVariation(const sim::RunSummary& run, int window) {
   const int n = std::min<int>(window, static_cast<int>(run.hops.size()));
   if (n < 2) return std::nan("");

@@ -105,6 +105,9 @@ class CandidateEvaluator {
 /// the run has no hop.
 double speedRms(const sim::RunSummary& run, double desired, int window);
 
+/// Mean of the last `window` hop speeds [m/s]; NaN if the run has no hop.
+double meanHopSpeed(const sim::RunSummary& run, int window);
+
 /// Over the last `window` hops: RMS of the hop-to-hop change of the speed
 /// [m/s] plus RMS of the change of the pitch peak [rad]; NaN with < 2 hops.
 double hopVariation(const sim::RunSummary& run, int window);

@@ -9,7 +9,9 @@
 #include <limits>
 #include <sstream>
 
+#include "optimize/gait_basin.h"
 #include "optimize/search/search.h"
+#include "optimize/study_runner.h"
 #include "sim/stride_map.h"
 #include "common/exact_number.h"
 #include "common/text.h"
@@ -168,6 +170,7 @@ void readScenario(YamlMap& top, Study& s) {
     }
   }
   s.warm_start = r.flag("warm_start", s.warm_start);
+  s.start_library = r.text("start_library", s.start_library);
   s.duration = r.number("duration", s.duration, 1, 120);
   s.window = r.integer("window", s.window, 2, 100);
   if (r.has("initial")) {
@@ -178,6 +181,31 @@ void readScenario(YamlMap& top, Study& s) {
     ir.finish();
   }
   r.finish();
+}
+
+/// scenario.start_library: a set for every speed, each tuned value within
+/// its bounds (read after the parameters and the speeds).
+void checkStartLibrary(YamlMap& top, const Study& s,
+                       const std::function<std::string(const std::string&)>& resolve) {
+  if (s.start_library.empty()) return;
+  YamlMap r = top.map("scenario");
+  const std::string key = "scenario.start_library";
+  for (double v : s.speeds) {
+    const std::string path = s.start_library + "/" + speedDirName(v) + "/best_params.yaml";
+    controller::FsmParams p;
+    try {
+      p = controller::readFsmParams(resolve ? resolve(path) : path);
+    } catch (const std::exception& e) {
+      r.fail(key, "= '" + s.start_library + "' has no usable set for " + num(v) + " m/s (" +
+                      path + "): " + e.what());
+    }
+    for (const TunedParameter& t : s.parameters) {
+      const double x = p.*(controller::findFsmParamField(t.key)->member);
+      if (!(x >= t.lower && x <= t.upper))
+        r.fail(key, "= '" + s.start_library + "': " + path + " has " + t.key + " = " + num(x) +
+                        ", outside its bounds [" + num(t.lower) + ", " + num(t.upper) + "]");
+    }
+  }
 }
 
 /// `objective`: the weights of the terms and their targets.
@@ -271,6 +299,42 @@ void readStability(YamlMap& top, StabilitySpec& st) {
   r.finish();
 }
 
+/// `basin`: the Monte-Carlo basin of the report phase.
+void readBasin(YamlMap& top, BasinSpec& b) {
+  if (!top.has("basin")) return;
+  YamlMap r = top.map("basin");
+  b.starts = r.integer("starts", b.starts, 0, 100000);
+  b.seed = static_cast<std::uint64_t>(r.number("seed", static_cast<double>(b.seed), 0, 4294967295.0));
+  if (r.has("spread")) {
+    YamlMap rs = r.map("spread");
+    b.spread.clear();
+    for (const std::string& state : rs.keys())
+      b.spread.push_back({state, rs.number(state, 0, 1e-12, 10, true)});
+    rs.finish();
+    if (b.spread.empty()) r.fail("basin.spread", "names no state (e.g. {z: 0.01, xd: 0.1})");
+  }
+  b.strides = r.integer("strides", b.strides, 2, 400);
+  b.period_max = r.integer("period_max", b.period_max, 1, 50);
+  b.return_tolerance = r.number("return_tolerance", b.return_tolerance, 1e-9, 1);
+  b.recurrence = r.number("recurrence", b.recurrence, 1e-9, 1);
+  if (r.has("plot_axes")) {
+    const YAML::Node list = r.child("plot_axes");
+    if (!list.IsSequence() || list.size() == 0 || list.size() > 2)
+      r.fail("basin.plot_axes", "must be a list of one or two spread states (e.g. [xd, z])");
+    b.plot_axes.clear();
+    for (size_t i = 0; i < list.size(); ++i) b.plot_axes.push_back(scalarText(list[i]));
+  }
+  b.check_starts = r.integer("check_starts", b.check_starts, 0, b.starts);
+  try {
+    checkKenkenBasinOptions(b.options(b.starts), b.plot_axes, "basin");
+  } catch (const std::invalid_argument& e) {
+    std::string valid;
+    for (const auto& n : sim::KenkenStrideMap::names()) valid += (valid.empty() ? "" : ", ") + n;
+    r.fail("basin", e.what() + std::string(" (section states: ") + valid + ")");
+  }
+  r.finish();
+}
+
 /// `constraints`: the bounds on each scenario's result.
 void readConstraints(YamlMap& top, ConstraintSpec& c) {
   YamlMap r = top.map("constraints");
@@ -349,6 +413,24 @@ void readAcceptance(YamlMap& top, Study& s) {
   a.period_max = r.number("period_max", a.period_max, 0, kInf);
   a.spectral_radius_max = r.number("spectral_radius_max", a.spectral_radius_max, 0, kInf);
   readRadiusExceptions(r, s, a.spectral_radius_except);
+  if (r.has("beat_start")) {
+    const YAML::Node list = r.child("beat_start");
+    if (!list.IsSequence())
+      r.fail("acceptance.beat_start", "must be a list of measures (valid: speed_rms, hop_variation, pitch)");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string m = scalarText(list[i]);
+      const std::string key = "acceptance.beat_start[" + std::to_string(i) + "]";
+      if (m != "speed_rms" && m != "hop_variation" && m != "pitch")
+        r.fail(key, "= '" + m + "' is not a measure (valid: speed_rms, hop_variation, pitch)");
+      if (std::find(a.beat_start.begin(), a.beat_start.end(), m) != a.beat_start.end())
+        r.fail(key, "= '" + m + "' is given twice");
+      a.beat_start.push_back(m);
+    }
+  }
+  a.basin_returned_min = r.number("basin_returned_min", a.basin_returned_min, 0, 1);
+  a.basin_check_returned_min = r.number("basin_check_returned_min", a.basin_check_returned_min, 0, 1);
+  if ((a.basin_returned_min > 0 || a.basin_check_returned_min > 0) && s.basin.starts == 0)
+    r.fail("acceptance.basin_returned_min", "needs a basin: set basin.starts above 0");
   a.reproduce_abs = r.number("reproduce_abs", a.reproduce_abs, 0, 1e3);
   a.reproduce_rel = r.number("reproduce_rel", a.reproduce_rel, 0, 1);
   r.finish();
@@ -381,10 +463,12 @@ Study readStudy(YamlMap top, const std::string& origin,
   const controller::FsmParams start = readDataFiles(top, s, resolve);
   readParameters(top, start, s.parameters);
   readScenario(top, s);
+  checkStartLibrary(top, s, resolve);
   readEnsemble(top, "ensemble", s.ensemble);
   readEnsemble(top, "held_out", s.held_out);
   readObjective(top, s.objective);
   readStability(top, s.stability);
+  readBasin(top, s.basin);
   readConstraints(top, s.constraints);
   readAlgorithm(top, static_cast<int>(s.parameters.size()), s.algorithm);
   readAcceptance(top, s);
@@ -422,6 +506,7 @@ std::string numberList(const std::vector<double>& values) { return flowList(valu
 void writeScenario(std::ostream& os, const Study& s) {
   os << "scenario:\n  speeds: " << numberList(s.speeds) << "\n"
      << "  warm_start: " << (s.warm_start ? "true" : "false") << "\n"
+     << (s.start_library.empty() ? "" : "  start_library: " + common::yamlQuoted(s.start_library) + "\n")
      << "  duration: " << num(s.duration) << "\n  window: " << s.window << "\n"
      << "  initial: {drop_height: " << num(s.initial.drop_height)
      << ", leg_length: " << num(s.initial.leg_length)
@@ -471,6 +556,17 @@ void writeStability(std::ostream& os, const StabilitySpec& st) {
      << flowList(g.states, [](const std::string& state) { return state; }) << "\n";
 }
 
+// Only when on, so that a study without a basin keeps its checkpoint hash.
+void writeBasin(std::ostream& os, const BasinSpec& b) {
+  if (b.starts == 0) return;
+  os << "basin:\n  starts: " << b.starts << "\n  seed: " << b.seed << "\n  spread: {";
+  for (const auto& s : b.spread) os << (&s == &b.spread.front() ? "" : ", ") << s.state << ": " << num(s.half_width);
+  os << "}\n  strides: " << b.strides << "\n  period_max: " << b.period_max
+     << "\n  return_tolerance: " << num(b.return_tolerance) << "\n  recurrence: " << num(b.recurrence)
+     << "\n  plot_axes: " << flowList(b.plot_axes, [](const std::string& a) { return a; })
+     << "\n  check_starts: " << b.check_starts << "\n";
+}
+
 void writeConstraints(std::ostream& os, const ConstraintSpec& c) {
   os << "constraints:\n  pitch_max: " << num(c.pitch_max) << "\n  pitch_min: " << num(c.pitch_min)
      << "\n  leg_angle_max: " << num(c.leg_angle_max) << "\n  current_max: " << num(c.current_max)
@@ -495,6 +591,11 @@ void writeAcceptance(std::ostream& os, const AcceptanceSpec& ac) {
      << "\n  spectral_radius_max: " << num(ac.spectral_radius_max);
   if (!ac.spectral_radius_except.empty())
     os << "\n  spectral_radius_except: " << numberList(ac.spectral_radius_except);
+  if (!ac.beat_start.empty())
+    os << "\n  beat_start: " << flowList(ac.beat_start, [](const std::string& m) { return m; });
+  if (ac.basin_returned_min > 0) os << "\n  basin_returned_min: " << num(ac.basin_returned_min);
+  if (ac.basin_check_returned_min > 0)
+    os << "\n  basin_check_returned_min: " << num(ac.basin_check_returned_min);
   os << "\n  reproduce_abs: " << num(ac.reproduce_abs)
      << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
 }
@@ -518,10 +619,24 @@ std::string toYaml(const Study& s) {
   writeEnsemble(os, "held_out", s.held_out);
   writeObjective(os, s.objective);
   writeStability(os, s.stability);
+  writeBasin(os, s.basin);
   writeConstraints(os, s.constraints);
   writeAlgorithm(os, s.algorithm);
   writeAcceptance(os, s.acceptance);
   return os.str();
+}
+
+poincare::AttractorBasinOptions BasinSpec::options(int n) const {
+  poincare::AttractorBasinOptions o;
+  o.starts = n;
+  o.seed = seed;
+  o.spread = spread;
+  o.strides = strides;
+  o.period_max = period_max;
+  o.return_tolerance = return_tolerance;
+  o.recurrence_tolerance = recurrence;
+  o.distance_states = kenkenBasinDistanceStates();
+  return o;
 }
 
 bool AcceptanceSpec::radiusRequiredAt(double speed) const {

@@ -24,6 +24,7 @@
 
 #include "controller/fsm_params.h"
 #include "optimize/gait_stability.h"
+#include "poincare/attractor_basin.h"
 #include "sim/kenken_model.h"
 #include "sim/model_params.h"
 
@@ -116,6 +117,34 @@ struct StabilitySpec {
   bool stop_without_cycle = true;
 };
 
+/// The Monte-Carlo basin of each speed's best set, run in the report phase
+/// after its stability report and written beside it (optimize/gait_basin.h:
+/// basin_mc.csv, the basin_mc figure, replayable starts, a section of
+/// stability.md, "basin_monte_carlo" in stability.json). Off unless
+/// `starts` > 0. The starts are seeded per index, so the first n of them are
+/// those of a run with n starts: `hoptune check` re-runs the first
+/// `check_starts` and compares them start by start with the record.
+struct BasinSpec {
+  int starts = 0;             ///< Random starts per speed; 0: no basin, [0, 100000].
+  std::uint64_t seed = 1;     ///< Seed of the starts.
+  /// Uniform half-widths of the start offsets around the section point
+  /// [unit of the state] ("z=0.01,xd=0.1,phi=0.05,phid=0.5" in the file).
+  std::vector<poincare::StartSpread> spread = poincare::parseSpread("z=0.01,xd=0.1,phi=0.05,phid=0.5");
+  int strides = 16;           ///< Strides per start, ≥ 2·period_max, [2, 400].
+  int period_max = 8;         ///< Longest other periodic orbit looked for, [1, 50].
+  /// Returned: every distance state within this fraction of its scale of
+  /// the section point (the command's --basin-tolerance) (0, 1].
+  double return_tolerance = 0.01;
+  /// Periodic: the recurrence residual at or below this (--basin-recurrence) (0, 1].
+  double recurrence = 0.01;
+  std::vector<std::string> plot_axes{"xd", "z"};  ///< Spread states of the figure's axes.
+  /// Starts `hoptune check` re-runs (the first ones); 0: all, [0, starts].
+  int check_starts = 0;
+  /// The options of poincare::estimateAttractorBasin, over the distance
+  /// states of optimize::kenkenBasinDistanceStates().
+  poincare::AttractorBasinOptions options(int starts) const;
+};
+
 /// Inequality constraints on each scenario's result (a fallen candidate
 /// violates all of them). Infinite = not constrained. Units of g: 0.1 rad
 /// for angles, 1 mA for currents, 0.1 m/s for speeds, 0.1 for the radius.
@@ -161,6 +190,18 @@ struct AcceptanceSpec {
   /// no stability claim there (a library speed whose interval contains 1).
   std::vector<double> spectral_radius_except;
   bool radiusRequiredAt(double speed) const;
+  /// Measures of the acceptance run on which the best set must do better
+  /// (lower) than the study's start set, at every speed where neither is
+  /// excused by no_fall_up_to: "speed_rms" (tracking), "hop_variation"
+  /// (steadiness), "pitch" (excursion). A start set that falls is beaten by
+  /// a best set that does not. Empty: not required.
+  std::vector<std::string> beat_start;
+  /// Fraction of the recorded basin's starts (basin.starts) that must have
+  /// returned to the gait; 0: not required, [0, 1].
+  double basin_returned_min = 0;
+  /// The same for the first basin.check_starts starts that `hoptune check`
+  /// re-runs (a smaller sample may state a lower bound); 0: not required.
+  double basin_check_returned_min = 0;
   /// A recorded number reproduces if |now − recorded| ≤ abs + rel·|recorded|.
   double reproduce_abs = 1e-6;
   double reproduce_rel = 1e-6;
@@ -175,12 +216,18 @@ struct Study {
   std::vector<TunedParameter> parameters;
   std::vector<double> speeds{1.0};  ///< Desired speeds; one tuned set per speed (gait library).
   bool warm_start = true;     ///< Each speed of a library starts from the previous speed's best.
+  /// A gait library's results folder: each speed's search starts from the
+  /// tuned values of its best set there (DIR/v_<speed>/best_params.yaml),
+  /// instead of warm_start's or the start set's (empty: off). Every speed
+  /// must have a set there whose tuned values lie within the bounds.
+  std::string start_library;
   double duration = 10.0;     ///< Simulated per scenario [s], [1, 120].
   sim::InitialCondition initial;  ///< Drop from initial.drop_height.
   int window = 8;             ///< Scored hops (the last `window` of a run), [2, 100].
   EnsembleSpec ensemble;
   ObjectiveSpec objective;
   StabilitySpec stability;
+  BasinSpec basin;
   ConstraintSpec constraints;
   AlgorithmSpec algorithm;
   AcceptanceSpec acceptance;

@@ -3,7 +3,8 @@
 #include <cstdio>
 
 #include "common/progress.h"
-
+#include "common/text.h"
+#include "optimize/candidate_evaluator.h"
 #include "optimize/study_runner.h"
 
 namespace hoptune::optimize {
@@ -79,6 +80,45 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
   r.start = claimedRadius(start_gait, residual_max, false);
   r.stopped = start_gait.stopped;
   return r;
+}
+
+std::vector<BeatStartRow> beatStartRows(const Study& study, const sim::SpeedRun& start,
+                                        const sim::SpeedRun& best) {
+  auto value = [&](const std::string& measure, const sim::SpeedRun& r) {
+    if (r.metrics.fell) return double(NAN);
+    if (measure == "speed_rms") return speedRms(r.result.summary, r.desired_speed, study.window);
+    if (measure == "hop_variation") return hopVariation(r.result.summary, study.window);
+    return r.metrics.pitch_max - r.metrics.pitch_min;  // "pitch"
+  };
+  std::vector<BeatStartRow> rows;
+  for (const std::string& m : study.acceptance.beat_start) {
+    BeatStartRow row;
+    row.measure = m;
+    row.name = m == "speed_rms"       ? "speed RMS error [m/s]"
+               : m == "hop_variation" ? "hop-to-hop variation [m/s + rad]"
+                                      : "pitch excursion [rad]";
+    row.start = value(m, start);
+    row.best = value(m, best);
+    row.beaten = std::isfinite(row.best) && (!std::isfinite(row.start) || row.best < row.start);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string beatStartSentence(const Study& study, const std::vector<BeatStartRow>& rows) {
+  if (rows.empty()) return "";
+  std::string won, lost;
+  for (const BeatStartRow& r : rows) {
+    const std::string item = r.name + " " + common::tableNumber(r.best, "%.3f") + " against " +
+                             (std::isfinite(r.start) ? common::tableNumber(r.start, "%.3f")
+                                                     : std::string("a fall"));
+    (r.beaten ? won : lost) += (((r.beaten ? won : lost).empty()) ? "" : ", ") + item;
+  }
+  const std::string over = "over the " + common::tableNumber(study.acceptance.duration, "%.0f") +
+                           " s runs (last " + std::to_string(study.window) + " hops)";
+  if (lost.empty()) return "The tuned set beats its start " + over + ": " + won + ".";
+  return "The tuned set does NOT beat its start " + over + " on " + lost +
+         (won.empty() ? "" : " (it does on " + won + ")") + ".";
 }
 
 }  // namespace hoptune::optimize

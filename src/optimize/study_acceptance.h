@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "controller/fsm_params.h"
 #include "optimize/gait_stability.h"
@@ -65,5 +66,24 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
                                const controller::FsmParams& start,
                                const controller::FsmParams& best, double speed, bool stability,
                                bool progress = false);
+
+/// One measure of acceptance.beat_start on the acceptance runs of the
+/// start set and the best set (lower is better).
+struct BeatStartRow {
+  std::string measure;   ///< "speed_rms", "hop_variation" or "pitch".
+  std::string name;      ///< In words, with its unit.
+  double start = NAN;    ///< NaN when the start set fell.
+  double best = NAN;     ///< NaN when the best set fell.
+  bool beaten = false;   ///< The best set did not fall and (the start fell or best < start).
+};
+
+/// The rows of study.acceptance.beat_start, each measure over the last
+/// study.window hops of the runs.
+std::vector<BeatStartRow> beatStartRows(const Study& study, const sim::SpeedRun& start,
+                                        const sim::SpeedRun& best);
+
+/// One sentence: whether the tuned set beats its start over the runs on the
+/// given rows, with the numbers ("" without rows).
+std::string beatStartSentence(const Study& study, const std::vector<BeatStartRow>& rows);
 
 }  // namespace hoptune::optimize

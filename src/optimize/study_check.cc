@@ -11,8 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "optimize/candidate_evaluator.h"
+#include "optimize/gait_basin.h"
 #include "optimize/gait_stability.h"
 #include "optimize/study.h"
+#include "optimize/study_acceptance.h"
 #include "optimize/study_reports.h"
 #include "optimize/study_runner.h"
 #include "sim/speed_sweep.h"
@@ -73,6 +75,10 @@ struct CheckedSet {
   controller::FsmParams params;
   std::string error;  ///< Why it cannot be checked; empty otherwise.
   sim::SpeedRun run;
+  /// The study's start set at the speed, re-run when acceptance.beat_start
+  /// asks for it.
+  sim::SpeedRun start_run;
+  std::string start_error;
 };
 
 /// Reads the folder's study, model and study_info.json, and adds the row of
@@ -136,15 +142,34 @@ std::vector<CheckedSet> runBestSets(const std::string& dir, const std::vector<do
   if (opt.progress)
     std::fprintf(stderr, "check %s: re-simulating %zu best set(s) for %.0f s\n", fc.name.c_str(),
                  sets.size(), ac.duration);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int k = 0; k < static_cast<int>(sets.size()); ++k) {
-    CheckedSet& set = sets[k];
-    if (!set.error.empty()) continue;
+  // acceptance.beat_start: the study's start set runs beside each best set.
+  controller::FsmParams start;
+  std::string start_error;
+  const bool with_start = !ac.beat_start.empty();
+  if (with_start) {
     try {
-      set.run = sim::runAtSpeed(fc.model, set.params, set.speed, ac.duration, fc.study.initial,
-                                false);
+      start = controller::readFsmParams(opt.resolve ? opt.resolve(fc.study.start_file)
+                                                    : fc.study.start_file);
     } catch (const std::exception& e) {
-      set.error = e.what();
+      start_error = e.what();
+    }
+  }
+  const int n = static_cast<int>(sets.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < (with_start ? 2 * n : n); ++k) {
+    CheckedSet& set = sets[k % n];
+    if (!set.error.empty()) continue;
+    const bool is_start = k >= n;
+    if (is_start && !start_error.empty()) {
+      set.start_error = start_error;
+      continue;
+    }
+    try {
+      (is_start ? set.start_run : set.run) =
+          sim::runAtSpeed(fc.model, is_start ? start : set.params, set.speed, ac.duration,
+                          fc.study.initial, false);
+    } catch (const std::exception& e) {
+      (is_start ? set.start_error : set.error) = e.what();
     }
   }
   return sets;
@@ -154,9 +179,15 @@ std::vector<CheckedSet> runBestSets(const std::string& dir, const std::vector<do
 void checkCriteria(const CheckedSet& set, double rms, FolderCheck& fc) {
   const auto& ac = fc.study.acceptance;
   const sim::GaitMetrics& m = set.run.metrics;
-  if (ac.speed_error_max < kInf)
-    fc.criterion(set.label, "speed error <= " + cell(ac.speed_error_max) + " m/s", m.speed_error,
-                 m.speed_error <= ac.speed_error_max);
+  if (ac.speed_error_max < kInf) {
+    // Over the scored hops, as the criterion is stated (the run's metrics
+    // keep their own window of 6 for the recorded numbers).
+    const double error = std::abs(meanHopSpeed(set.run.result.summary, fc.study.window) - set.speed);
+    fc.criterion(set.label,
+                 "speed error (mean of the last " + std::to_string(fc.study.window) +
+                     " hops) <= " + cell(ac.speed_error_max) + " m/s",
+                 error, error <= ac.speed_error_max);
+  }
   if (ac.speed_rms_max < kInf)
     fc.criterion(set.label, "speed RMS <= " + cell(ac.speed_rms_max) + " m/s", rms,
                  rms <= ac.speed_rms_max);
@@ -220,7 +251,7 @@ void checkRadiusBound(const CheckedSet& set, const GaitStability& g, FolderCheck
 
 /// The recomputed spectral radius: its bound, and the recorded radius (and
 /// upper end of its interval) reproduced.
-void checkRadius(const CheckedSet& set, const CheckOptions& opt, FolderCheck& fc) {
+GaitStability checkRadius(const CheckedSet& set, const CheckOptions& opt, FolderCheck& fc) {
   if (opt.progress)
     std::fprintf(stderr, "check %s: spectral radius at %s m/s\n", fc.name.c_str(), set.label.c_str());
   const GaitStability g =
@@ -236,6 +267,74 @@ void checkRadius(const CheckedSet& set, const CheckOptions& opt, FolderCheck& fc
     fc.add(set.label, "reproduces: spectral_radius_upper", cell(upper_rec),
            g.ok ? cell(g.regression.radius_upper) : g.failure,
            g.ok && fc.reproduces(upper_rec, g.regression.radius_upper));
+  return g;
+}
+
+/// The Monte-Carlo basin (study.basin): the recorded share of returned
+/// starts against acceptance.basin_returned_min, and the first
+/// basin.check_starts starts re-run around the recomputed gait `g`, each of
+/// which must end in the class the record gives it (the starts are seeded
+/// per index, so they are the record's first ones), with the sample's share
+/// against acceptance.basin_check_returned_min.
+void checkBasin(const CheckedSet& set, const GaitStability& g, const CheckOptions& opt,
+                FolderCheck& fc) {
+  const Study& study = fc.study;
+  const auto& ac = study.acceptance;
+  const json basin = set.summary.value("basin", json::object());
+  if (basin.contains("skipped") || !basin.contains("returned")) {
+    fc.add(set.label, "basin recorded", "-",
+           basin.contains("skipped") ? "skipped: " + basin["skipped"].get<std::string>()
+                                     : "summary.json has no basin",
+           false);
+    return;
+  }
+  const double recorded = num(basin["returned"], "fraction");
+  if (ac.basin_returned_min > 0)
+    fc.add(set.label,
+           "basin: returned share of " + std::to_string(study.basin.starts) + " starts >= " +
+               cell(ac.basin_returned_min) + " (recorded)",
+           cell(recorded), cell(recorded), recorded >= ac.basin_returned_min);
+  json record;
+  try {
+    record = readJson(set.dir + "/stability/stability.json").at("basin_monte_carlo").at("points");
+  } catch (const std::exception& e) {
+    fc.add(set.label, "basin record readable", "-", e.what(), false);
+    return;
+  }
+  const int n = std::min<int>(study.basin.check_starts > 0 ? study.basin.check_starts : study.basin.starts,
+                              static_cast<int>(record.size()));
+  if (opt.progress)
+    std::fprintf(stderr, "check %s: basin at %s m/s, the first %d starts\n", fc.name.c_str(),
+                 set.label.c_str(), n);
+  if (!g.ok || !g.hasCycle(study.stability.residual_max)) {
+    fc.add(set.label, "basin: the gait has a cycle to return to", "-",
+           g.ok ? g.noCycleReason(study.stability.residual_max) : g.failure, false);
+    return;
+  }
+  const poincare::AttractorBasin b =
+      runGaitBasin(fc.model, set.params, set.speed, study.stability.accuracy, g, study.basin.options(n));
+  int differ = 0, returned = 0;
+  std::string first;
+  for (int i = 0; i < n; ++i) {
+    const poincare::BasinStart& now = b.starts[static_cast<std::size_t>(i)];
+    const json& was = record[static_cast<std::size_t>(i)];
+    returned += now.outcome == poincare::Outcome::kReturned;
+    const bool same = was.value("outcome", "") == poincare::toString(now.outcome) &&
+                      was.value("period", -1) == now.period;
+    if (!same && differ++ == 0)
+      first = "start " + std::to_string(i) + ": recorded " + was.value("outcome", "?") + ", now " +
+              poincare::toString(now.outcome) +
+              (now.outcome == poincare::Outcome::kFell ? " (" + now.failure + ")" : "");
+  }
+  fc.add(set.label, "reproduces: basin outcomes of the first " + std::to_string(n) + " starts",
+         "-", differ == 0 ? "identical" : std::to_string(differ) + " differ; " + first, differ == 0);
+  if (ac.basin_check_returned_min > 0) {
+    const double share = n > 0 ? static_cast<double>(returned) / n : NAN;
+    fc.criterion(set.label,
+                 "basin: returned share of the first " + std::to_string(n) + " starts >= " +
+                     cell(ac.basin_check_returned_min),
+                 share, share >= ac.basin_check_returned_min);
+  }
 }
 
 /// Every row of one best set: readable, the recorded best, no fall, the
@@ -273,10 +372,23 @@ void checkBestSet(const CheckedSet& set, const CheckOptions& opt, FolderCheck& f
          "-", m.fell ? "fell: " + m.fall_detail : "no fall", !m.fell || !required);
   // Beyond the stated reach a fall is allowed, and only reproduction is checked.
   if (required || !m.fell) checkCriteria(set, rms, fc);
+  if (required && !ac.beat_start.empty()) {
+    if (!set.start_error.empty())
+      fc.add(set.label, "start set runnable (acceptance.beat_start)", "-", set.start_error, false);
+    else
+      for (const BeatStartRow& b : beatStartRows(fc.study, set.start_run, set.run))
+        fc.add(set.label, "beats the start set over " + cell(ac.duration) + " s: " + b.name,
+               std::isfinite(b.start) ? cell(b.start) + " (start)" : "start fell",
+               std::isfinite(b.best) ? cell(b.best) : "fell", b.beaten);
+  }
   checkRecordedMetrics(set, rms, fc);
   const bool want_rho =
       ac.spectral_radius_max < kInf || std::isfinite(num(set.summary, "spectral_radius"));
-  if (opt.stability && want_rho && (required || !m.fell)) checkRadius(set, opt, fc);
+  const bool want_basin = fc.study.basin.starts > 0;
+  if (opt.stability && (want_rho || want_basin) && (required || !m.fell)) {
+    const GaitStability g = checkRadius(set, opt, fc);
+    if (want_basin) checkBasin(set, g, opt, fc);
+  }
 }
 
 }  // namespace

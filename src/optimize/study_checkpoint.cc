@@ -124,10 +124,12 @@ std::string checkpointHash(const Study& study) {
   // radius at all (no stability weight, no radius constraint), the whole
   // stability section only shapes the best set's report, and the hash takes
   // its defaults instead, so a finished search can be re-reported with other
-  // analysis settings (`--resume`).
+  // analysis settings (`--resume`). The Monte-Carlo basin likewise only
+  // runs in the report phase.
   Study for_hash = study;
   if (!study.evaluatorUsesStability()) for_hash.stability = StabilitySpec{};
   for_hash.stability.method = StabilityMethod::kNewton;
+  for_hash.basin = BasinSpec{};  // the basin only runs in the report phase
   const std::string hashed = toYaml(for_hash);
   std::string evaluated = hashed.substr(0, hashed.find("\nacceptance:\n"));
   evaluated.erase(evaluated.find("\ndescription: "),

@@ -63,9 +63,12 @@ struct MetricRow {
 
 constexpr MetricRow kMetricRows[] = {
     {"hops", "%.0f", [](const sim::SpeedRun& r, int) { return double(r.metrics.hops); }},
-    {"mean speed [m/s]", "%.3f", [](const sim::SpeedRun& r, int) { return r.metrics.mean_speed; }},
+    {"mean speed [m/s]", "%.3f",
+     [](const sim::SpeedRun& r, int w) { return meanHopSpeed(r.result.summary, w); }},
     {"speed RMS error [m/s]", "%.3f",
      [](const sim::SpeedRun& r, int w) { return speedRms(r.result.summary, r.desired_speed, w); }},
+    {"hop-to-hop variation [m/s + rad]", "%.3f",
+     [](const sim::SpeedRun& r, int w) { return hopVariation(r.result.summary, w); }},
     {"hop period [s]", "%.3f", [](const sim::SpeedRun& r, int) { return r.metrics.mean_period; }},
     {"pitch min [deg]", "%.1f",
      [](const sim::SpeedRun& r, int) { return r.metrics.pitch_min * 180 / M_PI; }},
@@ -95,6 +98,61 @@ std::string radiusCell(const ClaimedRadius& c) {
                                                          : "");
 }
 
+/// "k of n (p %, [lo, hi] %)" of a summary's "basin" share, or why there
+/// is none.
+std::string sharePercent(const json& share) {
+  return std::to_string(share.at("count").get<int>()) + " of " +
+         std::to_string(share.at("of").get<int>()) + " (" +
+         tableNumber(100 * share.at("fraction").get<double>(), "%.0f") + " %, [" +
+         tableNumber(100 * share.at("lower").get<double>(), "%.0f") + ", " +
+         tableNumber(100 * share.at("upper").get<double>(), "%.0f") + "] %)";
+}
+
+std::string basinCell(const json& basin) {
+  if (basin.contains("skipped")) return "– (" + basin["skipped"].get<std::string>() + ")";
+  std::string cell = sharePercent(basin.at("returned"));
+  if (!basin.at("orbits").empty()) {
+    cell += "; other orbits:";
+    for (const auto& o : basin["orbits"])
+      cell += " period " + std::to_string(o.at("period").get<int>()) + " (" +
+              std::to_string(o.at("starts").get<int>()) + " starts, mean ẋ " +
+              tableNumber(common::numberOrNaN(o.at("mean_xd")), "%.2f") + " m/s)";
+  }
+  return cell;
+}
+
+/// library.md's section of the basins (when the study has one): per speed
+/// the returned share and the other outcomes, so that no start ending on
+/// another periodic orbit goes unnoticed.
+std::string libraryBasinSection(const Study& study, const std::vector<SpeedOutcome>& speeds) {
+  if (study.basin.starts == 0) return "";
+  std::vector<const SpeedOutcome*> order;
+  for (const auto& s : speeds) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const SpeedOutcome* a, const SpeedOutcome* b) { return a->speed < b->speed; });
+  std::ostringstream md;
+  md << "\n## Basins (Monte Carlo)\n\n" << study.basin.starts << " seeded starts per speed, uniform within "
+     << poincare::formatSpread(study.basin.spread) << " of the analysed section point, "
+     << study.basin.strides << " strides each (returned: within " << tableNumber(study.basin.return_tolerance, "%g")
+     << " of the scales; intervals: Wilson 95 %). Each speed's stability/stability.md lists its starts' classes.\n\n"
+     << "| ẋ_d [m/s] | returned | other periodic orbit | wandering | fell |\n|---|---|---|---|---|\n";
+  for (const SpeedOutcome* s : order) {
+    if (!s->summary.contains("basin")) continue;
+    const json& b = s->summary["basin"];
+    md << "| " << tableNumber(s->speed, "%.2f") << " | ";
+    if (b.contains("skipped")) {
+      md << basinCell(b) << " | | | |\n";
+      continue;
+    }
+    md << sharePercent(b["returned"]) << " | " << sharePercent(b["periodic"]);
+    for (const auto& o : b["orbits"])
+      md << "; period " << o["period"].get<int>() << ": " << o["starts"].get<int>() << " (mean ẋ "
+         << tableNumber(common::numberOrNaN(o["mean_xd"]), "%.2f") << " m/s)";
+    md << " | " << sharePercent(b["wandering"]) << " | " << sharePercent(b["fell"]) << " |\n";
+  }
+  return md.str();
+}
+
 /// The table of the start set's and the best set's costs, runs and radii.
 std::string comparisonTable(const Study& study, const json& summary, const AcceptanceResult& a) {
   std::string md = "| | start | tuned |\n|---|---|---|\n";
@@ -110,6 +168,7 @@ std::string comparisonTable(const Study& study, const json& summary, const Accep
                                        ? " (regression; tuned: with its bootstrap interval)"
                                        : ""),
                    radiusCell(a.start), radiusCell(a.best));
+  if (summary.contains("basin")) md += tableRow("basin (Monte Carlo): returned", "–", basinCell(summary["basin"]));
   return md;
 }
 
@@ -462,7 +521,12 @@ std::string comparisonMarkdown(const Study& study, const controller::FsmParams& 
      << tableNumber(study.acceptance.duration, "%.0f")
      << " s on the nominal model from the study's initial condition; metrics over the last "
      << study.window << " hops.\n\n"
-     << comparisonTable(study, search.summary, acceptance) << "\n## Tuned values\n\n"
+     << comparisonTable(study, search.summary, acceptance);
+  if (const std::string beat = beatStartSentence(
+          study, beatStartRows(study, acceptance.start_run, acceptance.best_run));
+      !beat.empty())
+    md << "\n" << beat << "\n";
+  md << "\n## Tuned values\n\n"
      << tunedValuesTable(study, start, search.best_values)
      << "\n![convergence](convergence.png)\n";
   if (acceptance.stability)
@@ -476,7 +540,7 @@ std::string libraryMarkdown(const Study& study, const std::vector<SpeedOutcome>&
   std::string md = libraryHeader(study);
   for (const LibraryRow& r : by_speed) md += libraryTableRow(r);
   return md + secondCloudNote(study, by_speed) + reachSentence(study, by_speed, tuned_order) +
-         "\n![library](library.png)\n\n![tuned parameters against speed](library_gains.png)\n";
+         libraryBasinSection(study, speeds) + "\n![library](library.png)\n\n![tuned parameters against speed](library_gains.png)\n";
 }
 
 std::string libraryData(const std::vector<SpeedOutcome>& speeds) {

@@ -16,6 +16,7 @@
 #include "common/process.h"
 #include "common/progress.h"
 #include "common/text.h"
+#include "optimize/gait_basin.h"
 #include "optimize/gait_stability.h"
 #include "optimize/study_acceptance.h"
 #include "optimize/study_checkpoint.h"
@@ -64,11 +65,22 @@ struct SearchedSpeed {
 /// ([1.0, 1.25, 0.75, ...]) grows the library outward both ways.
 class WarmStart {
  public:
-  explicit WarmStart(const Study& study) : warm_(study.speeds.size() > 1 && study.warm_start) {
+  WarmStart(const Study& study, const std::function<std::string(const std::string&)>& resolve)
+      : warm_(study.speeds.size() > 1 && study.warm_start) {
     for (const auto& p : study.parameters) initial_.push_back(p.initial);
+    // scenario.start_library: checked when the study was read.
+    if (!study.start_library.empty())
+      for (double v : study.speeds) {
+        const std::string path =
+            study.start_library + "/" + speedDirName(v) + "/best_params.yaml";
+        library_.emplace_back(v, tunedValues(study, controller::readFsmParams(
+                                                        resolve ? resolve(path) : path)));
+      }
   }
   /// The start values (physical) of `speed`'s search.
   const std::vector<double>& valuesFor(double speed) const {
+    for (const auto& [v, values] : library_)
+      if (std::abs(v - speed) <= 1e-9) return values;
     const std::vector<double>* nearest = &initial_;
     if (!warm_) return *nearest;
     double d_min = INFINITY;
@@ -88,6 +100,7 @@ class WarmStart {
   bool warm_;
   std::vector<double> initial_;
   std::vector<std::pair<double, std::vector<double>>> tuned_;
+  std::vector<std::pair<double, std::vector<double>>> library_;  ///< start_library's values
 };
 
 /// Report-only: whether `speed` is re-reported (every speed when none is named).
@@ -283,6 +296,46 @@ SearchedSpeed previousSearch(const StudyRun& run, double speed) {
   return out;
 }
 
+/// The best set's Monte-Carlo basin (study.basin), written into the
+/// speed's stability/ folder beside its report, and its counts in the
+/// summary ("basin"). Without a period-one cycle there is no gait to return
+/// to: the summary says so and nothing is run.
+void reportBasin(const StudyRun& run, double speed, const controller::FsmParams& best,
+                 const GaitStability& g, const std::string& dir, json& summary) {
+  const Study& study = run.study;
+  const std::string label = speedLabel(study, speed);
+  if (!g.ok || !g.hasCycle(study.stability.residual_max)) {
+    summary["basin"] = {{"starts", 0},
+                        {"skipped", g.ok ? g.noCycleReason(study.stability.residual_max) : g.failure}};
+    std::fprintf(stderr, "study %s: no basin: the best set has no period-one cycle to return to\n",
+                 label.c_str());
+    return;
+  }
+  const poincare::AttractorBasinOptions o = study.basin.options(study.basin.starts);
+  std::fprintf(stderr, "study %s: basin of the best set, %d starts within %s, up to %d strides each\n",
+               label.c_str(), o.starts, poincare::formatSpread(o.spread).c_str(), o.strides);
+  common::ProgressLine line(label + " basin", run.opt.progress);
+  const poincare::AttractorBasin b =
+      runGaitBasin(run.model, best, speed, study.stability.accuracy, g, o, progressMonitor(line));
+  line.finish();
+  if (b.stopped)
+    throw common::StopRequested(label + ": stopped during the basin; finish the reports with "
+                                "`hoptune study " + study.file + " --out " + run.opt.out +
+                                " --report-only`");
+  const std::string plot_error = writeGaitBasin(b, run.model, best, speed, study.stability.accuracy,
+                                                g, study.basin.plot_axes, "../best_params.yaml", dir);
+  if (!plot_error.empty()) std::fprintf(stderr, "study %s: %s\n", label.c_str(), plot_error.c_str());
+  const json full = poincare::toJson(b, "xd");
+  json orbits = json::array();
+  for (const auto& orbit : full["orbits"])
+    orbits.push_back({{"period", orbit["period"]}, {"starts", orbit["share"]["count"]},
+                      {"mean_xd", orbit["mean"]["xd"]}});
+  summary["basin"] = {{"starts", b.options.starts}, {"seed", b.options.seed},
+                      {"returned", full["returned"]}, {"periodic", full["periodic"]},
+                      {"wandering", full["wandering"]}, {"fell", full["fell"]}, {"orbits", orbits}};
+  std::fprintf(stderr, "study %s: basin: %s", label.c_str(), gaitBasinSummary(b).c_str());
+}
+
 /// Reports one searched speed: with opt.compare its acceptance runs, the
 /// best set's stability report and comparison.md; then summary.json.
 /// Returns the speed's outcome with the whole summary.
@@ -296,6 +349,9 @@ SpeedOutcome reportSpeed(const StudyRun& run, double speed, SearchedSpeed search
       writeStabilityReport(a.best_gait, run.model, searched.best_params,
                            gaitStabilityOptions(run.study, true), "best_params.yaml",
                            run.study.model_file, dir + "/stability");
+    if (a.stability && run.study.basin.starts > 0 && !a.best_gait.stopped && !a.stopped &&
+        !common::stopRequested())
+      reportBasin(run, speed, searched.best_params, a.best_gait, dir + "/stability", so.summary);
     // Stopped in the report phase: the search's files and the partial
     // stability report stay; summary.json and comparison.md are not written,
     // so nothing reads as a finished report.
@@ -414,7 +470,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
 
   StudyOutcome outcome;
   json run_info = {{"threads", omp_get_max_threads()}, {"speeds", json::array()}};
-  WarmStart warm_start(study);
+  WarmStart warm_start(study, opt.resolve);
   for (double speed : study.speeds) {
     SearchedSpeed searched;
     if (!opt.report_only) {

@@ -33,6 +33,11 @@ hoptune_add_test(optimize_study_runner_test
 hoptune_add_test(optimize_study_check_test
   SOURCES study_check_test.cc
   LIBS hoptune_optimize)
+# A study's Monte-Carlo basin and acceptance.beat_start: the section, the
+# report phase and the check's rows (a 4-start basin of the 1.0 m/s gait).
+hoptune_add_test(optimize_study_basin_test
+  SOURCES study_basin_test.cc
+  LIBS hoptune_optimize)
 # The checkpoint file: round trip, refusals, the hash; no simulation.
 hoptune_add_test(optimize_study_checkpoint_test
   SOURCES study_checkpoint_test.cc
@@ -54,7 +59,7 @@ hoptune_add_test(optimize_radius_contract_test
   SOURCES radius_contract_test.cc
   LIBS hoptune_optimize)
 foreach(t optimize_study_test optimize_input_rules_test optimize_study_evaluator_test optimize_study_runner_test
-          optimize_study_check_test optimize_study_checkpoint_test optimize_study_reports_test
+          optimize_study_check_test optimize_study_basin_test optimize_study_checkpoint_test optimize_study_reports_test
           optimize_run_check_test optimize_study_resume_test optimize_radius_contract_test)
   # study_test_support.h: the data files of a test run by hand, outside CTest.
   target_compile_definitions(${t} PRIVATE HOPTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

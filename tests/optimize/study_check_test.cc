@@ -112,7 +112,7 @@ TEST_F(StudyCheckTest, PassesOnFreshResults) {
   // criteria of the study and the recorded numbers.
   for (const char* c : {"model hash unchanged (studies/models/kenken.yaml)",
                         "best_params.yaml = recorded best", "no fall in 1.5 s",
-                        "speed error <= 1 m/s", "reproduces: mean_speed", "reproduces: speed_rms",
+                        "speed error (mean of the last 2 hops) <= 1 m/s", "reproduces: mean_speed", "reproduces: speed_rms",
                         "reproduces: hops"}) {
     const CheckRow* x = row(r, c);
     ASSERT_NE(x, nullptr) << "no row '" << c << "' in\n" << r.table();
@@ -171,7 +171,7 @@ TEST_F(StudyCheckTest, FailsWithAReadableRowOnTamperedEditedOrUnmetResults) {
     y.replace(y.find(from), from.size(), "  speed_error_max: 1e-9\n");
     writeFile(dir + "/study.yaml", y);
     const CheckReport r = check(dir);
-    const CheckRow* x = row(r, "speed error <= 1e-09 m/s");
+    const CheckRow* x = row(r, "speed error (mean of the last 2 hops) <= 1e-09 m/s");
     ASSERT_NE(x, nullptr) << r.table();
     EXPECT_FALSE(x->pass);
     EXPECT_GT(std::stod(x->now), 1e-9);
