@@ -66,6 +66,16 @@ basin:
   spread: {z: 0.01, xd: 0.1, phi: 0.05, phid: 0.5}
   strides: 16
   period_max: 8
+  # Distances over the body's apex state, the reduced map's states that the
+  # regression certifies: the leg's joint rates at apex vary from stride to
+  # stride with the 0.5 ms sampling by more than their scale's 1 % even on
+  # a steady gait (v_1.00 of the period-one library: no start of 48 was
+  # within 1 % of every plant state after 16 strides). Returned: within 5 %
+  # of each scale (5 mm, 0.05 m/s, 0.005 rad, 0.05 rad/s); another orbit:
+  # its last two periods repeat within 2 %.
+  states: [z, xd, phi, phid]
+  return_tolerance: 0.05
+  recurrence: 0.02
   check_starts: 16    # `hoptune check` re-runs the first 16 of the 200
 acceptance:
   duration: 20

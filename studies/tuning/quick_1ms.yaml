@@ -1,7 +1,9 @@
 # The README's main job: a short study that shows the point of the
 # toolchain in a few minutes on 2 cores. CMA-ES over the five gains the
-# paper tuned by hand (K_p, phi_d, i_c, K_f, theta_b), eight generations of
-# eight from the hand-tuned baseline at 1.0 m/s. Each candidate hops 10 s
+# paper tuned by hand (K_p, phi_d, i_c, K_f, theta_b) and the two that set
+# the stance's pitch damping and the neutral foot placement (k_d,
+# k_neutral), sixteen generations of eight from the hand-tuned baseline at
+# 1.0 m/s, which on this model falls after 1.9 s. Each candidate hops 10 s
 # and is scored on its last 12 hops for tracking (speed error), steadiness
 # (hop-to-hop variation) and pitch, so that what is tuned is the settled
 # gait, not the first seconds after the drop: with 6 s runs scored on 6
@@ -13,7 +15,7 @@
 # of the tuned set. Not committed under results/ (setup writes
 # out/quick_1ms); the committed study at 1.0 m/s is tune_1ms.yaml.
 name: quick_1ms
-description: "README main job: CMA-ES over K_p, phi_d, i_c, K_f, theta_b at 1.0 m/s from the hand-tuned baseline, judged over 20 s"
+description: "README main job: CMA-ES over K_p, phi_d, i_c, K_f, theta_b, K_d, k_neutral at 1.0 m/s from the hand-tuned baseline, judged over 20 s"
 model: studies/models/kenken.yaml
 start: studies/fsm_baseline.yaml
 parameters:
@@ -22,6 +24,8 @@ parameters:
   i_c: {lower: 0.0004, upper: 0.002}              # [A] README sec. 2 working range 0.7-1.2 mA, widened
   k_f: {lower: 0.0, upper: 0.2}                   # [rad/(m/s)] > 0.1 broke vertical hopping by hand
   theta_b: {lower: 0.1, upper: 0.35}              # [rad]
+  k_d: {lower: 0.0001, upper: 0.003, scale: log}  # [A/(rad/s)] tune_1ms's bounds
+  k_neutral: {lower: 0.2, upper: 1.2}             # [1] tune_1ms's bounds
 scenario:
   speeds: [1.0]
   duration: 10        # [s] about 24 hops
@@ -29,13 +33,13 @@ scenario:
 objective:
   speed_error: 20     # RMS of per-hop speed error [m/s]: 0.1 m/s costs 2
   pitch: 1            # pitch excursion over the scored hops [rad]
-  hop_variation: 40   # hop-to-hop RMS change of speed [m/s] + pitch peak [rad]
+  hop_variation: 10   # hop-to-hop RMS change of speed [m/s] + pitch peak [rad]
 constraints:
   pitch_max: 0.35     # [rad] 20 deg nose-up
   pitch_min: -0.35    # [rad] 20 deg nose-down, the paper's band (section 5)
 algorithm:
   name: cmaes
-  max_evaluations: 64
+  max_evaluations: 128
   population: 8
   initial_step: 0.1
   seed: 1
