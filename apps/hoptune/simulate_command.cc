@@ -15,6 +15,7 @@
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
 #include "sim/fsm_source.h"
+#include "sim/gait_library.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
 #include "sim/run_output.h"
@@ -51,6 +52,10 @@ struct SimulateArgs {
   sim::SensorNoise noise;
   double controller_timeout_ms = 100.0;
   std::string sensor_log;
+  std::string library;        ///< --library: a gait library's results folder.
+  std::string speed_profile;  ///< --speed-profile "t:v,...".
+  std::string profile_shape = "ramp";
+  std::string blend = "interpolate";
 };
 
 sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
@@ -92,6 +97,46 @@ sim::SimulateSpec fromFlags(const SimulateArgs& a) {
   return r;
 }
 
+/// A gait library scheduled over a speed profile: --library and
+/// --speed-profile go together, select the FSM controller, and replace
+/// --params and --speed; --profile-shape and --blend need them.
+void resolveLibraryFlags(const CLI::App& cmd, SimulateArgs& a) {
+  auto given = [&](const std::string& flag) { return cmd.count(flag) > 0; };
+  auto refuse = [](const std::string& flag, const std::string& why) {
+    throw CLI::ValidationError(flag, why);
+  };
+  const bool library = given("--library"), profile = given("--speed-profile");
+  if (library && !profile) refuse("--library", "needs --speed-profile \"t0:v0,t1:v1,...\"");
+  if (profile && !library) refuse("--speed-profile", "needs --library DIR (a gait library)");
+  for (const char* f : {"--profile-shape", "--blend"})
+    if (given(f) && !library) refuse(f, "needs --library DIR and --speed-profile");
+  if (!library) return;
+  for (const char* f : {"--params", "--speed"})
+    if (given(f)) refuse(f, "is replaced by --library's sets and --speed-profile's speeds");
+  if (given("--controller") && a.controller != "fsm")
+    refuse("--library", "runs the FSM controller, not --controller " + a.controller);
+  if (!given("--controller"))
+    std::cerr << "simulate: --library given: running the FSM controller (--controller fsm)\n";
+  a.controller = "fsm";
+}
+
+/// The gait library of --library scheduled over --speed-profile, validated;
+/// warns on stderr when the library was tuned on another model.
+controller::GaitSchedule loadSchedule(const SimulateArgs& a, const sim::ModelParams& params,
+                                      const std::string& model_file) {
+  const sim::GaitLibraryFiles lib = sim::loadGaitLibrary(a.library, "--library", resolveDataPath);
+  if (const std::string w = sim::libraryModelWarning(a.library, params, model_file, resolveDataPath);
+      !w.empty())
+    std::cerr << "simulate: " << w << "\n";
+  controller::GaitSchedule g;
+  g.library = lib.library;
+  g.blend = controller::gaitBlendFromString(a.blend, "--blend");
+  g.profile = controller::profileForLibrary(
+      g.library, a.speed_profile, "--speed-profile",
+      controller::profileShapeFromString(a.profile_shape, "--profile-shape"));
+  return g;
+}
+
 /// No flag is silently ignored (issue 21): a flag this run would not use is
 /// refused, naming what it needs. --params, --speed or a sensor-noise flag
 /// without --controller selects the FSM controller (said on stderr), since
@@ -115,6 +160,7 @@ void resolveFlags(const CLI::App& cmd, SimulateArgs& a) {
     for (const std::string& f : open_loop_only)
       if (given(f)) refuse(f, "is set by the --scenario file (its input section)");
   }
+  resolveLibraryFlags(cmd, a);
   if (!given("--controller")) {
     for (const std::string& f : fsm_only)
       if (given(f)) {
@@ -143,6 +189,25 @@ void resolveFlags(const CLI::App& cmd, SimulateArgs& a) {
   for (const char* f : {"--leg-length", "--initial-speed"})
     if (given(f) && a.initial != "drop" && a.initial != "standing")
       refuse(f, "needs --initial drop or standing; a state file sets the whole state");
+}
+
+/// The per-hop table, segment errors and figure of a scheduled run, and its
+/// summary line on stdout.
+void writeTransition(const std::string& out_dir, const sim::SimulateSpec& run,
+                     const sim::SimulateOutcome& outcome) {
+  std::string command;
+  for (const std::string& arg : commandLine()) command += (command.empty() ? "" : " ") + arg;
+  const std::string heading = "# Speed transition: " + run.library_dir + "\n\nMade by `" +
+                              command + "`; profile " +
+                              controller::toString(run.gait_schedule->profile) + " (" +
+                              controller::toString(run.gait_schedule->profile.shape) + "), sets " +
+                              controller::toString(run.gait_schedule->blend) + ".";
+  const std::string err =
+      sim::writeTrackingOutputs(out_dir, *outcome.tracking, run.gait_schedule->profile, outcome.title, heading);
+  if (!err.empty()) std::cerr << "simulate: transition figure skipped: " << err << "\n";
+  std::printf("simulate: transition: %s\n", sim::trackingSummaryLine(*outcome.tracking).c_str());
+  std::printf("simulate: wrote %s/transition.csv, transition.md%s\n", out_dir.c_str(),
+              err.empty() ? " and transition.png/.svg" : "");
 }
 
 int runSimulate(const SimulateArgs& a) {
@@ -176,7 +241,11 @@ int runSimulate(const SimulateArgs& a) {
       }
     };
   run.controller = a.controller;
-  if (a.controller == "fsm") {
+  if (!a.library.empty()) {
+    run.gait_schedule = loadSchedule(a, params, run.model_file);
+    run.library_dir = a.library;
+    run.noise = a.noise;
+  } else if (a.controller == "fsm") {
     controller::FsmParams p = controller::readFsmParams(resolveDataPath(a.params_file));
     if (!std::isnan(a.speed)) p.xdot_d = a.speed;
     controller::validate(p, a.params_file);
@@ -217,6 +286,7 @@ int runSimulate(const SimulateArgs& a) {
     if (!sim::writeStickFigures(out_dir, model, result.samples, run.snapshots, outcome.title, &err))
       std::cerr << "simulate: stick figures skipped: " << err << "\n";
   }
+  if (outcome.tracking) writeTransition(out_dir, run, outcome);
   const auto& s = result.summary;
   std::printf("simulate: %s after %.3f s (%s); %ld steps, %zu hops, realtime factor %.2f\n",
               sim::toString(s.end), s.duration_simulated, s.detail.empty() ? "-" : s.detail.c_str(),
@@ -296,6 +366,18 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
                   "Desired forward speed, overrides xdot_d [m/s]; without --controller it "
                   "selects the FSM controller")
       ->check(desiredSpeed());
+  cmd->add_option("--library", args->library,
+                  "A gait library's results folder (DIR/v_<speed>/best_params.yaml): the FSM "
+                  "switches to its set for --speed-profile's speed at every flight apex");
+  cmd->add_option("--speed-profile", args->speed_profile,
+                  "Desired speed over time for --library: \"t0:v0,t1:v1,...\" [s:m/s], t0 = 0, "
+                  "times increasing, speeds within the library's");
+  cmd->add_option("--profile-shape", args->profile_shape,
+                  "Between breakpoints: ramp (linear) or step")
+      ->check(CLI::IsMember({"ramp", "step"}))->capture_default_str();
+  cmd->add_option("--blend", args->blend,
+                  "Set between two tuned speeds: interpolate (linear in every gain) or nearest")
+      ->check(CLI::IsMember({"interpolate", "nearest"}))->capture_default_str();
   cmd->add_option("--joint-resolution", args->noise.joint_resolution,
                   "Joint encoder quantum for the FSM [rad] (0 = ideal)")->check(realIn(0.0, 0.1, "rad"));
   cmd->add_option("--boom-resolution", args->noise.boom_resolution,

@@ -13,6 +13,7 @@
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "common/atomic_file.h"
+#include "sim/gait_library.h"
 #include "sim/hardware_export.h"
 #include "sim/kenken_model.h"
 #include "sim/run_output.h"
@@ -34,43 +35,19 @@ struct SweepArgs {
 };
 
 /// The parameter file of the run at `speed`: --params, or with --library the
-/// library's tuned set for exactly that speed (its folder v_<speed with two
-/// decimals>, as `hoptune study` writes it). Throws, naming the folders the
-/// library has, if it has none for the speed.
+/// library's tuned set for exactly that speed (sim/gait_library.h).
 std::string paramsFileFor(const SweepArgs& a, double speed) {
   if (a.library.empty()) return a.params;
-  char name[32];
-  std::snprintf(name, sizeof name, "v_%.2f", speed);
-  const std::string path = a.library + "/" + name + "/best_params.yaml";
-  if (std::filesystem::exists(resolveDataPath(path))) return path;
-  std::vector<std::string> have;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(resolveDataPath(a.library), ec))
-    if (e.is_directory() && std::filesystem::exists(e.path() / "best_params.yaml"))
-      have.push_back(e.path().filename().string());
-  std::sort(have.begin(), have.end());
-  std::string list;
-  for (const auto& h : have) list += (list.empty() ? "" : ", ") + h;
-  throw std::runtime_error("--library " + a.library + " has no tuned set for --speeds " + std::string(name + 2) +
-                           " m/s (" + path + " is missing); its speeds: " +
-                           (list.empty() ? std::string("none (not a gait library's results folder)")
-                                         : list));
+  return sim::libraryParamsFile(a.library, speed, "--library", resolveDataPath);
 }
 
 int runSweep(const SweepArgs& a) {
   const sim::ModelParams model = sim::loadModelParams(resolveDataPath(a.model));
   // The model the library was tuned on, by the hash its study_info.json
   // records (as `hoptune export --study` checks it).
-  const std::string info = a.library + "/study_info.json";
-  if (!a.library.empty() && std::filesystem::exists(resolveDataPath(info))) {
-    const sim::StudyInfo tuned = sim::readStudyInfo(resolveDataPath(info));
-    if (tuned.model_hash != sim::modelHash(model))
-      std::fprintf(stderr,
-                   "sweep: warning: the library was tuned on %s (model hash %s), and these runs "
-                   "use --model %s (hash %s)\n",
-                   tuned.model_file.c_str(), tuned.model_hash.c_str(), a.model.c_str(),
-                   sim::modelHash(model).c_str());
-  }
+  if (const std::string w = sim::libraryModelWarning(a.library, model, a.model, resolveDataPath);
+      !w.empty())
+    std::fprintf(stderr, "sweep: %s\n", w.c_str());
   // Every file is read (and validated) before anything is simulated.
   std::vector<std::string> files;
   std::vector<controller::FsmParams> sets;

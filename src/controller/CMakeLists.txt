@@ -9,8 +9,12 @@ add_library(hoptune_controller
   fsm_controller.cc
   fsm_params.h
   fsm_params.cc
+  gait_schedule.h
+  gait_schedule.cc
   rate_estimator.h
-  rate_estimator.cc)
+  rate_estimator.cc
+  speed_profile.h
+  speed_profile.cc)
 add_library(hoptune::controller ALIAS hoptune_controller)
 hoptune_target_defaults(hoptune_controller)
 target_include_directories(hoptune_controller PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)

@@ -8,6 +8,8 @@ add_library(hoptune_optimize
   gait_stability.cc
   kenken_return_map.h
   kenken_return_map.cc
+  library_transition.h
+  library_transition.cc
   result_folder.h
   result_folder.cc
   run_check.h

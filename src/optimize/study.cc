@@ -351,6 +351,7 @@ void readAcceptance(YamlMap& top, Study& s) {
   readRadiusExceptions(r, s, a.spectral_radius_except);
   a.reproduce_abs = r.number("reproduce_abs", a.reproduce_abs, 0, 1e3);
   a.reproduce_rel = r.number("reproduce_rel", a.reproduce_rel, 0, 1);
+  readTransitionSpec(r, s.speeds, a.transition);
   r.finish();
 }
 
@@ -495,6 +496,7 @@ void writeAcceptance(std::ostream& os, const AcceptanceSpec& ac) {
      << "\n  spectral_radius_max: " << num(ac.spectral_radius_max);
   if (!ac.spectral_radius_except.empty())
     os << "\n  spectral_radius_except: " << numberList(ac.spectral_radius_except);
+  writeTransitionSpec(os, ac.transition);
   os << "\n  reproduce_abs: " << num(ac.reproduce_abs)
      << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
 }

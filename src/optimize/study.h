@@ -24,6 +24,7 @@
 
 #include "controller/fsm_params.h"
 #include "optimize/gait_stability.h"
+#include "optimize/library_transition.h"
 #include "sim/kenken_model.h"
 #include "sim/model_params.h"
 
@@ -164,6 +165,8 @@ struct AcceptanceSpec {
   /// A recorded number reproduces if |now − recorded| ≤ abs + rel·|recorded|.
   double reproduce_abs = 1e-6;
   double reproduce_rel = 1e-6;
+  /// A gait library's speed-transition run (library_transition.h).
+  TransitionSpec transition;
 };
 
 struct Study {

@@ -12,6 +12,7 @@
 
 #include "optimize/candidate_evaluator.h"
 #include "optimize/gait_stability.h"
+#include "optimize/library_transition.h"
 #include "optimize/study.h"
 #include "optimize/study_reports.h"
 #include "optimize/study_runner.h"
@@ -279,6 +280,29 @@ void checkBestSet(const CheckedSet& set, const CheckOptions& opt, FolderCheck& f
   if (opt.stability && want_rho && (required || !m.fell)) checkRadius(set, opt, fc);
 }
 
+/// acceptance.transition: the library's sets scheduled over the profile
+/// must not fall. Checked with the item of the study's first speed, so that
+/// the shards of `hoptune check` hold it exactly once.
+void checkTransition(const std::string& dir, const CheckOptions& opt, FolderCheck& fc) {
+  const TransitionSpec& spec = fc.study.acceptance.transition;
+  if (!spec.enabled || fc.study.speeds.empty()) return;
+  if (!opt.speeds.empty() && std::find(opt.speeds.begin(), opt.speeds.end(),
+                                       fc.study.speeds.front()) == opt.speeds.end())
+    return;
+  if (opt.progress)
+    std::fprintf(stderr, "check %s: speed transition over %.0f s\n", fc.name.c_str(), spec.duration);
+  std::string now;
+  bool pass = false;
+  try {
+    const sim::SimulateOutcome out = runLibraryTransition(dir, fc.study, fc.model, opt.resolve);
+    now = sim::trackingSummaryLine(*out.tracking);
+    pass = !out.tracking->fell;
+  } catch (const std::exception& e) {
+    now = std::string("cannot run: ") + e.what();
+  }
+  fc.add("-", transitionCriterion(spec), "-", now, pass);
+}
+
 }  // namespace
 
 bool CheckReport::pass() const { return failures() == 0; }
@@ -353,6 +377,7 @@ CheckReport checkStudyResults(const std::string& dir, const CheckOptions& opt) {
   if (!readFolder(dir, opt, fc)) return fc.report;
   const std::vector<double> speeds = checkedSpeeds(opt, fc);
   for (const CheckedSet& set : runBestSets(dir, speeds, opt, fc)) checkBestSet(set, opt, fc);
+  checkTransition(dir, opt, fc);
   return fc.report;
 }
 

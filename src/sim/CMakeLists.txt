@@ -8,6 +8,7 @@ add_library(hoptune_sim
   control_sampler.cc
   controller_state_json.cc
   fsm_source.cc
+  gait_library.cc
   gait_metrics.cc
   hardware_export.cc
   hop_detector.cc
@@ -24,6 +25,7 @@ add_library(hoptune_sim
   simulate_run.cc
   simulation.cc
   speed_sweep.cc
+  speed_tracking.cc
   stride_map.cc
   toe_contact.cc
   udp_source.cc

@@ -18,6 +18,24 @@ FsmSource::FsmSource(const controller::FsmParams& params, const SensorNoise& noi
       noise_(noise),
       rng_(noise.seed) {}
 
+FsmSource::FsmSource(const controller::GaitSchedule& schedule, const SensorNoise& noise,
+                     double start_time)
+    : noise_(noise), rng_(noise.seed), schedule_(schedule) {
+  useSet(start_time, true);
+  state_ = controller::initialState(params_);
+}
+
+void FsmSource::useSet(double t, bool initial) {
+  ScheduleSwitch s;
+  s.time = t;
+  s.phase = state_.phase;
+  s.initial = initial;
+  s.set = controller::gaitSetFor(schedule_->library, schedule_->profile.at(t), schedule_->blend);
+  s.label = controller::activeSetLabel(schedule_->library, s.set);
+  params_ = s.set.params;
+  switches_.push_back(std::move(s));
+}
+
 controller::SensorReading FsmSource::corrupt(const controller::SensorReading& r) {
   controller::SensorReading out = r;
   std::normal_distribution<double> unit(0.0, 1.0);
@@ -39,7 +57,10 @@ controller::SensorReading FsmSource::corrupt(const controller::SensorReading& r)
 }
 
 controller::CurrentCommand FsmSource::update(const controller::SensorReading& reading) {
-  return controller::step(corrupt(reading), params_, state_);
+  const controller::CurrentCommand command = controller::step(corrupt(reading), params_, state_);
+  // A scheduled run swaps sets between samples, at the flight apex only.
+  if (schedule_ && controller::passedApex(state_, schedule_state_)) useSet(reading.t, false);
+  return command;
 }
 
 }  // namespace hoptune::sim

@@ -1,5 +1,6 @@
 #include "sim/simulate_run.h"
 
+#include <cmath>
 #include <memory>
 
 #include "robot/udp_link.h"
@@ -28,6 +29,39 @@ SimulateSpec simulateSpecFromScenario(
   return s;
 }
 
+namespace {
+
+/// Title and summary fields of a scheduled run; its metrics are against the
+/// profile's last speed.
+void describeSchedule(const SimulateSpec& spec, SimulateOutcome& out) {
+  const controller::GaitSchedule& g = *spec.gait_schedule;
+  out.title = "FSM gait library " + spec.library_dir + ", speed profile " +
+              controller::toString(g.profile) + " (" + controller::toString(g.profile.shape) +
+              ", " + controller::toString(g.blend) + ")";
+  out.desired_speed = g.profile.points.back().speed;
+  out.extra["library"] = spec.library_dir;
+  out.extra["speed_profile"] = controller::toString(g.profile);
+  out.extra["profile_shape"] = controller::toString(g.profile.shape);
+  out.extra["blend"] = controller::toString(g.blend);
+  out.extra["desired_speed"] = *out.desired_speed;
+}
+
+void addTracking(const controller::GaitSchedule& g, const FsmSource& fsm, SimulateOutcome& out) {
+  out.switches = fsm.switches();
+  out.tracking = trackSpeed(out.result.summary, g.profile, out.switches);
+  const SpeedTracking& t = *out.tracking;
+  nlohmann::json segments = nlohmann::json::array();
+  for (const SegmentTracking& s : t.segments)
+    segments.push_back({{"start", s.start}, {"end", s.end}, {"speed_from", s.speed_from},
+                        {"speed_to", s.speed_to}, {"hops", s.hops},
+                        {"rms_error", std::isfinite(s.rms_error) ? nlohmann::json(s.rms_error) : nlohmann::json()},
+                        {"mean_error", std::isfinite(s.mean_error) ? nlohmann::json(s.mean_error) : nlohmann::json()}});
+  out.extra["transition"] = {{"fell", t.fell}, {"hops", t.hops.size()}, {"set_changes", t.switches},
+                             {"segments", segments}, {"summary", trackingSummaryLine(t)}};
+}
+
+}  // namespace
+
 SimulateOutcome runSimulateSpec(KenkenModel& model, const ModelParams& model_params,
                                 const SimulateSpec& spec) {
   SimulateOutcome out;
@@ -42,7 +76,12 @@ SimulateOutcome runSimulateSpec(KenkenModel& model, const ModelParams& model_par
   InputSource* source = &schedule;
   std::unique_ptr<FsmSource> fsm;
   std::unique_ptr<UdpSource> udp;
-  if (spec.controller == "fsm") {
+  if (spec.controller == "fsm" && spec.gait_schedule) {
+    fsm = std::make_unique<FsmSource>(*spec.gait_schedule, spec.noise);
+    source = fsm.get();
+    input_kind = "fsm";
+    describeSchedule(spec, out);
+  } else if (spec.controller == "fsm") {
     fsm = std::make_unique<FsmSource>(spec.fsm_params, spec.noise);
     source = fsm.get();
     input_kind = "fsm";
@@ -94,6 +133,7 @@ SimulateOutcome runSimulateSpec(KenkenModel& model, const ModelParams& model_par
   out.metrics = computeGaitMetrics(out.result.summary, model.totalMass(),
                                    model_params.simulation.gravity, mo);
   extra["metrics"] = metricsJson(out.metrics);
+  if (spec.gait_schedule && fsm) addTracking(*spec.gait_schedule, *fsm, out);
   return out;
 }
 

@@ -23,6 +23,7 @@
 #include "sim/kenken_model.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
+#include "sim/speed_tracking.h"
 
 namespace hoptune::sim {
 
@@ -44,6 +45,10 @@ struct SimulateSpec {
   SensorNoise noise;                 ///< Encoder model of the FSM.
   double controller_timeout = 0;     ///< Longest wait for a udp:// reply [s].
   std::string sensor_log;            ///< Non-empty: write every sample there.
+  /// For "fsm": a gait library scheduled over a speed profile, which then
+  /// replaces fsm_params (validated by the caller: validateGaitLibrary).
+  std::optional<controller::GaitSchedule> gait_schedule;
+  std::string library_dir;  ///< Labels the schedule's library in the summary.
 };
 
 /// The spec of a scenario file `file` (as given; `resolve` maps the paths
@@ -62,6 +67,9 @@ struct SimulateOutcome {
   nlohmann::json extra;
   /// Notes for the user (a state file's controller memory left unused).
   std::vector<std::string> notes;
+  /// With a schedule: every set it used, and how the run followed the profile.
+  std::vector<ScheduleSwitch> switches;
+  std::optional<SpeedTracking> tracking;
 };
 
 /// Runs `spec` on `model` (built from `model_params`). A state file's

@@ -103,3 +103,10 @@ hoptune_add_test(apps_poincare_basin_mc_cli_test
   LIBS hoptune_common nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_poincare_basin_mc_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_poincare_basin_mc_cli_test hoptune)
+
+# simulate --library --speed-profile: refusals and a 3 s scheduled run.
+hoptune_add_test(apps_simulate_library_cli_test
+  SOURCES simulate_library_cli_test.cc
+  LIBS hoptune_robot nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_simulate_library_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_simulate_library_cli_test hoptune)

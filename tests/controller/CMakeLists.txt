@@ -16,3 +16,10 @@ hoptune_add_test(controller_rate_estimator_test
 hoptune_add_test(controller_fsm_controller_test
   SOURCES fsm_controller_test.cc
   LIBS hoptune_controller)
+# Speed profiles and the gait schedule (issue 17, speed transitions).
+hoptune_add_test(controller_speed_profile_test
+  SOURCES speed_profile_test.cc
+  LIBS hoptune_controller)
+hoptune_add_test(controller_gait_schedule_test
+  SOURCES gait_schedule_test.cc
+  LIBS hoptune_controller)

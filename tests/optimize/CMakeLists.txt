@@ -53,7 +53,12 @@ hoptune_add_test(optimize_study_resume_test
 hoptune_add_test(optimize_radius_contract_test
   SOURCES radius_contract_test.cc
   LIBS hoptune_optimize)
-foreach(t optimize_study_test optimize_input_rules_test optimize_study_evaluator_test optimize_study_runner_test
+# The speed-transition acceptance of a gait library: the study entry and
+# its check row (a 1 s best-set run and a 3 s transition per check).
+hoptune_add_test(optimize_library_transition_test
+  SOURCES library_transition_test.cc
+  LIBS hoptune_optimize)
+foreach(t optimize_library_transition_test optimize_study_test optimize_input_rules_test optimize_study_evaluator_test optimize_study_runner_test
           optimize_study_check_test optimize_study_checkpoint_test optimize_study_reports_test
           optimize_run_check_test optimize_study_resume_test optimize_radius_contract_test)
   # study_test_support.h: the data files of a test run by hand, outside CTest.

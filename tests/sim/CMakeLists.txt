@@ -72,3 +72,8 @@ hoptune_add_test(sim_animation_test
 hoptune_add_test(sim_run_output_test
   SOURCES run_output_test.cc
   LIBS hoptune_sim)
+# A gait library scheduled over a speed profile (issue 17): swaps only at
+# flight apexes, bit-identical to the plain FSM when the set never changes.
+hoptune_add_test(sim_gait_schedule_run_test
+  SOURCES gait_schedule_run_test.cc
+  LIBS hoptune_sim)
