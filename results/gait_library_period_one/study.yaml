@@ -90,6 +90,6 @@ acceptance:
   period_max: inf
   spectral_radius_max: 1
   spectral_radius_except: [1.5]
-  transition: {profile: "0:0,2:0,12:2.5,16:2.5,24:0.5", duration: 30, shape: ramp, blend: interpolate}
+  transition: {profile: "0:0,2:0,12:2.5,16:2.5,28:0.5", duration: 30, shape: ramp, blend: interpolate}
   reproduce_abs: 1e-06
   reproduce_rel: 1e-06

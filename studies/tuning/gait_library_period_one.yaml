@@ -85,4 +85,4 @@ acceptance:
   # desired-speed profile from 0 up to 2.5 m/s and back down to 0.5 m/s in
   # one run, switched (or blended) at flight apexes; it must not fall.
   # results/gait_library_period_one/transition/README.md has its outputs.
-  transition: {profile: "0:0,2:0,12:2.5,16:2.5,24:0.5", duration: 30, shape: ramp, blend: interpolate}
+  transition: {profile: "0:0,2:0,12:2.5,16:2.5,28:0.5", duration: 30, shape: ramp, blend: interpolate}

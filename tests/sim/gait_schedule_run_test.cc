@@ -138,7 +138,10 @@ TEST(gait_schedule_run, AScheduleThatKeepsOneSetRunsBitForBitLikeThePlainControl
   for (size_t i = 0; i < ra.summary.hops.size(); ++i)
     EXPECT_EQ(ra.summary.hops[i].forward_speed, rb.summary.hops[i].forward_speed) << i;
   EXPECT_EQ(ra.summary.steps, rb.summary.steps);
-  EXPECT_EQ(ra.final_state.getQ(), rb.final_state.getQ());
+  const SimTK::Vector& qa = ra.final_state.getQ();
+  const SimTK::Vector& qb = rb.final_state.getQ();
+  ASSERT_EQ(qa.size(), qb.size());
+  for (int i = 0; i < qa.size(); ++i) EXPECT_EQ(qa[i], qb[i]) << "q[" << i << "]";
 }
 
 TEST(gait_schedule_run, TrackingTableFollowsTheHopsAndSegments) {
