@@ -1,5 +1,6 @@
 #include "controller/gait_schedule.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -15,6 +16,12 @@ std::string g(double v) { return common::formatExactG(v); }
 bool structural(const FsmParamField& field) {
   const std::string key = field.key;
   return isSwitch(field) || key == "sample_period" || key == "link_length";
+}
+
+/// (1 − w) x + w y, exactly x when x = y, and within [min, max] of x, y.
+double mix(double x, double y, double w) {
+  if (x == y) return x;
+  return std::clamp((1.0 - w) * x + w * y, std::min(x, y), std::max(x, y));
 }
 
 std::string setName(const GaitLibrary& library, size_t i) {
@@ -80,10 +87,13 @@ ActiveSet gaitSetFor(const GaitLibrary& library, double v, GaitBlend blend) {
     a.weight = w;
     a.params = library.sets[i];
     const FsmParams& b = library.sets[j];
-    // Every numeric field; the structural ones agree (validateGaitLibrary),
-    // so this leaves them as they are.
+    // Every numeric field. Equal values stay as they are (so the structural
+    // fields do), and a blend is kept within its two ends: in floating point
+    // (1 − w) a + w b can round to just outside [a, b] (0.01 blended with
+    // 0.01 gave 0.010000000000000002, above i1_max's range), and the
+    // validity argument of the header needs every value inside it.
     for (const FsmParamField& field : kFsmParamFields)
-      a.params.*(field.member) = (1.0 - w) * (library.sets[i].*(field.member)) + w * (b.*(field.member));
+      a.params.*(field.member) = mix(library.sets[i].*(field.member), b.*(field.member), w);
   }
   a.params.xdot_d = v;
   return a;

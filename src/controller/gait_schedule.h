@@ -10,14 +10,17 @@
 /// The set for a speed v between two tuned speeds v_i ≤ v ≤ v_{i+1}:
 ///  - GaitBlend::kInterpolate (the default): every numeric field linearly
 ///    interpolated, p = (1 − w) p_i + w p_{i+1}, w = (v − v_i)/(v_{i+1} − v_i);
-///    exactly p_i at v = v_i (w = 0) and p_{i+1} at v = v_{i+1} (w = 1);
+///    exactly p_i at v = v_i (w = 0) and p_{i+1} at v = v_{i+1} (w = 1), a
+///    field equal in both sets keeps its value exactly, and each blend is
+///    clamped to [min, max] of its two ends against rounding;
 ///  - GaitBlend::kNearest: the set of the nearest tuned speed (the lower one
 ///    at the midpoint).
 /// The 0/1 switches, sample_period and link_length must be the same in every
 /// set of a library (the same law on the same robot). Then every field's
 /// valid range and every two-field check of validate() (reach [l, 3 l],
-/// Nyquist) is a convex condition, so an interpolated set of valid sets is
-/// valid: validateGaitLibrary() before the run is enough.
+/// Nyquist) is an interval for each field, and a blend lies between its
+/// two valid ends, so an interpolated set of valid sets is valid:
+/// validateGaitLibrary() before the run is enough.
 ///
 /// The apex is detected from what the controller already has: the first
 /// sample of a flight (SWING) at which the estimated hip speed ż is ≤ 0,

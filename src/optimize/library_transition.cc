@@ -29,7 +29,7 @@ void readTransitionSpec(common::YamlMap& acceptance, const std::vector<double>& 
     spec.profile = controller::parseSpeedProfile(text, "is refused", *lo, *hi, shape,
                                                  spec.duration);
   } catch (const controller::ProfileError& e) {
-    t.fail("profile", e.what());
+    t.fail(t.full("profile"), e.what());
   }
   t.finish();
 }

@@ -117,7 +117,7 @@ std::string trackingSummaryLine(const SpeedTracking& t) {
                   t.end_time, t.end_detail.c_str(), t.desired_at_end, t.set_at_end.c_str(),
                   t.hops.size(), t.switches);
   } else {
-    std::snprintf(head, sizeof head, "no fall in %.0f s, %zu hops, %d set changes", t.end_time,
+    std::snprintf(head, sizeof head, "no fall in %.4g s, %zu hops, %d set changes", t.end_time,
                   t.hops.size(), t.switches);
   }
   std::string line = head;

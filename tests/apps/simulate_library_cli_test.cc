@@ -81,7 +81,8 @@ TEST(simulate_library_cli, WritesTheHopTableFigureAndSummaryLine) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), hops + 1) << csv;
   EXPECT_EQ(summary["blend"], "nearest");
   EXPECT_EQ(summary["speed_profile"], "0:0.5,1:0.5,3:1");
-  EXPECT_EQ(summary["transition"]["segments"].size(), 3u);
+  // Two segments: the last breakpoint is at the end of the run.
+  EXPECT_EQ(summary["transition"]["segments"].size(), 2u);
   EXPECT_NE(readFile(out + "/transition.md").find("| segment | time (s) |"), std::string::npos);
   for (const char* f : {"transition.png", "transition.svg"})
     EXPECT_GT(fs::file_size(out + "/" + f), 1000u) << f;

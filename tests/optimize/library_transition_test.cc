@@ -2,11 +2,10 @@
 // acceptance.transition is read strictly and written back, and `hoptune
 // check` gives it one row that passes when the scheduled run hops through
 // and fails when it falls: here a copy of the committed library whose
-// 0.5 m/s set has no knee thrust (i_c = 0), so that a run at 0.5 m/s
-// cannot hop.
+// 1.0 m/s set places the foot backwards, reached by a ramp.
 //
-// Simulated time: a 1 s acceptance run of one best set and a 3 s transition
-// per check.
+// Simulated time: a 1 s acceptance run of one best set and a 3.5 s
+// transition per check; the committed run: 20 s and 30 s.
 #include "optimize/library_transition.h"
 
 #include <filesystem>
@@ -106,25 +105,45 @@ TEST(library_transition, ReadsWritesAndRefusesTheStudyEntry) {
 }
 
 TEST(library_transition, CheckRowPassesWhenTheRunHopsThroughAndFailsWhenItFalls) {
+  // 0.5 m/s for 1 s, then a ramp to 1.0 m/s: the nearest sets are those of
+  // 0.5, 0.75 and 1.0 m/s.
+  const std::string entry = "{profile: \"0:0.5,1:0.5,2.5:1.0\", duration: 3.5, blend: nearest}";
   ScratchDir good("transition_good");
-  copyLibrary(good.path(), "{profile: \"0:0.5,3:1.0\", duration: 3}");
+  copyLibrary(good.path(), entry);
   const CheckRow ok = transitionRow(good.path());
   EXPECT_TRUE(ok.pass) << ok.now;
-  EXPECT_EQ(ok.criterion, "transition 0:0.5,3:1 (ramp, interpolate) in 3 s: no fall");
-  EXPECT_NE(ok.now.find("no fall in 3 s"), std::string::npos) << ok.now;
+  EXPECT_EQ(ok.criterion, "transition 0:0.5,1:0.5,2.5:1 (ramp, nearest) in 3.5 s: no fall");
+  EXPECT_NE(ok.now.find("no fall in 3.5 s"), std::string::npos) << ok.now;
 
+  // The same, with a 1.0 m/s set whose touchdown-angle bias points the leg
+  // backwards (θ_b = −0.3 rad instead of +0.22): the run falls once the
+  // ramp reaches that set.
   ScratchDir bad("transition_bad");
-  copyLibrary(bad.path(), "{profile: \"0:0.5,3:1.0\", duration: 3, blend: nearest}");
-  const std::string set = bad / "v_0.50/best_params.yaml";
+  copyLibrary(bad.path(), entry);
+  const std::string set = bad / "v_1.00/best_params.yaml";
   std::string text = readFile(set);
-  const size_t at = text.find("i_c: ");
+  const size_t at = text.find("theta_b: ");
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, text.find('\n', at) - at, "i_c: 0");
+  text.replace(at, text.find('\n', at) - at, "theta_b: -0.3");
   writeFile(set, text);
   const CheckRow fell = transitionRow(bad.path());
   EXPECT_FALSE(fell.pass) << fell.now;
   EXPECT_NE(fell.now.find("FELL at t = "), std::string::npos) << fell.now;
-  EXPECT_NE(fell.now.find("set v_0.50"), std::string::npos) << fell.now;
+  EXPECT_NE(fell.now.find("desired speed 1.00 m/s, set v_1.00"), std::string::npos) << fell.now;
+}
+
+// The committed acceptance run passes, and re-makes the summary line of the
+// committed transition.md (results/gait_library_period_one/transition/):
+// the same run, so the same hops to the printed digit. Simulated time: the
+// 1.0 m/s best set's 20 s acceptance run and the 30 s transition.
+TEST(library_transition, TheCommittedTransitionPassesAndReproducesItsTable) {
+  const CheckRow row = transitionRow(testing::resolveInSource(kLibrary));
+  EXPECT_TRUE(row.pass) << row.now;
+  EXPECT_EQ(row.criterion,
+            "transition 0:0,2:0,12:2.5,16:2.5,28:0.5 (ramp, interpolate) in 30 s: no fall");
+  const std::string md =
+      readFile(testing::resolveInSource(std::string(kLibrary) + "/transition/transition.md"));
+  EXPECT_NE(md.find("**" + row.now + "**"), std::string::npos) << row.now << "\n" << md;
 }
 
 }  // namespace
