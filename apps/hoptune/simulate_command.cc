@@ -265,6 +265,7 @@ int runSimulate(const SimulateArgs& a) {
   sim::writeRunOutputs(out_dir, result, extra);
   sim::removeRunPlots(out_dir);  // the plots below are of this run, or there are none
   sim::removeRunAnimation(out_dir);
+  sim::removeTrackingOutputs(out_dir);  // a scheduled run writes them again below
   if (a.animate) {
     sim::AnimationInfo info;
     info.title = outcome.title;

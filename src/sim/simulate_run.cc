@@ -77,7 +77,13 @@ SimulateOutcome runSimulateSpec(KenkenModel& model, const ModelParams& model_par
   std::unique_ptr<FsmSource> fsm;
   std::unique_ptr<UdpSource> udp;
   if (spec.controller == "fsm" && spec.gait_schedule) {
-    fsm = std::make_unique<FsmSource>(*spec.gait_schedule, spec.noise);
+    // The first set is the profile's at the start: t = 0, or the time of a
+    // state file's last controller sample.
+    std::optional<ControllerSnapshot> snap;
+    if (options.initial.kind == InitialCondition::Kind::kFile)
+      snap = readControllerSnapshot(options.initial.state_file);
+    fsm = std::make_unique<FsmSource>(*spec.gait_schedule, spec.noise,
+                                      snap ? snap->last_sample_time : 0.0);
     source = fsm.get();
     input_kind = "fsm";
     describeSchedule(spec, out);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -208,6 +209,13 @@ std::string writeTrackingOutputs(const std::string& dir, const SpeedTracking& tr
   common::writeFileAtomic(dir + "/transition.csv", trackingCsv(tracking));
   common::writeFileAtomic(dir + "/transition.md", trackingMarkdown(tracking, heading));
   return common::writeFigure(trackingFigure(tracking, profile, title), dir);
+}
+
+void removeTrackingOutputs(const std::string& dir) {
+  common::removeFigure(dir, "transition");
+  std::error_code ec;
+  for (const char* f : {"transition.csv", "transition.md"})
+    std::filesystem::remove(std::filesystem::path(dir) / f, ec);
 }
 
 }  // namespace hoptune::sim

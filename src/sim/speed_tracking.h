@@ -74,4 +74,8 @@ std::string writeTrackingOutputs(const std::string& dir, const SpeedTracking& tr
                                  const controller::SpeedProfile& profile,
                                  const std::string& title, const std::string& heading);
 
+/// Removes what writeTrackingOutputs() writes from `dir` (a run without a
+/// schedule into a folder that held one).
+void removeTrackingOutputs(const std::string& dir);
+
 }  // namespace hoptune::sim
