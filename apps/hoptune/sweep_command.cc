@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -14,7 +13,6 @@
 #include "hoptune/commands.h"
 #include "common/atomic_file.h"
 #include "sim/gait_library.h"
-#include "sim/hardware_export.h"
 #include "sim/kenken_model.h"
 #include "sim/run_output.h"
 #include "sim/speed_sweep.h"
