@@ -445,6 +445,7 @@ void readAcceptance(YamlMap& top, Study& s) {
     r.fail("acceptance.basin_returned_min", "needs a basin: set basin.starts above 0");
   a.reproduce_abs = r.number("reproduce_abs", a.reproduce_abs, 0, 1e3);
   a.reproduce_rel = r.number("reproduce_rel", a.reproduce_rel, 0, 1);
+  readTransitionSpec(r, s.speeds, a.transition);
   r.finish();
 }
 
@@ -609,6 +610,7 @@ void writeAcceptance(std::ostream& os, const AcceptanceSpec& ac) {
   if (ac.basin_returned_min > 0) os << "\n  basin_returned_min: " << num(ac.basin_returned_min);
   if (ac.basin_check_returned_min > 0)
     os << "\n  basin_check_returned_min: " << num(ac.basin_check_returned_min);
+  writeTransitionSpec(os, ac.transition);
   os << "\n  reproduce_abs: " << num(ac.reproduce_abs)
      << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
 }

@@ -25,6 +25,7 @@
 #include "controller/fsm_params.h"
 #include "optimize/gait_stability.h"
 #include "poincare/attractor_basin.h"
+#include "optimize/library_transition.h"
 #include "sim/kenken_model.h"
 #include "sim/model_params.h"
 
@@ -207,6 +208,8 @@ struct AcceptanceSpec {
   /// A recorded number reproduces if |now − recorded| ≤ abs + rel·|recorded|.
   double reproduce_abs = 1e-6;
   double reproduce_rel = 1e-6;
+  /// A gait library's speed-transition run (library_transition.h).
+  TransitionSpec transition;
 };
 
 struct Study {
