@@ -77,6 +77,7 @@ struct PoincareArgs {
   std::string basin_spread = "z=0.01,xd=0.1,phi=0.05,phid=0.5";
   int basin_period_max = 8;
   double basin_recurrence = 0.01;
+  double basin_envelope_margin = 0;
   std::vector<std::string> basin_plot_axes = {"xd", "z"};
   std::string study;  ///< --study DIR: the stability settings a result was analysed with.
   int threads = 0;    ///< --threads; 0: OMP_NUM_THREADS or every core.
@@ -244,10 +245,10 @@ void writeMonteCarloBasin(const sim::ModelParams& model, const controller::FsmPa
   std::fprintf(stderr, "poincare: basin (Monte Carlo), %d starts within %s, up to %d strides each\n",
                bo.starts, a.basin_spread.c_str(), bo.strides);
   common::ProgressLine line("poincare basin (Monte Carlo)");
-  const poincare::AttractorBasin b =
-      optimize::runGaitBasin(model, params, speed, accuracy, g, bo, optimize::progressMonitor(line));
+  const optimize::GaitBasin b = optimize::runGaitBasin(
+      model, params, speed, accuracy, g, bo, a.basin_envelope_margin, optimize::progressMonitor(line));
   line.finish();
-  if (b.stopped)
+  if (b.basin.stopped)
     throw common::StopRequested("the stability report is in " + a.out +
                                 "; the Monte-Carlo basin was not finished and is not written");
   const std::string plot_error = optimize::writeGaitBasin(b, model, params, speed, accuracy, g,
@@ -454,6 +455,11 @@ void addPoincareCommand(CLI::App& app, int& exit_code) {
                   "over --basin-states (keep it above the map's stride-to-stride jitter and "
                   "below --basin-tolerance; see the wandering class's closest residual)")
       ->check(realIn(1e-9, 1.0, ""))->capture_default_str();
+  cmd->add_option("--basin-envelope-margin", a->basin_envelope_margin,
+                  "With M > 0, raise --basin-tolerance to M x the gait's own excursion over 8 "
+                  "unperturbed strides when that is larger: 'returned' then means back within "
+                  "the gait's stride-to-stride variation (0: the tolerance as given)")
+      ->check(realIn(0.0, 100.0, ""))->capture_default_str();
   cmd->add_option("--basin-plot-axes", a->basin_plot_axes,
                   "Two --basin-spread states the Monte-Carlo plot shows the starts on")
       ->delimiter(',')

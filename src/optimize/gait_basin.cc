@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.h"
+#include "common/json_number.h"
 #include "common/text.h"
 #include "optimize/kenken_return_map.h"
 #include "sim/controller_state_json.h"
@@ -51,6 +52,24 @@ void saveSectionState(const sim::ModelParams& model, const controller::FsmParams
 
 std::string percent(double f) { return common::tableNumber(100 * f, "%.0f"); }
 
+/// How the returned tolerance was set, for stability.md ("" without an envelope).
+std::string envelopeNote(const GaitBasin& run) {
+  if (!(run.envelope_margin > 0)) return "";
+  std::ostringstream md;
+  md << "\nReturned tolerance: the gait's own excursion over " << kEnvelopeStrides
+     << " unperturbed strides from the section point is ";
+  if (!run.envelope_failure.empty())
+    md << "unknown (" << run.envelope_failure << "), so the requested "
+       << common::tableNumber(run.requested_tolerance, "%g") << " was used.\n";
+  else
+    md << common::tableNumber(run.envelope, "%.3g") << " of the scales; a start counts as returned "
+       << "within max(" << common::tableNumber(run.requested_tolerance, "%g") << ", "
+       << common::tableNumber(run.envelope_margin, "%g") << " × that) = "
+       << common::tableNumber(run.basin.options.return_tolerance, "%.3g")
+       << ", i.e. back within the gait's own stride-to-stride variation.\n";
+  return md.str();
+}
+
 }  // namespace
 
 const std::vector<std::string>& kenkenBasinDistanceStates() {
@@ -81,24 +100,51 @@ void checkKenkenBasinOptions(const poincare::AttractorBasinOptions& o,
         " strides or a smaller period_max");
 }
 
-poincare::AttractorBasin runGaitBasin(const sim::ModelParams& model, controller::FsmParams params,
-                                      double speed, double accuracy, const GaitStability& g,
-                                      const poincare::AttractorBasinOptions& options,
-                                      const poincare::PoolMonitor& monitor) {
+GaitBasin runGaitBasin(const sim::ModelParams& model, controller::FsmParams params, double speed,
+                       double accuracy, const GaitStability& g,
+                       const poincare::AttractorBasinOptions& options, double envelope_margin,
+                       const poincare::PoolMonitor& monitor) {
   params.xdot_d = speed;
   auto map = std::make_shared<const sim::KenkenStrideMap>(model, params, accuracy);
   const double phase = g.start.clock_phase;
   poincare::MapPool pool([map, phase] { return std::make_unique<KenkenReturnMap>(map, phase); });
   pool.setMonitor(monitor);
-  poincare::AttractorBasin b = poincare::estimateAttractorBasin(pool, g.report.fixed_point.x, options);
-  if (pool.stopped()) b.stopped = true;
-  return b;
+  GaitBasin out;
+  out.requested_tolerance = options.return_tolerance;
+  out.envelope_margin = envelope_margin;
+  poincare::AttractorBasinOptions o = options;
+  const ::Eigen::VectorXd& x_star = g.report.fixed_point.x;
+  if (envelope_margin > 0) {
+    std::vector<int> index;
+    for (const auto& name : o.distance_states.empty() ? pool.names() : o.distance_states)
+      index.push_back(pool.indexOf(name));
+    pool.setPhase("gait envelope");
+    ::Eigen::VectorXd x = x_star;
+    double largest = 0;
+    for (int k = 0; k < kEnvelopeStrides; ++k) {
+      const poincare::MapResult r = pool.apply(x);
+      if (!r.ok) {
+        out.envelope_failure = "stride " + std::to_string(k + 1) + ": " + r.failure;
+        break;
+      }
+      x = r.next;
+      for (int i : index) largest = std::max(largest, std::abs(x[i] - x_star[i]) / pool.scales()[i]);
+    }
+    if (out.envelope_failure.empty()) {
+      out.envelope = largest;
+      o.return_tolerance = std::max(o.return_tolerance, envelope_margin * largest);
+    }
+  }
+  out.basin = poincare::estimateAttractorBasin(pool, x_star, o);
+  if (pool.stopped()) out.basin.stopped = true;
+  return out;
 }
 
-std::string writeGaitBasin(const poincare::AttractorBasin& b, const sim::ModelParams& model,
+std::string writeGaitBasin(const GaitBasin& run, const sim::ModelParams& model,
                            controller::FsmParams params, double speed, double accuracy,
                            const GaitStability& g, const std::vector<std::string>& plot_axes,
                            const std::string& replay_params, const std::string& dir) {
+  const poincare::AttractorBasin& b = run.basin;
   namespace fs = std::filesystem;
   params.xdot_d = speed;
   for (const auto& e : fs::directory_iterator(dir)) {  // an earlier run's replay files
@@ -129,15 +175,24 @@ std::string writeGaitBasin(const poincare::AttractorBasin& b, const sim::ModelPa
   };
   nlohmann::json j = nlohmann::json::parse(readBack(dir + "/stability.json"));
   j["basin_monte_carlo"] = poincare::toJson(b, "xd");
+  if (run.envelope_margin > 0)
+    j["basin_monte_carlo"]["gait_envelope"] = {
+        {"strides", kEnvelopeStrides},
+        {"excursion", common::jsonNumber(run.envelope)},
+        {"margin", common::jsonNumber(run.envelope_margin)},
+        {"requested_return_tolerance", common::jsonNumber(run.requested_tolerance)},
+        {"failure", run.envelope_failure}};
   common::writeFileAtomic(dir + "/stability.json", j.dump(2) + "\n");
   common::writeFileAtomic(dir + "/stability.md",
                           readBack(dir + "/stability.md") +
                               poincare::attractorBasinMarkdown(
-                                  b, "xd", plot_error.empty() ? "basin_mc.png" : "", replay));
+                                  b, "xd", plot_error.empty() ? "basin_mc.png" : "", replay) +
+                              envelopeNote(run));
   return plot_error;
 }
 
-std::string gaitBasinSummary(const poincare::AttractorBasin& b) {
+std::string gaitBasinSummary(const GaitBasin& run) {
+  const poincare::AttractorBasin& b = run.basin;
   std::ostringstream out;
   const std::vector<poincare::OutcomeClass> classes = poincare::outcomeClasses(b, "xd");
   out << b.options.starts << " starts:";
@@ -145,6 +200,10 @@ std::string gaitBasinSummary(const poincare::AttractorBasin& b) {
     out << " " << c.name << " " << c.share.successes << " (" << percent(c.share.fraction) << " %, ["
         << percent(c.share.lower) << ", " << percent(c.share.upper) << "] %)"
         << (&c == &classes.back() ? "" : ";");
+  if (run.envelope_margin > 0 && std::isfinite(run.envelope))
+    out << " (returned within " << common::tableNumber(b.options.return_tolerance, "%.3g")
+        << ": " << common::tableNumber(run.envelope_margin, "%g") << " x the gait's own excursion "
+        << common::tableNumber(run.envelope, "%.3g") << ")";
   out << "\n";
   const auto xd = std::find(b.names.begin(), b.names.end(), "xd") - b.names.begin();
   for (const auto& o : b.orbits) {

@@ -15,6 +15,7 @@
 /// One implementation for the command and the study, so that `hoptune
 /// check` can hold a study's recorded basin to the same numbers.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -38,27 +39,50 @@ const std::vector<std::string>& kenkenBasinDistanceStates();
 void checkKenkenBasinOptions(const poincare::AttractorBasinOptions& options,
                              const std::vector<std::string>& plot_axes, const std::string& what);
 
+/// The gait's own stride-to-stride excursion: the map iterated
+/// `kEnvelopeStrides` times from the analysed section point without any
+/// offset, and the largest scaled distance (over the basin's distance
+/// states) of those iterates from it. A gait whose strides jitter (the
+/// 0.5 ms control sampling makes the stride map slightly noisy) never comes
+/// closer than this to its own section point, so a "returned" tolerance
+/// below it classifies every start as wandering.
+inline constexpr int kEnvelopeStrides = 8;
+
+/// A basin with the tolerance it was classified with.
+struct GaitBasin {
+  poincare::AttractorBasin basin;  ///< basin.options.return_tolerance is the one used.
+  double requested_tolerance = 0;  ///< The tolerance asked for.
+  double envelope_margin = 0;      ///< 0: the requested tolerance was used as is.
+  /// The gait's own excursion (NaN when envelope_margin is 0, or when an
+  /// unperturbed stride failed: `envelope_failure`).
+  double envelope = NAN;
+  std::string envelope_failure;
+};
+
 /// Runs the basin of the gait analysed in `g` (its section point and clock
 /// phase) for `params` at `speed` on `model`, the map integrated at
-/// `accuracy`. Parallel over the starts (OpenMP); `monitor` shows progress
-/// and stops it (the result then has `stopped` set).
-poincare::AttractorBasin runGaitBasin(const sim::ModelParams& model, controller::FsmParams params,
-                                      double speed, double accuracy, const GaitStability& g,
-                                      const poincare::AttractorBasinOptions& options,
-                                      const poincare::PoolMonitor& monitor = {});
+/// `accuracy`. With `envelope_margin` > 0 the returned tolerance is raised
+/// to envelope_margin × the gait's own excursion when that is larger, so
+/// that "returned" means "back within the gait's own stride-to-stride
+/// variation". Parallel over the starts (OpenMP); `monitor` shows progress
+/// and stops it (the basin then has `stopped` set).
+GaitBasin runGaitBasin(const sim::ModelParams& model, controller::FsmParams params, double speed,
+                       double accuracy, const GaitStability& g,
+                       const poincare::AttractorBasinOptions& options, double envelope_margin = 0,
+                       const poincare::PoolMonitor& monitor = {});
 
 /// Writes the basin's files into `dir`, which must hold the gait's
 /// stability.md and stability.json already (writeStabilityReport). Earlier
 /// basin_start_*.json files are removed first. `replay_params` is the
 /// parameter file the replay commands name. Returns an error message of the
 /// figure (empty when it was drawn).
-std::string writeGaitBasin(const poincare::AttractorBasin& basin, const sim::ModelParams& model,
+std::string writeGaitBasin(const GaitBasin& basin, const sim::ModelParams& model,
                            controller::FsmParams params, double speed, double accuracy,
                            const GaitStability& g, const std::vector<std::string>& plot_axes,
                            const std::string& replay_params, const std::string& dir);
 
 /// One line per outcome class and per periodic orbit, as the command and
 /// the study print them ("returned 62 (97 %, [89, 99] %); ...").
-std::string gaitBasinSummary(const poincare::AttractorBasin& basin);
+std::string gaitBasinSummary(const GaitBasin& basin);
 
 }  // namespace hoptune::optimize

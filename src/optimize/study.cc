@@ -317,6 +317,7 @@ void readBasin(YamlMap& top, BasinSpec& b) {
   b.period_max = r.integer("period_max", b.period_max, 1, 50);
   b.return_tolerance = r.number("return_tolerance", b.return_tolerance, 1e-9, 1);
   b.recurrence = r.number("recurrence", b.recurrence, 1e-9, 1);
+  b.envelope_margin = r.number("envelope_margin", b.envelope_margin, 0, 100);
   if (r.has("plot_axes")) {
     const YAML::Node list = r.child("plot_axes");
     if (!list.IsSequence() || list.size() == 0 || list.size() > 2)
@@ -578,6 +579,7 @@ void writeBasin(std::ostream& os, const BasinSpec& b) {
      << "\n  return_tolerance: " << num(b.return_tolerance) << "\n  recurrence: " << num(b.recurrence)
      << "\n  plot_axes: " << flowList(b.plot_axes, [](const std::string& a) { return a; })
      << "\n  check_starts: " << b.check_starts << "\n";
+  if (b.envelope_margin > 0) os << "  envelope_margin: " << num(b.envelope_margin) << "\n";
   if (!b.states.empty()) os << "  states: " << flowList(b.states, [](const std::string& x) { return x; }) << "\n";
 }
 

@@ -138,6 +138,10 @@ struct BasinSpec {
   double return_tolerance = 0.01;
   /// Periodic: the recurrence residual at or below this (--basin-recurrence) (0, 1].
   double recurrence = 0.01;
+  /// With M > 0 the returned tolerance is raised to M × the gait's own
+  /// excursion over 8 unperturbed strides when that is larger
+  /// (optimize::runGaitBasin); 0: return_tolerance as given, [0, 100].
+  double envelope_margin = 0;
   std::vector<std::string> plot_axes{"xd", "z"};  ///< Spread states of the figure's axes.
   /// Section states the distances (returned, recurrence) are measured over;
   /// empty: the plant's positions and rates (kenkenBasinDistanceStates()).

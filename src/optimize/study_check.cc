@@ -313,7 +313,9 @@ void checkBasin(const CheckedSet& set, const GaitStability& g, const CheckOption
     return;
   }
   const poincare::AttractorBasin b =
-      runGaitBasin(fc.model, set.params, set.speed, study.stability.accuracy, g, study.basin.options(n));
+      runGaitBasin(fc.model, set.params, set.speed, study.stability.accuracy, g,
+                   study.basin.options(n), study.basin.envelope_margin)
+          .basin;
   int differ = 0, returned = 0;
   std::string first;
   for (int i = 0; i < n; ++i) {

@@ -135,20 +135,27 @@ std::string libraryBasinSection(const Study& study, const std::vector<SpeedOutco
      << poincare::formatSpread(study.basin.spread) << " of the analysed section point, "
      << study.basin.strides << " strides each (returned: within " << tableNumber(study.basin.return_tolerance, "%g")
      << " of the scales; intervals: Wilson 95 %). Each speed's stability/stability.md lists its starts' classes.\n\n"
-     << "| ẋ_d [m/s] | returned | other periodic orbit | wandering | fell |\n|---|---|---|---|---|\n";
+     << (study.basin.envelope_margin > 0
+             ? "The returned tolerance is raised to " + tableNumber(study.basin.envelope_margin, "%g") +
+                   " × each gait's own excursion over 8 unperturbed strides where that is larger "
+                   "(column 'tolerance').\n\n"
+             : std::string())
+     << "| ẋ_d [m/s] | returned | other periodic orbit | wandering | fell | tolerance |\n|---|---|---|---|---|---|\n";
   for (const SpeedOutcome* s : order) {
     if (!s->summary.contains("basin")) continue;
     const json& b = s->summary["basin"];
     md << "| " << tableNumber(s->speed, "%.2f") << " | ";
     if (b.contains("skipped")) {
-      md << basinCell(b) << " | | | |\n";
+      md << basinCell(b) << " | | | | |\n";
       continue;
     }
     md << sharePercent(b["returned"]) << " | " << sharePercent(b["periodic"]);
     for (const auto& o : b["orbits"])
       md << "; period " << o["period"].get<int>() << ": " << o["starts"].get<int>() << " (mean ẋ "
          << tableNumber(common::numberOrNaN(o["mean_xd"]), "%.2f") << " m/s)";
-    md << " | " << sharePercent(b["wandering"]) << " | " << sharePercent(b["fell"]) << " |\n";
+    md << " | " << sharePercent(b["wandering"]) << " | " << sharePercent(b["fell"]) << " | "
+       << tableNumber(b.contains("return_tolerance") ? common::numberOrNaN(b["return_tolerance"]) : NAN, "%.3g")
+       << " |\n";
   }
   return md.str();
 }

@@ -315,14 +315,15 @@ void reportBasin(const StudyRun& run, double speed, const controller::FsmParams&
   std::fprintf(stderr, "study %s: basin of the best set, %d starts within %s, up to %d strides each\n",
                label.c_str(), o.starts, poincare::formatSpread(o.spread).c_str(), o.strides);
   common::ProgressLine line(label + " basin", run.opt.progress);
-  const poincare::AttractorBasin b =
-      runGaitBasin(run.model, best, speed, study.stability.accuracy, g, o, progressMonitor(line));
+  const GaitBasin gb = runGaitBasin(run.model, best, speed, study.stability.accuracy, g, o,
+                                    study.basin.envelope_margin, progressMonitor(line));
+  const poincare::AttractorBasin& b = gb.basin;
   line.finish();
   if (b.stopped)
     throw common::StopRequested(label + ": stopped during the basin; finish the reports with "
                                 "`hoptune study " + study.file + " --out " + run.opt.out +
                                 " --report-only`");
-  const std::string plot_error = writeGaitBasin(b, run.model, best, speed, study.stability.accuracy,
+  const std::string plot_error = writeGaitBasin(gb, run.model, best, speed, study.stability.accuracy,
                                                 g, study.basin.plot_axes, "../best_params.yaml", dir);
   if (!plot_error.empty()) std::fprintf(stderr, "study %s: %s\n", label.c_str(), plot_error.c_str());
   const json full = poincare::toJson(b, "xd");
@@ -332,8 +333,10 @@ void reportBasin(const StudyRun& run, double speed, const controller::FsmParams&
                       {"mean_xd", orbit["mean"]["xd"]}});
   summary["basin"] = {{"starts", b.options.starts}, {"seed", b.options.seed},
                       {"returned", full["returned"]}, {"periodic", full["periodic"]},
-                      {"wandering", full["wandering"]}, {"fell", full["fell"]}, {"orbits", orbits}};
-  std::fprintf(stderr, "study %s: basin: %s", label.c_str(), gaitBasinSummary(b).c_str());
+                      {"wandering", full["wandering"]}, {"fell", full["fell"]}, {"orbits", orbits},
+                      {"return_tolerance", common::jsonNumber(b.options.return_tolerance)}};
+  if (gb.envelope_margin > 0) summary["basin"]["gait_envelope"] = common::jsonNumber(gb.envelope);
+  std::fprintf(stderr, "study %s: basin: %s", label.c_str(), gaitBasinSummary(gb).c_str());
 }
 
 /// Reports one searched speed: with opt.compare its acceptance runs, the

@@ -12,6 +12,7 @@
 //
 // Simulated time: about 60 strides for the gait's analysis and 64 for the
 // basin when the folder is written, then about 90 strides for the check.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -61,7 +62,7 @@ TEST(StudyBasinSpecTest, IsReadAndRoundTrips) {
   const Study s = parse(
       "basin: {starts: 40, seed: 7, spread: {xd: 0.2, z: 0.005}, strides: 20, period_max: 6,\n"
       "        return_tolerance: 0.02, recurrence: 0.004, plot_axes: [z, xd], check_starts: 8,\n"
-      "        states: [z, xd, phi]}\n"
+      "        states: [z, xd, phi], envelope_margin: 2}\n"
       "acceptance: {beat_start: [hop_variation, speed_rms], basin_returned_min: 0.9,\n"
       "             basin_check_returned_min: 0.75}\n");
   EXPECT_EQ(s.basin.starts, 40);
@@ -76,6 +77,7 @@ TEST(StudyBasinSpecTest, IsReadAndRoundTrips) {
   EXPECT_EQ(s.basin.recurrence, 0.004);
   EXPECT_EQ(s.basin.plot_axes, (std::vector<std::string>{"z", "xd"}));
   EXPECT_EQ(s.basin.check_starts, 8);
+  EXPECT_EQ(s.basin.envelope_margin, 2);
   EXPECT_EQ(s.acceptance.beat_start, (std::vector<std::string>{"hop_variation", "speed_rms"}));
   EXPECT_EQ(s.acceptance.basin_returned_min, 0.9);
   EXPECT_EQ(s.acceptance.basin_check_returned_min, 0.75);
@@ -120,6 +122,7 @@ TEST(StudyBasinSpecTest, BadEntriesAreRefusedWithTheKeyAndValue) {
       {"basin: {starts: 4, plot_axes: [xd, z, phi]}\n", {"basin.plot_axes", "one or two"}},
       {"basin: {starts: 4, states: [z, zz]}\n", {"basin", "distance state 'zz'"}},
       {"basin: {starts: 4, states: [z, z]}\n", {"basin.states[1]", "twice"}},
+      {"basin: {starts: 4, envelope_margin: -1}\n", {"basin.envelope_margin", "-1"}},
       {"basin: {starts: 4, colour: red}\n", {"'basin.colour'", "is unknown"}},
       {"acceptance: {basin_returned_min: 0.9}\n", {"acceptance.basin_returned_min", "basin.starts"}},
       {"basin: {starts: 4}\nacceptance: {basin_returned_min: 1.5}\n",
@@ -202,7 +205,8 @@ const char kBasinStudy[] =
     "algorithm: {name: neldermead, max_evaluations: 1}\n"
     "stability: {method: regression, settle: 12, orbit: 4, pairs: 4, amplitude: 0.1,\n"
     "            accuracy: 1.0e-6}\n"
-    "basin: {starts: 4, strides: 16, check_starts: 2}\n"
+    "basin: {starts: 4, strides: 16, check_starts: 2, states: [z, xd, phi, phid],\n"
+    "        return_tolerance: 0.001, envelope_margin: 1.5}\n"
     "acceptance: {duration: 1.5}\n";
 
 class StudyBasinRunTest : public ::testing::Test {
@@ -253,6 +257,10 @@ TEST_F(StudyBasinRunTest, TheReportPhaseWritesTheBasinBesideTheStabilityReport) 
     total += b[k]["count"].get<int>();
   }
   EXPECT_EQ(total, 4);  // every start is in exactly one class
+  // The returned tolerance is max(requested, 1.5 × the gait's own excursion).
+  const double envelope = b.at("gait_envelope").get<double>();
+  EXPECT_GT(envelope, 0);
+  EXPECT_DOUBLE_EQ(b.at("return_tolerance").get<double>(), std::max(0.001, 1.5 * envelope));
   const json stability = json::parse(readFile(results_ + "/stability/stability.json"));
   ASSERT_TRUE(stability.contains("basin_monte_carlo"));
   EXPECT_EQ(stability["basin_monte_carlo"]["points"].size(), 4u);
