@@ -14,6 +14,7 @@
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "controller/fsm_params.h"
+#include "sim/disturbance.h"
 #include "sim/fsm_source.h"
 #include "sim/input_schedule.h"
 #include "sim/kenken_model.h"
@@ -51,7 +52,41 @@ struct SimulateArgs {
   sim::SensorNoise noise;
   double controller_timeout_ms = 100.0;
   std::string sensor_log;
+  std::vector<std::string> pushes;        ///< --push specs (sim/disturbance.h).
+  std::vector<std::string> ground_steps;  ///< --ground-step specs.
 };
+
+/// The --push and --ground-step disturbances, in the order given (pushes
+/// first), appended to those of a scenario file.
+void addDisturbanceFlags(const SimulateArgs& a, sim::RunOptions& options) {
+  for (const std::string& spec : a.pushes) {
+    sim::Disturbance d;
+    d.push = sim::parsePush(spec, "--push");
+    options.disturbances.push_back(d);
+  }
+  for (const std::string& spec : a.ground_steps) {
+    sim::Disturbance d;
+    d.kind = sim::Disturbance::Kind::kGroundStep;
+    d.ground_step = sim::parseGroundStep(spec, "--ground-step");
+    options.disturbances.push_back(d);
+  }
+}
+
+/// A CLI11 check that `parse` accepts a flag's value (its message names the
+/// flag, the field, the value and the valid range).
+template <class Parse>
+CLI::Validator disturbanceSpec(const char* name, Parse parse) {
+  return CLI::Validator(
+      [parse](std::string& v) {
+        try {
+          parse(v);
+          return std::string();
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+      },
+      name);
+}
 
 sim::ChannelSchedule channel(const SimulateArgs& a, double value) {
   sim::ChannelSchedule c;
@@ -184,6 +219,7 @@ int runSimulate(const SimulateArgs& a) {
     run.params_file = a.params_file;
     run.noise = a.noise;
   }
+  addDisturbanceFlags(a, run.options);
   run.controller_timeout = a.controller_timeout_ms / 1000.0;
   run.sensor_log = a.sensor_log;
   const sim::SimulateOutcome outcome = sim::runSimulateSpec(model, params, run);
@@ -309,6 +345,21 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--noise-seed", args->noise.seed, "Seed of the encoder noise");
   cmd->add_option("--snapshots", args->snapshots, "Times [s] of a stick-figure strip")
       ->check(realIn(0.0, 3600.0, "s"));
+  cmd->add_option("--push", args->pushes,
+                  "An impulse on the body, repeatable: \"t=3.0,jx=2.5\" (time [s], impulse "
+                  "[N s]), \"phase=mid_flight,after=4,n=1,jx=-2.5,jz=0,duration=0.01\" (phases: "
+                  "apex, mid_flight, touchdown, mid_stance, lift_off), or \"standard\" "
+                  "(docs/studies.md) with fields to change; added to a scenario's")
+      ->check(disturbanceSpec("PUSH", [](const std::string& v) { sim::parsePush(v, "--push"); }))
+      ->expected(1)
+      ->take_all();
+  cmd->add_option("--ground-step", args->ground_steps,
+                  "A step of the ground height, repeatable: \"x=2.0,dz=0.02\" (the floor is dz "
+                  "[m] higher for x >= x [m]); added to a scenario's")
+      ->check(disturbanceSpec("STEP",
+                              [](const std::string& v) { sim::parseGroundStep(v, "--ground-step"); }))
+      ->expected(1)
+      ->take_all();
   cmd->callback([cmd, args, out, &exit_code] {
     args->out_given = out->count() > 0;
     resolveFlags(*cmd, *args);

@@ -87,6 +87,7 @@ sim::RunSummary simulateScenario(const Study& study, const controller::FsmParams
   opt.record = false;
   opt.stop_on_fall = true;
   opt.stop_on_controller_fall = true;
+  opt.disturbances = sc.disturbances;
   sim::RunResult run = sim::runSimulation(model, &source, opt);
   sim::MetricOptions mo;
   mo.desired_speed = sc.speed;
@@ -173,7 +174,6 @@ std::vector<Scenario> makeScenarios(const sim::ModelParams& nominal, const Study
     std::snprintf(label, sizeof label, "v=%.2f", speed);
     s.label = label;
     out.push_back(s);
-    return out;
   }
   for (int m = 0; m < e.members; ++m) {
     Scenario s;
@@ -201,7 +201,24 @@ std::vector<Scenario> makeScenarios(const sim::ModelParams& nominal, const Study
     s.label = label;
     out.push_back(s);
   }
+  appendDisturbedScenarios(nominal, study, speed, out);
   return out;
+}
+
+void appendDisturbedScenarios(const sim::ModelParams& nominal, const Study& study, double speed,
+                              std::vector<Scenario>& out) {
+  char label[32];
+  std::snprintf(label, sizeof label, "v=%.2f ", speed);
+  for (std::size_t k = 0; k < study.disturbances.size(); ++k) {
+    Scenario s;
+    s.speed = speed;
+    s.member = -1 - static_cast<int>(k);
+    s.model = nominal;
+    s.initial = study.initial;
+    s.disturbances = {study.disturbances[k]};
+    s.label = label + sim::disturbanceText(study.disturbances[k]);
+    out.push_back(s);
+  }
 }
 
 double speedRms(const sim::RunSummary& run, double desired, int window) {

@@ -26,20 +26,35 @@
 
 namespace hoptune::optimize {
 
-/// One simulated situation: a desired speed on one model and initial condition.
+/// One simulated situation: a desired speed on one model and initial
+/// condition, perhaps disturbed.
 struct Scenario {
   double speed = 0;
-  int member = 0;               ///< Ensemble member (0 = nominal if included).
+  /// Ensemble member (0 = nominal if included); −1 − k for the study's
+  /// disturbance k.
+  int member = 0;
   sim::ModelParams model;
   sim::InitialCondition initial;
-  std::string label;            ///< e.g. "v=1.00 m3"
+  std::string label;            ///< e.g. "v=1.00 m3", "v=1.00 push:t=6,jx=2.5,..."
+  /// The run's pushes and ground steps (sim/disturbance.h); empty for an
+  /// ensemble member.
+  std::vector<sim::Disturbance> disturbances;
 };
 
 /// The scenarios of one speed: the nominal model, or the ensemble members
 /// drawn from `ensemble` (deterministic in its seed; member k's draw does not
 /// depend on the number of members after it).
+/// Then, with appendDisturbedScenarios, one scenario per study disturbance.
 std::vector<Scenario> makeScenarios(const sim::ModelParams& nominal, const Study& study,
                                     double speed, const EnsembleSpec& ensemble);
+
+/// Appends to `out` one scenario per entry of study.disturbances, at
+/// `speed`, on the nominal model from the study's initial condition, its
+/// label the speed and the disturbance's text (sim/disturbance.h). They
+/// are scored like ensemble members and reduced with them (mean or worst);
+/// the stability term and radius constraint, computed on member 0, skip them.
+void appendDisturbedScenarios(const sim::ModelParams& nominal, const Study& study, double speed,
+                              std::vector<Scenario>& out);
 
 /// The objective terms of one scenario, in their units (study.h).
 struct Terms {

@@ -335,6 +335,26 @@ void readRadiusExceptions(YamlMap& r, const Study& s, std::vector<double>& excep
   }
 }
 
+/// acceptance.push_recovery: a list of maps, each the push's keys
+/// (sim/disturbance.h; default the standard push) and the recovery's.
+void readPushRecovery(YamlMap& r, std::vector<PushRecoverySpec>& out) {
+  if (!r.has("push_recovery")) return;
+  const YAML::Node list = r.child("push_recovery");
+  const std::string key = r.full("push_recovery");
+  if (!list.IsSequence())
+    r.fail(key, "must be a list of maps (push keys t or phase, after, n, jx, jz, duration; "
+                "recovery_hops, speed_tolerance, judged_hops); {} is the standard push");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap m(list[i], r.source(), key + "[" + std::to_string(i) + "]");
+    PushRecoverySpec p;
+    p.recovery_hops = m.integer("recovery_hops", p.recovery_hops, 0, 100);
+    p.speed_tolerance = m.number("speed_tolerance", p.speed_tolerance, 1e-6, 3);
+    p.judged_hops = m.integer("judged_hops", p.judged_hops, 1, 100);
+    p.push = sim::readPush(m, p.push);  // finishes the map
+    out.push_back(p);
+  }
+}
+
 /// `acceptance`: what `hoptune check` verifies, for the speeds of `s`.
 void readAcceptance(YamlMap& top, Study& s) {
   YamlMap r = top.map("acceptance");
@@ -349,6 +369,7 @@ void readAcceptance(YamlMap& top, Study& s) {
   a.period_max = r.number("period_max", a.period_max, 0, kInf);
   a.spectral_radius_max = r.number("spectral_radius_max", a.spectral_radius_max, 0, kInf);
   readRadiusExceptions(r, s, a.spectral_radius_except);
+  readPushRecovery(r, a.push_recovery);
   a.reproduce_abs = r.number("reproduce_abs", a.reproduce_abs, 0, 1e3);
   a.reproduce_rel = r.number("reproduce_rel", a.reproduce_rel, 0, 1);
   r.finish();
@@ -388,6 +409,7 @@ Study readStudy(YamlMap top, const std::string& origin,
   readConstraints(top, s.constraints);
   readAlgorithm(top, static_cast<int>(s.parameters.size()), s.algorithm);
   readAcceptance(top, s);
+  s.disturbances = sim::readDisturbances(top, "disturbances");
   top.finish();
   return s;
 }
@@ -495,6 +517,12 @@ void writeAcceptance(std::ostream& os, const AcceptanceSpec& ac) {
      << "\n  spectral_radius_max: " << num(ac.spectral_radius_max);
   if (!ac.spectral_radius_except.empty())
     os << "\n  spectral_radius_except: " << numberList(ac.spectral_radius_except);
+  // Only when set, so that a study written before it keeps its hash.
+  if (!ac.push_recovery.empty()) os << "\n  push_recovery:";
+  for (const PushRecoverySpec& p : ac.push_recovery)
+    os << "\n    - {" << sim::pushYamlFields(p.push) << ", recovery_hops: " << p.recovery_hops
+       << ", speed_tolerance: " << num(p.speed_tolerance) << ", judged_hops: " << p.judged_hops
+       << "}";
   os << "\n  reproduce_abs: " << num(ac.reproduce_abs)
      << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
 }
@@ -521,6 +549,9 @@ std::string toYaml(const Study& s) {
   writeConstraints(os, s.constraints);
   writeAlgorithm(os, s.algorithm);
   writeAcceptance(os, s.acceptance);
+  // Only when set, so that a study written before it keeps its hash.
+  if (!s.disturbances.empty()) os << "disturbances:\n";
+  for (const sim::Disturbance& d : s.disturbances) os << "  - " << sim::disturbanceYaml(d) << "\n";
   return os.str();
 }
 

@@ -24,6 +24,7 @@
 
 #include "controller/fsm_params.h"
 #include "optimize/gait_stability.h"
+#include "sim/disturbance.h"
 #include "sim/kenken_model.h"
 #include "sim/model_params.h"
 
@@ -143,6 +144,17 @@ struct AlgorithmSpec {
   double fd_step = 0.02;        ///< Ipopt finite-difference step (normalized), (0, 0.5).
 };
 
+/// A push-recovery criterion of `hoptune check` (docs/studies.md): at each
+/// speed the best set, run for the acceptance duration with `push`, must not
+/// fall, and from `recovery_hops` hops after the push on, every hop's speed
+/// must be within `speed_tolerance` of ẋ_d, over at least `judged_hops` hops.
+struct PushRecoverySpec {
+  sim::Push push = sim::standardPush();  ///< Default: the standard push.
+  int recovery_hops = 8;         ///< Hops allowed to recover, [0, 100].
+  double speed_tolerance = 0.1;  ///< |hop speed − ẋ_d| ≤ on every judged hop [m/s], (0, 3].
+  int judged_hops = 4;           ///< Fewest hops judged after the recovery, [1, 100].
+};
+
 /// What `hoptune check` verifies on the committed best set.
 struct AcceptanceSpec {
   double duration = 20.0;             ///< Re-simulated duration [s].
@@ -161,6 +173,8 @@ struct AcceptanceSpec {
   /// no stability claim there (a library speed whose interval contains 1).
   std::vector<double> spectral_radius_except;
   bool radiusRequiredAt(double speed) const;
+  /// Push-recovery criteria, each checked at every speed (empty: none).
+  std::vector<PushRecoverySpec> push_recovery;
   /// A recorded number reproduces if |now − recorded| ≤ abs + rel·|recorded|.
   double reproduce_abs = 1e-6;
   double reproduce_rel = 1e-6;
@@ -186,6 +200,10 @@ struct Study {
   AcceptanceSpec acceptance;
   /// Ensemble used only by the robustness comparison (held-out models).
   EnsembleSpec held_out;
+  /// Disturbed scenarios: each adds, at every speed, one scenario on the
+  /// nominal model with that push or ground step, scored and reduced with
+  /// the ensemble's (candidate_evaluator.h; docs/studies.md).
+  std::vector<sim::Disturbance> disturbances;
 
   /// Whether the candidate evaluator computes a spectral radius: a stability
   /// weight or a radius constraint. Otherwise `stability` only shapes the

@@ -1,10 +1,16 @@
 #include "optimize/study_acceptance.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <exception>
 
 #include "common/progress.h"
 
 #include "optimize/study_runner.h"
+#include "sim/fsm_source.h"
+#include "sim/kenken_model.h"
+#include "sim/simulation.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -79,6 +85,84 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
   r.start = claimedRadius(start_gait, residual_max, false);
   r.stopped = start_gait.stopped;
   return r;
+}
+
+PushRecovery judgePushRecovery(const sim::RunSummary& run, double speed,
+                               const PushRecoverySpec& spec) {
+  PushRecovery r;
+  r.speed = speed;
+  r.spec = spec;
+  sim::Disturbance d;
+  d.push = spec.push;
+  r.push = sim::disturbanceText(d);
+  r.fell = run.fell();
+  r.fall_detail = run.detail;
+  const auto rec = std::find_if(run.disturbances.begin(), run.disturbances.end(),
+                                [](const sim::AppliedDisturbance& a) {
+                                  return a.disturbance.kind == sim::Disturbance::Kind::kPush;
+                                });
+  if (rec != run.disturbances.end() && rec->applied) {
+    r.applied = true;
+    r.push_start = rec->start;
+    r.push_end = rec->end;
+  }
+  if (r.fell) {
+    r.reason = std::string("fell: ") + run.detail;
+    return r;
+  }
+  if (!r.applied) {
+    r.reason = "the push never started (its trigger did not occur in the run)";
+    return r;
+  }
+  const int n = static_cast<int>(run.hops.size());
+  for (int k = 0; k < n && r.first_hop < 0; ++k)
+    if (run.hops[k].touchdown >= r.push_end) r.first_hop = k;
+  const int from = r.first_hop < 0 ? n : r.first_hop + spec.recovery_hops;
+  r.judged = std::max(0, n - from);
+  if (r.judged < spec.judged_hops) {
+    r.reason = "only " + std::to_string(r.judged) + " complete hops after the " +
+               std::to_string(spec.recovery_hops) + " recovery hops, fewer than " +
+               std::to_string(spec.judged_hops) + " (push earlier or run longer)";
+    return r;
+  }
+  double worst = 0;
+  for (int k = from; k < n; ++k) {
+    const double e = std::abs(run.hops[k].forward_speed - speed);
+    worst = std::isfinite(e) ? std::max(worst, e) : INFINITY;
+  }
+  r.worst_error = worst;
+  r.pass = worst <= spec.speed_tolerance;
+  if (!r.pass) {
+    char b[160];
+    std::snprintf(b, sizeof b, "a hop %.3f m/s from the desired speed, beyond ±%g m/s",
+                  worst, spec.speed_tolerance);
+    r.reason = b;
+  }
+  return r;
+}
+
+PushRecovery runPushRecovery(const sim::ModelParams& model_params, controller::FsmParams params,
+                             double speed, double duration, const sim::InitialCondition& initial,
+                             const PushRecoverySpec& spec) {
+  params.xdot_d = speed;
+  try {
+    sim::KenkenModel model(model_params);
+    sim::FsmSource source(params);
+    sim::RunOptions opt;
+    opt.duration = duration;
+    opt.initial = initial;
+    opt.record = false;
+    sim::Disturbance d;
+    d.push = spec.push;
+    opt.disturbances = {d};
+    return judgePushRecovery(sim::runSimulation(model, &source, opt).summary, speed, spec);
+  } catch (const std::exception& e) {
+    PushRecovery r;
+    r.speed = speed;
+    r.spec = spec;
+    r.reason = std::string("the run could not be made: ") + e.what();
+    return r;
+  }
 }
 
 }  // namespace hoptune::optimize

@@ -66,4 +66,36 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
                                const controller::FsmParams& best, double speed, bool stability,
                                bool progress = false);
 
+/// What a push-recovery run (acceptance.push_recovery, study.h) found.
+struct PushRecovery {
+  double speed = 0;           ///< ẋ_d [m/s].
+  PushRecoverySpec spec;
+  std::string push;           ///< The push as text (sim/disturbance.h).
+  bool fell = false;
+  std::string fall_detail;
+  bool applied = false;       ///< The push started.
+  double push_start = NAN;    ///< [s]
+  double push_end = NAN;      ///< [s]
+  /// Index in the run's hops of the first hop that touched down after the
+  /// pulse ended (hop 1 after the push); −1 if none.
+  int first_hop = -1;
+  int judged = 0;             ///< Hops judged: from first_hop + recovery_hops to the run's end.
+  double worst_error = NAN;   ///< max |hop speed − ẋ_d| over the judged hops [m/s].
+  bool pass = false;
+  std::string reason;         ///< Why it fails, in words; empty when it passes.
+};
+
+/// Judges `run` (a run at ẋ_d = `speed` with spec.push as its only push):
+/// no fall, the push applied, at least spec.judged_hops complete hops from
+/// the recovery_hops-th hop after the push on, and each of them within
+/// spec.speed_tolerance of ẋ_d. Pure.
+PushRecovery judgePushRecovery(const sim::RunSummary& run, double speed,
+                               const PushRecoverySpec& spec);
+
+/// Runs `params` at `speed` for `duration` [s] from `initial` on `model`
+/// with spec.push, and judges it. Never throws for a failed run.
+PushRecovery runPushRecovery(const sim::ModelParams& model, controller::FsmParams params,
+                             double speed, double duration, const sim::InitialCondition& initial,
+                             const PushRecoverySpec& spec);
+
 }  // namespace hoptune::optimize

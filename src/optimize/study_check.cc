@@ -13,6 +13,7 @@
 #include "optimize/candidate_evaluator.h"
 #include "optimize/gait_stability.h"
 #include "optimize/study.h"
+#include "optimize/study_acceptance.h"
 #include "optimize/study_reports.h"
 #include "optimize/study_runner.h"
 #include "sim/speed_sweep.h"
@@ -73,6 +74,7 @@ struct CheckedSet {
   controller::FsmParams params;
   std::string error;  ///< Why it cannot be checked; empty otherwise.
   sim::SpeedRun run;
+  std::vector<PushRecovery> pushes;  ///< One per acceptance.push_recovery entry.
 };
 
 /// Reads the folder's study, model and study_info.json, and adds the row of
@@ -143,6 +145,9 @@ std::vector<CheckedSet> runBestSets(const std::string& dir, const std::vector<do
     try {
       set.run = sim::runAtSpeed(fc.model, set.params, set.speed, ac.duration, fc.study.initial,
                                 false);
+      for (const PushRecoverySpec& p : ac.push_recovery)
+        set.pushes.push_back(
+            runPushRecovery(fc.model, set.params, set.speed, ac.duration, fc.study.initial, p));
     } catch (const std::exception& e) {
       set.error = e.what();
     }
@@ -169,6 +174,20 @@ void checkCriteria(const CheckedSet& set, double rms, FolderCheck& fc) {
   if (ac.period_min > 0 || ac.period_max < kInf)
     fc.criterion(set.label, "period in [" + cell(ac.period_min) + ", " + cell(ac.period_max) + "] s",
                  m.mean_period, m.mean_period >= ac.period_min && m.mean_period <= ac.period_max);
+}
+
+/// acceptance.push_recovery: one row per push at this speed.
+void checkPushRecovery(const CheckedSet& set, FolderCheck& fc) {
+  for (const PushRecovery& p : set.pushes) {
+    const std::string what = "survives " + p.push + "; every hop within " +
+                             cell(p.spec.speed_tolerance) + " m/s of ẋ_d from " +
+                             std::to_string(p.spec.recovery_hops) + " hops after it";
+    std::string now;
+    if (p.applied) now = "push at " + cell(p.push_start) + " s; ";
+    now += p.pass ? "worst " + cell(p.worst_error) + " m/s over " + std::to_string(p.judged) + " hops"
+                  : p.reason;
+    fc.add(set.label, what, "-", now, p.pass);
+  }
 }
 
 /// The recorded acceptance run's numbers, against the re-run's.
@@ -273,6 +292,7 @@ void checkBestSet(const CheckedSet& set, const CheckOptions& opt, FolderCheck& f
          "-", m.fell ? "fell: " + m.fall_detail : "no fall", !m.fell || !required);
   // Beyond the stated reach a fall is allowed, and only reproduction is checked.
   if (required || !m.fell) checkCriteria(set, rms, fc);
+  if (required || !m.fell) checkPushRecovery(set, fc);
   checkRecordedMetrics(set, rms, fc);
   const bool want_rho =
       ac.spectral_radius_max < kInf || std::isfinite(num(set.summary, "spectral_radius"));

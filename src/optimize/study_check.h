@@ -7,6 +7,8 @@
 ///   that best_params.yaml holds the recorded best values;
 /// - re-simulates every best set for the acceptance duration, recomputes
 ///   its metrics and, where the study records one, its spectral radius;
+/// - runs it again with each acceptance.push_recovery push, one row per
+///   speed and push (study_acceptance.h, runPushRecovery);
 /// - fails a row if a criterion is not met or a recorded number no longer
 ///   reproduces within the study's tolerance (|now − recorded| ≤ abs +
 ///   rel·|recorded|).

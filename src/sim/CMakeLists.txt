@@ -7,6 +7,7 @@ add_library(hoptune_sim
   build_info.cc
   control_sampler.cc
   controller_state_json.cc
+  disturbance.cc
   fsm_source.cc
   gait_metrics.cc
   hardware_export.cc

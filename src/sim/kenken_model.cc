@@ -10,6 +10,7 @@
 #include "common/atomic_file.h"
 #include "sim/control_sampler.h"
 #include "sim/controller_state_json.h"
+#include "sim/disturbance.h"
 
 namespace hoptune::sim {
 namespace {
@@ -103,12 +104,21 @@ KenkenModel::KenkenModel(const ModelParams& params)
   SimTK::Force::Custom(forces_, contact);
   contact_ = contact;
 
+  auto* push = new PushForce(forces_, body_);
+  SimTK::Force::Custom(forces_, push);
+  push_ = push;
+
   auto* sampler = new ControlSampler(*this, params_.simulation.control_period);
   system_.addEventHandler(sampler);
   sampler_ = sampler;
   auto* apex = new ApexWatcher(*this);
   system_.addEventHandler(apex);
   apex_ = apex;
+  // After the controller's sampler, so that at a shared sample time the
+  // controller reads the state before the push changes.
+  auto* push_sampler = new PushSampler(*this, params_.simulation.control_period);
+  system_.addEventHandler(push_sampler);
+  push_sampler_ = push_sampler;
 
   system_.realizeTopology();
 }
@@ -287,10 +297,12 @@ std::optional<std::string> KenkenModel::fallReason(const SimTK::State& s) const 
   const auto& b = params_.body;
   const Vec3 tail = body_.findStationLocationInGround(s, Vec3(b.tail_x, 0, 0));
   const Vec3 nose = body_.findStationLocationInGround(s, Vec3(b.tail_x + b.length, 0, 0));
-  if (tail[1] < 0) return std::string("body tail hit the ground");
-  if (nose[1] < 0) return std::string("body nose hit the ground");
+  // The ground under each point (flat, or a run's ground steps).
+  auto below = [&](const Vec3& p) { return p[1] < contact_->groundHeight(p[0]); };
+  if (below(tail)) return std::string("body tail hit the ground");
+  if (below(nose)) return std::string("body nose hit the ground");
   const Vec3 knee = shank_.getBodyOriginLocation(s);
-  if (knee[1] < 0) return std::string("knee hit the ground");
+  if (below(knee)) return std::string("knee hit the ground");
   return std::nullopt;
 }
 

@@ -33,6 +33,8 @@ struct ControllerSnapshot;  // sim/controller_state_json.h
 class ApexWatcher;
 class ControlSampler;
 class InputSource;
+class PushForce;
+class PushSampler;
 
 /// Generalized coordinates in the paper's notation.
 struct Configuration {
@@ -114,6 +116,10 @@ class KenkenModel {
   const ControlSampler& sampler() const { return *sampler_; }
   /// The flight-apex section (Poincaré section and precise apex times).
   const ApexWatcher& apex() const { return *apex_; }
+  /// The push on the body's centre of mass (zero unless a run's push is
+  /// on) and its sample clock (sim/disturbance.h).
+  const PushForce& push() const { return *push_; }
+  const PushSampler& pushSampler() const { return *push_sampler_; }
 
   /// A realized default state (Topology done, hydraulics at rest).
   SimTK::State defaultState() const;
@@ -169,6 +175,8 @@ class KenkenModel {
   const LegSpring* spring_ = nullptr;     // owned by forces_
   ControlSampler* sampler_ = nullptr;     // owned by system_
   ApexWatcher* apex_ = nullptr;           // owned by system_
+  const PushForce* push_ = nullptr;       // owned by forces_
+  PushSampler* push_sampler_ = nullptr;   // owned by system_
   SimTK::Vec3 p_FT_, p_FH_, p_TA_;        // toe, heel on foot; spring anchor on thigh
 };
 

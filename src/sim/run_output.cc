@@ -141,7 +141,34 @@ nlohmann::json summaryJson(const RunSummary& sum) {
   }
   j["per_hop"] = hops;
   j["apex_times"] = sum.apex_times;
+  // Only for a disturbed run, so that every other summary is what it was.
+  if (!sum.disturbances.empty()) j["disturbances"] = disturbancesJson(sum.disturbances);
   return j;
+}
+
+nlohmann::json disturbancesJson(const std::vector<AppliedDisturbance>& applied) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const AppliedDisturbance& a : applied) {
+    nlohmann::json j = {{"disturbance", a.text}};
+    if (a.disturbance.kind == Disturbance::Kind::kGroundStep) {
+      j["kind"] = "ground_step";
+      j["x"] = a.disturbance.ground_step.x;
+      j["dz"] = a.disturbance.ground_step.dz;
+    } else {
+      j["kind"] = "push";
+      j["trigger"] = toString(a.disturbance.push.trigger);
+      j["applied"] = a.applied;
+      j["start"] = common::jsonNumber(a.start);
+      j["end"] = common::jsonNumber(a.end);
+      j["samples"] = a.samples;
+      j["force_x"] = a.force_x;
+      j["force_z"] = a.force_z;
+      j["impulse_x"] = a.jx;
+      j["impulse_z"] = a.jz;
+    }
+    list.push_back(j);
+  }
+  return list;
 }
 
 nlohmann::json metricsJson(const GaitMetrics& m) {
@@ -238,7 +265,8 @@ std::string num(double v) {
 /// `stances` as grey bands behind the data.
 std::string timePanelsPreamble(const std::vector<Sample>& samples,
                                const std::vector<std::pair<double, double>>& stances,
-                               int rows, const std::string& title) {
+                               int rows, const std::string& title,
+                               const std::vector<AppliedDisturbance>& pushes = {}) {
   std::ostringstream gp;
   gp << "set datafile separator ','\nset encoding utf8\nset termoption noenhanced\n"
      << "f = 'timeseries.csv'\n"
@@ -251,7 +279,21 @@ std::string timePanelsPreamble(const std::vector<Sample>& samples,
   for (const auto& [t0, t1] : stances)
     gp << "set object " << id++ << " rect from " << num(t0) << ", graph 0 to " << num(t1)
        << ", graph 1 behind fillcolor rgb '#e6e6e6' fillstyle solid 1.0 noborder\n";
+  // Each applied push as a red line at its start, on every panel.
+  int arrow = 1;
+  for (const AppliedDisturbance& a : pushes)
+    if (a.applied && std::isfinite(a.start) && a.disturbance.kind == Disturbance::Kind::kPush)
+      gp << "set arrow " << arrow++ << " from " << num(a.start) << ", graph 0 to " << num(a.start)
+         << ", graph 1 nohead front lw 1.5 lc rgb '#d62728'\n";
   return gp.str();
+}
+
+/// The key entry that explains the push lines, when there are any.
+std::string pushKey(const std::vector<AppliedDisturbance>& pushes) {
+  for (const AppliedDisturbance& a : pushes)
+    if (a.applied && a.disturbance.kind == Disturbance::Kind::kPush)
+      return ", keyentry w l lw 1.5 lc rgb '#d62728' t 'push (start)'";
+  return "";
 }
 
 /// The key entry that explains the stance shading.
@@ -269,8 +311,9 @@ common::Figure statesFigure(const RunResult& r, const RunPlotInfo& info,
                             const std::vector<std::pair<double, double>>& stances) {
   // Layout of the paper's Fig. 21: one column of states against time.
   std::ostringstream gp;
-  gp << timePanelsPreamble(r.samples, stances, 9, info.title)
-     << "set ylabel 'x (m)'\nplot f u 't':'x' w l lw 1.5 t 'hip x', " << kStanceKey << "\n"
+  gp << timePanelsPreamble(r.samples, stances, 9, info.title, r.summary.disturbances)
+     << "set ylabel 'x (m)'\nplot f u 't':'x' w l lw 1.5 t 'hip x', " << kStanceKey
+     << pushKey(r.summary.disturbances) << "\n"
      << "set ylabel 'ẋ (m/s)'\nplot f u 't':'xd' w l lw 1.5 t 'hip ẋ'"
      << desiredSpeedLine(info.desired_speed) << "\n"
      << "set ylabel 'z (m)'\nplot f u 't':'z' w l lw 1.5 t 'hip z'\n"
@@ -298,7 +341,8 @@ common::Figure statesFigure(const RunResult& r, const RunPlotInfo& info,
 common::Figure hydraulicsFigure(const RunResult& r, const RunPlotInfo& info,
                                 const std::vector<std::pair<double, double>>& stances) {
   std::ostringstream gp;
-  gp << timePanelsPreamble(r.samples, stances, 4, info.title + ": actuators")
+  gp << timePanelsPreamble(r.samples, stances, 4, info.title + ": actuators",
+                           r.summary.disturbances)
      << "set ylabel 'pressure (MPa)'\n"
         "plot f u 't':(column('hip_P1')/1e6) w l t 'hip P1', "
         "f u 't':(column('hip_P2')/1e6) w l t 'hip P2', "

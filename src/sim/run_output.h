@@ -32,6 +32,12 @@ std::vector<std::pair<std::string, std::vector<double>>> timeSeriesColumns(
 /// time, realtime factor, and the per_hop array.
 nlohmann::json summaryJson(const RunSummary& summary);
 
+/// The "disturbances" array of summary.json (only a disturbed run has one):
+/// per entry its text (sim/disturbance.h), its kind, and for a push the
+/// trigger, whether it was applied, the start and end samples [s], the
+/// samples held, the held force [N] and the impulse delivered ∫F dt [N·s].
+nlohmann::json disturbancesJson(const std::vector<AppliedDisturbance>& applied);
+
 /// The metrics as JSON (non-finite values as null).
 nlohmann::json metricsJson(const GaitMetrics& m);
 
@@ -81,8 +87,9 @@ const std::vector<std::string>& runFigureStems();
 /// (timeSeriesCsv) from their folder:
 /// - states: the body and leg states and the currents against time, one
 ///   panel each with its unit, every time axis labelled "time t (s)", the
-///   key outside the plot on the right, stance phases shaded, and the
-///   desired speed as a dashed line on the ẋ panel;
+///   key outside the plot on the right, stance phases shaded, each applied
+///   push's start as a red vertical line, and the desired speed as a dashed
+///   line on the ẋ panel;
 /// - hydraulics: chamber pressures, actuator forces, ground reaction force
 ///   and energies, laid out the same way;
 /// - speed_per_hop: each hop's forward speed (hop travel / period, its own

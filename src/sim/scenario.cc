@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "common/yaml_reader.h"
+#include "sim/disturbance.h"
 
 namespace hoptune::sim {
 namespace {
@@ -62,6 +63,7 @@ Scenario readScenario(const std::string& path) {
       s.snapshots.push_back(common::readNumber(list[i], path, "snapshots[" + std::to_string(i) + "]",
                                                0.0, 3600.0));
   }
+  s.run.disturbances = readDisturbances(root, "disturbances");
   root.finish();
   return s;
 }

@@ -3,7 +3,9 @@
 /// A scenario file: one open-loop simulation described as data (model,
 /// duration, initial condition, current schedule, output folder), so that the
 /// characteristic-dynamics studies of the paper's sections 3.3 and 4.1 live
-/// under studies/ and are rerun by `hoptune simulate --scenario FILE`.
+/// under studies/ and are rerun by `hoptune simulate --scenario FILE`. An
+/// optional `disturbances` list adds pushes and ground steps to the run
+/// (sim/disturbance.h; readDisturbances).
 
 #include <string>
 

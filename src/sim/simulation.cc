@@ -10,6 +10,7 @@
 #include "sim/apex_watcher.h"
 #include "controller/fsm_controller.h"
 #include "sim/control_sampler.h"
+#include "sim/disturbance.h"
 #include "sim/sampled_integrator.h"
 
 namespace hoptune::sim {
@@ -108,13 +109,17 @@ class SampledStepper final : public Stepper {
   SampledStepper(KenkenModel& model, double accuracy)
       : integ_(model.multibodySystem(), accuracy, model.params().simulation.control_period) {
     const ControlSampler& sampler = model.sampler();
-    integ_.setSampleHandler([&sampler](SimTK::State& s) {
+    const PushSampler& pushes = model.pushSampler();
+    integ_.setSampleHandler([&sampler, &pushes](SimTK::State& s) {
       sampler.sampleNow(s);
+      pushes.sampleNow(s);
       return sampler.error().empty();
     });
     integ_.setDiscreteCopier([&model](const SimTK::State& from, SimTK::State& to) {
       model.hip().setCurrent(to, model.hip().current(from));
       model.knee().setCurrent(to, model.knee().current(from));
+      const SimTK::Vec2 push = model.push().force(from);
+      if (push != model.push().force(to)) model.push().setForce(to, push);
     });
     const ApexWatcher& apex = model.apex();
     integ_.setSection([&apex](const SimTK::State& s) { return apex.getValue(s); },
@@ -222,8 +227,10 @@ bool integrate(KenkenModel& model, InputSource* source, SimTK::State& state,
     // The first sample at t0; the sampler takes the later ones.
     if (options.sample_at_start) {
       sampler.sampleNow(state);
+      model.pushSampler().sampleNow(state);
     } else {
       sampler.markSampled(options.last_sample_time);
+      model.pushSampler().markSampled(options.last_sample_time);
     }
     stepper.initialize(state);
     started = true;
@@ -276,6 +283,13 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
   sampler.reset();
   model.apex().reset();
   model.apex().stopAfter(options.stop_at_apex, state.getTime() + options.apex_after);
+  // The run's disturbances: its ground, and its pushes from a zero force.
+  std::vector<GroundStep> ground;
+  for (const Disturbance& d : options.disturbances)
+    if (d.kind == Disturbance::Kind::kGroundStep) ground.push_back(d.ground_step);
+  model.contact().setGround(std::move(ground));
+  model.pushSampler().reset(options.disturbances);
+  if (model.push().force(state) != SimTK::Vec2(0, 0)) model.push().setForce(state, SimTK::Vec2(0, 0));
 
   // Settings no integrator can honour end the run at once, with the reason,
   // instead of hanging or overflowing the sample clock.
@@ -303,6 +317,8 @@ RunResult runSimulationFrom(KenkenModel& model, InputSource* source, SimTK::Stat
   sum.scheme = toString(sp.integrator);
   sum.hops = hops.hops();
   sum.apex_times = model.apex().times();
+  model.pushSampler().finish(result.final_state.getTime());
+  sum.disturbances = model.pushSampler().records();
   sum.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   sum.realtime_factor = sum.wall_time > 0 ? sum.duration_simulated / sum.wall_time : 0;
   sampler.setSource(nullptr);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/disturbance.h"
 #include "sim/hop_detector.h"
 #include "sim/kenken_model.h"
 
@@ -41,6 +42,9 @@ struct RunOptions {
   /// taken (so that a start exactly on the grid is not sampled twice) [s].
   double last_sample_time = -1e300;
   double accuracy = 0.0;       ///< Overrides simulation.accuracy when > 0.
+  /// Pushes and ground steps of this run (sim/disturbance.h), in the order
+  /// the summary records them. The ground steps hold from the start.
+  std::vector<Disturbance> disturbances;
   /// Called about every 0.1 s of simulated time with the current time.
   std::function<void(double)> progress;
 };
@@ -71,6 +75,8 @@ struct RunSummary {
   double wall_time = 0;        ///< [s]
   double realtime_factor = 0;  ///< Simulated / wall time.
   std::vector<HopRecord> hops;
+  /// What became of each of RunOptions::disturbances, in their order.
+  std::vector<AppliedDisturbance> disturbances;
 };
 
 struct RunResult {

@@ -47,7 +47,7 @@ ContactSample ToeContact::evaluate(const SimTK::State& state) const {
   c.p_WT = foot_.findStationLocationInGround(state, p_FT_);
   const SimTK::Vec3 v_WT = foot_.findStationVelocityInGround(state, p_FT_);
   c.slip_velocity = v_WT[0];
-  c.penetration = -c.p_WT[1];
+  c.penetration = groundHeight(c.p_WT[0]) - c.p_WT[1];
   const bool stiction = params_.friction_model == FrictionModel::kStiction;
   if (c.penetration <= 0) {
     // In flight the deflection relaxes to zero (N = 0, no force).
@@ -90,7 +90,7 @@ void ToeContact::calcForce(const SimTK::State& state,
 SimTK::Real ToeContact::calcPotentialEnergy(const SimTK::State& state) const {
   // Elastic energy of the Hertzian spring, ∫ k δ^1.5 dδ = 0.4 k δ^2.5.
   const SimTK::Vec3 p = foot_.findStationLocationInGround(state, p_FT_);
-  const double delta = -p[1];
+  const double delta = groundHeight(p[0]) - p[1];
   if (delta <= 0) return 0;
   double e = 0.4 * params_.stiffness * delta * delta * std::sqrt(delta);
   if (params_.friction_model == FrictionModel::kStiction) {

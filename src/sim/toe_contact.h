@@ -1,6 +1,9 @@
 #pragma once
 /// @file
-/// Compliant point contact between Kenken's toe and flat ground (z = 0).
+/// Compliant point contact between Kenken's toe and the ground: flat at
+/// z = 0, or with the steps of a run's ground-step disturbances
+/// (sim/disturbance.h), the penetration then measured from the ground
+/// height under the toe.
 ///
 /// The paper uses a DADS point–segment contact with Young's modulus,
 /// friction and restitution (section 3.1, Haug et al.). Here the normal force
@@ -27,6 +30,11 @@
 
 #include <Simbody.h>
 
+#include <utility>
+
+#include <vector>
+
+#include "sim/disturbance.h"
 #include "sim/model_params.h"
 
 namespace hoptune::sim {
@@ -76,12 +84,21 @@ class ToeContact : public SimTK::Force::Custom::Implementation {
   double deflection(const SimTK::State& state) const;
   void setDeflection(SimTK::State& state, double d) const;
 
+  /// The ground steps of the current run (empty: flat ground). Set by the
+  /// run before it integrates (sim/simulation.h); like the sampler's source,
+  /// per run and per model, and the model belongs to one thread.
+  void setGround(std::vector<GroundStep> steps) const { ground_ = std::move(steps); }
+  const std::vector<GroundStep>& ground() const { return ground_; }
+  /// The ground height at `x` [m].
+  double groundHeight(double x) const { return sim::groundHeight(ground_, x); }
+
  private:
   SimTK::SubsystemIndex subsystem_;
   mutable SimTK::ZIndex z_;  // allocated in realizeTopology()
   SimTK::MobilizedBody foot_;
   SimTK::Vec3 p_FT_;
   ContactParams params_;
+  mutable std::vector<GroundStep> ground_;
 };
 
 }  // namespace hoptune::sim

@@ -103,3 +103,10 @@ hoptune_add_test(apps_poincare_basin_mc_cli_test
   LIBS hoptune_common nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_poincare_basin_mc_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_poincare_basin_mc_cli_test hoptune)
+
+# simulate --push/--ground-step: refusals and the summary's record.
+hoptune_add_test(apps_simulate_disturbance_cli_test
+  SOURCES simulate_disturbance_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json hoptune_common)
+target_compile_definitions(apps_simulate_disturbance_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_simulate_disturbance_cli_test hoptune)

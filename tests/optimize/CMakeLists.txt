@@ -66,3 +66,9 @@ hoptune_add_test(optimize_malformed_corpus_test
   SOURCES malformed_corpus_test.cc
   LIBS hoptune_optimize hoptune_robot)
 target_compile_definitions(optimize_malformed_corpus_test PRIVATE HOPTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Disturbances in studies (issue 17): the study's disturbance scenarios and
+# the push-recovery acceptance criterion on a committed library gait.
+hoptune_add_test(optimize_disturbance_study_test
+  SOURCES disturbance_study_test.cc
+  LIBS hoptune_optimize)
+target_compile_definitions(optimize_disturbance_study_test PRIVATE HOPTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -23,6 +23,7 @@
 #include "robot/hardware_limits.h"
 #include "robot/robot_limits.h"
 #include "sim/model_params.h"
+#include "sim/disturbance.h"
 #include "sim/scenario.h"
 #include "study_test_support.h"
 
@@ -192,6 +193,93 @@ TEST(MalformedCorpusTest, StudyAndScenarioKeysRefuseMalformedValues) {
     optimize::loadStudy(p, sourceResolver());
   });
   EXPECT_GE(n, 60);
+}
+
+// The disturbance field tables (sim/disturbance.h): every number of a push
+// and of a ground step, in a study's `disturbances` list, in its
+// acceptance.push_recovery list and in a scenario file's `disturbances`,
+// with every malformed value; and the entries' own shape (not a list, a map
+// with no or two kinds, an unknown key, a trigger conflict).
+TEST(MalformedCorpusTest, EveryDisturbanceFieldRefusesEveryMalformedValue) {
+  ScratchDir dir("malformed-disturbance");
+  const std::string head =
+      "name: probe\n"
+      "parameters:\n"
+      "  k_f: {lower: 0.03, upper: 0.12}\n"
+      "  theta_b: {lower: 0.1, upper: 0.3}\n"
+      "algorithm: {max_evaluations: 16, population: 8}\n";
+  // One line per field, so that each value can be replaced on its own.
+  const std::string push_lines =
+      "      t: 3\n      jx: 2.5\n      jz: 0.5\n      duration: 0.01\n";
+  const std::string phase_lines = "      phase: mid_flight\n      after: 4\n      n: 2\n"
+                                  "      jx: 2.5\n      jz: 0.5\n      duration: 0.01\n";
+  const std::string step_lines = "      x: 2\n      dz: 0.02\n";
+  const std::string study = head + "disturbances:\n  - push:\n" + push_lines +
+                            "  - push:\n" + phase_lines + "  - ground_step:\n" + step_lines +
+                            "acceptance:\n  push_recovery:\n    - recovery_hops: 8\n"
+                            "      speed_tolerance: 0.1\n" + phase_lines;
+  const std::string scenario = "output: out/probe\nduration: 1\ndisturbances:\n  - push:\n" +
+                               push_lines + "  - ground_step:\n" + step_lines;
+  writeFile(dir / "study.yaml", study);
+  writeFile(dir / "scenario.yaml", scenario);
+  ASSERT_NO_THROW(optimize::loadStudy(dir / "study.yaml", sourceResolver()));
+  ASSERT_NO_THROW(sim::loadScenario(dir / "scenario.yaml"));
+  std::vector<Variant> sv, cv;
+  const std::size_t first_push = study.find("disturbances:");
+  const std::size_t phase_push = study.find("  - push:\n      phase");
+  const std::size_t step = study.find("  - ground_step:");
+  const std::size_t recovery = study.find("push_recovery:");
+  for (const auto& f : sim::kPushFields) {
+    const std::string prefix = "      " + std::string(f.key) + ": ";
+    if (std::string(f.key) != "after") addFieldVariants(study, first_push, prefix, f, f.key, sv);
+    if (std::string(f.key) != "t") {
+      addFieldVariants(study, phase_push, prefix, f, f.key, sv);
+      addFieldVariants(study, recovery, prefix, f, f.key, sv);
+    }
+    if (std::string(f.key) != "after")
+      addFieldVariants(scenario, 0, prefix, f, f.key, cv);
+  }
+  for (const auto& f : sim::kGroundStepFields) {
+    addFieldVariants(study, step, "      " + std::string(f.key) + ": ", f, f.key, sv);
+    addFieldVariants(scenario, scenario.find("ground_step"), "      " + std::string(f.key) + ": ",
+                     f, f.key, cv);
+  }
+  // The integer n and the phase name, and the recovery's own numbers.
+  for (const std::string& v : {"0", "1.5", "1001", "abc", "[1]"}) {
+    sv.push_back({"n = " + v, "n", replaceValue(study, phase_push, "      n: ", v)});
+    sv.push_back({"recovery_hops = " + v, "recovery_hops",
+                  replaceValue(study, recovery, "    - recovery_hops: ", v == "0" ? "-1" : v)});
+  }
+  sv.push_back({"phase = flight", "phase", replaceValue(study, phase_push, "      phase: ", "flight")});
+  sv.push_back({"speed_tolerance = 0", "speed_tolerance",
+                replaceValue(study, recovery, "      speed_tolerance: ", "0")});
+  // The shape of the entries.
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = study;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  sv.push_back({"disturbances not a list", "disturbances",
+                head + "disturbances: {push: {t: 1, jx: 1}}\n"});
+  sv.push_back({"an entry with two kinds", "disturbances[0]",
+                head + "disturbances:\n  - {push: {t: 1, jx: 1}, ground_step: {x: 1, dz: 0.01}}\n"});
+  sv.push_back({"an entry of an unknown kind", "disturbances[0]",
+                head + "disturbances:\n  - {shove: {t: 1, jx: 1}}\n"});
+  sv.push_back({"an unknown push key", "force", with("      t: 3\n", "      t: 3\n      force: 1\n")});
+  sv.push_back({"t and phase", "disturbances[1].push",
+                with("      phase: mid_flight\n", "      phase: mid_flight\n      t: 1\n")});
+  sv.push_back({"no trigger", "disturbances[0].push", with("      t: 3\n", "")});
+  sv.push_back({"a zero impulse", "jx", head + "disturbances:\n  - {push: {t: 1, jx: 0}}\n"});
+  sv.push_back({"a missing dz", "dz", with("      dz: 0.02\n", "")});
+  sv.push_back({"push_recovery not a list", "push_recovery",
+                head + "acceptance:\n  push_recovery: {jx: 1}\n"});
+  const int n = expectAllRefused(sv, dir.path(), ".yaml", [](const std::string& p) {
+    optimize::loadStudy(p, sourceResolver());
+  });
+  const int m = expectAllRefused(cv, dir.path(), ".scenario.yaml",
+                                 [](const std::string& p) { sim::loadScenario(p); });
+  EXPECT_GE(n, (4 + 5 + 5 + 2) * 14);
+  EXPECT_GE(m, (4 + 2) * 14);
 }
 
 }  // namespace

@@ -72,3 +72,8 @@ hoptune_add_test(sim_animation_test
 hoptune_add_test(sim_run_output_test
   SOURCES run_output_test.cc
   LIBS hoptune_sim)
+# Disturbances (issue 17): the push and ground-step grammar, the phase
+# detector, and pushes and steps in runs against analytic ballistic flight.
+hoptune_add_test(sim_disturbance_test
+  SOURCES disturbance_test.cc
+  LIBS hoptune_sim)
