@@ -328,21 +328,20 @@ PhaseEvents PhaseDetector::update(const PhaseReading& r) {
     mid_done_ = false;
     armed_ = false;
   }
-  const double held = r.t - changed_at_;  // how long the switch kept its last value
   if (r.foot_switch != raw_) {
     raw_ = r.foot_switch;
     changed_at_ = r.t;
-    // A change right after a change held long enough is a new phase, dated
-    // at once; a bounce (the old value held less than kPhaseDebounce) is not.
-    if (raw_ != stance_ && held >= kPhaseDebounce - 1e-12) {
-      stance_ = raw_;
-      (stance_ ? ev.touchdown : ev.lift_off) = true;
-      mid_done_ = armed_ = false;
-    }
-  } else if (raw_ != stance_ && held >= kPhaseDebounce - 1e-12) {
-    // A contact change that followed a bounce, accepted once it has held.
-    stance_ = raw_;
-    (stance_ ? ev.touchdown : ev.lift_off) = true;
+  }
+  if (!stance_ && raw_) {
+    // touchdown: the switch closes in a confirmed flight, dated at once.
+    stance_ = true;
+    ev.touchdown = true;
+    mid_done_ = armed_ = false;
+  } else if (stance_ && !raw_ && r.t - changed_at_ >= kPhaseDebounce - 1e-12) {
+    // lift-off: the switch has stayed open for kPhaseDebounce (an impact
+    // bounce reopens it for a few ms), dated then.
+    stance_ = false;
+    ev.lift_off = true;
     mid_done_ = armed_ = false;
   }
   if (raw_ == stance_ && !mid_done_) {

@@ -19,16 +19,17 @@
 /// velocity ż_c and the localized flight apexes (sim/apex_watcher.h):
 ///  - `apex`: a flight apex of the hip (ż falls through zero in flight) was
 ///    localized since the last sample;
-///  - `touchdown`: the foot switch closes after at least kPhaseDebounce open;
-///  - `lift_off`: the foot switch opens after at least kPhaseDebounce closed;
+///  - `touchdown`: the foot switch closes in a flight (dated at that sample);
+///  - `lift_off`: the foot switch has stayed open for kPhaseDebounce (dated
+///    then, kPhaseDebounce after the toe left; a bounce that reopens the
+///    switch for a few ms after an impact is no lift-off);
 ///  - `mid_flight`: in flight, ż_c falls through zero: the top of the centre
 ///    of mass's ballistic arc, the middle of a flight that lands at the
 ///    height it left (a drop, which starts at that top, has none);
 ///  - `mid_stance`: in stance, ż_c rises through zero: the bottom of the
 ///    centre of mass's path, the most compressed instant of a spring-mass
 ///    stance.
-/// A touchdown or lift-off bounce shorter than kPhaseDebounce is no phase
-/// change. A phase push starts at the n-th occurrence detected at or after
+/// A phase push starts at the n-th occurrence detected at or after
 /// its `after` time.
 ///
 /// A ground step raises the floor by dz [m] (negative: lowers it) for every
@@ -68,8 +69,8 @@ enum class PushTrigger { kTime, kApex, kMidFlight, kTouchdown, kMidStance, kLift
 /// "time", "apex", "mid_flight", "touchdown", "mid_stance", "lift_off".
 const char* toString(PushTrigger t);
 
-/// A foot-switch change shorter than this is a bounce, not a phase change
-/// [s] (the hop detector's debounce, sim/hop_detector.h).
+/// A foot-switch opening shorter than this is a bounce, not a lift-off [s]
+/// (the hop detector's debounce, sim/hop_detector.h).
 inline constexpr double kPhaseDebounce = 0.01;
 
 /// An impulse on the body (see the file comment).
@@ -184,7 +185,7 @@ class PhaseDetector {
  private:
   bool first_ = true;
   bool raw_ = false;           // foot switch at the last sample
-  double changed_at_ = -std::numeric_limits<double>::infinity();  // last raw change [s]
+  double changed_at_ = -std::numeric_limits<double>::infinity();  // its last change [s]
   bool stance_ = false;        // the accepted contact state
   bool mid_done_ = false;      // this flight's or stance's middle was seen
   bool armed_ = false;         // ż_c had the sign the middle crosses from

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/exact_number.h"
 #include "controller/fsm_params.h"
 #include "sim/fsm_source.h"
 #include "sim/kenken_model.h"
@@ -143,8 +144,9 @@ struct SyntheticGait {
       for (double s = 0; s < flight - 1e-12; s += kDt, t += kDt)
         out.push_back({t, false, s < flight / 2 ? 1.0 : -1.0, 0});
       for (double s = 0; s < stance - 1e-12; s += kDt, t += kDt) {
-        // A bounce: the switch opens for 2 ms, 1 ms after touchdown.
-        const bool bounce = s >= 0.001 - 1e-12 && s < 0.003 - 1e-12;
+        // A bounce: the switch opens for 4 ms, 24 ms after touchdown (as
+        // the 0.5 m/s library gait's does).
+        const bool bounce = s >= 0.024 - 1e-12 && s < 0.028 - 1e-12;
         out.push_back({t, !bounce, s < stance / 2 ? -1.0 : 1.0, 0});
       }
     }
@@ -173,7 +175,8 @@ TEST(PhaseDetectorTest, FiresEachPhaseOncePerHopAtItsSampleAndIgnoresBounces) {
     EXPECT_NEAR(touchdowns[h], h * period + gait.flight, 1e-9);
     EXPECT_NEAR(mid_flights[h], h * period + gait.flight / 2, 1e-9);
     EXPECT_NEAR(mid_stances[h], h * period + gait.flight + gait.stance / 2, 1e-9);
-    if (h > 0) EXPECT_NEAR(lift_offs[h - 1], h * period, 1e-9);
+    // A lift-off once the switch has stayed open for 10 ms.
+    if (h > 0) EXPECT_NEAR(lift_offs[h - 1], h * period + kPhaseDebounce, 1e-9);
   }
 }
 
@@ -325,17 +328,19 @@ TEST_P(FlightPushTest, VerticalImpulseRaisesTheApexByTheWorkOfThePulse) {
 INSTANTIATE_TEST_SUITE_P(BothIntegrators, FlightPushTest,
                          ::testing::Values(IntegratorScheme::kSampled, IntegratorScheme::kRkm));
 
-controller::FsmParams baseline(double speed) {
-  controller::FsmParams p =
-      controller::readFsmParams(test::sourceDir() + "/studies/fsm_baseline.yaml");
+/// The committed 0.5 m/s gait of the period-one library (it hops 20 s and
+/// returns from ±0.1 m/s offsets, issue 17).
+controller::FsmParams libraryGait(double speed) {
+  controller::FsmParams p = controller::readFsmParams(
+      test::sourceDir() + "/results/gait_library_period_one/v_0.50/best_params.yaml");
   p.xdot_d = speed;
   return p;
 }
 
-/// A closed-loop run of the baseline at 0.5 m/s with `disturbances`.
+/// A closed-loop run of the library gait at 0.5 m/s with `disturbances`.
 RunResult hop(const std::vector<Disturbance>& disturbances, double duration = 3.0) {
   KenkenModel model{ModelParams{}};
-  FsmSource source(baseline(0.5));
+  FsmSource source(libraryGait(0.5));
   RunOptions opt;
   opt.duration = duration;
   opt.disturbances = disturbances;
@@ -443,7 +448,7 @@ TEST(GroundStepTest, ContactHeightChangesAtTheEdge) {
   SimTK::State s = model.initialState(ic);
   Configuration q = model.configuration(s);
   auto toeAt = [&](double x) {
-    model.multibodySystem().realize(s, SimTK::Stage::Position);
+    model.multibodySystem().realize(s, SimTK::Stage::Velocity);
     const double toe_x = model.contact().evaluate(s).p_WT[0];
     q.x += x - toe_x;
     model.setConfiguration(s, q);
@@ -472,7 +477,7 @@ TEST(GroundStepTest, RunSetsItsGroundAndAHopperLandsOnTheStep) {
   g.kind = Disturbance::Kind::kGroundStep;
   g.ground_step = parseGroundStep("x=0.3,dz=0.01", "test");
   KenkenModel model{ModelParams{}};
-  FsmSource source(baseline(0.5));
+  FsmSource source(libraryGait(0.5));
   RunOptions opt;
   opt.duration = 2.0;
   opt.disturbances = {g};
