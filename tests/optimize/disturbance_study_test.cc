@@ -5,7 +5,7 @@
 // judged on made-up runs, then on a committed library gait that survives a
 // small push and not a large one.
 //
-// Simulated time per test process: two 2 s candidate runs and three 12 s
+// Simulated time per test process: two 2 s candidate runs and three 9 s
 // push-recovery runs.
 #include <cmath>
 #include <string>
@@ -129,10 +129,12 @@ TEST(DisturbanceStudyTest, EachDisturbanceAddsOneLabelledScenarioPerSpeed) {
 }
 
 TEST(DisturbanceStudyTest, ADisturbedScenarioIsScoredOnItsDisturbedRun) {
-  const Study s = parseStudy(kDisturbed, "disturbed.yaml", sourceResolver());
+  // The committed 0.5 m/s library gait (the baseline falls within 2 s).
+  const std::string gait = "results/gait_library_period_one/v_0.50/best_params.yaml";
+  const Study s = parseStudy(kDisturbed + "start: " + gait + "\n", "disturbed.yaml", sourceResolver());
   const sim::ModelParams nominal = sim::loadModelParams(resolveInSource(s.model_file));
   const controller::FsmParams start = controller::readFsmParams(resolveInSource(s.start_file));
-  std::vector<Scenario> sc = makeScenarios(nominal, s, 1.0, s.ensemble);
+  std::vector<Scenario> sc = makeScenarios(nominal, s, 0.5, s.ensemble);
   sc.resize(2);  // the nominal run and the 3 N·s push at 1 s
   const CandidateEvaluator ev(s, start, sc);
   const std::vector<CandidateScore> scores = ev.evaluate({start});
@@ -142,13 +144,11 @@ TEST(DisturbanceStudyTest, ADisturbedScenarioIsScoredOnItsDisturbedRun) {
   const ScenarioScore& pushed = scores[0].scenarios[1];
   EXPECT_EQ(pushed.label, sc[1].label);
   EXPECT_FALSE(plain.failed) << plain.reason;
-  // A 3 N·s forward push is 0.23 m/s on 13.26 kg: the scored hops after it
-  // are faster than the undisturbed run's (or the run failed, with a reason).
-  if (!pushed.failed) {
-    EXPECT_GT(pushed.metrics.mean_speed, plain.metrics.mean_speed + 0.02);
-  } else {
-    EXPECT_FALSE(pushed.reason.empty());
-  }
+  // A 3 N·s forward push is 0.23 m/s on 13.26 kg: the gait survives it,
+  // and the scored hops after it are faster than the undisturbed run's.
+  EXPECT_FALSE(pushed.failed) << pushed.reason;
+  EXPECT_GT(pushed.metrics.mean_speed, plain.metrics.mean_speed + 0.02)
+      << pushed.metrics.mean_speed << " vs " << plain.metrics.mean_speed;
   EXPECT_NE(pushed.cost, plain.cost);
   // Reduced with the ensemble's rule (mean).
   EXPECT_DOUBLE_EQ(scores[0].cost, 0.5 * (plain.cost + pushed.cost));
@@ -216,30 +216,30 @@ TEST(PushRecoveryTest, JudgesTheHopsFromTheRecoveryOn) {
 
 TEST(PushRecoveryTest, ALibraryGaitSurvivesASmallPushAndNotALargeOne) {
   // The committed 0.5 m/s gait of the period-one library tracks within
-  // 0.005 m/s RMS and returns from ±0.1 m/s offsets (issue 17). 12 s from a
-  // drop, the push in mid-flight after 4 s, 8 hops to recover, then at
-  // least 4 hops (the run has about 17 after the push) within 0.1 m/s.
+  // 0.005 m/s RMS and returns from ±0.1 m/s offsets (issue 17). 9 s from a
+  // drop, the push in mid-flight after 3 s, 8 hops to recover, then at
+  // least 4 hops (the run has about 14 after the push) within 0.1 m/s.
   const sim::ModelParams model =
       sim::loadModelParams(resolveInSource("studies/models/kenken.yaml"));
   const controller::FsmParams best = controller::readFsmParams(
       resolveInSource("results/gait_library_period_one/v_0.50/best_params.yaml"));
   sim::InitialCondition drop;
   PushRecoverySpec spec;
-  spec.push = sim::parsePush("standard,after=4,jx=0.5", "test");  // 0.04 m/s
-  const PushRecovery small = runPushRecovery(model, best, 0.5, 12.0, drop, spec);
+  spec.push = sim::parsePush("standard,after=3,jx=0.5", "test");  // 0.04 m/s
+  const PushRecovery small = runPushRecovery(model, best, 0.5, 9.0, drop, spec);
   EXPECT_TRUE(small.pass) << small.reason;
   EXPECT_TRUE(small.applied);
-  EXPECT_GE(small.push_start, 4.0);
+  EXPECT_GE(small.push_start, 3.0);
   EXPECT_GE(small.judged, 4);
   EXPECT_LE(small.worst_error, 0.1);
   // 15 N·s is 1.1 m/s: three times the gait's own speed, in one flight.
-  spec.push = sim::parsePush("standard,after=4,jx=15", "test");
-  const PushRecovery large = runPushRecovery(model, best, 0.5, 12.0, drop, spec);
+  spec.push = sim::parsePush("standard,after=3,jx=15", "test");
+  const PushRecovery large = runPushRecovery(model, best, 0.5, 9.0, drop, spec);
   EXPECT_FALSE(large.pass);
   EXPECT_TRUE(large.applied);
   EXPECT_FALSE(large.reason.empty());
   // The same run twice gives the same verdict and numbers.
-  const PushRecovery again = runPushRecovery(model, best, 0.5, 12.0, drop, spec);
+  const PushRecovery again = runPushRecovery(model, best, 0.5, 9.0, drop, spec);
   EXPECT_EQ(again.reason, large.reason);
   EXPECT_EQ(again.push_start, large.push_start);
 }
