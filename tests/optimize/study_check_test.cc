@@ -179,6 +179,34 @@ TEST_F(StudyCheckTest, FailsWithAReadableRowOnTamperedEditedOrUnmetResults) {
   }
 }
 
+// acceptance.push_recovery (issue 17): one row per speed and push. A push
+// the gait cannot take (20 N·s, 1.5 m/s on top of its 1 m/s, at 0.3 s) fails
+// its row with the reason; a small one (0.2 N·s, 0.015 m/s) passes, each
+// hop after it within the loose 1 m/s of this probe (as speed_error_max).
+TEST_F(StudyCheckTest, PushRecoveryRowsFailForALargePushAndPassForASmallOne) {
+  const std::string dir = copyOfResults("push-recovery");
+  std::string y = readFile(dir + "/study.yaml");
+  const std::string from = "acceptance:\n";
+  ASSERT_NE(y.find(from), std::string::npos) << y;
+  const std::string recovery = ", recovery_hops: 0, speed_tolerance: 1, judged_hops: 1}\n";
+  y.replace(y.find(from), from.size(),
+            from + "  push_recovery:\n    - {t: 0.3, jx: 0.2" + recovery +
+                "    - {t: 0.3, jx: 20, duration: 0.02" + recovery);
+  writeFile(dir + "/study.yaml", y);
+  const CheckReport r = check(dir);
+  const std::string tail = "; every hop within 1 m/s of ẋ_d from 0 hops after it";
+  const CheckRow* small = row(r, "survives push:t=0.3,jx=0.2,jz=0,duration=0.01" + tail);
+  const CheckRow* large = row(r, "survives push:t=0.3,jx=20,jz=0,duration=0.02" + tail);
+  ASSERT_NE(small, nullptr) << r.table();
+  ASSERT_NE(large, nullptr) << r.table();
+  EXPECT_TRUE(small->pass) << small->now;
+  EXPECT_EQ(small->speed, "1.00");
+  EXPECT_NE(small->now.find("push at 0.3 s; worst "), std::string::npos) << small->now;
+  EXPECT_FALSE(large->pass) << large->now;
+  EXPECT_NE(large->now.find("push at 0.3 s; "), std::string::npos) << large->now;
+  EXPECT_EQ(r.failures(), 1) << r.table();  // everything else still holds
+}
+
 // Regression test (fixed in src/optimize/study_check.cc): the "best_params.yaml =
 // recorded best" row once compared only the tuned keys, skipped a key
 // missing from summary.json, and threw on a recorded value that is not a
