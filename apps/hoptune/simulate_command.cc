@@ -72,17 +72,19 @@ void addDisturbanceFlags(const SimulateArgs& a, sim::RunOptions& options) {
   }
 }
 
-/// A CLI11 check that `parse` accepts a flag's value (its message names the
-/// flag, the field, the value and the valid range).
+/// A CLI11 check that `parse` accepts a value of `flag` (its message names
+/// the field, the value and the valid range; CLI11 puts the flag before it).
 template <class Parse>
-CLI::Validator disturbanceSpec(const char* name, Parse parse) {
+CLI::Validator disturbanceSpec(const std::string& flag, const char* name, Parse parse) {
   return CLI::Validator(
-      [parse](std::string& v) {
+      [flag, parse](std::string& v) {
         try {
-          parse(v);
+          parse(v, flag);
           return std::string();
         } catch (const std::exception& e) {
-          return std::string(e.what());
+          const std::string m = e.what();
+          const std::string own = flag + ": ";
+          return m.rfind(own, 0) == 0 ? m.substr(own.size()) : m;
         }
       },
       name);
@@ -350,14 +352,13 @@ void addSimulateCommand(CLI::App& app, int& exit_code) {
                   "[N s]), \"phase=mid_flight,after=4,n=1,jx=-2.5,jz=0,duration=0.01\" (phases: "
                   "apex, mid_flight, touchdown, mid_stance, lift_off), or \"standard\" "
                   "(docs/studies.md) with fields to change; added to a scenario's")
-      ->check(disturbanceSpec("PUSH", [](const std::string& v) { sim::parsePush(v, "--push"); }))
+      ->check(disturbanceSpec("--push", "PUSH", sim::parsePush))
       ->expected(1)
       ->take_all();
   cmd->add_option("--ground-step", args->ground_steps,
                   "A step of the ground height, repeatable: \"x=2.0,dz=0.02\" (the floor is dz "
                   "[m] higher for x >= x [m]); added to a scenario's")
-      ->check(disturbanceSpec("STEP",
-                              [](const std::string& v) { sim::parseGroundStep(v, "--ground-step"); }))
+      ->check(disturbanceSpec("--ground-step", "STEP", sim::parseGroundStep))
       ->expected(1)
       ->take_all();
   cmd->callback([cmd, args, out, &exit_code] {

@@ -151,7 +151,7 @@ struct AlgorithmSpec {
 struct PushRecoverySpec {
   sim::Push push = sim::standardPush();  ///< Default: the standard push.
   int recovery_hops = 8;         ///< Hops allowed to recover, [0, 100].
-  double speed_tolerance = 0.1;  ///< |hop speed − ẋ_d| ≤ on every judged hop [m/s], (0, 3].
+  double speed_tolerance = 0.1;  ///< |hop speed − ẋ_d| ≤ on every judged hop [m/s], [1e-6, 3].
   int judged_hops = 4;           ///< Fewest hops judged after the recovery, [1, 100].
 };
 
