@@ -324,6 +324,18 @@ void readBasin(YamlMap& top, BasinSpec& b) {
     b.plot_axes.clear();
     for (size_t i = 0; i < list.size(); ++i) b.plot_axes.push_back(scalarText(list[i]));
   }
+  if (r.has("states")) {
+    const YAML::Node list = r.child("states");
+    if (!list.IsSequence() || list.size() == 0)
+      r.fail("basin.states", "must be a non-empty list of section states (e.g. [z, xd, phi, phid])");
+    b.states.clear();
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string v = scalarText(list[i]);
+      if (std::find(b.states.begin(), b.states.end(), v) != b.states.end())
+        r.fail("basin.states[" + std::to_string(i) + "]", "= '" + v + "' is given twice");
+      b.states.push_back(v);
+    }
+  }
   b.check_starts = r.integer("check_starts", b.check_starts, 0, b.starts);
   try {
     checkKenkenBasinOptions(b.options(b.starts), b.plot_axes, "basin");
@@ -565,6 +577,7 @@ void writeBasin(std::ostream& os, const BasinSpec& b) {
      << "\n  return_tolerance: " << num(b.return_tolerance) << "\n  recurrence: " << num(b.recurrence)
      << "\n  plot_axes: " << flowList(b.plot_axes, [](const std::string& a) { return a; })
      << "\n  check_starts: " << b.check_starts << "\n";
+  if (!b.states.empty()) os << "  states: " << flowList(b.states, [](const std::string& x) { return x; }) << "\n";
 }
 
 void writeConstraints(std::ostream& os, const ConstraintSpec& c) {
@@ -635,7 +648,7 @@ poincare::AttractorBasinOptions BasinSpec::options(int n) const {
   o.period_max = period_max;
   o.return_tolerance = return_tolerance;
   o.recurrence_tolerance = recurrence;
-  o.distance_states = kenkenBasinDistanceStates();
+  o.distance_states = states.empty() ? kenkenBasinDistanceStates() : states;
   return o;
 }
 

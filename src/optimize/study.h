@@ -138,10 +138,12 @@ struct BasinSpec {
   /// Periodic: the recurrence residual at or below this (--basin-recurrence) (0, 1].
   double recurrence = 0.01;
   std::vector<std::string> plot_axes{"xd", "z"};  ///< Spread states of the figure's axes.
+  /// Section states the distances (returned, recurrence) are measured over;
+  /// empty: the plant's positions and rates (kenkenBasinDistanceStates()).
+  std::vector<std::string> states;
   /// Starts `hoptune check` re-runs (the first ones); 0: all, [0, starts].
   int check_starts = 0;
-  /// The options of poincare::estimateAttractorBasin, over the distance
-  /// states of optimize::kenkenBasinDistanceStates().
+  /// The options of poincare::estimateAttractorBasin with `starts` starts.
   poincare::AttractorBasinOptions options(int starts) const;
 };
 

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "optimize/gait_basin.h"
 #include "optimize/study.h"
 #include "optimize/study_acceptance.h"
 #include "optimize/study_check.h"
@@ -59,7 +60,8 @@ TEST(StudyBasinSpecTest, IsOffByDefaultAndThenNotWritten) {
 TEST(StudyBasinSpecTest, IsReadAndRoundTrips) {
   const Study s = parse(
       "basin: {starts: 40, seed: 7, spread: {xd: 0.2, z: 0.005}, strides: 20, period_max: 6,\n"
-      "        return_tolerance: 0.02, recurrence: 0.004, plot_axes: [z, xd], check_starts: 8}\n"
+      "        return_tolerance: 0.02, recurrence: 0.004, plot_axes: [z, xd], check_starts: 8,\n"
+      "        states: [z, xd, phi]}\n"
       "acceptance: {beat_start: [hop_variation, speed_rms], basin_returned_min: 0.9,\n"
       "             basin_check_returned_min: 0.75}\n");
   EXPECT_EQ(s.basin.starts, 40);
@@ -87,7 +89,9 @@ TEST(StudyBasinSpecTest, IsReadAndRoundTrips) {
   EXPECT_EQ(o.strides, 20);
   EXPECT_EQ(o.return_tolerance, 0.02);
   EXPECT_EQ(o.recurrence_tolerance, 0.004);
-  EXPECT_FALSE(o.distance_states.empty());
+  EXPECT_EQ(o.distance_states, (std::vector<std::string>{"z", "xd", "phi"}));
+  EXPECT_EQ(parse("basin: {starts: 3}\n").basin.options(3).distance_states,
+            kenkenBasinDistanceStates());
 }
 
 TEST(StudyBasinSpecTest, StaysOutOfTheCheckpointHash) {
@@ -114,6 +118,8 @@ TEST(StudyBasinSpecTest, BadEntriesAreRefusedWithTheKeyAndValue) {
       {"basin: {starts: 4, check_starts: 5}\n", {"basin.check_starts", "5"}},
       {"basin: {starts: 4, plot_axes: [q1]}\n", {"basin", "'q1'", "not a spread state"}},
       {"basin: {starts: 4, plot_axes: [xd, z, phi]}\n", {"basin.plot_axes", "one or two"}},
+      {"basin: {starts: 4, states: [z, zz]}\n", {"basin", "distance state 'zz'"}},
+      {"basin: {starts: 4, states: [z, z]}\n", {"basin.states[1]", "twice"}},
       {"basin: {starts: 4, colour: red}\n", {"'basin.colour'", "is unknown"}},
       {"acceptance: {basin_returned_min: 0.9}\n", {"acceptance.basin_returned_min", "basin.starts"}},
       {"basin: {starts: 4}\nacceptance: {basin_returned_min: 1.5}\n",
