@@ -88,6 +88,17 @@ AcceptanceResult runAcceptance(const Study& study, const sim::ModelParams& model
   return r;
 }
 
+double worstSpeedError(const sim::RunSummary& run, double speed, int from) {
+  const int n = static_cast<int>(run.hops.size());
+  if (from < 0 || from >= n) return NAN;
+  double worst = 0;
+  for (int k = from; k < n; ++k) {
+    const double e = std::abs(run.hops[k].forward_speed - speed);
+    worst = std::isfinite(e) ? std::max(worst, e) : INFINITY;
+  }
+  return worst;
+}
+
 PushRecovery judgePushRecovery(const sim::RunSummary& run, double speed,
                                const PushRecoverySpec& spec) {
   PushRecovery r;
@@ -120,17 +131,14 @@ PushRecovery judgePushRecovery(const sim::RunSummary& run, double speed,
     if (run.hops[k].touchdown >= r.push_end) r.first_hop = k;
   const int from = r.first_hop < 0 ? n : r.first_hop + spec.recovery_hops;
   r.judged = std::max(0, n - from);
+  r.first_judged = from < n ? from : -1;
   if (r.judged < spec.judged_hops) {
     r.reason = "only " + std::to_string(r.judged) + " complete hops after the " +
                std::to_string(spec.recovery_hops) + " recovery hops, fewer than " +
                std::to_string(spec.judged_hops) + " (push earlier or run longer)";
     return r;
   }
-  double worst = 0;
-  for (int k = from; k < n; ++k) {
-    const double e = std::abs(run.hops[k].forward_speed - speed);
-    worst = std::isfinite(e) ? std::max(worst, e) : INFINITY;
-  }
+  const double worst = worstSpeedError(run, speed, from);
   r.worst_error = worst;
   r.pass = worst <= spec.speed_tolerance;
   if (!r.pass) {

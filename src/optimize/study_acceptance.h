@@ -80,11 +80,16 @@ struct PushRecovery {
   /// Index in the run's hops of the first hop that touched down after the
   /// pulse ended (hop 1 after the push); −1 if none.
   int first_hop = -1;
-  int judged = 0;             ///< Hops judged: from first_hop + recovery_hops to the run's end.
+  int first_judged = -1;      ///< Index of the first judged hop (first_hop + recovery_hops).
+  int judged = 0;             ///< Hops judged: from first_judged to the run's end.
   double worst_error = NAN;   ///< max |hop speed − ẋ_d| over the judged hops [m/s].
   bool pass = false;
   std::string reason;         ///< Why it fails, in words; empty when it passes.
 };
+
+/// max |hop speed − `speed`| over the hops of `run` from index `from` to
+/// its end [m/s]; NaN when there is none, infinite for a non-finite speed.
+double worstSpeedError(const sim::RunSummary& run, double speed, int from);
 
 /// Judges `run` (a run at ẋ_d = `speed` with spec.push as its only push):
 /// no fall, the push applied, at least spec.judged_hops complete hops from

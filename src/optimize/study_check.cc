@@ -218,6 +218,11 @@ void checkPushRecovery(const CheckedSet& set, FolderCheck& fc) {
     if (p.applied) now = "push at " + cell(p.push_start) + " s; ";
     now += p.pass ? "worst " + cell(p.worst_error) + " m/s over " + std::to_string(p.judged) + " hops"
                   : p.reason;
+    // The same hops of the unpushed acceptance run tell a gait that does
+    // not recover from one that does not track ẋ_d in the first place.
+    const double plain = worstSpeedError(set.run.result.summary, set.speed, p.first_judged);
+    if (p.first_judged >= 0 && std::isfinite(plain))
+      now += "; unpushed run: worst " + cell(plain) + " m/s over the same hops";
     fc.add(set.label, what, "-", now, p.pass);
   }
 }

@@ -185,7 +185,10 @@ TEST(PushRecoveryTest, JudgesTheHopsFromTheRecoveryOn) {
   PushRecovery r = judgePushRecovery(madeUpRun(v, 0.45), 1.0, spec);
   EXPECT_TRUE(r.pass) << r.reason;
   EXPECT_EQ(r.first_hop, 1);
+  EXPECT_EQ(r.first_judged, 4);
   EXPECT_EQ(r.judged, 4);
+  EXPECT_NEAR(worstSpeedError(madeUpRun(v, 0.45), 1.0, 1), 0.3, 1e-12);  // from hop 1 on
+  EXPECT_TRUE(std::isnan(worstSpeedError(madeUpRun(v, 0.45), 1.0, 8)));
   EXPECT_NEAR(r.worst_error, 0.08, 1e-12);
   // One judged hop 0.12 m/s off fails, and says by how much.
   v[6] = 0.88;

@@ -202,6 +202,7 @@ TEST_F(StudyCheckTest, PushRecoveryRowsFailForALargePushAndPassForASmallOne) {
   EXPECT_TRUE(small->pass) << small->now;
   EXPECT_EQ(small->speed, "1.00");
   EXPECT_NE(small->now.find("push at 0.3 s; worst "), std::string::npos) << small->now;
+  EXPECT_NE(small->now.find("; unpushed run: worst "), std::string::npos) << small->now;
   EXPECT_FALSE(large->pass) << large->now;
   EXPECT_NE(large->now.find("push at 0.3 s; "), std::string::npos) << large->now;
   EXPECT_EQ(r.failures(), 1) << r.table();  // everything else still holds
