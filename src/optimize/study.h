@@ -26,6 +26,7 @@
 #include "optimize/gait_stability.h"
 #include "sim/disturbance.h"
 #include "poincare/attractor_basin.h"
+#include "optimize/library_transition.h"
 #include "sim/kenken_model.h"
 #include "sim/model_params.h"
 
@@ -221,6 +222,8 @@ struct AcceptanceSpec {
   /// A recorded number reproduces if |now − recorded| ≤ abs + rel·|recorded|.
   double reproduce_abs = 1e-6;
   double reproduce_rel = 1e-6;
+  /// A gait library's speed-transition run (library_transition.h).
+  TransitionSpec transition;
 };
 
 struct Study {

@@ -110,3 +110,10 @@ hoptune_add_test(apps_simulate_disturbance_cli_test
   LIBS nlohmann_json::nlohmann_json hoptune_common)
 target_compile_definitions(apps_simulate_disturbance_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
 add_dependencies(apps_simulate_disturbance_cli_test hoptune)
+
+# simulate --library --speed-profile: refusals and a 3 s scheduled run.
+hoptune_add_test(apps_simulate_library_cli_test
+  SOURCES simulate_library_cli_test.cc
+  LIBS hoptune_robot nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_simulate_library_cli_test PRIVATE ${HOPTUNE_APP_BINARIES})
+add_dependencies(apps_simulate_library_cli_test hoptune)

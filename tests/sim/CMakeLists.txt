@@ -77,3 +77,8 @@ hoptune_add_test(sim_run_output_test
 hoptune_add_test(sim_disturbance_test
   SOURCES disturbance_test.cc
   LIBS hoptune_sim)
+# A gait library scheduled over a speed profile (issue 17): swaps only at
+# flight apexes, bit-identical to the plain FSM when the set never changes.
+hoptune_add_test(sim_gait_schedule_run_test
+  SOURCES gait_schedule_run_test.cc
+  LIBS hoptune_sim)
