@@ -398,6 +398,24 @@ TEST(PhasePushTest, TouchdownPushStartsAtTheNthTouchdown) {
   EXPECT_GT(rec.start, touchdowns[2] - 0.001 - 1e-9);
 }
 
+TEST(PhasePushTest, ApexPushStartsAtTheSampleAfterTheNthLocalizedApex) {
+  Disturbance d;
+  d.push = parsePush("phase=apex,n=2,after=1.0,jz=0.5", "test");
+  const RunResult r = hop({d}, 2.5);
+  const AppliedDisturbance& rec = r.summary.disturbances.at(0);
+  ASSERT_TRUE(rec.applied);
+  // The run is the unpushed one up to the push, so its apexes before it are
+  // the gait's. The second apex after 1 s (none lies within a sample of it).
+  std::vector<double> apexes;
+  for (double a : r.summary.apex_times)
+    if (a >= 1.0) apexes.push_back(a);
+  ASSERT_GE(apexes.size(), 2u);
+  ASSERT_GT(apexes[0], 1.0005);
+  // The first 0.5 ms controller sample at or after that apex.
+  EXPECT_GE(rec.start, apexes[1] - 1e-12);
+  EXPECT_LE(rec.start, apexes[1] + 0.0005 + 1e-9);
+}
+
 TEST(PhasePushTest, SameDisturbedRunTwiceGivesIdenticalNumbers) {
   Disturbance p, g;
   p.push = parsePush("phase=mid_stance,after=1,jx=-1,jz=0.5", "test");
