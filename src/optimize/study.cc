@@ -412,6 +412,26 @@ void readRadiusExceptions(YamlMap& r, const Study& s, std::vector<double>& excep
   }
 }
 
+/// acceptance.push_recovery: a list of maps, each the push's keys
+/// (sim/disturbance.h; default the standard push) and the recovery's.
+void readPushRecovery(YamlMap& r, std::vector<PushRecoverySpec>& out) {
+  if (!r.has("push_recovery")) return;
+  const YAML::Node list = r.child("push_recovery");
+  const std::string key = r.full("push_recovery");
+  if (!list.IsSequence())
+    r.fail(key, "must be a list of maps (push keys t or phase, after, n, jx, jz, duration; "
+                "recovery_hops, speed_tolerance, judged_hops); {} is the standard push");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap m(list[i], r.source(), key + "[" + std::to_string(i) + "]");
+    PushRecoverySpec p;
+    p.recovery_hops = m.integer("recovery_hops", p.recovery_hops, 0, 100);
+    p.speed_tolerance = m.number("speed_tolerance", p.speed_tolerance, 1e-6, 3);
+    p.judged_hops = m.integer("judged_hops", p.judged_hops, 1, 100);
+    p.push = sim::readPush(m, p.push);  // finishes the map
+    out.push_back(p);
+  }
+}
+
 /// `acceptance`: what `hoptune check` verifies, for the speeds of `s`.
 void readAcceptance(YamlMap& top, Study& s) {
   YamlMap r = top.map("acceptance");
@@ -426,6 +446,7 @@ void readAcceptance(YamlMap& top, Study& s) {
   a.period_max = r.number("period_max", a.period_max, 0, kInf);
   a.spectral_radius_max = r.number("spectral_radius_max", a.spectral_radius_max, 0, kInf);
   readRadiusExceptions(r, s, a.spectral_radius_except);
+  readPushRecovery(r, a.push_recovery);
   if (r.has("beat_start")) {
     const YAML::Node list = r.child("beat_start");
     if (!list.IsSequence())
@@ -486,6 +507,7 @@ Study readStudy(YamlMap top, const std::string& origin,
   readConstraints(top, s.constraints);
   readAlgorithm(top, static_cast<int>(s.parameters.size()), s.algorithm);
   readAcceptance(top, s);
+  s.disturbances = sim::readDisturbances(top, "disturbances");
   top.finish();
   return s;
 }
@@ -607,6 +629,12 @@ void writeAcceptance(std::ostream& os, const AcceptanceSpec& ac) {
      << "\n  spectral_radius_max: " << num(ac.spectral_radius_max);
   if (!ac.spectral_radius_except.empty())
     os << "\n  spectral_radius_except: " << numberList(ac.spectral_radius_except);
+  // Only when set, so that a study written before it keeps its hash.
+  if (!ac.push_recovery.empty()) os << "\n  push_recovery:";
+  for (const PushRecoverySpec& p : ac.push_recovery)
+    os << "\n    - {" << sim::pushYamlFields(p.push) << ", recovery_hops: " << p.recovery_hops
+       << ", speed_tolerance: " << num(p.speed_tolerance) << ", judged_hops: " << p.judged_hops
+       << "}";
   if (!ac.beat_start.empty())
     os << "\n  beat_start: " << flowList(ac.beat_start, [](const std::string& m) { return m; });
   if (ac.basin_returned_min > 0) os << "\n  basin_returned_min: " << num(ac.basin_returned_min);
@@ -640,6 +668,9 @@ std::string toYaml(const Study& s) {
   writeConstraints(os, s.constraints);
   writeAlgorithm(os, s.algorithm);
   writeAcceptance(os, s.acceptance);
+  // Only when set, so that a study written before it keeps its hash.
+  if (!s.disturbances.empty()) os << "disturbances:\n";
+  for (const sim::Disturbance& d : s.disturbances) os << "  - " << sim::disturbanceYaml(d) << "\n";
   return os.str();
 }
 

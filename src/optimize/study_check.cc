@@ -76,6 +76,7 @@ struct CheckedSet {
   controller::FsmParams params;
   std::string error;  ///< Why it cannot be checked; empty otherwise.
   sim::SpeedRun run;
+  std::vector<PushRecovery> pushes;  ///< One per acceptance.push_recovery entry.
   /// The study's start set at the speed, re-run when acceptance.beat_start
   /// asks for it.
   sim::SpeedRun start_run;
@@ -169,6 +170,11 @@ std::vector<CheckedSet> runBestSets(const std::string& dir, const std::vector<do
       (is_start ? set.start_run : set.run) =
           sim::runAtSpeed(fc.model, is_start ? start : set.params, set.speed, ac.duration,
                           fc.study.initial, false);
+      // acceptance.push_recovery: the best set again, with each push.
+      if (!is_start)
+        for (const PushRecoverySpec& p : ac.push_recovery)
+          set.pushes.push_back(
+              runPushRecovery(fc.model, set.params, set.speed, ac.duration, fc.study.initial, p));
     } catch (const std::exception& e) {
       (is_start ? set.start_error : set.error) = e.what();
     }
@@ -201,6 +207,25 @@ void checkCriteria(const CheckedSet& set, double rms, FolderCheck& fc) {
   if (ac.period_min > 0 || ac.period_max < kInf)
     fc.criterion(set.label, "period in [" + cell(ac.period_min) + ", " + cell(ac.period_max) + "] s",
                  m.mean_period, m.mean_period >= ac.period_min && m.mean_period <= ac.period_max);
+}
+
+/// acceptance.push_recovery: one row per push at this speed.
+void checkPushRecovery(const CheckedSet& set, FolderCheck& fc) {
+  for (const PushRecovery& p : set.pushes) {
+    const std::string what = "survives " + p.push + "; every hop within " +
+                             cell(p.spec.speed_tolerance) + " m/s of ẋ_d from " +
+                             std::to_string(p.spec.recovery_hops) + " hops after it";
+    std::string now;
+    if (p.applied) now = "push at " + cell(p.push_start) + " s; ";
+    now += p.pass ? "worst " + cell(p.worst_error) + " m/s over " + std::to_string(p.judged) + " hops"
+                  : p.reason;
+    // The same hops of the unpushed acceptance run tell a gait that does
+    // not recover from one that does not track ẋ_d in the first place.
+    const double plain = worstSpeedError(set.run.result.summary, set.speed, p.first_judged);
+    if (p.first_judged >= 0 && std::isfinite(plain))
+      now += "; unpushed run: worst " + cell(plain) + " m/s over the same hops";
+    fc.add(set.label, what, "-", now, p.pass);
+  }
 }
 
 /// The recorded acceptance run's numbers, against the re-run's.
@@ -375,6 +400,7 @@ void checkBestSet(const CheckedSet& set, const CheckOptions& opt, FolderCheck& f
          "-", m.fell ? "fell: " + m.fall_detail : "no fall", !m.fell || !required);
   // Beyond the stated reach a fall is allowed, and only reproduction is checked.
   if (required || !m.fell) checkCriteria(set, rms, fc);
+  if (required || !m.fell) checkPushRecovery(set, fc);
   if (required && !ac.beat_start.empty()) {
     if (!set.start_error.empty())
       fc.add(set.label, "start set runnable (acceptance.beat_start)", "-", set.start_error, false);
