@@ -36,8 +36,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
+# HOPTUNE_MPI (AUTO, ON, OFF): mpirun -np N hoptune ... (docs/cluster.md).
+include(cmake/HoptuneMPI.cmake)
 
 add_subdirectory(src/common)
+add_subdirectory(src/parallel)
 add_subdirectory(src/controller)
 add_subdirectory(src/robot)
 add_subdirectory(src/sim)

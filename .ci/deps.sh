@@ -10,6 +10,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   python3-dev pybind11-dev python3-numpy python3-pytest
   gnuplot-nox
+  openmpi-bin libopenmpi-dev
   chromium
 )
 # `.ci/deps.sh --fuzz` also installs what tools/fuzz.sh needs: Debian's clang

@@ -21,7 +21,7 @@ include(CMakePackageConfigHelpers)
 # The libraries are static, as the project builds them (no BUILD_SHARED_LIBS):
 # the exported targets then carry their private dependencies too, as
 # $<LINK_ONLY:...>, and hoptuneConfig.cmake finds those as well.
-set(HOPTUNE_EXPORTED_LIBRARIES common controller robot sim poincare search optimize)
+set(HOPTUNE_EXPORTED_LIBRARIES common parallel controller robot sim poincare search optimize)
 set(_hoptune_library_targets "")
 foreach(_name IN LISTS HOPTUNE_EXPORTED_LIBRARIES)
   set_target_properties(hoptune_${_name} PROPERTIES EXPORT_NAME ${_name})

@@ -8,6 +8,7 @@
 
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
+#include "parallel/rank_folder.h"
 #include "optimize/run_check.h"
 #include "optimize/study_check.h"
 #include "common/atomic_file.h"
@@ -98,7 +99,11 @@ int runCheck(const CheckArgs& a) {
   }
   const std::string table = all.table();
   std::printf("%s", table.c_str());
-  if (!a.report.empty()) common::writeFileAtomic(a.report, table);
+  if (!a.report.empty()) {
+    // Under mpirun only rank 0 writes the report (parallel/rank_folder.h).
+    const parallel::RankFolder report(a.report, true);
+    common::writeFileAtomic(report.path(), table);
+  }
   std::printf("check: %zu study folder(s), %zu recorded run(s), %zu checks, %d failed, %d warning(s)\n",
               work.size() - runs, runs, all.rows.size(), all.failures(), all.warnings());
   return all.pass() ? 0 : 1;

@@ -1,11 +1,14 @@
 // hoptune: gait design and tuning for Kenken, the hydraulic one-legged hopper.
+#include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "common/progress.h"
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
 #include "optimize/study_runner.h"
+#include "parallel/cluster.h"
 #include "sim/build_info.h"
 
 namespace hoptune::app {
@@ -39,13 +42,25 @@ nlohmann::json provenanceJson(const std::string& model_file, const sim::ModelPar
 
 }  // namespace hoptune::app
 
-int main(int argc, char** argv) {
+namespace {
+
+/// Ends a run on several MPI ranks whose command failed on this rank
+/// (parallel/cluster.h). The ranks take the same path, so an error of the
+/// inputs is usually met on every rank: the others wait a moment so that
+/// rank 0's message is the one printed.
+[[noreturn]] void abortRanks(const std::string& message, int exit_code) {
+  if (hoptune::parallel::rank() != 0) std::this_thread::sleep_for(std::chrono::seconds(2));
+  hoptune::parallel::abortRun(message, exit_code);
+}
+
+int runCommand(int argc, char** argv) {
   CLI::App app{"hoptune: simulate, analyse and tune Kenken's hopping gait"};
   app.require_subcommand(1);
   app.set_version_flag("--version", [] {
     return std::string("hoptune " HOPTUNE_VERSION "\nSimbody: ") +
            hoptune::sim::simbodyBuildDescription() +
-           "\nSimbody loaded: " + hoptune::sim::simbodyLoadedLibrary();
+           "\nSimbody loaded: " + hoptune::sim::simbodyLoadedLibrary() +
+           "\nMPI: " + (hoptune::parallel::builtWithMpi() ? "yes (mpirun -np N hoptune ...)" : "no");
   });
   hoptune::app::setCommandLine(argc, argv);
   int exit_code = 0;
@@ -59,6 +74,7 @@ int main(int argc, char** argv) {
   hoptune::app::addCheckCommand(app, exit_code);
   hoptune::app::addCompareCommand(app, exit_code);
   hoptune::app::addParamsCommand(app, exit_code);
+  const bool ranks = hoptune::parallel::size() > 1;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,11 +84,29 @@ int main(int argc, char** argv) {
     std::cerr << hoptune::app::usageHint(app, std::vector<std::string>(argv + 1, argv + argc));
     return 2;
   } catch (const hoptune::common::StopRequested& e) {
+    if (ranks) abortRanks(std::string("stopped: ") + e.what(), hoptune::common::stopExitCode());
     std::cerr << "hoptune: stopped: " << e.what() << "\n";
     return hoptune::common::stopExitCode();
+  } catch (const std::exception& e) {
+    if (ranks) abortRanks(e.what(), 2);
+    std::cerr << "hoptune: error: " << e.what() << "\n";
+    return 2;
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Under mpirun every rank runs the command; the batches are shared out
+  // (parallel/cluster.h, docs/cluster.md).
+  try {
+    hoptune::parallel::start(&argc, &argv);
   } catch (const std::exception& e) {
     std::cerr << "hoptune: error: " << e.what() << "\n";
     return 2;
   }
+  const int exit_code = runCommand(argc, argv);
+  hoptune::parallel::finish();
   return exit_code;
 }

@@ -20,6 +20,7 @@
 #include "controller/fsm_params.h"
 #include "hoptune/cli_range.h"
 #include "hoptune/commands.h"
+#include "parallel/rank_folder.h"
 #include "optimize/kenken_return_map.h"
 #include "poincare/attractor_basin.h"
 #include "poincare/map_pool.h"
@@ -262,6 +263,10 @@ void writeMonteCarloBasin(const sim::ModelParams& model, const controller::FsmPa
 
 int runPoincare(PoincareArgs a) {
   common::installStopHandler();
+  // Under mpirun rank 0 writes --out; the other ranks run into a scratch
+  // copy of it (parallel/rank_folder.h).
+  const parallel::RankFolder folder(a.out);
+  a.out = folder.path();
   if (a.basin_starts > 0) monteCarloOptions(a);  // refused before anything runs
   if (std::find(a.regression.states.begin(), a.regression.states.end(), "all") !=
       a.regression.states.end())

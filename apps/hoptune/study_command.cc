@@ -15,6 +15,8 @@
 #include "optimize/study.h"
 #include "optimize/study_reports.h"
 #include "optimize/study_runner.h"
+#include "parallel/cluster.h"
+#include "parallel/rank_folder.h"
 
 namespace hoptune::app {
 namespace {
@@ -36,13 +38,20 @@ int runStudyCommand(const StudyArgs& a) {
   const optimize::Study study = optimize::loadStudy(resolveDataPath(a.file), resolveDataPath);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   optimize::StudyRunOptions opt;
-  opt.out = a.out.empty() ? "results/" + study.name : a.out;
+  const std::string out = a.out.empty() ? "results/" + study.name : a.out;
+  // Under mpirun rank 0 writes `out`; the other ranks run into a scratch
+  // copy of it (parallel/rank_folder.h).
+  const parallel::RankFolder folder(out);
+  opt.out = folder.path();
+  parallel::setFaultNote("every completed evaluation is in " + out +
+                         "/checkpoint.json: continue with `hoptune study " + a.file + " --out " +
+                         out + " --resume`, under mpirun with any number of ranks or without");
   opt.resume = a.resume;
   opt.fresh = a.fresh;
   opt.report_stability = !a.no_stability;
   opt.report_only = a.report_only;
   opt.report_speeds = a.speeds;
-  opt.progress = !a.quiet;
+  opt.progress = !a.quiet && parallel::rank() == 0;
   opt.resolve = resolveDataPath;
   opt.git_revision = optimize::gitRevision(HOPTUNE_SOURCE_DIR);
   if (a.report_only)
@@ -50,9 +59,13 @@ int runStudyCommand(const StudyArgs& a) {
                  study.name.c_str(), opt.out.c_str(),
                  a.speeds.empty() ? "every speed" : "the speeds given", omp_get_max_threads());
   else
-    std::fprintf(stderr, "study %s: %s, %d evaluations per speed, %zu speed(s), %d thread(s) -> %s\n",
+    std::fprintf(stderr, "study %s: %s, %d evaluations per speed, %zu speed(s), %d thread(s)%s -> %s\n",
                  study.name.c_str(), study.algorithm.name.c_str(), study.algorithm.max_evaluations,
-                 study.speeds.size(), omp_get_max_threads(), opt.out.c_str());
+                 study.speeds.size(), omp_get_max_threads(),
+                 parallel::size() > 1
+                     ? (" on each of " + std::to_string(parallel::size()) + " MPI ranks").c_str()
+                     : "",
+                 out.c_str());
   const optimize::StudyOutcome out = optimize::runStudy(study, opt);
   for (const auto& s : out.speeds) {
     // Both figures, labelled: the progress line ranks by the penalized cost.
@@ -83,7 +96,7 @@ int runStudyCommand(const StudyArgs& a) {
     }
     if (shown) std::printf("\n");
   }
-  std::printf("study %s: results in %s\n", study.name.c_str(), opt.out.c_str());
+  std::printf("study %s: results in %s\n", study.name.c_str(), out.c_str());
   return 0;
 }
 

@@ -14,6 +14,8 @@ add_library(hoptune_optimize
   library_transition.cc
   result_folder.h
   result_folder.cc
+  scenario_score_codec.h
+  scenario_score_codec.cc
   run_check.h
   run_check.cc
   study.h
@@ -36,7 +38,7 @@ add_library(hoptune::optimize ALIAS hoptune_optimize)
 hoptune_target_defaults(hoptune_optimize)
 target_include_directories(hoptune_optimize PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_optimize
-  PUBLIC hoptune_sim hoptune_poincare hoptune_search Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+  PUBLIC hoptune_sim hoptune_poincare hoptune_parallel hoptune_search Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)
 
 # The generic search layer (NLopt, CMA-ES, Ipopt), its own target.

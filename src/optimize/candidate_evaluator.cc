@@ -10,6 +10,9 @@
 #include <utility>
 
 #include "optimize/gait_stability.h"
+#include "optimize/scenario_score_codec.h"
+#include "parallel/byte_codec.h"
+#include "parallel/cluster.h"
 #include "sim/fsm_source.h"
 #include "sim/kenken_model.h"
 #include "sim/simulation.h"
@@ -336,11 +339,113 @@ CandidateScore reduce(std::vector<ScenarioScore>::iterator first, int ns, int nu
   c.cost = how == EnsembleSpec::Reduce::kWorst ? worst : sum / ns;
   return c;
 }
+
+/// A pair failed for a reason outside its simulation (an exception that is
+/// not a std::exception, a malformed result from another rank): twice the
+/// fall penalty and every constraint violated.
+ScenarioScore failedPair(const Study& study, const std::string& label, std::string reason,
+                         int num_constraints) {
+  ScenarioScore s;
+  s.label = label;
+  s.failed = true;
+  s.reason = std::move(reason);
+  s.cost = study.objective.fall_penalty * 2;
+  s.constraints.assign(num_constraints, kFallViolation);
+  return s;
+}
+
+/// Scores pair k of the batch (candidate k / ns, scenario k % ns); never throws.
+ScenarioScore scorePair(const CandidateEvaluator& ev, const Study& study,
+                        const std::vector<controller::FsmParams>& candidates, int k) {
+  const int ns = static_cast<int>(ev.scenarios().size());
+  try {
+    return ev.scoreScenario(candidates[k / ns], ev.scenarios()[k % ns]);
+  } catch (...) {
+    return failedPair(study, ev.scenarios()[k % ns].label, "unknown exception",
+                      ev.numConstraints());
+  }
+}
+
+/// Pair k as rank `from` returned it: a result that does not decode, is of
+/// another scenario, has the wrong number of constraints or a non-finite
+/// cost is scored failed with the reason, as the in-process evaluator
+/// scores a non-finite cost.
+ScenarioScore receivedPair(const CandidateEvaluator& ev, const Study& study, int k,
+                           const std::string& bytes, int from) {
+  const Scenario& sc = ev.scenarios()[k % ev.scenarios().size()];
+  const std::string source = "the result from rank " + std::to_string(from);
+  ScenarioScore s;
+  try {
+    s = decodeScenarioScore(bytes);
+  } catch (const parallel::ByteCodecError& e) {
+    return failedPair(study, sc.label, source + " is malformed (" + e.what() + ")",
+                      ev.numConstraints());
+  }
+  if (s.label != sc.label || static_cast<int>(s.constraints.size()) != ev.numConstraints())
+    return failedPair(study, sc.label, source + " is of another scenario or study (" + s.label + ")",
+                      ev.numConstraints());
+  if (!s.failed && !std::isfinite(s.cost))
+    return failedPair(study, sc.label, source + " has a non-finite cost", ev.numConstraints());
+  return s;
+}
+
+/// How a fault message names pair k: its candidate's tuned values and its scenario.
+std::string describePair(const CandidateEvaluator& ev, const Study& study,
+                         const std::vector<controller::FsmParams>& candidates, int k) {
+  const int ns = static_cast<int>(ev.scenarios().size());
+  const int nc = static_cast<int>(candidates.size());
+  std::string d = "candidate " + std::to_string(k / ns + 1) + " of " + std::to_string(nc) + " (";
+  char b[64];
+  for (std::size_t p = 0; p < study.parameters.size(); ++p) {
+    const auto* f = controller::findFsmParamField(study.parameters[p].key);
+    std::snprintf(b, sizeof b, "%s%s=%.6g", p ? ", " : "", study.parameters[p].key.c_str(),
+                  f ? candidates[k / ns].*(f->member) : NAN);
+    d += b;
+  }
+  return d + ") in scenario " + ev.scenarios()[k % ns].label;
+}
+
+/// evaluate() over every MPI rank (parallel/cluster.h): the batch's pairs go
+/// to the ranks as they ask; rank 0 reduces and reports each candidate as
+/// its last pair arrives, and every rank then reduces all of them, in index
+/// order, from the same bytes; the other ranks report each candidate then.
+std::vector<CandidateScore> evaluateOnRanks(
+    const CandidateEvaluator& ev, const Study& study,
+    const std::vector<controller::FsmParams>& candidates,
+    const std::function<void(int, const CandidateScore&)>& on_candidate) {
+  const int nc = static_cast<int>(candidates.size());
+  const int ns = static_cast<int>(ev.scenarios().size());
+  const int ncon = ev.numConstraints();
+  std::vector<ScenarioScore> flat(static_cast<size_t>(nc) * ns);
+  std::vector<CandidateScore> out(nc);
+  std::vector<int> remaining(nc, ns);
+  std::vector<bool> reported(nc, false);
+  parallel::Batch batch;
+  batch.what = "evaluations";
+  batch.run = [&](int k) { return encodeScenarioScore(scorePair(ev, study, candidates, k)); };
+  batch.describe = [&](int k) { return describePair(ev, study, candidates, k); };
+  batch.arrived = [&](int k, const std::string& bytes, int from) {
+    flat[k] = receivedPair(ev, study, k, bytes, from);
+    const int i = k / ns;
+    if (--remaining[i] != 0) return;
+    out[i] = reduce(flat.begin() + static_cast<long>(i) * ns, ns, ncon, study.ensemble.reduce);
+    reported[i] = true;
+    if (on_candidate) on_candidate(i, out[i]);
+  };
+  const parallel::BatchResult all = parallel::runBatch(nc * ns, batch);
+  for (int k = 0; k < nc * ns; ++k) flat[k] = receivedPair(ev, study, k, all.results[k], all.ranks[k]);
+  for (int i = 0; i < nc; ++i) {
+    out[i] = reduce(flat.begin() + static_cast<long>(i) * ns, ns, ncon, study.ensemble.reduce);
+    if (!reported[i] && on_candidate) on_candidate(i, out[i]);
+  }
+  return out;
+}
 }  // namespace
 
 std::vector<CandidateScore> CandidateEvaluator::evaluate(
     const std::vector<controller::FsmParams>& candidates,
     const std::function<void(int, const CandidateScore&)>& on_candidate) const {
+  if (parallel::distributed()) return evaluateOnRanks(*this, study_, candidates, on_candidate);
   const int nc = static_cast<int>(candidates.size());
   const int ns = static_cast<int>(scenarios_.size());
   const int ncon = numConstraints();
@@ -353,17 +458,7 @@ std::vector<CandidateScore> CandidateEvaluator::evaluate(
   // a candidate reduces it, under the lock.
 #pragma omp parallel for schedule(dynamic, 1)
   for (int k = 0; k < nc * ns; ++k) {
-    ScenarioScore s;
-    try {
-      s = scoreScenario(candidates[k / ns], scenarios_[k % ns]);
-    } catch (...) {
-      s.label = scenarios_[k % ns].label;
-      s.failed = true;
-      s.reason = "unknown exception";
-      s.cost = study_.objective.fall_penalty * 2;
-      s.constraints.assign(ncon, kFallViolation);
-    }
-    flat[k] = std::move(s);
+    flat[k] = scorePair(*this, study_, candidates, k);
 #pragma omp critical(hoptune_candidate_reduce)
     {
       const int i = k / ns;

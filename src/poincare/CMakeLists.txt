@@ -1,8 +1,9 @@
 # hoptune_poincare: Poincaré-map limit-cycle analysis on a generic ReturnMap:
 # fixed point, finite-difference and regression Jacobians, Floquet
 # multipliers, decay check, basin, step-size study, plots. Parallel with
-# OpenMP (one map per thread). Eigen, OpenMP, nlohmann_json and
-# hoptune_common only: nothing of Kenken and no Simbody.
+# OpenMP (one map per thread), and over MPI ranks through hoptune_parallel.
+# Eigen, OpenMP, nlohmann_json, hoptune_common and hoptune_parallel only:
+# nothing of Kenken and no Simbody.
 add_library(hoptune_poincare
   attractor_basin.h
   attractor_basin.cc
@@ -32,4 +33,4 @@ add_library(hoptune::poincare ALIAS hoptune_poincare)
 hoptune_target_defaults(hoptune_poincare)
 target_include_directories(hoptune_poincare PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_poincare
-  PUBLIC hoptune_common Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+  PUBLIC hoptune_common hoptune_parallel Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

@@ -4,15 +4,112 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include "parallel/byte_codec.h"
+#include "parallel/cluster.h"
+
 namespace hoptune::poincare {
 
 namespace {
+
+/// One application of a map: its argument and its result.
+struct TapeEntry {
+  ::Eigen::VectorXd x;
+  MapResult result;
+};
+
+/// A task's applications of its map, in order, as they go between ranks.
+std::string encodeTape(const std::string& error, const std::vector<TapeEntry>& tape) {
+  parallel::ByteWriter w;
+  w.str(error);
+  w.u64(tape.size());
+  for (const TapeEntry& e : tape) {
+    w.f64s(std::vector<double>(e.x.data(), e.x.data() + e.x.size()));
+    w.boolean(e.result.ok);
+    w.str(e.result.failure);
+    w.f64s(std::vector<double>(e.result.next.data(), e.result.next.data() + e.result.next.size()));
+    w.f64(e.result.period);
+  }
+  return w.take();
+}
+
+::Eigen::VectorXd toVector(const std::vector<double>& v) {
+  return ::Eigen::Map<const ::Eigen::VectorXd>(v.data(), static_cast<::Eigen::Index>(v.size()));
+}
+
+/// The inverse of encodeTape; throws parallel::ByteCodecError.
+std::vector<TapeEntry> decodeTape(const std::string& bytes, std::string& error) {
+  parallel::ByteReader r(bytes);
+  error = r.str();
+  const std::uint64_t n = r.u64();
+  if (n > bytes.size()) throw parallel::ByteCodecError("tape of " + std::to_string(n) + " entries");
+  std::vector<TapeEntry> tape(static_cast<std::size_t>(n));
+  for (TapeEntry& e : tape) {
+    e.x = toVector(r.f64s());
+    e.result.ok = r.boolean();
+    e.result.failure = r.str();
+    e.result.next = toVector(r.f64s());
+    e.result.period = r.f64();
+  }
+  r.finish();
+  return tape;
+}
+
+/// A task's map on its rank (recording every application of `inner`), or
+/// on every other rank (answering from the recorded tape). The task, given
+/// the same answers, makes the same calls and writes the same outputs, so
+/// replaying it reproduces what it computed where it ran: the distribution
+/// needs to know nothing of what a task writes.
+class TapeMap : public ReturnMap {
+ public:
+  /// Records the applications of `inner`.
+  explicit TapeMap(ReturnMap& inner)
+      : inner_(&inner), dimension_(inner.dimension()), names_(inner.stateNames()),
+        scales_(inner.stateScales()) {}
+  /// Replays `tape` for a map with these metadata.
+  TapeMap(std::vector<TapeEntry> tape, int dimension, std::vector<std::string> names,
+          ::Eigen::VectorXd scales)
+      : tape_(std::move(tape)), dimension_(dimension), names_(std::move(names)),
+        scales_(std::move(scales)) {}
+
+  int dimension() const override { return dimension_; }
+  std::vector<std::string> stateNames() const override { return names_; }
+  ::Eigen::VectorXd stateScales() const override { return scales_; }
+
+  MapResult apply(const ::Eigen::VectorXd& x) override {
+    if (inner_) {
+      MapResult r = inner_->apply(x);
+      tape_.push_back({x, r});
+      return r;
+    }
+    // Bitwise: a replayed task must ask for exactly the recorded points.
+    if (next_ >= tape_.size() || tape_[next_].x.size() != x.size() ||
+        std::memcmp(tape_[next_].x.data(), x.data(), sizeof(double) * x.size()) != 0) {
+      diverged_ = true;
+      return MapResult::failed("replay diverged");
+    }
+    return tape_[next_++].result;
+  }
+
+  const std::vector<TapeEntry>& tape() const { return tape_; }
+  /// Whether the replay asked for another point, or not for every recorded one.
+  bool diverged() const { return diverged_ || (!inner_ && next_ != tape_.size()); }
+
+ private:
+  ReturnMap* inner_ = nullptr;
+  std::vector<TapeEntry> tape_;
+  std::size_t next_ = 0;
+  bool diverged_ = false;
+  int dimension_;
+  std::vector<std::string> names_;
+  ::Eigen::VectorXd scales_;
+};
 
 std::unique_ptr<ReturnMap> makeMap(const MapFactory& factory) {
   if (!factory) throw std::invalid_argument("MapPool: empty map factory");
@@ -94,6 +191,10 @@ std::vector<std::string> MapPool::parallelFor(
   const int threads = std::max(1, std::min(count, available));
   ensureMaps(threads);
   last_threads_ = threads;
+  if (parallel::distributed()) {
+    ensureMaps(omp_get_max_threads());
+    return parallelForOnRanks(count, task);
+  }
   int done = 0;
   auto run = [&](ReturnMap& map, int i) {
     if (stopNow()) {
@@ -124,6 +225,67 @@ std::vector<std::string> MapPool::parallelFor(
   }
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < count; ++i) run(*maps_[static_cast<std::size_t>(omp_get_thread_num())], i);
+  return errors;
+}
+
+std::vector<std::string> MapPool::parallelForOnRanks(
+    int count, const std::function<void(ReturnMap&, int)>& task) {
+  std::vector<std::string> errors(static_cast<std::size_t>(count));
+  int done = 0;
+  parallel::Batch batch;
+  batch.what = phase_.empty() ? "map tasks" : phase_;
+  batch.describe = [&](int i) { return "task " + std::to_string(i + 1) + " of " + std::to_string(count); };
+  // Runs task i on this rank's map of the calling thread, recording every
+  // application; its outputs are written here as in parallelFor.
+  batch.run = [&](int i) {
+    if (stopNow()) return encodeTape(kStoppedMessage, {});
+    TapeMap recorder(*maps_[static_cast<std::size_t>(omp_get_thread_num())]);
+    std::string error;
+    try {
+      task(recorder, i);
+    } catch (const std::exception& e) {
+      error = e.what();
+    } catch (...) {
+      error = "unknown exception";
+    }
+    return encodeTape(error, recorder.tape());
+  };
+  batch.arrived = [&](int, const std::string&, int) {
+    if (!monitor_.progress) return;
+    try {
+      monitor_.progress(phase_, ++done, count);
+    } catch (...) {  // a report must never end the analysis
+    }
+  };
+  const parallel::BatchResult all = parallel::runBatch(count, batch);
+  for (int i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    std::vector<TapeEntry> tape;
+    try {
+      tape = decodeTape(all.results[k], errors[k]);
+    } catch (const parallel::ByteCodecError& e) {
+      parallel::abortRun("the " + batch.what + " task " + std::to_string(i + 1) + " from rank " +
+                             std::to_string(all.ranks[k]) + " does not decode (" + e.what() + ")",
+                         parallel::kFaultExitCode);
+    }
+    if (errors[k] == kStoppedMessage && !stopped_) {
+      stopped_ = true;
+      stopped_phase_ = phase_;
+    }
+    // The task ran here: its outputs are written already.
+    if (all.ranks[k] == parallel::rank() || errors[k] == kStoppedMessage) continue;
+    TapeMap replay(std::move(tape), dimension_, names_, scales_);
+    try {
+      task(replay, i);
+    } catch (...) {  // it threw where it ran too: errors[k] says what
+    }
+    if (replay.diverged())
+      parallel::abortRun("the replay of " + batch.what + " task " + std::to_string(i + 1) +
+                             " from rank " + std::to_string(all.ranks[k]) +
+                             " asked for other map points than the task did there: the task "
+                             "is not a pure function of its map's results",
+                         parallel::kFaultExitCode);
+  }
   return errors;
 }
 

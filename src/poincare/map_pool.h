@@ -19,6 +19,11 @@
 ///   candidates in parallel, each with its own pool), the loop runs serially
 ///   on map 0.
 /// - A MapPool itself is not thread-safe: use one pool per calling thread.
+/// - Under mpirun (parallel/cluster.h) a loop's tasks are shared among the
+///   ranks; each task is then replayed on every other rank from the map
+///   results it got, so that its outputs are written on every rank, the
+///   same bits as in one process. Tasks must therefore reach their map only
+///   through apply() (guardedApply, iterateMap), as every task here does.
 
 #include <functional>
 #include <string>
@@ -90,6 +95,11 @@ class MapPool {
   void ensureMaps(int count);
   /// Asks the monitor whether to stop; records the first stop.
   bool stopNow();
+  /// parallelFor over every MPI rank (parallel/cluster.h): each task runs on
+  /// one rank, recording its map's results, and is replayed from them on
+  /// every other rank, so that every rank ends with every task's outputs.
+  std::vector<std::string> parallelForOnRanks(int count,
+                                              const std::function<void(ReturnMap&, int)>& task);
 
   MapFactory factory_;
   std::vector<std::unique_ptr<ReturnMap>> maps_;

@@ -1,7 +1,7 @@
 # The layering of src/, checked from the includes themselves:
 #
 #   common ← controller ← robot ← sim ← optimize ← apps
-#   common ← poincare ← optimize
+#   common ← parallel ← poincare ← optimize
 #
 # Each folder may include only the folders listed for it below (and itself).
 # Run as `cmake -DSRC=<src folder> -P check_layers.cmake`; it fails naming
@@ -17,9 +17,10 @@ set(allowed_common     common)
 set(allowed_controller common controller)
 set(allowed_robot      common controller robot)
 set(allowed_sim        common controller robot sim)
-set(allowed_poincare   common poincare)
-set(allowed_optimize   common controller robot sim poincare optimize)
-set(layers common controller robot sim poincare optimize)
+set(allowed_parallel   common parallel)
+set(allowed_poincare   common parallel poincare)
+set(allowed_optimize   common parallel controller robot sim poincare optimize)
+set(layers common parallel controller robot sim poincare optimize)
 
 set(violations "")
 file(GLOB_RECURSE sources RELATIVE "${SRC}" "${SRC}/*.h" "${SRC}/*.cc")
