@@ -38,14 +38,14 @@ int runStudyCommand(const StudyArgs& a) {
   const optimize::Study study = optimize::loadStudy(resolveDataPath(a.file), resolveDataPath);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   optimize::StudyRunOptions opt;
-  const std::string out = a.out.empty() ? "results/" + study.name : a.out;
+  const std::string out_dir = a.out.empty() ? "results/" + study.name : a.out;
   // Under mpirun rank 0 writes `out`; the other ranks run into a scratch
   // copy of it (parallel/rank_folder.h).
-  const parallel::RankFolder folder(out);
+  const parallel::RankFolder folder(out_dir);
   opt.out = folder.path();
-  parallel::setFaultNote("every completed evaluation is in " + out +
+  parallel::setFaultNote("every completed evaluation is in " + out_dir +
                          "/checkpoint.json: continue with `hoptune study " + a.file + " --out " +
-                         out + " --resume`, under mpirun with any number of ranks or without");
+                         out_dir + " --resume`, under mpirun with any number of ranks or without");
   opt.resume = a.resume;
   opt.fresh = a.fresh;
   opt.report_stability = !a.no_stability;
@@ -65,7 +65,7 @@ int runStudyCommand(const StudyArgs& a) {
                  parallel::size() > 1
                      ? (" on each of " + std::to_string(parallel::size()) + " MPI ranks").c_str()
                      : "",
-                 out.c_str());
+                 out_dir.c_str());
   const optimize::StudyOutcome out = optimize::runStudy(study, opt);
   for (const auto& s : out.speeds) {
     // Both figures, labelled: the progress line ranks by the penalized cost.
@@ -96,7 +96,7 @@ int runStudyCommand(const StudyArgs& a) {
     }
     if (shown) std::printf("\n");
   }
-  std::printf("study %s: results in %s\n", study.name.c_str(), out.c_str());
+  std::printf("study %s: results in %s\n", study.name.c_str(), out_dir.c_str());
   return 0;
 }
 

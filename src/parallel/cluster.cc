@@ -133,6 +133,13 @@ double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+/// How long rank `r` has been silent in a wait that began at `began`
+/// (under mpiLock): the time this rank was not listening does not count,
+/// since what `r` sent then is only read now.
+double silence(int r, Clock::time_point began) {
+  return secondsSince(std::max(lastHeard()[static_cast<std::size_t>(r)], began));
+}
+
 /// Sends in flight, kept with their buffers until MPI says they are done
 /// (under mpiLock).
 struct Outbox {
@@ -201,6 +208,7 @@ std::string silentRank(int r, double silent, const std::string& during) {
 
 /// Sends `bytes` to `dest` and waits until it is sent, watching `dest`.
 void sendAndWait(int dest, int tag, const std::string& bytes, const std::string& during) {
+  const Clock::time_point began = Clock::now();
   MPI_Request request = MPI_REQUEST_NULL;
   {
     std::lock_guard<std::mutex> lock(mpiLock());
@@ -216,7 +224,7 @@ void sendAndWait(int dest, int tag, const std::string& bytes, const std::string&
       checkMpi(MPI_Test(&request, &done, MPI_STATUS_IGNORE), "MPI_Test");
       if (done) return;
       drainHeartbeats();
-      silent = secondsSince(lastHeard()[static_cast<std::size_t>(dest)]);
+      silent = silence(dest, began);
     }
     if (silent > cluster().timeout) abortRun(silentRank(dest, silent, during), kFaultExitCode);
     std::this_thread::sleep_for(kPollInterval);
@@ -225,6 +233,7 @@ void sendAndWait(int dest, int tag, const std::string& bytes, const std::string&
 
 /// Waits for the message with `tag` from rank 0 (a rank other than 0).
 std::string awaitFromRoot(int tag, const std::string& during) {
+  const Clock::time_point began = Clock::now();
   while (true) {
     double silent = 0;
     {
@@ -234,7 +243,7 @@ std::string awaitFromRoot(int tag, const std::string& during) {
       MPI_Status st;
       checkMpi(MPI_Iprobe(0, tag, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
       if (flag) return receive(st);
-      silent = secondsSince(lastHeard()[0]);
+      silent = silence(0, began);
     }
     if (silent > cluster().timeout) abortRun(silentRank(0, silent, during), kFaultExitCode);
     std::this_thread::sleep_for(kPollInterval);
@@ -567,6 +576,7 @@ void finish() {
   if (c.size > 1) {
     const std::string during = "while the ranks finished the run";
     if (c.rank == 0) {
+      const Clock::time_point began = Clock::now();
       std::set<int> done;
       while (static_cast<int>(done.size()) < c.size - 1) {
         bool any = false;
@@ -586,7 +596,7 @@ void finish() {
           double silent = 0;
           {
             std::lock_guard<std::mutex> lock(mpiLock());
-            silent = secondsSince(lastHeard()[static_cast<std::size_t>(r)]);
+            silent = silence(r, began);
           }
           if (!done.count(r) && silent > c.timeout)
             abortRun(silentRank(r, silent, during), kFaultExitCode);

@@ -58,15 +58,15 @@ void setMpiEnvironment() {
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
 }
 
-struct Run {
+struct Outcome {
   int exit_code = -1;
   std::string err;
 };
 
 /// Runs `args` in `dir` (no shell), stderr kept.
-Run run(const std::vector<std::string>& args, const std::string& dir) {
+Outcome run(const std::vector<std::string>& args, const std::string& dir) {
   const std::string err = dir + "/stderr.txt";
-  Run r;
+  Outcome r;
   r.exit_code = common::runProgram({args, dir, err, ""});
   r.err = readFile(err);
   fs::remove(err);
@@ -128,10 +128,10 @@ TEST(mpi_cli, AStudyOnThreeRanksWritesTheFilesOfOneProcessByteForByte) {
   const std::string one = scratch("study_one"), three = scratch("study_three");
   const std::vector<std::string> study = {HOPTUNE_BINARY, "study", kStudy, "--out", "out",
                                           "--threads", "1"};
-  const Run a = run(study, one);
+  const Outcome a = run(study, one);
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ::setenv("HOPTUNE_MPI_TRACE", "1", 1);
-  const Run b = run(underMpirun(3, study), three);
+  const Outcome b = run(underMpirun(3, study), three);
   ::unsetenv("HOPTUNE_MPI_TRACE");
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_NE(b.err.find("1 thread(s) on each of 3 MPI ranks"), std::string::npos) << b.err;
@@ -144,15 +144,18 @@ TEST(mpi_cli, AStudyOnThreeRanksWritesTheFilesOfOneProcessByteForByte) {
   EXPECT_TRUE(fs::exists(three + "/out/stability/stability.json"));
 }
 
-/// The pid of rank `rank` of the hoptune job whose command line holds `marker`.
-pid_t findRank(int rank, const std::string& marker) {
+/// The pid of rank `rank` of the hoptune job running in folder `dir`.
+pid_t findRank(int rank, const std::string& dir) {
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     std::string cmd = readFile(e.path() / "cmdline");
     for (char& c : cmd)
       if (c == '\0') c = ' ';
-    if (cmd.find(HOPTUNE_BINARY) != 0 || cmd.find(marker) == std::string::npos) continue;
+    std::error_code ec;
+    if (cmd.find(HOPTUNE_BINARY) != 0 ||
+        !fs::equivalent(fs::read_symlink(e.path() / "cwd", ec), dir, ec))
+      continue;
     std::string env = readFile(e.path() / "environ");
     if (env.find(std::string("OMPI_COMM_WORLD_RANK=") + std::to_string(rank) + '\0') !=
         std::string::npos)
@@ -179,13 +182,13 @@ TEST(mpi_cli, ARankKilledMidStudyEndsTheRunNamingItAndResumeWithoutMpiReachesThe
   const std::string one = scratch("kill_one"), killed = scratch("kill_three");
   const std::vector<std::string> study = {HOPTUNE_BINARY, "study", kStudy, "--out", "out",
                                           "--threads", "1"};
-  const Run a = run(study, one);
+  const Outcome a = run(study, one);
   ASSERT_EQ(a.exit_code, 0) << a.err;
   // Open MPI would end the whole job as soon as the rank dies, before rank
   // 0 can name it: keep the job, and notice the silence after 3 s.
   ::setenv("OMPI_MCA_orte_abort_on_non_zero_status", "0", 1);
   ::setenv("HOPTUNE_RANK_TIMEOUT", "3", 1);
-  Run b;
+  Outcome b;
   std::thread job([&] { b = run(underMpirun(3, study), killed); });
   // Mid-study: the first candidate is checkpointed, the first generation
   // (12 pairs on 3 ranks) still runs.
@@ -212,7 +215,7 @@ TEST(mpi_cli, ARankKilledMidStudyEndsTheRunNamingItAndResumeWithoutMpiReachesThe
   // Resumed in one process, without MPI: the uninterrupted run's files.
   std::vector<std::string> resume = study;
   resume.push_back("--resume");
-  const Run c = run(resume, killed);
+  const Outcome c = run(resume, killed);
   ASSERT_EQ(c.exit_code, 0) << c.err;
   EXPECT_NE(c.err.find("resuming with " + std::to_string(kept) + " checkpointed evaluations"),
             std::string::npos)
@@ -224,16 +227,17 @@ TEST(mpi_cli, CheckOnTwoRanksGivesTheTableOfOneProcess) {
   SKIP_WITHOUT_MPIRUN();
   setMpiEnvironment();
   const std::string dir = scratch("check");
-  const Run s = run({HOPTUNE_BINARY, "study", kStudy, "--out", "out", "--threads", "2"}, dir);
+  const Outcome s = run({HOPTUNE_BINARY, "study", kStudy, "--out", "out", "--threads", "2"}, dir);
   ASSERT_EQ(s.exit_code, 0) << s.err;
-  const Run a = run({HOPTUNE_BINARY, "check", "out", "--report", "one.md"}, dir);
-  const Run b = run(underMpirun(2, {HOPTUNE_BINARY, "check", "out", "--report", "two.md"}), dir);
-  EXPECT_EQ(a.exit_code, 0) << a.err;
+  const Outcome a = run({HOPTUNE_BINARY, "check", "out", "--report", "one.md"}, dir);
+  const Outcome b = run(underMpirun(2, {HOPTUNE_BINARY, "check", "out", "--report", "two.md"}), dir);
+  EXPECT_TRUE(a.exit_code == 0 || a.exit_code == 1) << a.err;  // pass, or a check failed
   EXPECT_EQ(b.exit_code, a.exit_code) << b.err;
   const std::string one = readFile(dir + "/one.md"), two = readFile(dir + "/two.md");
   ASSERT_NE(one.find("| "), std::string::npos) << one;
   EXPECT_EQ(two, one);
-  EXPECT_NE(one.find("spectral"), std::string::npos) << one;  // the stability rows ran
+  EXPECT_NE(one.find("spectral radius"), std::string::npos) << one;  // the stability rows ran
+  EXPECT_NE(one.find("| ok | mpi_test | 1.00 | reproduces: mean_speed"), std::string::npos) << one;
 }
 
 TEST(mpi_cli, PoincareOnThreeRanksWritesTheReportOfOneProcess) {
@@ -247,9 +251,9 @@ TEST(mpi_cli, PoincareOnThreeRanksWritesTheReportOfOneProcess) {
       "1.0", "--settle", "6", "--orbit", "2", "--method", "regression", "--regression-pairs", "6",
       "--regression-strides", "1", "--accuracy", "1e-6", "--regression-amplitude", "0.2",
       "--regression-pairs-undecided", "0", "--threads", "1", "--out", "out"};
-  const Run a = run(poincare, one);
+  const Outcome a = run(poincare, one);
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  const Run b = run(underMpirun(3, poincare), three);
+  const Outcome b = run(underMpirun(3, poincare), three);
   ASSERT_EQ(b.exit_code, 0) << b.err;
   expectSameFiles(one + "/out", three + "/out");
 }

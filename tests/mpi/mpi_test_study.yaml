@@ -46,3 +46,5 @@ stability:
 acceptance:
   duration: 3
   speed_error_max: 0.3       # [m/s]
+  # Loose: so that `hoptune check` recomputes the radius (a map-pool batch).
+  spectral_radius_max: 5.0
