@@ -480,6 +480,10 @@ class RootBatch {
 /// task, runs it and returns its result with the next request.
 BatchResult workerBatch(int count, const Batch& batch, int id) {
   const std::string during = "during the " + batch.what;
+  // Fault injection for the tests (docs/cluster.md): this rank returns every
+  // result one byte short, as a damaged message would arrive.
+  const char* inject = std::getenv("HOPTUNE_MPI_TRUNCATE_RESULTS_OF_RANK");
+  const bool truncates = inject && std::atoi(inject) == cluster().rank;
 #pragma omp parallel
   {
     const int slot = omp_get_thread_num();
@@ -507,6 +511,7 @@ BatchResult workerBatch(int count, const Batch& batch, int id) {
       if (next < 0 || next >= count) break;
       finished = next;
       result = RootBatch::runTask(batch, next);
+      if (truncates && !result.empty()) result.pop_back();
     }
   }
   ByteWriter done;

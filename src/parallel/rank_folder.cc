@@ -16,13 +16,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What a scratch copy starts with: the text files a command reads back
-// from its own output folder, up to a size that keeps the start fast.
+// What a scratch copy starts with: the files a command reads back from an
+// output folder written before it started (a checkpoint to resume; the
+// study.yaml, study_info.json, summary.json and best_params.yaml a
+// --report-only reads), up to a size that keeps the start fast.
 constexpr std::uintmax_t kMirrorMaxBytes = 64u << 20;
 
 bool mirrored(const fs::path& p) {
   const std::string ext = p.extension().string();
-  return ext == ".json" || ext == ".yaml" || ext == ".csv" || ext == ".md";
+  return ext == ".json" || ext == ".yaml";
 }
 
 /// Rank 0: the folder's mirrored files, as (relative path, contents) pairs.

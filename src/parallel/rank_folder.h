@@ -3,7 +3,7 @@
 /// Where a rank writes (cluster.h): rank 0 writes the command's real output
 /// folder; every other rank runs the same command into a private scratch
 /// copy of it, so that the ranks never write the same file. The copy starts
-/// with the folder's small text files (checkpoint.json, study.yaml,
+/// with the folder's JSON and YAML files (checkpoint.json, study.yaml,
 /// summary.json, best_params.yaml, ...) as rank 0 sees them, sent from rank
 /// 0, so that a resumed or re-reported run takes the same decisions on
 /// every rank even when the folder is not on a shared file system. The

@@ -223,6 +223,29 @@ TEST(mpi_cli, ARankKilledMidStudyEndsTheRunNamingItAndResumeWithoutMpiReachesThe
   expectSameFiles(one + "/out", killed + "/out");
 }
 
+TEST(mpi_cli, AMalformedResultFromARankIsScoredFailedWithItsReasonOnEveryRank) {
+  SKIP_WITHOUT_MPIRUN();
+  setMpiEnvironment();
+  const std::string dir = scratch("malformed");
+  // Rank 1 returns every result one byte short (the test's fault injection).
+  ::setenv("HOPTUNE_MPI_TRUNCATE_RESULTS_OF_RANK", "1", 1);
+  ::setenv("HOPTUNE_MPI_TRACE", "1", 1);
+  const Outcome r = run(underMpirun(2, {HOPTUNE_BINARY, "study", kStudy, "--out", "out",
+                                        "--threads", "1", "--no-stability"}),
+                        dir);
+  ::unsetenv("HOPTUNE_MPI_TRUNCATE_RESULTS_OF_RANK");
+  ::unsetenv("HOPTUNE_MPI_TRACE");
+  // The run ends normally: every rank scored the damaged pairs alike.
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(ranksThatRan(r.err).count(1)) << r.err;  // rank 1 did evaluate
+  const std::string history = readFile(dir + "/out/history.csv");
+  EXPECT_NE(history.find("the result from rank 1 is malformed (message truncated"),
+            std::string::npos)
+      << history;
+  const auto summary = nlohmann::json::parse(readFile(dir + "/out/summary.json"));
+  EXPECT_GT(summary.at("failed_evaluations").get<int>(), 0) << summary.dump(2);
+}
+
 TEST(mpi_cli, CheckOnTwoRanksGivesTheTableOfOneProcess) {
   SKIP_WITHOUT_MPIRUN();
   setMpiEnvironment();
