@@ -21,7 +21,7 @@ configure_file(hoptune/__init__.py ${PROJECT_BINARY_DIR}/python/hoptune/__init__
 # them: with it, GCC may again inline and optimize across the libraries'
 # own global functions, which nothing interposes (they are linked
 # statically).
-foreach(_lib common controller robot sim poincare search optimize)
+foreach(_lib common parallel controller robot sim poincare search optimize)
   set_target_properties(hoptune_${_lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(hoptune_${_lib} PRIVATE -fno-semantic-interposition)
 endforeach()

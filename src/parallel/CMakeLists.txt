@@ -15,6 +15,10 @@ hoptune_target_defaults(hoptune_parallel)
 target_include_directories(hoptune_parallel PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include/hoptune>)
 target_link_libraries(hoptune_parallel PUBLIC OpenMP::OpenMP_CXX PRIVATE Threads::Threads)
 if(HOPTUNE_MPI_BUILT)
-  target_link_libraries(hoptune_parallel PRIVATE MPI::MPI_C)
+  # The installed package names the MPI library files themselves, so that a
+  # consumer (often C++ only, where FindMPI's C component cannot run) need
+  # not find MPI: only cluster.cc includes mpi.h.
+  target_link_libraries(hoptune_parallel PRIVATE $<BUILD_INTERFACE:MPI::MPI_C>
+                                                 $<INSTALL_INTERFACE:${MPI_C_LIBRARIES}>)
   target_compile_definitions(hoptune_parallel PRIVATE HOPTUNE_WITH_MPI=1)
 endif()

@@ -668,9 +668,9 @@ std::string broadcastFromRoot(const std::string& bytes) {
 }
 
 BatchResult runBatch(int count, const Batch& batch) {
-  Cluster& c = cluster();
   if (!distributed()) return localBatch(count, batch);
 #ifdef HOPTUNE_WITH_MPI
+  Cluster& c = cluster();
   const int id = ++c.batch_id;
   c.in_batch = true;
   BatchResult out = c.rank == 0 ? RootBatch(count, batch, id).run() : workerBatch(count, batch, id);
