@@ -585,18 +585,24 @@ void finish() {
       std::set<int> done;
       while (static_cast<int>(done.size()) < c.size - 1) {
         bool any = false;
+        MPI_Status st;
         {
           std::lock_guard<std::mutex> lock(mpiLock());
           drainHeartbeats();
           int flag = 0;
-          MPI_Status st;
-          checkMpi(MPI_Iprobe(MPI_ANY_SOURCE, kTagBye, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+          checkMpi(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
           if (flag) {
             receive(st);
-            done.insert(st.MPI_SOURCE);
+            if (st.MPI_TAG == kTagBye) done.insert(st.MPI_SOURCE);
             any = true;
           }
         }
+        // A rank still in a batch while this one finished: they took
+        // different paths, and neither would ever answer the other.
+        if (any && st.MPI_TAG != kTagBye && st.MPI_TAG != kTagHeartbeat)
+          abortRun("rank " + std::to_string(st.MPI_SOURCE) + " asked for a task after rank 0 "
+                   "finished the run (the ranks took different paths through the program)",
+                   kFaultExitCode);
         for (int r = 1; r < c.size && !any; ++r) {
           double silent = 0;
           {
