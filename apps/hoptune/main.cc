@@ -75,6 +75,18 @@ int runCommand(int argc, char** argv) {
   hoptune::app::addCompareCommand(app, exit_code);
   hoptune::app::addParamsCommand(app, exit_code);
   const bool ranks = hoptune::parallel::size() > 1;
+  if (ranks) {
+    // The commands whose batches are shared out; any other would run whole
+    // on every rank, each writing the same files.
+    std::string command;
+    for (int i = 1; i < argc && command.empty(); ++i)
+      if (argv[i][0] != '-') command = argv[i];
+    if (!command.empty() && command != "study" && command != "check" && command != "poincare")
+      abortRanks("'" + command + "' does not run under mpirun (" +
+                     std::to_string(hoptune::parallel::size()) +
+                     " ranks): only study, check and poincare do; run it as one process",
+                 2);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

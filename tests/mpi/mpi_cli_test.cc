@@ -246,6 +246,21 @@ TEST(mpi_cli, AMalformedResultFromARankIsScoredFailedWithItsReasonOnEveryRank) {
   EXPECT_GT(summary.at("failed_evaluations").get<int>(), 0) << summary.dump(2);
 }
 
+TEST(mpi_cli, ACommandThatIsNotSharedOutIsRefusedUnderMpirunBeforeItWritesAnything) {
+  SKIP_WITHOUT_MPIRUN();
+  setMpiEnvironment();
+  const std::string dir = scratch("refused");
+  const Outcome r = run(underMpirun(2, {HOPTUNE_BINARY, "simulate", "--duration", "0.1", "--out",
+                                        "sim"}),
+                        dir);
+  EXPECT_NE(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("'simulate' does not run under mpirun (2 ranks): only study, check and "
+                       "poincare do"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/sim"));
+}
+
 TEST(mpi_cli, CheckOnTwoRanksGivesTheTableOfOneProcess) {
   SKIP_WITHOUT_MPIRUN();
   setMpiEnvironment();
