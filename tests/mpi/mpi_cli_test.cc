@@ -185,9 +185,10 @@ TEST(mpi_cli, ARankKilledMidStudyEndsTheRunNamingItAndResumeWithoutMpiReachesThe
   const Outcome a = run(study, one);
   ASSERT_EQ(a.exit_code, 0) << a.err;
   // Open MPI would end the whole job as soon as the rank dies, before rank
-  // 0 can name it: keep the job, and notice the silence after 3 s.
+  // 0 can name it: keep the job, and notice the silence after 5 s (heartbeats
+  // come every 0.5 s: a loaded CI machine does not delay one that long).
   ::setenv("OMPI_MCA_orte_abort_on_non_zero_status", "0", 1);
-  ::setenv("HOPTUNE_RANK_TIMEOUT", "3", 1);
+  ::setenv("HOPTUNE_RANK_TIMEOUT", "5", 1);
   Outcome b;
   std::thread job([&] { b = run(underMpirun(3, study), killed); });
   // Mid-study: the first candidate is checkpointed, the first generation
