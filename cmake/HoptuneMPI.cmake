@@ -7,7 +7,13 @@
 set(HOPTUNE_MPI AUTO CACHE STRING "MPI distribution of batches: AUTO, ON or OFF")
 set_property(CACHE HOPTUNE_MPI PROPERTY STRINGS AUTO ON OFF)
 set(HOPTUNE_MPI_BUILT OFF)
-if(NOT HOPTUNE_MPI STREQUAL "OFF")
+if(NOT HOPTUNE_MPI MATCHES "^(AUTO|ON|OFF)$")
+  message(FATAL_ERROR "HOPTUNE_MPI=${HOPTUNE_MPI}: not a valid value; valid: AUTO, ON, OFF")
+endif()
+if(HOPTUNE_FUZZ)
+  # The fuzz targets are single-process parsers: no MPI in that build.
+  message(STATUS "hoptune: MPI off in the fuzz build (HOPTUNE_FUZZ)")
+elseif(NOT HOPTUNE_MPI STREQUAL "OFF")
   # FindMPI's C component needs the C compiler (the project is C++ only);
   # hoptune's own code stays C++ calling the C API.
   enable_language(C)
