@@ -262,6 +262,29 @@ TEST(mpi_cli, ACommandThatIsNotSharedOutIsRefusedUnderMpirunBeforeItWritesAnythi
   EXPECT_FALSE(fs::exists(dir + "/sim"));
 }
 
+TEST(mpi_cli, AReportOnlyOnTwoRanksReadsRankZerosFolderAndRewritesTheSameReports) {
+  SKIP_WITHOUT_MPIRUN();
+  setMpiEnvironment();
+  const std::string dir = scratch("report_only");
+  const std::vector<std::string> study = {HOPTUNE_BINARY, "study", kStudy, "--out", "out",
+                                          "--threads", "1"};
+  const Outcome a = run(study, dir);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  fs::copy(dir + "/out", dir + "/one", fs::copy_options::recursive);
+  fs::copy(dir + "/out", dir + "/two", fs::copy_options::recursive);
+  // Rank 1 sees the folder only through what rank 0 sends it (its scratch
+  // copy): without study.yaml and summary.json it would refuse the re-report.
+  auto reReport = [&](const std::string& folder) {
+    return std::vector<std::string>{HOPTUNE_BINARY, "study", kStudy,  "--out", folder,
+                                    "--threads",    "1",     "--report-only"};
+  };
+  const Outcome one = run(reReport("one"), dir);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const Outcome two = run(underMpirun(2, reReport("two")), dir);
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  expectSameFiles(dir + "/one", dir + "/two");
+}
+
 TEST(mpi_cli, CheckOnTwoRanksGivesTheTableOfOneProcess) {
   SKIP_WITHOUT_MPIRUN();
   setMpiEnvironment();
