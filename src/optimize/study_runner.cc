@@ -22,6 +22,7 @@
 #include "optimize/study_checkpoint.h"
 #include "optimize/study_reports.h"
 #include "optimize/study_search.h"
+#include "parallel/cluster.h"
 
 namespace hoptune::optimize {
 namespace {
@@ -473,6 +474,7 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
 
   StudyOutcome outcome;
   json run_info = {{"threads", omp_get_max_threads()}, {"speeds", json::array()}};
+  if (parallel::size() > 1) run_info["mpi_ranks"] = parallel::size();
   WarmStart warm_start(study, opt.resolve);
   for (double speed : study.speeds) {
     SearchedSpeed searched;
@@ -490,6 +492,8 @@ StudyOutcome runStudy(const Study& study, const StudyRunOptions& opt) {
   if (run.library) writeLibrary(study, outcome.speeds, opt.out);
   if (!opt.report_only) {  // a re-report leaves the search's checkpoint and timings alone
     checkpoint.save();
+    // Which rank ran how many of the shared tasks (parallel/cluster.h).
+    if (parallel::size() > 1) run_info["mpi_tasks_per_rank"] = parallel::tasksByRank();
     common::writeFileAtomic(opt.out + "/run_info.json", run_info.dump(2) + "\n");
   }
   return outcome;

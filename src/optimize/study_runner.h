@@ -27,8 +27,9 @@
 ///   the start set), stability/ (the Poincaré report of the best set) and
 ///   summary.json (what `hoptune check` verifies);
 /// - library.md and library.png for a gait library;
-/// - run_info.json: threads and wall times (the only file that differs
-///   between runs on different machines or thread counts).
+/// - run_info.json: threads and wall times, and under mpirun the number of
+///   ranks and how many shared tasks each ran (the only file that differs
+///   between runs on different machines, thread or rank counts).
 
 #include <functional>
 #include <string>

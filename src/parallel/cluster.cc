@@ -49,6 +49,7 @@ struct Cluster {
   int error_fd = STDERR_FILENO;  ///< The stderr the user sees.
   std::atomic<bool> in_batch{false};
   int batch_id = 0;
+  std::vector<long> tasks_by_rank;  ///< Of the distributed batches.
 };
 
 Cluster& cluster() {
@@ -650,6 +651,12 @@ bool distributed() {
 double rankTimeout() { return cluster().timeout; }
 void setFaultNote(std::string note) { cluster().note = std::move(note); }
 
+std::vector<long> tasksByRank() {
+  std::vector<long> t = cluster().tasks_by_rank;
+  t.resize(static_cast<std::size_t>(cluster().size));
+  return t;
+}
+
 bool builtWithMpi() {
 #ifdef HOPTUNE_WITH_MPI
   return true;
@@ -681,6 +688,9 @@ BatchResult runBatch(int count, const Batch& batch) {
   c.in_batch = true;
   BatchResult out = c.rank == 0 ? RootBatch(count, batch, id).run() : workerBatch(count, batch, id);
   c.in_batch = false;
+  c.tasks_by_rank.resize(static_cast<std::size_t>(c.size));
+  for (int r : out.ranks)
+    if (r >= 0 && r < c.size) ++c.tasks_by_rank[static_cast<std::size_t>(r)];
   return out;
 #else
   return localBatch(count, batch);

@@ -97,6 +97,10 @@ struct BatchResult {
   std::vector<int> ranks;
 };
 
+/// How many tasks of the distributed batches so far each rank ran (one
+/// entry per rank; the same on every rank). run_info.json records it.
+std::vector<long> tasksByRank();
+
 /// Runs `batch` over every rank and returns the same results on every rank.
 /// Every rank must call it at the same point of the program with the same
 /// `count`. When !distributed() the tasks run on this process's threads.
