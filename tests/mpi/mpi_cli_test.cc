@@ -142,6 +142,14 @@ TEST(mpi_cli, AStudyOnThreeRanksWritesTheFilesOfOneProcessByteForByte) {
   EXPECT_NE(b.err.find("ran on rank"), std::string::npos) << b.err;
   expectSameFiles(one + "/out", three + "/out");
   EXPECT_TRUE(fs::exists(three + "/out/stability/stability.json"));
+  // run_info.json says which rank ran how many tasks: the ones the trace named.
+  const auto info = nlohmann::json::parse(readFile(three + "/out/run_info.json"));
+  ASSERT_EQ(info.at("mpi_ranks").get<int>(), 3);
+  const auto per_rank = info.at("mpi_tasks_per_rank").get<std::vector<long>>();
+  ASSERT_EQ(per_rank.size(), 3u);
+  std::size_t busy = 0;
+  for (long n : per_rank) busy += n > 0;
+  EXPECT_EQ(busy, ranksThatRan(b.err).size());
 }
 
 /// The pid of rank `rank` of the hoptune job running in folder `dir`.
