@@ -432,6 +432,40 @@ void readPushRecovery(YamlMap& r, std::vector<PushRecoverySpec>& out) {
   }
 }
 
+/// acceptance.shortfall: a list of {speed, criteria, reason}, the speeds the
+/// study's, each once.
+void readShortfall(YamlMap& r, const Study& s, std::vector<AcceptanceSpec::Shortfall>& out) {
+  if (!r.has("shortfall")) return;
+  const YAML::Node list = r.child("shortfall");
+  const std::string key = r.full("shortfall");
+  const char* valid = "speed_error, push_recovery, basin, spectral_radius";
+  if (!list.IsSequence())
+    r.fail(key, "must be a list of {speed, criteria: [...], reason} (criteria: " + std::string(valid) + ")");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string at = key + "[" + std::to_string(i) + "]";
+    YamlMap m(list[i], r.source(), at);
+    AcceptanceSpec::Shortfall sf;
+    sf.speed = m.number("speed", 0, -3, 3, true);
+    if (findStudySpeed(s, sf.speed) == nullptr)
+      m.fail("speed", "= " + num(sf.speed) + " is not one of the study's speeds (" + studySpeedList(s) + ")");
+    for (const auto& other : out)
+      if (std::abs(other.speed - sf.speed) <= 1e-9) m.fail("speed", "= " + num(sf.speed) + " is given twice");
+    const YAML::Node criteria = m.child("criteria");
+    if (!criteria.IsSequence() || criteria.size() == 0)
+      m.fail("criteria", "must be a non-empty list of criteria (valid: " + std::string(valid) + ")");
+    for (size_t k = 0; k < criteria.size(); ++k) {
+      const std::string c = scalarText(criteria[k]);
+      if (c != "speed_error" && c != "push_recovery" && c != "basin" && c != "spectral_radius")
+        m.fail("criteria[" + std::to_string(k) + "]", "= '" + c + "' is not a criterion (valid: " + valid + ")");
+      sf.criteria.push_back(c);
+    }
+    sf.reason = m.text("reason", "", true);
+    if (sf.reason.empty()) m.fail("reason", "must say what limits the speed");
+    m.finish();
+    out.push_back(sf);
+  }
+}
+
 /// `acceptance`: what `hoptune check` verifies, for the speeds of `s`.
 void readAcceptance(YamlMap& top, Study& s) {
   YamlMap r = top.map("acceptance");
@@ -447,6 +481,7 @@ void readAcceptance(YamlMap& top, Study& s) {
   a.spectral_radius_max = r.number("spectral_radius_max", a.spectral_radius_max, 0, kInf);
   readRadiusExceptions(r, s, a.spectral_radius_except);
   readPushRecovery(r, a.push_recovery);
+  readShortfall(r, s, a.shortfall);
   if (r.has("beat_start")) {
     const YAML::Node list = r.child("beat_start");
     if (!list.IsSequence())
@@ -641,6 +676,11 @@ void writeAcceptance(std::ostream& os, const AcceptanceSpec& ac) {
   if (ac.basin_check_returned_min > 0)
     os << "\n  basin_check_returned_min: " << num(ac.basin_check_returned_min);
   writeTransitionSpec(os, ac.transition);
+  if (!ac.shortfall.empty()) os << "\n  shortfall:";
+  for (const auto& sf : ac.shortfall)
+    os << "\n    - {speed: " << num(sf.speed) << ", criteria: "
+       << flowList(sf.criteria, [](const std::string& c) { return c; })
+       << ", reason: " << common::yamlQuoted(sf.reason) << "}";
   os << "\n  reproduce_abs: " << num(ac.reproduce_abs)
      << "\n  reproduce_rel: " << num(ac.reproduce_rel) << "\n";
 }
@@ -685,6 +725,12 @@ poincare::AttractorBasinOptions BasinSpec::options(int n) const {
   o.recurrence_tolerance = recurrence;
   o.distance_states = states.empty() ? kenkenBasinDistanceStates() : states;
   return o;
+}
+
+const AcceptanceSpec::Shortfall* AcceptanceSpec::shortfallAt(double speed) const {
+  for (const auto& sf : shortfall)
+    if (std::abs(sf.speed - speed) <= 1e-9) return &sf;
+  return nullptr;
 }
 
 bool AcceptanceSpec::radiusRequiredAt(double speed) const {

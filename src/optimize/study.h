@@ -217,6 +217,20 @@ struct AcceptanceSpec {
   /// (steadiness), "pitch" (excursion). A start set that falls is beaten by
   /// a best set that does not. Empty: not required.
   std::vector<std::string> beat_start;
+  /// A criterion a speed of a library is known not to meet, with what
+  /// limits it: `hoptune check` still computes its row, but shows a failing
+  /// row as a warning ("known shortfall") instead of a failure, and
+  /// library.md lists every stated shortfall with its reason. Reproduction
+  /// rows are never excused.
+  struct Shortfall {
+    double speed = 0;
+    /// Of "speed_error", "push_recovery", "basin", "spectral_radius".
+    std::vector<std::string> criteria;
+    std::string reason;
+  };
+  std::vector<Shortfall> shortfall;
+  /// The shortfall stated at `speed`, or nullptr.
+  const Shortfall* shortfallAt(double speed) const;
   /// Fraction of the recorded basin's starts (basin.starts) that must have
   /// returned to the gait; 0: not required, [0, 1].
   double basin_returned_min = 0;

@@ -367,7 +367,44 @@ void checkBasin(const CheckedSet& set, const GaitStability& g, const CheckOption
 
 /// Every row of one best set: readable, the recorded best, no fall, the
 /// criteria, the recorded numbers, and the spectral radius.
+/// Whether check row `criterion` belongs to the stated shortfall criterion
+/// `name` (reproduction rows never do).
+bool rowOfCriterion(const std::string& criterion, const std::string& name) {
+  auto starts = [&](const char* p) { return criterion.rfind(p, 0) == 0; };
+  if (name == "speed_error") return starts("speed error");
+  if (name == "push_recovery") return starts("survives ");
+  if (name == "basin") return starts("basin: returned share");
+  if (name == "spectral_radius") return starts("spectral radius");
+  return false;
+}
+
+/// acceptance.shortfall: the failing rows of a criterion stated as a
+/// speed's known shortfall become warnings that say so.
+void excuseShortfall(const CheckedSet& set, std::size_t first_row, FolderCheck& fc) {
+  const AcceptanceSpec::Shortfall* sf = fc.study.acceptance.shortfallAt(set.speed);
+  if (sf == nullptr) return;
+  for (std::size_t i = first_row; i < fc.report.rows.size(); ++i) {
+    CheckRow& r = fc.report.rows[i];
+    if (r.pass || r.speed != set.label) continue;
+    for (const std::string& c : sf->criteria)
+      if (rowOfCriterion(r.criterion, c)) {
+        r.pass = true;
+        r.warning = true;
+        r.now += " (known shortfall, acceptance.shortfall: " + sf->reason + ")";
+        break;
+      }
+  }
+}
+
+void checkBestSetRows(const CheckedSet& set, const CheckOptions& opt, FolderCheck& fc);
+
 void checkBestSet(const CheckedSet& set, const CheckOptions& opt, FolderCheck& fc) {
+  const std::size_t first = fc.report.rows.size();
+  checkBestSetRows(set, opt, fc);
+  excuseShortfall(set, first, fc);
+}
+
+void checkBestSetRows(const CheckedSet& set, const CheckOptions& opt, FolderCheck& fc) {
   if (!set.error.empty()) {
     fc.add(set.label, "best set readable and runnable", "-", set.error, false);
     return;

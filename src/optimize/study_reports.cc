@@ -252,9 +252,11 @@ std::string libraryHeader(const Study& study) {
   std::ostringstream md;
   md << "# Gait library: " << study.name << "\n\nOne tuned set per desired speed ("
      << study.algorithm.name << ", " << study.algorithm.max_evaluations << " evaluations each"
-     << (study.warm_start
+     << (!study.start_library.empty()
+             ? ", each speed started from the set for it of `" + study.start_library + "`"
+         : study.warm_start
              ? ", each speed started from the best set of the nearest speed tuned before it"
-             : "")
+             : std::string())
      << "). Acceptance runs of " << tableNumber(study.acceptance.duration, "%.0f") << " s.\n\n"
      << "| ẋ_d [m/s] | outcome | mean speed [m/s] | speed RMS [m/s] | period [s] | pitch [deg] "
         "| CoT | "
@@ -546,8 +548,21 @@ std::string libraryMarkdown(const Study& study, const std::vector<SpeedOutcome>&
   const std::vector<LibraryRow> by_speed = bySpeed(tuned_order);
   std::string md = libraryHeader(study);
   for (const LibraryRow& r : by_speed) md += libraryTableRow(r);
+  std::string shortfalls;
+  if (!study.acceptance.shortfall.empty()) {
+    shortfalls = "\n## Stated shortfalls\n\nCriteria of `acceptance` these speeds do not meet, "
+                 "and what limits them (`hoptune check` shows their rows as warnings):\n\n"
+                 "| ẋ_d [m/s] | criteria not met | what limits it |\n|---|---|---|\n";
+    std::vector<AcceptanceSpec::Shortfall> sorted = study.acceptance.shortfall;
+    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.speed < b.speed; });
+    for (const auto& sf : sorted) {
+      std::string criteria;
+      for (const auto& c : sf.criteria) criteria += (criteria.empty() ? "" : ", ") + c;
+      shortfalls += "| " + tableNumber(sf.speed, "%.2f") + " | " + criteria + " | " + sf.reason + " |\n";
+    }
+  }
   return md + secondCloudNote(study, by_speed) + reachSentence(study, by_speed, tuned_order) +
-         libraryBasinSection(study, speeds) + "\n![library](library.png)\n\n![tuned parameters against speed](library_gains.png)\n";
+         shortfalls + libraryBasinSection(study, speeds) + "\n![library](library.png)\n\n![tuned parameters against speed](library_gains.png)\n";
 }
 
 std::string libraryData(const std::vector<SpeedOutcome>& speeds) {

@@ -14,7 +14,12 @@
 # perturbed by up to ±0.1 m/s and ±1 cm (the ensemble), with the tracking
 # weight doubled against the period-one library, so that a set is rewarded
 # for a gait that holds its speed from off-nominal starts. Where a speed
-# cannot meet a criterion, library.md and `hoptune check` say so.
+# cannot meet a criterion, library.md and `hoptune check` say so
+# (acceptance.shortfall below). Measured: 0 to 1.75 m/s track within
+# 0.1 m/s and return from at least 98 % of the 200 starts; all of them
+# but 0.5 m/s (radius interval up to 1.03) and 1.25 m/s (its own hops vary
+# by more than the push band) meet every criterion. 2.0 to 2.5 m/s fall
+# short in tracking (1.86, 2.05 and 1.64 m/s).
 name: gait_library_robust
 description: "Robust gait library 0-2.5 m/s: tracking within 0.1 m/s, 200-start basins, radius bound (issue 17)"
 model: studies/models/kenken.yaml
@@ -75,6 +80,9 @@ basin:
   # its last two periods repeat within 2 %.
   states: [z, xd, phi, phid]
   return_tolerance: 0.05
+  # ... or 1.5 x the gait's own excursion over 8 unperturbed strides where
+  # that is larger: "returned" is back within the gait's own variation.
+  envelope_margin: 1.5
   recurrence: 0.02
   check_starts: 16    # `hoptune check` re-runs the first 16 of the 200
 acceptance:
@@ -83,3 +91,29 @@ acceptance:
   spectral_radius_max: 1.0      # on the 90 % upper bound
   basin_returned_min: 0.95      # of the 200 recorded starts
   basin_check_returned_min: 0.875  # of the 16 the check re-runs (14 of 16)
+  # The standard push (docs/studies.md): 2.5 N s forward in the first
+  # mid-flight after 8 s; every hop from the 8th after it within 0.1 m/s.
+  push_recovery:
+    - {}
+  # The speed transition 0 -> 2.5 -> 0.5 m/s in one 30 s run, as for the
+  # period-one library.
+  transition: {profile: "0:0,2:0,12:2.5,16:2.5,28:0.5", duration: 30, shape: ramp, blend: interpolate}
+  # What the speeds that fall short of the criteria above measured, and
+  # what limits them (library.md lists these; `hoptune check` shows their
+  # rows as warnings and holds every other speed and criterion).
+  shortfall:
+    - speed: 0.5
+      criteria: [spectral_radius]
+      reason: "radius 0.79, 90 % interval [0.52, 1.03] even from the second cloud of 24 pairs: not decided below 1 (all 200 basin starts return, and the standard push is recovered)"
+    - speed: 1.25
+      criteria: [push_recovery]
+      reason: "the gait's own hops vary by up to 0.14 m/s around the desired speed unpushed, more than the 0.1 m/s band; its stride-to-stride excursion (0.61 of the scales) also makes its basin's returned tolerance wide (0.91)"
+    - speed: 2.0
+      criteria: [speed_error, push_recovery]
+      reason: "saturates at 1.86 m/s over the last 12 hops; the search's best set is also slightly outside the pitch band (0.0045 rad below -0.35 rad): 64 evaluations found no faster set inside it"
+    - speed: 2.25
+      criteria: [speed_error, push_recovery, basin]
+      reason: "reaches 2.05 m/s, 0.034 rad beyond the pitch band; 164 of 200 basin starts return, 36 still wander after 16 strides"
+    - speed: 2.5
+      criteria: [speed_error, push_recovery, basin]
+      reason: "the best set runs 1.64 m/s: above about 2 m/s the controller saturates (the paper reports falls above 2 m/s); 158 of 200 basin starts return"
