@@ -447,20 +447,20 @@ void readShortfall(YamlMap& r, const Study& s, std::vector<AcceptanceSpec::Short
     AcceptanceSpec::Shortfall sf;
     sf.speed = m.number("speed", 0, -3, 3, true);
     if (findStudySpeed(s, sf.speed) == nullptr)
-      m.fail("speed", "= " + num(sf.speed) + " is not one of the study's speeds (" + studySpeedList(s) + ")");
+      m.fail(m.full("speed"), "= " + num(sf.speed) + " is not one of the study's speeds (" + studySpeedList(s) + ")");
     for (const auto& other : out)
-      if (std::abs(other.speed - sf.speed) <= 1e-9) m.fail("speed", "= " + num(sf.speed) + " is given twice");
+      if (std::abs(other.speed - sf.speed) <= 1e-9) m.fail(m.full("speed"), "= " + num(sf.speed) + " is given twice");
     const YAML::Node criteria = m.child("criteria");
     if (!criteria.IsSequence() || criteria.size() == 0)
-      m.fail("criteria", "must be a non-empty list of criteria (valid: " + std::string(valid) + ")");
+      m.fail(m.full("criteria"), "must be a non-empty list of criteria (valid: " + std::string(valid) + ")");
     for (size_t k = 0; k < criteria.size(); ++k) {
       const std::string c = scalarText(criteria[k]);
       if (c != "speed_error" && c != "push_recovery" && c != "basin" && c != "spectral_radius")
-        m.fail("criteria[" + std::to_string(k) + "]", "= '" + c + "' is not a criterion (valid: " + valid + ")");
+        m.fail(m.full("criteria[" + std::to_string(k) + "]"), "= '" + c + "' is not a criterion (valid: " + valid + ")");
       sf.criteria.push_back(c);
     }
     sf.reason = m.text("reason", "", true);
-    if (sf.reason.empty()) m.fail("reason", "must say what limits the speed");
+    if (sf.reason.empty()) m.fail(m.full("reason"), "must say what limits the speed");
     m.finish();
     out.push_back(sf);
   }

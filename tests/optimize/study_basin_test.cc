@@ -311,5 +311,63 @@ TEST_F(StudyBasinRunTest, TheRecordedShareIsHeldToItsBound) {
   EXPECT_EQ(bound->now, "0.5");
 }
 
+TEST_F(StudyBasinRunTest, AStatedShortfallTurnsItsFailingRowsIntoWarningsButNotReproduction) {
+  const std::string dir = copyOfResults("shortfall");
+  json summary = json::parse(readFile(dir + "/summary.json"));
+  summary["basin"]["returned"]["fraction"] = 0.5;
+  writeFile(dir + "/summary.json", summary.dump(2));
+  json st = json::parse(readFile(dir + "/stability/stability.json"));
+  json& p = st["basin_monte_carlo"]["points"][0];
+  p["outcome"] = p["outcome"] == "returned" ? "wandering" : "returned";
+  writeFile(dir + "/stability/stability.json", st.dump(2));
+  std::string study = readFile(dir + "/study.yaml");
+  study.replace(study.find("\nacceptance:\n"), 13,
+                "\nacceptance:\n  basin_returned_min: 0.75\n  shortfall:\n"
+                "    - {speed: 1.0, criteria: [basin], reason: \"a probe's reason\"}\n");
+  writeFile(dir + "/study.yaml", study);
+  const CheckReport r = check(dir);
+  const CheckRow* bound = row(r, "basin: returned share of 4 starts >= 0.75");
+  ASSERT_NE(bound, nullptr) << r.table();
+  EXPECT_TRUE(bound->pass);
+  EXPECT_TRUE(bound->warning);
+  EXPECT_NE(bound->now.find("known shortfall, acceptance.shortfall: a probe's reason"), std::string::npos)
+      << bound->now;
+  const CheckRow* same = row(r, "reproduces: basin outcomes");
+  ASSERT_NE(same, nullptr);
+  EXPECT_FALSE(same->pass);  // a changed record is never excused
+  EXPECT_EQ(r.failures(), 1) << r.table();
+}
+
+TEST(StudyShortfallTest, IsReadStrictlyAndRoundTrips) {
+  const std::string lib =
+      "scenario: {speeds: [0.5, 1.0]}\n"
+      "acceptance:\n  shortfall:\n"
+      "    - {speed: 1.0, criteria: [speed_error, push_recovery], reason: \"saturates\"}\n";
+  const Study s = parse(lib);
+  ASSERT_EQ(s.acceptance.shortfall.size(), 1u);
+  EXPECT_EQ(s.acceptance.shortfall[0].speed, 1.0);
+  EXPECT_EQ(s.acceptance.shortfall[0].criteria,
+            (std::vector<std::string>{"speed_error", "push_recovery"}));
+  EXPECT_NE(s.acceptance.shortfallAt(1.0), nullptr);
+  EXPECT_EQ(s.acceptance.shortfallAt(0.5), nullptr);
+  const std::string y = toYaml(s);
+  EXPECT_EQ(toYaml(parseStudy(y, "resolved.yaml", sourceResolver())), y);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> bad = {
+      {"    - {speed: 0.75, criteria: [basin], reason: x}\n", {"shortfall[0].speed", "0.75", "0.5, 1"}},
+      {"    - {speed: 1.0, criteria: [pitch], reason: x}\n", {"criteria[0]", "'pitch'", "speed_error"}},
+      {"    - {speed: 1.0, criteria: [basin]}\n", {"shortfall[0].reason", "missing"}},
+      {"    - {speed: 1.0, criteria: [], reason: x}\n", {"shortfall[0].criteria", "non-empty"}},
+      {"    - {speed: 1.0, criteria: [basin], reason: x}\n    - {speed: 1.0, criteria: [basin], reason: y}\n",
+       {"shortfall[1].speed", "twice"}},
+  };
+  for (const auto& [entry, expected] : bad) {
+    SCOPED_TRACE(entry);
+    const std::string msg = errorOf<StudyError>([&] {
+      parse("scenario: {speeds: [0.5, 1.0]}\nacceptance:\n  shortfall:\n" + entry);
+    });
+    for (const auto& e : expected) EXPECT_NE(msg.find(e), std::string::npos) << e << " in: " << msg;
+  }
+}
+
 }  // namespace
 }  // namespace hoptune::optimize
