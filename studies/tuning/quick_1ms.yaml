@@ -12,8 +12,9 @@
 # 0.87 m/s over 20 s (issue 17). Then the 20 s runs of the baseline and the
 # tuned set, which must show the tuned set better on both measures
 # (acceptance.beat_start), the comparison table, and the Poincaré report
-# of the tuned set. Not committed under results/ (setup writes
-# out/quick_1ms); the committed study at 1.0 m/s is tune_1ms.yaml.
+# of the tuned set. Setup writes out/quick_1ms; the same run is committed
+# as results/quick_1ms, so that `hoptune check` in CI holds the tuned set
+# to beating the baseline (the longer study at 1.0 m/s is tune_1ms.yaml).
 name: quick_1ms
 description: "README main job: CMA-ES over K_p, phi_d, i_c, K_f, theta_b, K_d, k_neutral at 1.0 m/s from the hand-tuned baseline, judged over 20 s"
 model: studies/models/kenken.yaml

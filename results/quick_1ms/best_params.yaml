@@ -1,0 +1,35 @@
+# hoptune FsmParams (src/controller/fsm_params.h). SI units; the
+# comment after each value gives its unit and valid range.
+k_p: 0.00428546483667324  # [0, 1] A/rad
+phi_d: -0.19218628516082403  # [-0.5, 0.5] rad
+zdot_d: 1.9906  # [-1, 2] m/s
+i_c: 0.0010805971670268815  # [0, 0.01] A
+r_max: 0.51537  # [0.1, 1] m
+k_f: 0.06742139870374148  # [0, 1] rad/(m/s)
+theta_b: 0.24653313665699933  # [-0.5, 0.5] rad
+r_0: 0.49154  # [0.1, 1] m
+r_ret: 0.44529  # [0.1, 1] m
+f_s: 4.78169  # [0.5, 50] Hz
+f_r: 5.5333  # [0.5, 50] Hz
+k_1: 0.05  # [0, 1] A/rad
+k_2: 0.0605  # [0, 1] A/rad
+xdot_d: 1  # [-3, 3] m/s
+stance_time_initial: 0.2  # [0.01, 1] s
+i1_max: 0.01  # [0, 0.01] A
+i2_max: 0.01  # [0, 0.01] A
+link_length: 0.18  # [0.05, 0.5] m
+sample_period: 0.0005  # [1.0e-05, 0.01] s
+rate_cutoff_frequency: 50  # [0.1, 1000] Hz
+bottom_min_time: 0.01  # [0, 0.1] s
+fall_z_min: 0.2  # [0, 1] m
+fall_phi_max: 0.8  # [0, 1.5] rad
+fall_stance_max: 0.5  # [0.05, 5] s
+fall_flight_max: 1  # [0.05, 10] s
+touchdown_frame_world: 1  # [0, 1] -
+k_d: 0.00012948812865155838  # [0, 1] A/(rad/s)
+pitch_two_sided: 1  # [0, 1] -
+hold_attitude: 0  # [0, 1] -
+ext_end_on_phidot: 0  # [0, 1] -
+k_neutral: 0.41816249738113676  # [0, 2] 1
+switch_debounce_time: 0  # [0, 0.1] s
+phidot_ext: 0  # [-10, 10] rad/s
