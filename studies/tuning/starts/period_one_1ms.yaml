@@ -1,6 +1,8 @@
-# Start of studies/tuning/gait_library_period_one.yaml: the best set of study period_one_1ms
-# (results/period_one_1ms/best_params.yaml, copied unchanged): the repeating 1.0 m/s gait, with
-# the stance attitude law acting from touchdown (hold_attitude = 1).
+# Start of studies/tuning/gait_library_period_one.yaml (and, for the keys it does not tune, of
+# gait_library_robust.yaml): a best set of study period_one_1ms, copied unchanged from an earlier
+# run of that study; results/period_one_1ms/best_params.yaml was regenerated since and now holds
+# other values (k_p 0.00666 against 0.00406 here). The repeating 1.0 m/s gait, with the stance
+# attitude law acting from touchdown (hold_attitude = 1).
 k_p: 0.004061424344427223  # [0, 1] A/rad
 phi_d: -0.22435957072854756  # [-0.5, 0.5] rad
 zdot_d: 1.6140049120957036  # [-1, 2] m/s
