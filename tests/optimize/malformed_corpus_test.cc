@@ -175,15 +175,27 @@ TEST(MalformedCorpusTest, StudyAndScenarioKeysRefuseMalformedValues) {
       "stability:\n"
       "  settle: 12\n"
       "  accuracy: 1.0e-9\n"
+      "basin:\n"
+      "  starts: 8\n"
+      "  strides: 16\n"
+      "  period_max: 8\n"
+      "  return_tolerance: 0.05\n"
+      "  recurrence: 0.02\n"
+      "  envelope_margin: 1.5\n"
+      "  check_starts: 4\n"
       "acceptance:\n"
-      "  duration: 20\n";
+      "  duration: 20\n"
+      "  basin_returned_min: 0.9\n"
+      "  basin_check_returned_min: 0.8\n";
   writeFile(dir / "base.yaml", study);
   ASSERT_NO_THROW(optimize::loadStudy(dir / "base.yaml", sourceResolver()));
   std::vector<Variant> v;
   const std::vector<std::string> numeric_only = {".nan", ".inf", "abc", "[1, 2]", "{a: 1}",
                                                  "'3'", "1.0.0", "0x10", "+-0.1", "1e999", "-5"};
   for (const char* key : {"  duration: ", "  window: ", "  max_evaluations: ", "  population: ",
-                          "  settle: ", "  accuracy: "})
+                          "  settle: ", "  accuracy: ", "  starts: ", "  strides: ", "  period_max: ",
+                          "  return_tolerance: ", "  recurrence: ", "  envelope_margin: ",
+                          "  check_starts: ", "  basin_returned_min: ", "  basin_check_returned_min: "})
     for (const std::string& val : numeric_only) {
       std::string k = key;
       k = k.substr(2, k.size() - 4);
@@ -192,7 +204,7 @@ TEST(MalformedCorpusTest, StudyAndScenarioKeysRefuseMalformedValues) {
   const int n = expectAllRefused(v, dir.path(), ".yaml", [](const std::string& p) {
     optimize::loadStudy(p, sourceResolver());
   });
-  EXPECT_GE(n, 60);
+  EXPECT_GE(n, 15 * 11);
 }
 
 // The disturbance field tables (sim/disturbance.h): every number of a push
