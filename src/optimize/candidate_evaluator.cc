@@ -235,6 +235,17 @@ double speedRms(const sim::RunSummary& run, double desired, int window) {
   return std::sqrt(sum / n);
 }
 
+double pitchExcursion(const sim::RunSummary& run, int window) {
+  const int n = std::min<int>(window, static_cast<int>(run.hops.size()));
+  if (n == 0) return std::nan("");
+  double top = -INFINITY, bottom = INFINITY;
+  for (int k = static_cast<int>(run.hops.size()) - n; k < static_cast<int>(run.hops.size()); ++k) {
+    top = std::max(top, run.hops[k].pitch_max);
+    bottom = std::min(bottom, run.hops[k].pitch_min);
+  }
+  return top - bottom;
+}
+
 double meanHopSpeed(const sim::RunSummary& run, int window) {
   const int n = std::min<int>(window, static_cast<int>(run.hops.size()));
   if (n == 0) return std::nan("");

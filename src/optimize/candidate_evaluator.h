@@ -120,6 +120,10 @@ class CandidateEvaluator {
 /// the run has no hop.
 double speedRms(const sim::RunSummary& run, double desired, int window);
 
+/// Largest pitch minus smallest pitch over the last `window` hops [rad];
+/// NaN if the run has no hop.
+double pitchExcursion(const sim::RunSummary& run, int window);
+
 /// Mean of the last `window` hop speeds [m/s]; NaN if the run has no hop.
 double meanHopSpeed(const sim::RunSummary& run, int window);
 

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -14,9 +13,8 @@
 #include "common/atomic_file.h"
 #include "common/json_number.h"
 #include "common/text.h"
+#include "common/yaml_reader.h"
 #include "optimize/kenken_return_map.h"
-#include "sim/controller_state_json.h"
-#include "sim/kenken_model.h"
 #include "sim/stride_map.h"
 
 namespace hoptune::optimize {
@@ -25,29 +23,6 @@ namespace {
 bool isSectionState(const std::string& name) {
   const auto& names = sim::KenkenStrideMap::names();
   return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-std::string readBack(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot be read back");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// A section point as a state file that `hoptune simulate --initial` reads
-/// (the plant state, the controller's memory and its clock phase).
-void saveSectionState(const sim::ModelParams& model, const controller::FsmParams& params,
-                      double accuracy, sim::SectionPoint p, const ::Eigen::VectorXd& x,
-                      const std::string& path) {
-  const sim::KenkenStrideMap map(model, params, accuracy);
-  sim::KenkenModel km(model);
-  p.x = fromEigen(x);
-  SimTK::State s;
-  controller::FsmState fsm;
-  map.unpack(km, p, s, fsm);
-  const sim::ControllerSnapshot snapshot{fsm, 0.0};
-  sim::saveStateJson(km, s, path, &snapshot);
 }
 
 std::string percent(double f) { return common::tableNumber(100 * f, "%.0f"); }
@@ -173,7 +148,7 @@ std::string writeGaitBasin(const GaitBasin& run, const sim::ModelParams& model,
            common::tableNumber(speed, "%g") + " --duration " + duration +
            " --initial basin_start_" + c.name + ".json`";
   };
-  nlohmann::json j = nlohmann::json::parse(readBack(dir + "/stability.json"));
+  nlohmann::json j = nlohmann::json::parse(common::readInputFile(dir + "/stability.json"));
   j["basin_monte_carlo"] = poincare::toJson(b, "xd");
   if (run.envelope_margin > 0)
     j["basin_monte_carlo"]["gait_envelope"] = {
@@ -184,7 +159,7 @@ std::string writeGaitBasin(const GaitBasin& run, const sim::ModelParams& model,
         {"failure", run.envelope_failure}};
   common::writeFileAtomic(dir + "/stability.json", j.dump(2) + "\n");
   common::writeFileAtomic(dir + "/stability.md",
-                          readBack(dir + "/stability.md") +
+                          common::readInputFile(dir + "/stability.md") +
                               poincare::attractorBasinMarkdown(
                                   b, "xd", plot_error.empty() ? "basin_mc.png" : "", replay) +
                               envelopeNote(run));

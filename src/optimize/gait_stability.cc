@@ -804,21 +804,27 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
                                  g.report.names[static_cast<std::size_t>(i)], unit, dir,
                                  "return_map", map_title);
   }
-  // The fixed point as a state file that `hoptune simulate --initial` reads.
+  // The fixed point as a state file that `hoptune simulate --initial` reads:
+  // Newton's point, or the regression's centre (the mean of the settled orbit).
   controller::FsmParams params = params_in;
   params.xdot_d = g.desired_speed;
-  sim::KenkenStrideMap map(model, params, options.accuracy);
+  saveSectionState(model, params, options.accuracy, g.start, g.report.fixed_point.x,
+                   dir + "/fixed_point_state.json");
+}
+
+void saveSectionState(const sim::ModelParams& model, const controller::FsmParams& params,
+                      double accuracy, sim::SectionPoint p, const ::Eigen::VectorXd& x,
+                      const std::string& path) {
+  const sim::KenkenStrideMap map(model, params, accuracy);
   sim::KenkenModel km(model);
-  sim::SectionPoint p = g.start;
-  // Newton's point, or the regression's centre (the mean of the settled orbit).
-  p.x = fromEigen(g.report.fixed_point.x);
+  p.x = fromEigen(x);
   SimTK::State s;
   controller::FsmState fsm;
   map.unpack(km, p, s, fsm);
   // unpack() puts the last controller sample at t = 0 and the section at
   // t = clock phase; the file keeps both, and the controller's memory.
   const sim::ControllerSnapshot snapshot{fsm, 0.0};
-  sim::saveStateJson(km, s, dir + "/fixed_point_state.json", &snapshot);
+  sim::saveStateJson(km, s, path, &snapshot);
 }
 
 }  // namespace hoptune::optimize

@@ -190,6 +190,14 @@ void writeStabilityReport(const GaitStability& g, const sim::ModelParams& model,
                           const std::string& dir,
                           const nlohmann::json& extra = nlohmann::json::object());
 
+/// The section point `p` with its state replaced by `x` (coordinates of the
+/// stride map), as a state file that `hoptune simulate --initial` reads:
+/// the plant state, the controller's memory and its clock phase. `params`
+/// carries the desired speed.
+void saveSectionState(const sim::ModelParams& model, const controller::FsmParams& params,
+                      double accuracy, sim::SectionPoint p, const ::Eigen::VectorXd& x,
+                      const std::string& path);
+
 /// The text of stability.md. A Newton analysis without a fixed point (the
 /// residual above 1e-3) gets no verdict and no decay check: it says how far
 /// the last point still moves, and which states move most.

@@ -180,7 +180,7 @@ std::vector<BeatStartRow> beatStartRows(const Study& study, const sim::SpeedRun&
     if (r.metrics.fell) return double(NAN);
     if (measure == "speed_rms") return speedRms(r.result.summary, r.desired_speed, study.window);
     if (measure == "hop_variation") return hopVariation(r.result.summary, study.window);
-    return r.metrics.pitch_max - r.metrics.pitch_min;  // "pitch"
+    return pitchExcursion(r.result.summary, study.window);  // "pitch"
   };
   std::vector<BeatStartRow> rows;
   for (const std::string& m : study.acceptance.beat_start) {
